@@ -91,3 +91,67 @@ TEST(Snapshot, RefusesDamagedOrTruncatedData) {
     ASSERT_FALSE(asRing.ok());
     EXPECT_NE(asRing.error().message.find("bend store"), std::string::npos);
 }
+
+namespace {
+// Payload offsets in the determinism scene's float snapshot (see snapshot.hpp's format): a
+// 25-byte header; frame u64, gravity, map flag, map 40×30 header and tiles, rope count; then
+// rope 0: end A position (x, y), previous, inverse mass, lock; end B likewise; length,
+// stiffness, friction.
+constexpr std::size_t kHeader = 25;
+constexpr std::size_t kGravityY = kHeader + 8 + 4;
+constexpr std::size_t kRope0 = kHeader + 8 + 8 + 1 + 12 + 40 * 30 + 4;
+constexpr std::size_t kRope0EndAX = kRope0;
+constexpr std::size_t kRope0Length = kRope0 + 42;
+constexpr std::size_t kRope0Stiffness = kRope0Length + 4;
+constexpr std::size_t kRope0Friction = kRope0Length + 8;
+
+// The bytes with one float replaced and the checksum made right again, as a crafted file would be.
+std::vector<std::uint8_t> withFloat(std::vector<std::uint8_t> bytes, std::size_t at, float v) {
+    const std::uint32_t bits = scalarBits(v);
+    for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
+    const std::size_t payload = bytes.size() - kHeader - 8;
+    const std::uint64_t sum = detail::snapshotChecksum(bytes.data() + kHeader, payload);
+    for (int i = 0; i < 8; ++i)
+        bytes[bytes.size() - 8 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(sum >> (8 * i));
+    return bytes;
+}
+} // namespace
+
+TEST(Snapshot, RefusesRopesThatCreateWouldRefuseEvenWithAValidChecksum) {
+    auto w = scene::makeWorld<float>();
+    for (int f = 0; f < 100; ++f) scene::stepScript(w);
+    const std::vector<std::uint8_t> good = saveSnapshot(w);
+    ASSERT_EQ(loadError(good), "(loaded)");
+    // The offsets are right: rewriting the stored stiffness with its own value still loads.
+    ASSERT_EQ(loadError(withFloat(good, kRope0Stiffness, w.ropes()[0].stiffness())), "(loaded)");
+    ASSERT_EQ(loadError(withFloat(good, kRope0Length, w.ropes()[0].setLength())), "(loaded)");
+
+    EXPECT_NE(loadError(withFloat(good, kRope0Stiffness, 5.0f)).find("stiffness is not in [0, 1]"), std::string::npos);
+    EXPECT_NE(loadError(withFloat(good, kRope0Stiffness, -0.5f)).find("stiffness"), std::string::npos);
+    EXPECT_NE(loadError(withFloat(good, kRope0Friction, 1.5f)).find("friction"), std::string::npos);
+    EXPECT_NE(loadError(withFloat(good, kRope0Length, 1e30f)).find("length"), std::string::npos);
+    EXPECT_NE(loadError(withFloat(good, kRope0Length, 0.0f)).find("length"), std::string::npos);
+    EXPECT_NE(loadError(withFloat(good, kRope0EndAX, 1e30f)).find("16777216"), std::string::npos);
+    EXPECT_NE(loadError(withFloat(good, kGravityY, 1e30f)).find("gravity"), std::string::npos);
+    // End A of rope 0 is the hook at (100, 100); x = 4 px puts it inside the left wall (column 0).
+    EXPECT_NE(loadError(withFloat(good, kRope0EndAX, 4.0f)).find("inside a solid tile"), std::string::npos)
+        << loadError(withFloat(good, kRope0EndAX, 4.0f));
+}
+
+TEST(Snapshot, RefusesARopeThroughAWall) {
+    TileMap map = TileMap::create(10, 10, 8).value();
+    for (int y = 0; y < 10; ++y) map.setSolid(5, y, true); // a wall at x 40 to 48 px
+    World w = World::create(WorldDef<float>{{0.0f, 0.0f}}, map).value();
+    RopeDef<float> def;
+    def.endA = {20, 20};
+    def.endB = {30, 20};
+    def.length = 10;
+    ASSERT_TRUE(w.createRope(def).ok());
+    const std::vector<std::uint8_t> good = saveSnapshot(w);
+    const std::size_t endAX = kHeader + 8 + 8 + 1 + 12 + 10 * 10 + 4;
+    ASSERT_EQ(loadError(withFloat(good, endAX, 25.0f)), "(loaded)");
+    // End A moved to x = 60 px: in open space, but the rope to B now runs through the wall.
+    const std::string e = loadError(withFloat(good, endAX, 60.0f));
+    EXPECT_NE(e.find("snapshot rope 0: "), std::string::npos) << e;
+    EXPECT_NE(e, "(loaded)");
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,17 @@ TEST(World, CreateRopeAddsRopesInOrderAndRefusesBadOnes) {
     auto good = w.createRope(sampleRopes()[2]);
     ASSERT_TRUE(good.ok());
     EXPECT_EQ(good.value().index, 3u);
+}
+
+TEST(World, UnknownRopeIdIsAnErrorNotAStrayRead) {
+    World w = makeWorld();
+    EXPECT_EQ(w.findRope(RopeId{2}), &w.rope(RopeId{2}));
+    EXPECT_EQ(w.findRope(RopeId{3}), nullptr);
+    EXPECT_EQ(w.findRope(RopeId{0xffffffffu}), nullptr);
+    EXPECT_THROW((void)w.rope(RopeId{3}), std::out_of_range);
+    const World& cw = w;
+    EXPECT_EQ(cw.findRope(RopeId{7}), nullptr);
+    EXPECT_THROW((void)cw.rope(RopeId{7}), std::out_of_range);
 }
 
 TEST(World, StepCountsFrames) {

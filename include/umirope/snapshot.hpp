@@ -8,14 +8,18 @@
 /// FNV-1a 64 of the payload u64. The payload holds the frame count, gravity, the tile map and
 /// every rope's private state (ends, bends, lengths, settings, mass shares, stats), each scalar
 /// as its exact bits (hash.hpp's scalarBits). A snapshot loads only into the same scalar and bend
-/// store type; anything damaged, truncated or inconsistent is refused with an Error saying what.
+/// store type; anything damaged, truncated or inconsistent is refused with an Error saying what,
+/// and so is a rope BasicRope::create would refuse (a value out of its range, an end inside a
+/// solid tile, a bend off a convex corner, a segment through a tile), checksum or not.
 
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <string>
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
+#include "umirope/check.hpp"
 #include "umirope/hash.hpp"
 #include "umirope/result.hpp"
 #include "umirope/rope.hpp"
@@ -182,6 +186,32 @@ struct RopeSnapshotAccess {
                           r.b_.position.y, r.b_.previous.x, r.b_.previous.y, r.length_, r.stiffness_, r.friction_,
                           r.inner_, r.a_.inverseMass, r.b_.inverseMass, r.massShareA_, r.massShareB_})
             if (!S::isFinite(v)) return Error{where + "holds a value that is not finite"};
+        // The ranges BasicRope::create enforces: a finite but absurd value (a 1e30 px length, a
+        // stiffness of 5) would overflow or blow up a few frames after loading.
+        const T zero = S::fromInt(0), one = S::fromInt(1);
+        const float limit = 16777216.0f;
+        auto within = [](Vec2<T> v, float lim) {
+            const float x = S::toFloat(v.x), y = S::toFloat(v.y);
+            return x > -lim && x < lim && y > -lim && y < lim;
+        };
+        for (const Particle<T>* p : {&r.a_, &r.b_}) {
+            if (!within(p->position, limit)) return Error{where + "end is over 16777216 px from the origin"};
+            if (!within(p->previous, 2.0f * limit) || !within(p->position - p->previous, limit))
+                return Error{where + "end velocity is over 16777216 px/frame"};
+            if (!(zero < p->inverseMass) || !(S::toFloat(p->inverseMass) <= 65536.0f))
+                return Error{where + "inverse mass is not in (0, 65536]"};
+        }
+        if (!(zero < r.length_) || !(S::toFloat(r.length_) <= limit))
+            return Error{where + "length is not in (0, 16777216] px"};
+        if (r.stiffness_ < zero || one < r.stiffness_) return Error{where + "stiffness is not in [0, 1]"};
+        if (r.friction_ < zero || one < r.friction_) return Error{where + "friction is not in [0, 1]"};
+        if (r.massShareA_ < zero || one < r.massShareA_ || r.massShareB_ < zero || one < r.massShareB_)
+            return Error{where + "mass share is not in [0, 1]"};
+        const float innerLimit = 4.0f * limit * static_cast<float>(n + 1);
+        if (r.inner_ < zero || !(S::toFloat(r.inner_) <= innerLimit))
+            return Error{where + "inner length is negative or longer than its bends allow"};
+        for (std::size_t i = 0; i < r.bends_.size(); ++i)
+            if (!within(r.bends_[i].point, limit)) return Error{where + "bend is over 16777216 px from the origin"};
         return r;
     }
 };
@@ -253,6 +283,8 @@ struct WorldSnapshotAccess {
         world.gravity_ = in.vec<T>();
         if (!S::isFinite(world.gravity_.x) || !S::isFinite(world.gravity_.y))
             return Error{"snapshot gravity is not finite"};
+        if (!(std::abs(S::toFloat(world.gravity_.x)) <= 4096.0f) || !(std::abs(S::toFloat(world.gravity_.y)) <= 4096.0f))
+            return Error{"snapshot gravity is over 4096 px/frame²"};
         const std::uint8_t hasMap = in.u8();
         if (hasMap > 1) return Error{"snapshot map flag is " + std::to_string(hasMap) + ", expected 0 or 1"};
         if (hasMap) {
@@ -276,6 +308,17 @@ struct WorldSnapshotAccess {
         for (std::uint32_t i = 0; i < ropes; ++i) {
             auto r = RopeSnapshotAccess<T, B>::load(in, i);
             if (!r) return r.error();
+            if (world.map_) {
+                // A rope the scenery would never allow (an end in a wall, a bend off a corner, a
+                // segment through a tile) is refused, not loaded to misbehave later.
+                const TileMap& m = *world.map_;
+                const std::string where = "snapshot rope " + std::to_string(i) + ": ";
+                for (const Particle<T>* p : {&r.value().endA(), &r.value().endB()})
+                    if (pointInSolid(m, Vec2<double>{S::toFloat(p->position.x), S::toFloat(p->position.y)}))
+                        return Error{where + "an end is inside a solid tile"};
+                const auto broken = checkRope(m, r.value());
+                if (!broken.empty()) return Error{where + broken.front().what};
+            }
             world.ropes_.push_back(std::move(r).value());
         }
         if (in.at != in.size) return Error{"snapshot has " + std::to_string(in.size - in.at) + " unread payload bytes"};

@@ -52,8 +52,13 @@ public:
     }
 
     std::size_t ropeCount() const { return ropes_.size(); }
-    RopeType& rope(RopeId id) { return ropes_[id.index]; }
-    const RopeType& rope(RopeId id) const { return ropes_[id.index]; }
+    /// The rope with this id. An id this world never returned throws std::out_of_range (a
+    /// programming error, like a bad std::vector::at index); findRope asks without throwing.
+    RopeType& rope(RopeId id) { return ropes_.at(id.index); }
+    const RopeType& rope(RopeId id) const { return ropes_.at(id.index); }
+    /// The rope with this id, or nullptr when this world never returned it.
+    RopeType* findRope(RopeId id) { return id.index < ropes_.size() ? &ropes_[id.index] : nullptr; }
+    const RopeType* findRope(RopeId id) const { return id.index < ropes_.size() ? &ropes_[id.index] : nullptr; }
     const std::vector<RopeType>& ropes() const { return ropes_; }
     std::vector<RopeType>& ropes() { return ropes_; }
     const TileMap* map() const { return map_ ? &*map_ : nullptr; }
