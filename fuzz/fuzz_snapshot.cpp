@@ -16,15 +16,7 @@ namespace {
 
 template <class T, class B>
 std::vector<std::uint8_t> wrapPayload(const std::uint8_t* data, std::size_t size) {
-    umirope::detail::SnapshotWriter out;
-    for (char c : std::string("UMIRSNAP")) out.u8(static_cast<std::uint8_t>(c));
-    out.u32(umirope::kSnapshotVersion);
-    out.u8(umirope::detail::snapshotScalarTag<T>());
-    out.u32(umirope::detail::StoreCapacity<B>::value);
-    out.u64(size);
-    out.out.insert(out.out.end(), data, data + size);
-    out.u64(umirope::detail::snapshotChecksum(data, size));
-    return std::move(out.out);
+    return umirope::detail::sealSnapshot<T, B>(data, size);
 }
 
 template <class T, class B>

@@ -205,7 +205,13 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         std::ofstream(scriptPath) << run.script;
         const pid_t pid = spawn({demo, "--scene", std::to_string(run.scene), "--frames", std::to_string(run.frames),
                                  "--input", scriptPath, "--screenshot", shot, "--scale", "2"},
-                                {"DISPLAY=" + x.display(), "SDL_VIDEODRIVER=x11", "SDL_AUDIODRIVER=dummy"});
+                                {"DISPLAY=" + x.display(), "SDL_VIDEODRIVER=x11", "SDL_AUDIODRIVER=dummy",
+                                 // Under `make sanitize`: ASan and UBSan stay on, but not the leak
+                                 // check, because libdbus and the X libraries SDL opens and unloads
+                                 // at exit leak a few blocks LSan can only show as "<unknown
+                                 // module>", so they cannot be suppressed by name. The drawing code
+                                 // is leak-checked in the headless render tests.
+                                 "LSAN_OPTIONS=detect_leaks=0"});
         ASSERT_GT(pid, 0);
         bool timedOut = false;
         const int code = waitFor(pid, std::chrono::seconds(120), &timedOut);

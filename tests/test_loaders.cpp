@@ -1,7 +1,7 @@
 // Readers of untrusted text on bad input: each refusal names what was wrong, and every seed the
 // fuzzers start from (fuzz/corpus) and every crash they ever found (tests/data/regress_*) is
 // read without a crash. A regression file's name says which reader it is for:
-// regress_<reader>_<what>, reader one of ascii_map, path, tiled, ascii_level, replay.
+// regress_<reader>_<what>, reader one of ascii_map, path, tiled, ascii_level, replay, snapshot.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +10,10 @@
 #include <sstream>
 #include <string>
 
+#include "umirope/bend_ring.hpp"
+#include "umirope/hash.hpp"
 #include "umirope/path.hpp"
+#include "umirope/snapshot.hpp"
 #include "umirope/tilemap.hpp"
 #if __has_include("umirope_game/level.hpp")
 #include "umirope_game/input.hpp"
@@ -96,7 +99,33 @@ TEST(PathLoader, RefusesNonFiniteHugeAndMalformedPoints) {
 
 // Reads a file with the reader its name (or corpus folder) says; true when it did not crash,
 // which here means: it returned, with a value or an error that has a message.
+// A snapshot input as fuzz/fuzz_snapshot.cpp takes it. A world that loads must save back to
+// the same bytes, step, and stay finite (under `make sanitize`, UBSan also sees every step).
+template <class T, class B>
+bool readSnapshotLike(const std::vector<std::uint8_t>& body, bool sealed) {
+    const std::vector<std::uint8_t> bytes = sealed ? detail::sealSnapshot<T, B>(body.data(), body.size()) : body;
+    auto r = loadSnapshot<T, B>(bytes);
+    if (!r.ok()) return !r.error().message.empty();
+    auto& world = r.value();
+    if (saveSnapshot(world) != bytes) return false;
+    if (world.ropeCount() > 64) return true;
+    world.step(4);
+    for (const auto& rope : world.ropes())
+        for (const auto* e : {&rope.endA(), &rope.endB()})
+            if (!ScalarTraits<T>::isFinite(e->position.x) || !ScalarTraits<T>::isFinite(e->position.y)) return false;
+    return true;
+}
+
 bool readWith(const std::string& reader, const std::string& text, const std::string& name) {
+    if (reader == "snapshot") {
+        // The fuzzer's first byte: bit 0 the retro world (Q16.16, 16-bend ring) instead of the
+        // float one, bit 1 the rest is a payload to seal with a valid header and checksum.
+        if (text.empty()) return true;
+        const auto mode = static_cast<std::uint8_t>(text[0]);
+        const std::vector<std::uint8_t> body(text.begin() + 1, text.end());
+        if (mode & 1) return readSnapshotLike<Fixed, BendRing<Bend<Fixed>, kRetroBends>>(body, mode & 2);
+        return readSnapshotLike<float, std::deque<Bend<float>>>(body, mode & 2);
+    }
     if (reader == "ascii_map") {
         // The fuzzer's first byte picks the tile size; read the rest with 8 px tiles.
         auto r = TileMap::fromAscii(text.empty() ? text : text.substr(1), 8, name);
@@ -144,7 +173,7 @@ TEST(Loaders, EveryCrashRegressionIsReadWithoutACrash) {
         const std::string name = f.path().filename().string();
         if (name.rfind("regress_", 0) != 0) continue;
         std::string reader;
-        for (const char* r : {"ascii_map", "ascii_level", "path", "tiled", "replay"})
+        for (const char* r : {"ascii_map", "ascii_level", "path", "tiled", "replay", "snapshot"})
             if (name.rfind(std::string("regress_") + r + "_", 0) == 0) reader = r;
         ASSERT_FALSE(reader.empty()) << name << ": name it regress_<reader>_<what>";
         EXPECT_TRUE(readWith(reader, slurp(f.path()), name)) << name;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "umirope/reciprocal.hpp"
@@ -87,4 +88,19 @@ TEST(ReciprocalTable, RopeWithTableHoldsItsLengthLikeExactDivision) {
 TEST(ReciprocalTable, DivideNamesRoundTrip) {
     for (Divide d : {Divide::Exact, Divide::Table}) EXPECT_EQ(parseDivide(divideName(d)), d);
     EXPECT_FALSE(parseDivide("fast").has_value());
+}
+
+TEST(ReciprocalTable, BadLengthsGiveZeroOrAClampedEntryNeverAStrayRead) {
+    // The solver never passes these; a corrupted state must still not read outside the table.
+    EXPECT_EQ(reciprocalEntry(-2147483647), reciprocalEntry(512));
+    EXPECT_EQ(reciprocalEntry(2147483647), reciprocalEntry(1024));
+    const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (float len : {inf, -inf, nan, 0.0f, -1.0f}) {
+        const Vec2<float> n = normalizedByLength(Vec2<float>{3.0f, 4.0f}, len, Divide::Table);
+        EXPECT_EQ(n.x, 0.0f) << len;
+        EXPECT_EQ(n.y, 0.0f) << len;
+    }
+    EXPECT_EQ(TableOps<float>::lookup(inf), TableOps<float>::lookup(2.0f));
+    EXPECT_EQ(TableOps<float>::lookup(nan), TableOps<float>::lookup(1.0f));
 }

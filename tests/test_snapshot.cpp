@@ -101,6 +101,7 @@ constexpr std::size_t kHeader = 25;
 constexpr std::size_t kGravityY = kHeader + 8 + 4;
 constexpr std::size_t kRope0 = kHeader + 8 + 8 + 1 + 12 + 40 * 30 + 4;
 constexpr std::size_t kRope0EndAX = kRope0;
+constexpr std::size_t kRope0PreviousBX = kRope0 + 21 + 8;
 constexpr std::size_t kRope0Length = kRope0 + 42;
 constexpr std::size_t kRope0Stiffness = kRope0Length + 4;
 constexpr std::size_t kRope0Friction = kRope0Length + 8;
@@ -109,11 +110,7 @@ constexpr std::size_t kRope0Friction = kRope0Length + 8;
 std::vector<std::uint8_t> withFloat(std::vector<std::uint8_t> bytes, std::size_t at, float v) {
     const std::uint32_t bits = scalarBits(v);
     for (int i = 0; i < 4; ++i) bytes[at + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(bits >> (8 * i));
-    const std::size_t payload = bytes.size() - kHeader - 8;
-    const std::uint64_t sum = detail::snapshotChecksum(bytes.data() + kHeader, payload);
-    for (int i = 0; i < 8; ++i)
-        bytes[bytes.size() - 8 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(sum >> (8 * i));
-    return bytes;
+    return detail::sealSnapshot<float, std::deque<Bend<float>>>(bytes.data() + kHeader, bytes.size() - kHeader - 8);
 }
 } // namespace
 
@@ -132,6 +129,9 @@ TEST(Snapshot, RefusesRopesThatCreateWouldRefuseEvenWithAValidChecksum) {
     EXPECT_NE(loadError(withFloat(good, kRope0Length, 1e30f)).find("length"), std::string::npos);
     EXPECT_NE(loadError(withFloat(good, kRope0Length, 0.0f)).find("length"), std::string::npos);
     EXPECT_NE(loadError(withFloat(good, kRope0EndAX, 1e30f)).find("16777216"), std::string::npos);
+    // A previous position 1e32 px away (an end moving 1e32 px/frame): the crash the snapshot
+    // fuzzer found (tests/data/regress_snapshot_table_divide_of_inf) had one.
+    EXPECT_NE(loadError(withFloat(good, kRope0PreviousBX, -1e32f)).find("velocity"), std::string::npos);
     EXPECT_NE(loadError(withFloat(good, kGravityY, 1e30f)).find("gravity"), std::string::npos);
     // End A of rope 0 is the hook at (100, 100); x = 4 px puts it inside the left wall (column 0).
     EXPECT_NE(loadError(withFloat(good, kRope0EndAX, 4.0f)).find("inside a solid tile"), std::string::npos)

@@ -68,9 +68,12 @@ inline constexpr std::array<std::uint32_t, kReciprocalEntries> kReciprocalTable 
     return t;
 }();
 
-/// The table entry for a mantissa given as an index in [512, 1024], Q16.16 raw.
+/// The table entry for a mantissa given as an index in [512, 1024], Q16.16 raw. An index
+/// outside is clamped to the nearest end, so a bad length costs accuracy, never a stray read.
 constexpr std::uint32_t reciprocalEntry(int index) {
-    return kReciprocalTable[static_cast<std::size_t>(index - kReciprocalFirst)];
+    const int last = kReciprocalFirst + kReciprocalEntries - 1;
+    const int k = index < kReciprocalFirst ? kReciprocalFirst : index > last ? last : index;
+    return kReciprocalTable[static_cast<std::size_t>(k - kReciprocalFirst)];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -92,6 +95,10 @@ struct TableOps<float> {
     static float scale(float v, int e) { return std::ldexp(v, e); }
     /// 1/m from the table for m in [1, 2].
     static float lookup(float m) {
+        // m is in [1, 2) for every finite len > 0; the guard keeps an inf or NaN (which the
+        // rope never makes) out of the int conversion, where it would be undefined.
+        if (!(m >= 1.0f)) m = 1.0f;
+        if (!(m <= 2.0f)) m = 2.0f;
         const int index = static_cast<int>(m * 512.0f + 0.5f);
         return static_cast<float>(reciprocalEntry(index)) * (1.0f / 65536.0f);
     }
@@ -136,12 +143,12 @@ T tableReciprocal(T len) {
     return TableOps<T>::scale(TableOps<T>::lookup(TableOps<T>::scale(len, -e)), -e);
 }
 
-/// v / len, or zero when len <= 0, dividing as d says: with Divide::Exact two divisions (as
+/// v / len, or zero when len <= 0 or is not finite, dividing as d says: with Divide::Exact two divisions (as
 /// normalizedOrZero(v, m) does), with Divide::Table one look-up and two multiplications. For a
 /// len already known (the solver has the end segments' lengths).
 template <class T>
 Vec2<T> normalizedByLength(Vec2<T> v, T len, Divide d) {
-    if (!(T{} < len)) return Vec2<T>{};
+    if (!(T{} < len) || !ScalarTraits<T>::isFinite(len)) return Vec2<T>{};
     if (d == Divide::Exact) return {ScalarTraits<T>::divide(v.x, len), ScalarTraits<T>::divide(v.y, len)};
     const int e = TableOps<T>::exponent(len);
     const T inv = TableOps<T>::lookup(TableOps<T>::scale(len, -e));

@@ -108,6 +108,22 @@ struct StoreCapacity<BendRing<V, N>> {
     static constexpr std::uint32_t value = static_cast<std::uint32_t>(N);
 };
 
+/// A whole snapshot from a payload: the header for world type <T, B>, the payload, its checksum.
+/// saveSnapshot uses it; the fuzzer and the tests use it to reach the payload checks with
+/// crafted payloads.
+template <class T, class B>
+std::vector<std::uint8_t> sealSnapshot(const std::uint8_t* payload, std::size_t size) {
+    SnapshotWriter out;
+    for (char c : std::string("UMIRSNAP")) out.u8(static_cast<std::uint8_t>(c));
+    out.u32(kSnapshotVersion);
+    out.u8(snapshotScalarTag<T>());
+    out.u32(StoreCapacity<B>::value);
+    out.u64(size);
+    out.out.insert(out.out.end(), payload, payload + size);
+    out.u64(snapshotChecksum(payload, size));
+    return std::move(out.out);
+}
+
 } // namespace detail
 
 /// Saves and restores a rope's private state (a friend of BasicRope).
@@ -235,15 +251,7 @@ struct WorldSnapshotAccess {
         p.u32(static_cast<std::uint32_t>(world.ropes_.size()));
         for (const auto& r : world.ropes_) RopeSnapshotAccess<T, B>::save(p, r);
 
-        detail::SnapshotWriter out;
-        for (char c : std::string("UMIRSNAP")) out.u8(static_cast<std::uint8_t>(c));
-        out.u32(kSnapshotVersion);
-        out.u8(detail::snapshotScalarTag<T>());
-        out.u32(detail::StoreCapacity<B>::value);
-        out.u64(p.out.size());
-        out.out.insert(out.out.end(), p.out.begin(), p.out.end());
-        out.u64(detail::snapshotChecksum(p.out.data(), p.out.size()));
-        return std::move(out.out);
+        return detail::sealSnapshot<T, B>(p.out.data(), p.out.size());
     }
 
     static Result<BasicWorld<T, B>> load(const std::uint8_t* data, std::size_t size) {
