@@ -14,7 +14,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 ASAN_BUILD   ?= build-asan
 
-.PHONY: demo test build deps bench clean fuzz fuzz-deps sanitize pictures
+.PHONY: demo test build deps bench clean fuzz fuzz-deps sanitize pictures ci
 
 deps:
 	@missing=""; for p in $(PACKAGES); do \
@@ -59,12 +59,22 @@ fuzz: deps fuzz-deps
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
 	fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(JOBS)
 
-# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer.
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, at -O1 with asserts
+# on (ASan's recommended level; it builds in less than half the time of -O3).
 sanitize: deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DUMIROPE_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DUMIROPE_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target umirope-tests umirope_cli umirope-demo
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
+
+# What CI runs (.ci/run): the README's test command, then the sanitizer job, then every fuzzer
+# for 60 s. About 12 minutes on a 2-core machine.
+ci:
+	@start=$$(date +%s); \
+	$(MAKE) --no-print-directory test && t1=$$(date +%s) && \
+	$(MAKE) --no-print-directory sanitize && t2=$$(date +%s) && \
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=60 && t3=$$(date +%s) && \
+	echo "ci: test $$((t1 - start)) s, sanitize $$((t2 - t1)) s, fuzz $$((t3 - t2)) s, total $$((t3 - start)) s"
 
 clean:
 	rm -rf $(BUILD) out

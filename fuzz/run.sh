@@ -19,7 +19,7 @@ done
 run_one() {
   local name=$1 short=${1#fuzz_}
   mkdir -p "$build/corpus/$short"
-  "$build/$name" "$build/corpus/$short" "$here/corpus/$short" -max_total_time="$seconds" -timeout=10 \
+  UBSAN_OPTIONS=print_stacktrace=1 "$build/$name" "$build/corpus/$short" "$here/corpus/$short" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -artifact_prefix="$build/crashes/$short-" \
     >"$build/logs/$name.log" 2>&1
   local rc=$?
