@@ -23,8 +23,10 @@ if(UMIROPE_WERROR)
   target_compile_options(umirope_warnings INTERFACE -Werror)
 endif()
 if(UMIROPE_SANITIZE)
-  target_compile_options(umirope_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  target_link_options(umirope_warnings INTERFACE -fsanitize=address,undefined)
+  # float-cast-overflow is not part of g++'s "undefined" (it is of clang's): a double too big
+  # for its integer is undefined behaviour all the same.
+  target_compile_options(umirope_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(umirope_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 # The library: standard library only.

@@ -123,6 +123,11 @@ TEST(TiledLevel, ErrorsNameTheFileAndWhatIsWrong) {
          "names object 9, which does not exist"},
         {tiled(kTiles, "", R"("tilesets": [{"firstgid": 1, "source": "rock.tsj"}], )"), "external"},
         {R"({"width": 5, "height": 4, "tilewidth": 8, "tileheight": 16, "layers": []})", "tiles must be square"},
+        // Found by fuzz_tiled (tests/data/regress_tiled_tile_width_1e60): the message itself must
+        // not convert a whole number too big for any integer.
+        {R"({"width": 5, "height": 4, "tilewidth": 1e60, "tileheight": 8, "layers": []})",
+         "\"tilewidth\" = 1e+60 is out of range"},
+        {R"({"width": -1e300, "height": 4, "tilewidth": 8, "tileheight": 8, "layers": []})", "is out of range"},
     };
     for (const Case& c : cases) {
         const std::string e = errorOf(c.json);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstdint>
 #include <fstream>
@@ -80,9 +81,13 @@ Result<int> integer(const json& obj, const char* key, const std::string& where, 
     if (!r) return r.error();
     const double v = r.value();
     if (v != std::floor(v)) return Error{where + ": \"" + key + "\" must be a whole number"};
-    if (v < lo || v > hi)
-        return Error{where + ": \"" + key + "\" = " + std::to_string(static_cast<long long>(v)) + " is out of range [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+    if (v < lo || v > hi) {
+        // Not through long long: a whole number like 1e60 does not fit, and converting it is undefined.
+        char shown[32];
+        std::snprintf(shown, sizeof shown, "%.15g", v);
+        return Error{where + ": \"" + key + "\" = " + shown + " is out of range [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]"};
+    }
     return static_cast<int>(v);
 }
 
