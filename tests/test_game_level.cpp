@@ -128,6 +128,13 @@ TEST(TiledLevel, ErrorsNameTheFileAndWhatIsWrong) {
         {R"({"width": 5, "height": 4, "tilewidth": 1e60, "tileheight": 8, "layers": []})",
          "\"tilewidth\" = 1e+60 is out of range"},
         {R"({"width": -1e300, "height": 4, "tilewidth": 8, "tileheight": 8, "layers": []})", "is out of range"},
+        {R"({"width": 1e9, "height": 4, "tilewidth": 8, "tileheight": 8, "layers": []})", "\"width\" = 1000000000 is out of range"},
+        {tiled(kTiles, R"({"type": "objectgroup", "objects": [{"id": 1, "type": "start", "x": 1e300, "y": 24}]})"),
+         "\"x\" = 1e+300 is out of range"},
+        {tiled(kTiles, R"({"type": "objectgroup", "objects": [{"id": 1, "type": "start", "x": 12, "y": 24},
+            {"id": 2, "type": "goal", "x": 24, "y": 8, "width": 8, "height": 16},
+            {"id": 3, "type": "stalk", "x": 8, "y": 8, "properties": [{"name": "segmentLength", "type": "float", "value": -1e40}]}]})"),
+         "property \"segmentLength\" = -1e+40 is out of range"},
     };
     for (const Case& c : cases) {
         const std::string e = errorOf(c.json);

@@ -62,7 +62,19 @@ Status validateLevel(const Level& level) {
 
 // --- Tiled ---------------------------------------------------------------------------------
 
-// Reads a finite number member. A missing member gives `fallback` when one is allowed.
+// A number as an error message shows it (not through an integer type: 1e60 fits none).
+std::string shownNumber(double v) {
+    char shown[32];
+    std::snprintf(shown, sizeof shown, "%.15g", v);
+    return shown;
+}
+
+// Every number a level holds is a size or position in px, a speed or a count; beyond 2^24 none
+// means anything, and converting a double beyond float's range to float is undefined.
+constexpr double kMaxLevelNumber = 16777216.0;
+
+// Reads a finite number member, at most 2^24 in size. A missing member gives `fallback` when
+// one is allowed.
 Result<double> number(const json& obj, const char* key, const std::string& where, const double* fallback = nullptr) {
     auto it = obj.find(key);
     if (it == obj.end()) {
@@ -73,6 +85,8 @@ Result<double> number(const json& obj, const char* key, const std::string& where
         return Error{where + ": \"" + key + "\" must be a number, got " + typeName(*it)};
     const double v = it->get<double>();
     if (!std::isfinite(v)) return Error{where + ": \"" + key + "\" is not finite"};
+    if (std::fabs(v) > kMaxLevelNumber)
+        return Error{where + ": \"" + key + "\" = " + shownNumber(v) + " is out of range (at most 16777216 in size)"};
     return v;
 }
 
@@ -81,13 +95,9 @@ Result<int> integer(const json& obj, const char* key, const std::string& where, 
     if (!r) return r.error();
     const double v = r.value();
     if (v != std::floor(v)) return Error{where + ": \"" + key + "\" must be a whole number"};
-    if (v < lo || v > hi) {
-        // Not through long long: a whole number like 1e60 does not fit, and converting it is undefined.
-        char shown[32];
-        std::snprintf(shown, sizeof shown, "%.15g", v);
-        return Error{where + ": \"" + key + "\" = " + shown + " is out of range [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]"};
-    }
+    if (v < lo || v > hi)
+        return Error{where + ": \"" + key + "\" = " + shownNumber(v) + " is out of range [" + std::to_string(lo) +
+                     ", " + std::to_string(hi) + "]"};
     return static_cast<int>(v);
 }
 
@@ -115,6 +125,8 @@ Result<double> numberProperty(const json& obj, const std::string& name, double f
     if (!v->is_number()) return Error{where + ": property \"" + name + "\" must be a number, got " + typeName(*v)};
     const double d = v->get<double>();
     if (!std::isfinite(d)) return Error{where + ": property \"" + name + "\" is not finite"};
+    if (std::fabs(d) > kMaxLevelNumber)
+        return Error{where + ": property \"" + name + "\" = " + shownNumber(d) + " is out of range (at most 16777216 in size)"};
     return d;
 }
 
