@@ -29,9 +29,15 @@ bool segmentMeetsOpenBox(Vec2<double> a, Vec2<double> b, double x0, double y0, d
 
 double cross(Vec2<double> a, Vec2<double> b) { return a.x * b.y - a.y * b.x; }
 
+// Points the checker can reason about: finite and within 2^40 px, so that every tile index it
+// derives fits its integer type. A rope never leaves 2^24 px; a caller may pass anything.
+constexpr double kSaneExtent = 1099511627776.0;
+bool sane(Vec2<double> p) { return std::fabs(p.x) <= kSaneExtent && std::fabs(p.y) <= kSaneExtent; }
+
 } // namespace
 
 bool segmentCrossesSolid(const TileMap& map, Vec2<double> a, Vec2<double> b, double inset) {
+    if (!sane(a) || !sane(b)) return true; // nothing can be vouched for (NaN fails `sane` too)
     const double t = map.tileSize();
     const double minx = std::min(a.x, b.x), maxx = std::max(a.x, b.x);
     const double miny = std::min(a.y, b.y), maxy = std::max(a.y, b.y);
@@ -68,6 +74,7 @@ bool segmentCrossesSolid(const TileMap& map, Vec2<double> a, Vec2<double> b, dou
 }
 
 bool pointInSolid(const TileMap& map, Vec2<double> p, double inset) {
+    if (!sane(p)) return false; // not in any tile of a map (checkRopePolyline reports such points)
     const double t = map.tileSize();
     const long cx = static_cast<long>(std::floor(p.x / t));
     const long cy = static_cast<long>(std::floor(p.y / t));
@@ -85,6 +92,11 @@ std::vector<InvariantViolation> checkRopePolyline(const TileMap& map, const std:
                                                    CheckTolerance tol) {
     std::vector<InvariantViolation> out;
     const double t = map.tileSize();
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        if (!sane(pts[i])) {
+            out.push_back({2, i, "point " + std::to_string(i) + " is not finite or is over 2^40 px from the origin"});
+            return out;
+        }
     for (std::size_t i = 0; i + 1 < pts.size(); ++i)
         if (segmentCrossesSolid(map, pts[i], pts[i + 1], tol.penetration))
             out.push_back({2, i, "segment " + std::to_string(i) + " passes through a solid tile"});
@@ -94,6 +106,10 @@ std::vector<InvariantViolation> checkRopePolyline(const TileMap& map, const std:
         const double vx = std::round(fx), vy = std::round(fy);
         if (std::fabs(fx - vx) > 1e-9 || std::fabs(fy - vy) > 1e-9) {
             out.push_back({1, i - 1, "bend " + std::to_string(i - 1) + " is not on a grid vertex"});
+            continue;
+        }
+        if (vx < -1.0 || vy < -1.0 || vx > map.width() + 1.0 || vy > map.height() + 1.0) {
+            out.push_back({1, i - 1, "bend " + std::to_string(i - 1) + " is off the map"});
             continue;
         }
         const int ix = static_cast<int>(vx), iy = static_cast<int>(vy);

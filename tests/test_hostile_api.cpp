@@ -9,10 +9,12 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
 #include "umirope/cave.hpp"
+#include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
 
 namespace umirope {
@@ -137,6 +139,8 @@ struct Tally {
     std::uint64_t silentError = 0;     // an error value without a message
     std::uint64_t ropesMade = 0;
     std::uint64_t steps = 0;
+    std::uint64_t snapshotLoads = 0;   // loadSnapshot of a rewritten, resealed snapshot
+    std::uint64_t snapshotsLoaded = 0; // of those, the ones that loaded (and were stepped)
     std::string first;
 
     void problem(const std::string& what) {
@@ -256,6 +260,37 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
                         break;
                     }
                 }
+                continue;
+            }
+            if (op == 15 && h.chance(0.1)) {
+                // loadSnapshot of this world with one 4-byte word rewritten (often to a hostile
+                // float) and the checksum made right, as a crafted file would be. It is refused,
+                // or it loads a world that steps and stays finite.
+                using Store = std::remove_cvref_t<decltype(world.ropes()[0].bends())>;
+                std::vector<std::uint8_t> bytes = saveSnapshot(world);
+                const std::size_t header = 25, payload = bytes.size() - header - 8;
+                const std::size_t at = header + h.rng().below(payload - 3);
+                const std::uint32_t bits = h.chance(0.7) ? scalarBits(h.nasty()) : static_cast<std::uint32_t>(h.rng().next());
+                for (std::size_t i = 0; i < 4; ++i) bytes[at + i] = static_cast<std::uint8_t>(bits >> (8 * i));
+                auto loaded = loadSnapshot<float, Store>(detail::sealSnapshot<float, Store>(bytes.data() + header, payload));
+                ++t.snapshotLoads;
+                if (!loaded) {
+                    ++t.refused;
+                    if (loaded.error().message.empty()) {
+                        ++t.silentError;
+                        t.problem("loadSnapshot refused without a message");
+                    }
+                    continue;
+                }
+                ++t.snapshotsLoaded;
+                W& back = loaded.value();
+                back.step(4);
+                for (const auto& r : back.ropes())
+                    if (!RopeState<R>(r).allFinite()) {
+                        ++t.nonFinite;
+                        t.problem("a loaded snapshot stepped to a non-finite state");
+                        return;
+                    }
                 continue;
             }
             R& rope = world.ropes()[h.rng().below(world.ropeCount())];
@@ -425,10 +460,12 @@ TEST(HostileApi, RandomCallsNeverLetNonFiniteInAndRefusalsChangeNothing) {
     hammer<World>(0x5eed0001, calls, 64, deque);
     hammer<BasicWorld<float, BendRing<Bend<float>, kRetroBends>>>(0x5eed0002, calls / 2, kRetroBends, ring);
     for (const Tally* t : {&deque, &ring}) {
-        std::printf("hostile API: %llu calls (%llu refused, %llu ropes made, %llu rope steps): "
+        std::printf("hostile API: %llu calls (%llu refused, %llu ropes made, %llu rope steps, %llu snapshot "
+                    "loads of which %llu loaded): "
                     "%llu non-finite, %llu changed on refusal, %llu errors without a message\n",
                     static_cast<unsigned long long>(t->calls), static_cast<unsigned long long>(t->refused),
                     static_cast<unsigned long long>(t->ropesMade), static_cast<unsigned long long>(t->steps),
+                    static_cast<unsigned long long>(t->snapshotLoads), static_cast<unsigned long long>(t->snapshotsLoaded),
                     static_cast<unsigned long long>(t->nonFinite), static_cast<unsigned long long>(t->changedOnRefusal),
                     static_cast<unsigned long long>(t->silentError));
         EXPECT_EQ(t->nonFinite, 0u) << t->first;
@@ -436,6 +473,8 @@ TEST(HostileApi, RandomCallsNeverLetNonFiniteInAndRefusalsChangeNothing) {
         EXPECT_EQ(t->silentError, 0u) << t->first;
         EXPECT_GT(t->refused, t->calls / 50) << "the hostile values should be refused often";
         EXPECT_GT(t->ropesMade, 100u);
+        EXPECT_GT(t->snapshotLoads, 1000u);
+        EXPECT_GT(t->snapshotsLoaded, 100u) << "a rewritten word that is still valid should load";
     }
     EXPECT_GE(deque.calls + ring.calls, calls + calls / 2);
 }

@@ -39,7 +39,9 @@ bool segmentCrossesSolid(const TileMap& map, Vec2<double> a, Vec2<double> b, dou
 /// True when point p is inside a solid tile shrunk by `inset` px.
 bool pointInSolid(const TileMap& map, Vec2<double> p, double inset = 1.0e-3);
 
-/// Checks a polyline (end A, bends..., end B) against the invariants. Empty: all hold.
+/// Checks a polyline (end A, bends..., end B) against the invariants. Empty: all hold. A point
+/// that is not finite or is over 2^40 px from the origin is reported as breaking invariant 2
+/// (nothing about that rope can be vouched for), never read as a tile index.
 std::vector<InvariantViolation> checkRopePolyline(const TileMap& map, const std::vector<Vec2<double>>& points,
                                                    CheckTolerance tol = {});
 
