@@ -473,8 +473,10 @@ TEST(HostileApi, RandomCallsNeverLetNonFiniteInAndRefusalsChangeNothing) {
         EXPECT_EQ(t->silentError, 0u) << t->first;
         EXPECT_GT(t->refused, t->calls / 50) << "the hostile values should be refused often";
         EXPECT_GT(t->ropesMade, 100u);
-        EXPECT_GT(t->snapshotLoads, 1000u);
-        EXPECT_GT(t->snapshotsLoaded, 100u) << "a rewritten word that is still valid should load";
+        // About one call in 170 is a snapshot load, and about one load in 5 still loads; the
+        // bounds scale with the calls (a tenth under the sanitizers).
+        EXPECT_GT(t->snapshotLoads, t->calls / 400);
+        EXPECT_GT(t->snapshotsLoaded, t->snapshotLoads / 20) << "a rewritten word that is still valid should load";
     }
     EXPECT_GE(deque.calls + ring.calls, calls + calls / 2);
 }
