@@ -1,9 +1,8 @@
 #include "umirope/path.hpp"
+#include "umirope/read_file.hpp"
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace umirope {
 
@@ -63,13 +62,9 @@ Result<std::vector<Vec2<float>>> parsePath(std::string_view text, std::string_vi
 }
 
 Result<std::vector<Vec2<float>>> loadPath(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) return Error{file + ": cannot open path file"};
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    if (text.size() > (std::size_t{1} << 28)) return Error{file + ": path file is over 256 MiB"};
-    return parsePath(text, file);
+    auto text = readWholeFile(file, "path");
+    if (!text) return text.error();
+    return parsePath(text.value(), file);
 }
 
 Result<std::vector<std::vector<Vec2<float>>>> resamplePath(const std::vector<Vec2<float>>& path, float spacing) {

@@ -1,4 +1,5 @@
 #include "umirope/snapshot.hpp"
+#include "umirope/read_file.hpp"
 
 #include <fstream>
 #include <iterator>
@@ -20,17 +21,9 @@ Status writeSnapshotFile(const std::string& path, const std::vector<std::uint8_t
 }
 
 Result<std::vector<std::uint8_t>> readSnapshotFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path + ": cannot open snapshot file"};
-    in.seekg(0, std::ios::end);
-    const std::streamoff size = in.tellg();
-    if (size < 0) return Error{path + ": cannot read snapshot file"};
-    if (size > (std::streamoff{1} << 28)) return Error{path + ": snapshot file is over 256 MiB"};
-    in.seekg(0, std::ios::beg);
-    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
-    in.read(reinterpret_cast<char*>(bytes.data()), size);
-    if (!in) return Error{path + ": read error"};
-    return bytes;
+    auto text = readWholeFile(path, "snapshot");
+    if (!text) return text.error();
+    return std::vector<std::uint8_t>(text.value().begin(), text.value().end());
 }
 
 } // namespace umirope

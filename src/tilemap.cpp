@@ -1,7 +1,6 @@
 #include "umirope/tilemap.hpp"
+#include "umirope/read_file.hpp"
 
-#include <fstream>
-#include <sstream>
 
 namespace umirope {
 
@@ -89,14 +88,9 @@ Result<TileMap> TileMap::fromAscii(std::string_view text, int tileSize, std::str
 }
 
 Result<TileMap> TileMap::loadAscii(const std::string& path, int tileSize) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path + ": cannot open map file"};
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) return Error{path + ": read error"};
-    const std::string text = ss.str();
-    if (text.size() > (std::size_t{1} << 28)) return Error{path + ": map file is over 256 MiB"};
-    return fromAscii(text, tileSize, path);
+    auto text = readWholeFile(path, "map");
+    if (!text) return text.error();
+    return fromAscii(text.value(), tileSize, path);
 }
 
 std::string TileMap::toAscii() const {

@@ -14,49 +14,17 @@
 #include <string>
 #include <vector>
 
-#ifndef UMIROPE_BIN_DIR
-#error "UMIROPE_BIN_DIR must name the directory holding the umirope binary"
-#endif
+#include "cli_run.hpp"
+
 #ifndef UMIROPE_SOURCE_DIR
 #error "UMIROPE_SOURCE_DIR must name the source tree"
 #endif
 
 namespace {
 
-struct CliRun {
-    int code = -1;
-    std::string out;
-    std::string err;
-};
+using umirope::testing::CliRun;
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-std::string tempBase() {
-    static int counter = 0;
-    const char* dir = std::getenv("TMPDIR");
-    return std::string(dir && *dir ? dir : "/tmp") + "/umirope_cli_errors_" + std::to_string(::getpid()) + "_" +
-           std::to_string(counter++);
-}
-
-// Runs `umirope <args>` (args are shell words, already quoted where needed).
-CliRun umirope(const std::string& args) {
-    const std::string base = tempBase();
-    const std::string cmd = std::string("'") + UMIROPE_BIN_DIR + "/umirope' " + args + " >'" + base + ".out' 2>'" +
-                            base + ".err' </dev/null";
-    const int status = std::system(cmd.c_str());
-    CliRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    r.out = slurp(base + ".out");
-    r.err = slurp(base + ".err");
-    std::remove((base + ".out").c_str());
-    std::remove((base + ".err").c_str());
-    return r;
-}
+CliRun umirope(const std::string& args) { return umirope::testing::runUmirope(args); }
 
 int lines(const std::string& s) {
     int n = 0;
@@ -168,7 +136,7 @@ TEST(CliErrors, OutOfRangeValueIsBadInput) {
 }
 
 TEST(CliErrors, MalformedInputFileIsBadInputNamingTheFile) {
-    const std::string base = tempBase();
+    const std::string base = umirope::testing::tempFilePath("umirope_cli_errors_");
     {
         std::ofstream(base + ".txt") << "####\n#..#\n#xy#\n####\n";
         std::ofstream(base + ".path") << "10 10\n20 twenty\n";

@@ -10,44 +10,18 @@
 #include <sstream>
 #include <string>
 
+#include "cli_run.hpp"
+
 #include "umirope_game/input.hpp"
 
 namespace {
 
-struct PlayRun {
-    int code = -1;
-    std::string out;
-    std::string err;
-};
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-std::string tempPath(const std::string& suffix) {
-    static int counter = 0;
-    const char* dir = std::getenv("TMPDIR");
-    return std::string(dir && *dir ? dir : "/tmp") + "/umirope_game_cli_" + std::to_string(::getpid()) + "_" +
-           std::to_string(counter++) + suffix;
-}
+using PlayRun = umirope::testing::CliRun;
 
 // Runs `umirope play <args>` from the source tree (so level paths are relative to it).
-PlayRun play(const std::string& args) {
-    const std::string out = tempPath(".out"), err = tempPath(".err");
-    const std::string cmd = std::string("cd '") + UMIROPE_SOURCE_DIR + "' && '" + UMIROPE_BIN_DIR + "/umirope' play " + args +
-                            " >'" + out + "' 2>'" + err + "' </dev/null";
-    const int status = std::system(cmd.c_str());
-    PlayRun r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    std::remove(out.c_str());
-    std::remove(err.c_str());
-    return r;
-}
+PlayRun play(const std::string& args) { return umirope::testing::runUmirope("play " + args, UMIROPE_SOURCE_DIR); }
+
+std::string tempPath(const std::string& suffix) { return umirope::testing::tempFilePath("umirope_game_cli_", suffix); }
 
 } // namespace
 

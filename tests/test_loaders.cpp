@@ -13,6 +13,7 @@
 #include "umirope/bend_ring.hpp"
 #include "umirope/hash.hpp"
 #include "umirope/path.hpp"
+#include "umirope/read_file.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/tilemap.hpp"
 #if __has_include("umirope_game/level.hpp")
@@ -35,6 +36,30 @@ std::string slurp(const fs::path& p) {
 }
 
 bool mentions(const Error& e, const std::string& what) { return e.message.find(what) != std::string::npos; }
+
+TEST(ReadWholeFile, ReadsUpToTheLimitAndNamesTheFileOtherwise) {
+    const fs::path dir = fs::temp_directory_path();
+    const std::string file = (dir / "umirope_read_whole_file.txt").string();
+    const std::string body(200000, 'x'); // several read chunks
+    std::ofstream(file, std::ios::binary) << body;
+    auto all = readWholeFile(file, "map");
+    ASSERT_TRUE(all.ok()) << all.error().message;
+    EXPECT_EQ(all.value(), body);
+    EXPECT_TRUE(readWholeFile(file, "map", body.size()).ok()) << "exactly at the limit";
+    auto over = readWholeFile(file, "map", body.size() - 1);
+    ASSERT_FALSE(over.ok());
+    EXPECT_EQ(over.error().message, file + ": map file is over 199999 bytes");
+    auto mib = readWholeFile(file, "level", std::size_t{1} << 16);
+    ASSERT_FALSE(mib.ok());
+    EXPECT_EQ(mib.error().message, file + ": level file is over 65536 bytes");
+    fs::remove(file);
+    auto missing = readWholeFile(file, "path");
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(missing.error().message, file + ": cannot open path file");
+    auto directory = readWholeFile(dir.string(), "replay");
+    ASSERT_FALSE(directory.ok());
+    EXPECT_TRUE(mentions(directory.error(), dir.string())) << directory.error().message;
+}
 
 TEST(TileMapLoader, RefusesZeroNegativeAndAbsurdSizes) {
     auto zeroTile = TileMap::create(10, 10, 0);

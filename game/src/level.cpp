@@ -1,6 +1,7 @@
 // Level loading: Tiled JSON (.tmj) and the ASCII fallback. Every error names the source and
 // what is wrong; malformed input never throws out of here.
 #include "umirope_game/level.hpp"
+#include "umirope/read_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -10,7 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstdint>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
@@ -623,13 +623,9 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
 }
 
 Result<Level> loadLevel(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path + ": cannot open level file"};
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) return Error{path + ": read error"};
-    const std::string text = ss.str();
-    if (text.size() > (std::size_t{1} << 28)) return Error{path + ": level file is over 256 MiB"};
+    auto read = readWholeFile(path, "level");
+    if (!read) return read.error();
+    const std::string& text = read.value();
     auto endsWith = [&](std::string_view suffix) {
         return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
     };

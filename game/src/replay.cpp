@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "umirope_game/input.hpp"
+#include "umirope/read_file.hpp"
 
 namespace umirope::game {
 
@@ -92,12 +93,9 @@ Result<Replay> parseReplay(std::string_view text, std::string_view sourceName) {
 }
 
 Result<Replay> loadReplay(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path + ": cannot open replay file"};
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) return Error{path + ": read error"};
-    return parseReplay(ss.str(), path);
+    auto text = readWholeFile(path, "replay");
+    if (!text) return text.error();
+    return parseReplay(text.value(), path);
 }
 
 std::string formatReplay(const Replay& replay) {

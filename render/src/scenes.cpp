@@ -1,4 +1,5 @@
 #include "umirope_render/scenes.hpp"
+#include "umirope/read_file.hpp"
 
 #include <SDL.h>
 
@@ -6,8 +7,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include "scenes_internal.hpp"
 #include "umirope_render/scene.hpp"
@@ -99,11 +98,9 @@ Result<std::vector<ScriptEvent>> parseScript(std::string_view text, std::string_
 }
 
 Result<std::vector<ScriptEvent>> loadScript(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{path + ": cannot open script file"};
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return parseScript(ss.str(), path);
+    auto text = readWholeFile(path, "script");
+    if (!text) return text.error();
+    return parseScript(text.value(), path);
 }
 
 namespace {
