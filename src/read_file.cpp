@@ -1,11 +1,15 @@
 #include "umirope/read_file.hpp"
 
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 #include <vector>
 
 namespace umirope {
 
 Result<std::string> readWholeFile(const std::string& path, const char* what, std::size_t maxBytes) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) return Error{path + ": is a directory, not a " + what + " file"};
     std::ifstream in(path, std::ios::binary);
     if (!in) return Error{path + ": cannot open " + what + " file"};
     std::string text;

@@ -58,7 +58,7 @@ TEST(ReadWholeFile, ReadsUpToTheLimitAndNamesTheFileOtherwise) {
     EXPECT_EQ(missing.error().message, file + ": cannot open path file");
     auto directory = readWholeFile(dir.string(), "replay");
     ASSERT_FALSE(directory.ok());
-    EXPECT_TRUE(mentions(directory.error(), dir.string())) << directory.error().message;
+    EXPECT_EQ(directory.error().message, dir.string() + ": is a directory, not a replay file");
 }
 
 TEST(TileMapLoader, RefusesZeroNegativeAndAbsurdSizes) {
