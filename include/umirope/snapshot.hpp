@@ -33,24 +33,9 @@ inline constexpr std::uint32_t kSnapshotVersion = 1;
 namespace detail {
 
 /// Appends little-endian values.
-struct SnapshotWriter {
+struct SnapshotWriter : LittleEndianEncoder<SnapshotWriter> {
     std::vector<std::uint8_t> out;
-    void u8(std::uint8_t v) { out.push_back(v); }
-    void u32(std::uint32_t v) {
-        for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-    }
-    void u64(std::uint64_t v) {
-        for (int i = 0; i < 8; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
-    }
-    template <class T>
-    void scalar(T v) {
-        u32(scalarBits(v));
-    }
-    template <class T>
-    void vec(Vec2<T> v) {
-        scalar(v.x);
-        scalar(v.y);
-    }
+    void byte(std::uint8_t v) { out.push_back(v); }
 };
 
 /// Reads little-endian values; after the first failure every read returns 0 and ok is false.
@@ -119,7 +104,7 @@ std::vector<std::uint8_t> sealSnapshot(const std::uint8_t* payload, std::size_t 
     out.u8(snapshotScalarTag<T>());
     out.u32(StoreCapacity<B>::value);
     out.u64(size);
-    out.out.insert(out.out.end(), payload, payload + size);
+    out.bytes(payload, size);
     out.u64(snapshotChecksum(payload, size));
     return std::move(out.out);
 }
