@@ -15,3 +15,22 @@ target_include_directories(umirope_render
 target_link_libraries(umirope_render
   PUBLIC umirope::umirope SDL2::SDL2 ${UMIROPE_STB_LIBRARY} m
   PRIVATE umirope_warnings)
+
+# umirope_render_game: the game (umirope_game) drawn, for the window's scene 3, `umirope render 3`
+# and `umirope play --png/--gif`: the tileset (levels/tiles.png, compiled in), the sea, the goal
+# door, the sprites and the playable scene. Its own library so that umirope_render stays free of
+# the game layer; built whenever the game layer is (the game target is defined after this file,
+# which CMake resolves when it generates).
+if(EXISTS ${PROJECT_SOURCE_DIR}/game/CMakeLists.txt)
+  set(UMIROPE_TILES_CPP ${CMAKE_CURRENT_BINARY_DIR}/tiles_png.cpp)
+  add_custom_command(OUTPUT ${UMIROPE_TILES_CPP}
+    COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/levels/tiles.png -DOUT=${UMIROPE_TILES_CPP}
+            -DNAME=kTilesPng -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/levels/tiles.png ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake
+    COMMENT "Compiling in levels/tiles.png"
+    VERBATIM)
+  file(GLOB UMIROPE_RENDER_GAME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/game/*.cpp)
+  add_library(umirope_render_game STATIC ${UMIROPE_RENDER_GAME_SOURCES} ${UMIROPE_TILES_CPP})
+  target_link_libraries(umirope_render_game PUBLIC umirope_render umirope_game PRIVATE umirope_warnings)
+  target_compile_definitions(umirope_render_game PRIVATE UMIROPE_LEVELS_DIR="${PROJECT_SOURCE_DIR}/levels")
+endif()

@@ -6,7 +6,7 @@ file(GLOB UMIROPE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_executable(umirope-tests ${UMIROPE_TEST_SOURCES})
 target_link_libraries(umirope-tests PRIVATE umirope::umirope umirope_warnings GTest::gtest GTest::gtest_main)
 target_include_directories(umirope-tests PRIVATE ${CMAKE_SOURCE_DIR}/src)
-foreach(lib umirope_render umirope_game)
+foreach(lib umirope_render umirope_game umirope_render_game)
   if(TARGET ${lib})
     target_link_libraries(umirope-tests PRIVATE ${lib})
   endif()

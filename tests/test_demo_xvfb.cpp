@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 
+#include "umirope_render/game_view.hpp"
 #include "umirope_render/scene.hpp"
 #include "umirope_render/scenes.hpp"
 
@@ -134,7 +135,7 @@ private:
     std::string display_;
 };
 
-struct Image {
+struct Picture {
     int w = 0, h = 0;
     std::vector<std::uint8_t> rgba;
     Color at(int x, int y) const {
@@ -144,8 +145,8 @@ struct Image {
     }
 };
 
-Image loadPng(const std::string& path) {
-    Image img;
+Picture loadPng(const std::string& path) {
+    Picture img;
     int comp = 0;
     stbi_uc* px = stbi_load(path.c_str(), &img.w, &img.h, &comp, 4);
     if (!px) return img;
@@ -154,10 +155,12 @@ Image loadPng(const std::string& path) {
     return img;
 }
 
+bool sameRgb(Color a, Color b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+
+// The ropes' colours: the scenes' rope style, and the game's fishing line.
 bool isRopeColour(Color c) {
     const RopeStyle s;
-    return (c.r == s.rope.r && c.g == s.rope.g && c.b == s.rope.b) ||
-           (c.r == s.asleep.r && c.g == s.asleep.g && c.b == s.asleep.b);
+    return sameRgb(c, s.rope) || sameRgb(c, s.asleep) || sameRgb(c, gameLook::kLine);
 }
 
 // Distance from p to the segment a–b, px.
@@ -184,6 +187,7 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
     const std::string demo = std::string(UMIROPE_BIN_DIR) + "/umirope-demo";
     ASSERT_EQ(::access(demo.c_str(), X_OK), 0) << demo << " was not built";
 
+    useGameScene(defaultLevelPath()); // scene 3 as the window has it
     VirtualDisplay x(xvfb);
     ASSERT_FALSE(x.display().empty()) << "Xvfb did not report a display within 30 s";
 
@@ -195,7 +199,7 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         {1, 90, "20 key b\n40 key m\n"},                                 // bouncy, then the Octagonal column
         {2, 150, "5 mousedown 160 60\n20 mousemove 120 120\n45 mousemove 40 140\n"
                  "70 mousemove 30 60\n95 mousemove 60 40\n110 mouseup 60 40\n"}, // drag B round the cave
-        {3, 30, "2 key f1\n4 key f1\n5 key up\n6 key x\n"},          // help on and off; cast the lure up
+        {3, 30, "2 key f1\n4 key f1\n5 key up\n6 key c\n"},          // help on and off; cast the lure up
         {4, 100, "60 key space\n"},                                      // swing again
     };
     for (const SceneRun& run : runs) {
@@ -219,7 +223,7 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         ASSERT_EQ(code, 0);
 
         // The window's pixels and what the demo says about them.
-        const Image img = loadPng(shot);
+        const Picture img = loadPng(shot);
         ASSERT_GT(img.w, 0) << "no readable screenshot at " << shot;
         std::ifstream jf(shot + ".json");
         ASSERT_TRUE(jf.good()) << "no sidecar " << shot << ".json";
@@ -228,42 +232,39 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         EXPECT_EQ(img.w, j["window"]["width"].get<int>());
         EXPECT_EQ(k, 2);
 
-        // The same session recomputed here, headless, from the same script. Scene 3 is the
-        // exception: in a window built with the game library it is the playable game, whose
-        // scene code lives in apps/demo and not in the render library, so for it the ropes
-        // come from the demo's sidecar.
+        // The same session recomputed here, headless, from the same script (scene 3 is the
+        // playable game, as in the window: both come from umirope_render_game). The sidecar
+        // gives the ropes in world px and the view that put them on the screen.
         auto script = parseScript(run.script);
         ASSERT_TRUE(script.ok()) << script.error().message;
-        std::vector<RopeTrace> traces;
-        if (run.scene == 3) {
-            for (const auto& rope : j["trace"]["ropes"]) {
-                RopeTrace t;
-                t.name = rope["name"].get<std::string>();
-                for (const auto& p : rope["points"]) t.points.push_back({p[0].get<float>(), p[1].get<float>()});
-                traces.push_back(std::move(t));
-            }
-            EXPECT_EQ(j["trace"]["scene"].get<int>(), 3);
-        } else {
-            Session session(run.scene);
-            std::size_t next = 0;
-            for (int f = 0; f < run.frames; ++f) {
-                while (next < script.value().size() && script.value()[next].frame <= f)
-                    session.handle(script.value()[next++].event);
-                session.step();
-            }
-            traces = session.scene().ropeTraces();
-            EXPECT_EQ(j["trace"]["scene"].get<int>(), run.scene);
-            EXPECT_EQ(j["trace"]["frame"].get<std::uint64_t>(), session.scene().frame()); // since its last reset
-            ASSERT_EQ(j["trace"]["ropes"].size(), traces.size());
-            for (std::size_t r = 0; r < traces.size(); ++r) {
-                const auto& pts = j["trace"]["ropes"][r]["points"];
-                ASSERT_EQ(pts.size(), traces[r].points.size()) << traces[r].name;
-                for (std::size_t i = 0; i < pts.size(); ++i) {
-                    EXPECT_NEAR(pts[i][0].get<float>(), traces[r].points[i].x, 1e-2f) << traces[r].name << " point " << i;
-                    EXPECT_NEAR(pts[i][1].get<float>(), traces[r].points[i].y, 1e-2f) << traces[r].name << " point " << i;
-                }
-            }
+        Session session(run.scene);
+        std::size_t next = 0;
+        for (int f = 0; f < run.frames; ++f) {
+            while (next < script.value().size() && script.value()[next].frame <= f)
+                session.handle(script.value()[next++].event);
+            session.step();
         }
+        const std::vector<RopeTrace> traces = session.scene().ropeTraces();
+        EXPECT_EQ(j["trace"]["scene"].get<int>(), run.scene);
+        EXPECT_EQ(j["trace"]["frame"].get<std::uint64_t>(), session.scene().frame()); // since its last reset
+        ASSERT_EQ(j["trace"]["ropes"].size(), traces.size());
+        if (run.scene == 3) {
+            EXPECT_EQ(traces.size(), 1u) << "the cast lure's line";
+        }
+        for (std::size_t r = 0; r < traces.size(); ++r) {
+            const auto& rope = j["trace"]["ropes"][r];
+            const auto& pts = rope["points"];
+            ASSERT_EQ(pts.size(), traces[r].points.size()) << traces[r].name;
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                EXPECT_NEAR(pts[i][0].get<float>(), traces[r].points[i].x, 1e-2f) << traces[r].name << " point " << i;
+                EXPECT_NEAR(pts[i][1].get<float>(), traces[r].points[i].y, 1e-2f) << traces[r].name << " point " << i;
+            }
+            EXPECT_NEAR(rope["view"]["offset"][0].get<float>(), traces[r].view.offset.x, 1e-3f) << traces[r].name;
+            EXPECT_NEAR(rope["view"]["offset"][1].get<float>(), traces[r].view.offset.y, 1e-3f) << traces[r].name;
+            EXPECT_NEAR(rope["view"]["scale"].get<float>(), traces[r].view.scale, 1e-3f) << traces[r].name;
+        }
+        std::vector<std::vector<Vec2<float>>> onScreen;
+        for (const auto& t : traces) onScreen.push_back(t.screenPoints());
 
         // Along every rope: sample the middle of its segments (away from the ends' and bends'
         // discs); the window must show a rope colour within one screen px of each sample.
@@ -272,9 +273,9 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
                           vy + (static_cast<int>(std::floor(sy)) + dy) * k + k / 2);
         };
         int samples = 0, hits = 0;
-        for (const auto& t : traces) {
-            for (std::size_t i = 0; i + 1 < t.points.size(); ++i) {
-                const Vec2<float> a = t.points[i], b = t.points[i + 1];
+        for (const auto& t : onScreen) {
+            for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+                const Vec2<float> a = t[i], b = t[i + 1];
                 const float len = std::sqrt(dot(b - a, b - a));
                 for (float s = 5.0f; s < len - 5.0f; s += 3.0f) {
                     const Vec2<float> p = a + (b - a) * (s / len);
@@ -301,9 +302,9 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
                 const Vec2<float> p{(static_cast<float>(x - vx) + 0.5f) / static_cast<float>(k),
                                     (static_cast<float>(y - vy) + 0.5f) / static_cast<float>(k)};
                 float best = 1e9f;
-                for (const auto& t : traces)
-                    for (std::size_t i = 0; i + 1 < t.points.size(); ++i)
-                        best = std::fmin(best, segmentDistance(p, t.points[i], t.points[i + 1]));
+                for (const auto& t : onScreen)
+                    for (std::size_t i = 0; i + 1 < t.size(); ++i)
+                        best = std::fmin(best, segmentDistance(p, t[i], t[i + 1]));
                 if (best > 2.0f) ++stray;
             }
         EXPECT_EQ(stray, 0) << "rope-coloured window pixels away from every simulated rope";

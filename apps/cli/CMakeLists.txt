@@ -5,7 +5,9 @@ file(GLOB UMIROPE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_executable(umirope_cli ${UMIROPE_CLI_SOURCES})
 set_target_properties(umirope_cli PROPERTIES OUTPUT_NAME umirope)
 target_link_libraries(umirope_cli PRIVATE umirope::umirope umirope_warnings CLI11::CLI11)
-foreach(lib umirope_render umirope_game)
+# `umirope --version` prints the project's version (versionString() in main.cpp).
+target_compile_definitions(umirope_cli PRIVATE UMIROPE_VERSION="${PROJECT_VERSION}")
+foreach(lib umirope_render umirope_game umirope_render_game)
   if(TARGET ${lib})
     target_link_libraries(umirope_cli PRIVATE ${lib})
   endif()

@@ -268,7 +268,7 @@ int runBudget(bool json) {
 const Registrar reg{"budget", "the SNES budget: counted operations per solve, end and wrap test, and cycles a frame",
                     [](CLI::App& sub) -> Runner {
                         auto json = std::make_shared<bool>(false);
-                        sub.add_flag("--json", *json, "print JSON: {\"configs\":[{\"metric\":...,\"per_end\":{...}}]}");
+                        sub.add_flag("--json", *json, "print one JSON object instead of the table (schema: docs/cli.md)");
                         return [json] { return runBudget(*json); };
                     }};
 

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace umirope::cli {
@@ -31,5 +32,13 @@ struct Registrar {
 
 /// Prints "umirope: <message>" to stderr and returns 2, the exit code for bad input.
 int fail(const std::string& message);
+
+/// The version `umirope --version` prints: the CMake project's version (UMIROPE_VERSION).
+std::string versionString();
+
+/// Edits between a and b (insert, delete, replace, swap two neighbours), for "did you mean".
+std::size_t editDistance(std::string_view a, std::string_view b);
+/// The candidate word is most likely a typo of, or empty when none is close.
+std::string closest(std::string_view word, const std::vector<std::string>& candidates);
 
 } // namespace umirope::cli

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_util.hpp"
 #include "command.hpp"
 #include "umirope/experiment.hpp"
 #include "umirope_render/canvas.hpp"
@@ -106,19 +107,14 @@ void printTable(const CompareExperiment& ex, long long frames) {
 
 int run(const CompareOptions& o) {
     if (o.bouncy && o.stiffnessOpt->count() > 0)
-        return fail("compare: --stiffness and --bouncy exclude each other; give one of them");
-    if (!(o.stiffness >= 0.0 && o.stiffness <= 1.0))
-        return fail("compare: --stiffness must be in [0, 1] (1 rigid, 0.2 bouncy), got " + number(o.stiffness));
-    if (o.frames < 0) return fail("compare: --frames must be 0 or more, got " + std::to_string(o.frames));
-    if (o.frames > kMaxFrames)
-        return fail("compare: --frames must be at most " + std::to_string(kMaxFrames) + ", got " +
-                    std::to_string(o.frames));
-    if (o.scale < 1 || o.scale > 8) return fail("compare: --scale must be in [1, 8], got " + std::to_string(o.scale));
+        return fail(optionError("compare", "--stiffness", "left out when --bouncy is given (they exclude each other)",
+                                number(o.stiffness)));
 
     CompareDef def;
     def.stiffness = o.bouncy ? kBouncyStiffness : static_cast<float>(o.stiffness);
     def.allMetrics = o.allMetrics;
-    auto made = runCompare(def, static_cast<int>(o.frames));
+    auto made = withTicker("compare", std::to_string(o.frames) + " frames of " + (def.allMetrics ? "6" : "4") + " ropes",
+                           [&] { return runCompare(def, static_cast<int>(o.frames)); });
     if (!made) return fail("compare: " + made.error().message);
     const CompareExperiment& ex = made.value();
 
@@ -144,13 +140,14 @@ const Registrar reg{
     "compare", "the seed's 2x2 experiment: Magnitude vs Manhattan, free vs locked, same data",
     [](CLI::App& sub) -> Runner {
         auto o = std::make_shared<CompareOptions>();
-        o->stiffnessOpt = sub.add_option("--stiffness", o->stiffness,
-                                         "share of the length error fixed per frame, in [0, 1] (default 1, rigid)");
+        o->stiffnessOpt = addNumber(sub, "--stiffness", o->stiffness,
+                                    "share of the length error fixed per frame (1 rigid, 0.2 bouncy)",
+                                    NumberRange{0.0, 1.0, false, ""});
         sub.add_flag("--bouncy", o->bouncy, "stiffness 0.2, the seed's bouncy variant");
-        sub.add_option("--frames", o->frames, "frames to simulate at 60 Hz (default 600 = 10 s)");
-        sub.add_option("--png", o->png, "write the grid picture to this PNG file");
-        sub.add_option("--scale", o->scale, "pixels per scene px in the PNG, 1..8 (default 2)");
-        sub.add_flag("--json", o->json, "print one JSON object instead of the table");
+        addWhole(sub, "--frames", o->frames, "frames to simulate at 60 Hz (600 = 10 s)", 0LL, kMaxFrames);
+        addText(sub, "--png", o->png, "write the grid picture to this PNG file");
+        addWhole(sub, "--scale", o->scale, "pixels per scene px in the PNG", 1, 8);
+        sub.add_flag("--json", o->json, "print one JSON object instead of the table (schema: docs/cli.md)");
         sub.add_flag("--all-metrics", o->allMetrics, "add the Octagonal column");
         return [o] { return run(*o); };
     }};

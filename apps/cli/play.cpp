@@ -1,27 +1,47 @@
-// umirope play: runs a level headless from a recorded input file and prints the final state.
+// umirope play: runs a level headless from a recorded input file and prints the final state, as
+// text or one JSON object; optionally draws the last frame (PNG) or the run (GIF).
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include <SDL.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_util.hpp"
 #include "command.hpp"
 #include "umirope_game/game.hpp"
 #include "umirope_game/input.hpp"
 #include "umirope_game/level.hpp"
 #include "umirope_game/preset.hpp"
+#include "umirope_render/canvas.hpp"
+#include "umirope_render/game_view.hpp"
+#include "umirope_render/gif.hpp"
+#include "umirope_render/png.hpp"
+#include "umirope_render/scenes.hpp"
 
 namespace umirope::cli {
 namespace {
+
+/// The longest run, frames (as for a replay file).
+constexpr long long kMaxFrames = 10'000'000;
 
 struct PlayOptions {
     std::string level;
     std::string replay;
     std::string record;
     std::string preset = "umihara";
-    long long frames = -1;
+    long long frames = -1; // -1: the replay's length, or 600
     long long trace = 0;
     bool requireGoal = false;
     bool stopAtGoal = false;
+    bool json = false;
+    std::string png;
+    std::string gif;
+    long long from = 0;
+    long long to = -1; // -1: the last frame
+    int scale = 2;
+    int gifStep = 2;
 };
 
 std::string fmt(float v) {
@@ -29,6 +49,9 @@ std::string fmt(float v) {
     std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(v));
     return buf;
 }
+
+// A px value for JSON, rounded to 1/1000 px like the text.
+double px(float v) { return std::round(static_cast<double>(v) * 1000.0) / 1000.0; }
 
 const char* lureName(game::LureState s) {
     switch (s) {
@@ -51,45 +74,108 @@ std::string stateLine(const game::Game& g) {
     return s;
 }
 
-int runPlay(const PlayOptions& o) {
-    auto preset = game::presetByName(o.preset);
-    if (!preset) return fail("--preset: unknown preset '" + o.preset + "' (expected umihara or floaty)");
-    auto level = game::loadLevel(o.level);
-    if (!level) return fail(level.error().message);
-    game::Replay replay;
-    if (!o.replay.empty()) {
-        auto r = game::loadReplay(o.replay);
-        if (!r) return fail(r.error().message);
-        replay = std::move(r).value();
-    }
-    if (o.frames < -1 || o.frames > 10'000'000) return fail("--frames: must be from 0 to 10000000");
-    if (o.trace < 0) return fail("--trace: must be 0 (off) or a number of frames");
-    const long long frames = o.frames >= 0 ? o.frames : (o.replay.empty() ? 600 : static_cast<long long>(replay.frames.size()));
-    const std::string levelInfo = o.level + " (" + std::to_string(level.value().map.width()) + "x" +
-                                  std::to_string(level.value().map.height()) + " tiles of " +
-                                  std::to_string(level.value().map.tileSize()) + " px, " +
-                                  std::to_string(level.value().platforms.size()) + " platforms, " +
-                                  std::to_string(level.value().stalks.size()) + " stalks)";
-    auto made = game::Game::create(std::move(level).value(), *preset);
-    if (!made) return fail(made.error().message);
-    game::Game g = std::move(made).value();
+nlohmann::ordered_json stateJson(const game::Game& g) {
+    using Json = nlohmann::ordered_json;
+    const auto& p = g.player();
+    Json j;
+    j["frame"] = g.frame();
+    j["position"] = {px(p.position.x), px(p.position.y)};
+    j["velocity"] = {px(p.velocity.x), px(p.velocity.y)};
+    j["grounded"] = p.grounded;
+    j["lure"] = lureName(g.lure().state);
+    if (const Rope* r = g.rope())
+        j["rope"] = {{"length", px(r->currentLength())}, {"rest", px(g.restLength())}, {"bends", r->bends().size()}};
+    else
+        j["rope"] = nullptr;
+    return j;
+}
 
-    game::Replay played;
-    played.level = o.level;
-    for (long long f = 0; f < frames; ++f) {
-        const game::Input in = f < static_cast<long long>(replay.frames.size()) ? replay.frames[static_cast<std::size_t>(f)]
-                                                                               : game::Input{};
-        g.step(in);
-        played.frames.push_back(in);
-        if (o.trace > 0 && g.frame() % static_cast<unsigned long long>(o.trace) == 0) std::printf("%s\n", stateLine(g).c_str());
-        if (o.stopAtGoal && g.goalReached()) break;
-    }
-    if (!o.record.empty())
-        if (Status bad = game::saveReplay(o.record, played)) return fail(bad->message);
+// What the line did over the whole run: its wraps and unwraps (summed over every cast) and the
+// most bends it had at once.
+struct LineTally {
+    std::uint64_t wraps = 0;
+    std::uint64_t unwraps = 0;
+    std::size_t maxBends = 0;
+    long long maxBendsFrame = -1; // first frame (counted from 1) with that many bends
+    // The rope of the current cast, as last seen.
+    std::uint64_t castWraps = 0, castUnwraps = 0, casts = 0;
 
+    void see(const game::Game& g) {
+        if (g.stats().casts != casts) { // a new cast is a new rope
+            wraps += castWraps;
+            unwraps += castUnwraps;
+            castWraps = castUnwraps = 0;
+            casts = g.stats().casts;
+        }
+        if (const Rope* r = g.rope()) {
+            castWraps = r->stats().wraps;
+            castUnwraps = r->stats().unwraps;
+            if (r->bends().size() > maxBends) {
+                maxBends = r->bends().size();
+                maxBendsFrame = static_cast<long long>(g.frame());
+            }
+        }
+    }
+    std::uint64_t totalWraps() const { return wraps + castWraps; }
+    std::uint64_t totalUnwraps() const { return unwraps + castUnwraps; }
+};
+
+nlohmann::ordered_json resultJson(const PlayOptions& o, const game::Game& g, const LineTally& line,
+                                  const nlohmann::ordered_json& trace) {
+    using Json = nlohmann::ordered_json;
+    const game::Level& level = g.level();
     const auto& p = g.player();
     const auto box = g.playerBox();
-    std::printf("level    %s\n", levelInfo.c_str());
+    Json j;
+    j["level"] = {{"file", o.level},
+                  {"width", level.map.width()},
+                  {"height", level.map.height()},
+                  {"tile_size", level.map.tileSize()},
+                  {"platforms", level.platforms.size()},
+                  {"stalks", level.stalks.size()}};
+    j["preset"] = o.preset;
+    j["frames"] = g.frame();
+    j["player"] = {{"position", {px(p.position.x), px(p.position.y)}},
+                   {"feet", {px(box.x + box.w * 0.5f), px(box.bottom())}},
+                   {"velocity", {px(p.velocity.x), px(p.velocity.y)}},
+                   {"grounded", p.grounded}};
+    const auto& lure = g.lure();
+    Json lj;
+    lj["state"] = lureName(lure.state);
+    lj["position"] = lure.state == game::LureState::Idle ? Json(nullptr) : Json({px(lure.position.x), px(lure.position.y)});
+    lj["on"] = lure.state != game::LureState::Hooked ? Json(nullptr) : Json(lure.platform >= 0 ? "platform" : "tile");
+    j["lure"] = std::move(lj);
+    if (const Rope* r = g.rope()) {
+        std::vector<Vec2<float>> pts;
+        g.linePoints(pts);
+        Json points = Json::array();
+        for (auto q : pts) points.push_back({px(q.x), px(q.y)});
+        j["rope"] = {{"length", px(r->currentLength())},
+                     {"rest", px(g.restLength())},
+                     {"stretch", px(g.stretch())},
+                     {"bends", r->bends().size()},
+                     {"points", std::move(points)}};
+    } else {
+        j["rope"] = nullptr;
+    }
+    j["line"] = {{"wraps", line.totalWraps()},
+                 {"unwraps", line.totalUnwraps()},
+                 {"max_bends", line.maxBends},
+                 {"max_bends_frame", line.maxBendsFrame >= 0 ? Json(line.maxBendsFrame) : Json(nullptr)}};
+    j["goal"] = {{"reached", g.goalReached()}, {"frame", g.goalReached() ? Json(g.goalFrame()) : Json(nullptr)}};
+    const auto& st = g.stats();
+    j["stats"] = {{"casts", st.casts},       {"hooks", st.hooks}, {"misses", st.misses},
+                  {"releases", st.releases}, {"snaps", st.snaps}, {"falls", st.falls}};
+    if (o.trace > 0) j["trace"] = trace;
+    return j;
+}
+
+void printText(const PlayOptions& o, const game::Game& g, const LineTally& line) {
+    const game::Level& level = g.level();
+    const auto& p = g.player();
+    const auto box = g.playerBox();
+    std::printf("level    %s (%dx%d tiles of %d px, %zu platforms, %zu stalks)\n", o.level.c_str(), level.map.width(),
+                level.map.height(), level.map.tileSize(), level.platforms.size(), level.stalks.size());
     std::printf("preset   %s\n", o.preset.c_str());
     std::printf("frames   %llu\n", static_cast<unsigned long long>(g.frame()));
     std::printf("player   x %s y %s px (feet %s,%s) v %s,%s px/frame %s\n", fmt(p.position.x).c_str(),
@@ -106,6 +192,10 @@ int runPlay(const PlayOptions& o) {
                     fmt(g.restLength()).c_str(), fmt(g.stretch()).c_str(), r->bends().size());
     else
         std::printf("rope     none\n");
+    std::printf("line     %llu wraps, %llu unwraps, at most %zu bends", static_cast<unsigned long long>(line.totalWraps()),
+                static_cast<unsigned long long>(line.totalUnwraps()), line.maxBends);
+    if (line.maxBendsFrame >= 0) std::printf(" (first on frame %lld)", line.maxBendsFrame);
+    std::printf("\n");
     if (g.goalReached()) std::printf("goal     reached at frame %lld\n", g.goalFrame());
     else std::printf("goal     not reached\n");
     const auto& st = g.stats();
@@ -113,6 +203,105 @@ int runPlay(const PlayOptions& o) {
                 static_cast<unsigned long long>(st.casts), static_cast<unsigned long long>(st.hooks),
                 static_cast<unsigned long long>(st.misses), static_cast<unsigned long long>(st.releases),
                 static_cast<unsigned long long>(st.snaps), static_cast<unsigned long long>(st.falls));
+}
+
+// Frame f of the GIF is shown until 60 Hz frame f·step: delays in whole centiseconds that add
+// up to the true time (1/60 s is not a whole number of centiseconds).
+int delayFor(int recorded, int step) {
+    const auto at = [&](int n) { return static_cast<int>((static_cast<long long>(n) * step * 100 + 30) / 60); };
+    return at(recorded + 1) - at(recorded);
+}
+
+int runPlay(const PlayOptions& o) {
+    auto preset = game::presetByName(o.preset);
+    if (!preset) return fail(optionError("play", "--preset", "one of umihara or floaty", o.preset));
+    auto level = game::loadLevel(o.level);
+    if (!level) return fail(level.error().message);
+    game::Replay replay;
+    if (!o.replay.empty()) {
+        auto r = game::loadReplay(o.replay);
+        if (!r) return fail(r.error().message);
+        replay = std::move(r).value();
+    }
+    const long long frames = o.frames >= 0 ? o.frames : (o.replay.empty() ? 600 : static_cast<long long>(replay.frames.size()));
+    const long long to = o.to >= 0 ? o.to : frames;
+    if (to > frames)
+        return fail(optionError("play", "--to", "a frame of the run, from 0 to " + std::to_string(frames),
+                                std::to_string(o.to)));
+    if (o.from > to)
+        return fail(optionError("play", "--from", "a frame from 0 to --to (" + std::to_string(to) + ")",
+                                std::to_string(o.from)));
+    auto made = game::Game::create(std::move(level).value(), *preset);
+    if (!made) return fail(made.error().message);
+    game::Game g = std::move(made).value();
+
+    // Pictures: the whole level, one level px a scale × scale block.
+    const Vec2<int> size = render::levelPixels(g.level());
+    std::unique_ptr<render::Canvas> canvas;
+    std::unique_ptr<render::GifEncoder> gif;
+    if (!o.png.empty() || !o.gif.empty()) {
+        canvas = std::make_unique<render::Canvas>(size.x, size.y);
+        if (!canvas->valid())
+            return fail("play: cannot make a " + std::to_string(size.x) + "x" + std::to_string(size.y) + " px picture");
+    }
+    if (!o.gif.empty()) {
+        auto enc = render::GifEncoder::create(size.x * o.scale, size.y * o.scale,
+                                              render::standardPalette(render::gamePalette()));
+        if (!enc) return fail("play: " + enc.error().message);
+        gif = std::make_unique<render::GifEncoder>(std::move(enc).value());
+    }
+    auto record = [&] {
+        render::drawGamePicture(*canvas, g);
+        const render::Canvas big = render::scaledUp(*canvas, o.scale);
+        const SDL_Surface* s = big.surface();
+        gif->addFrame(static_cast<const std::uint8_t*>(s->pixels), s->pitch,
+                      delayFor(gif->frameCount(), o.gifStep));
+    };
+    auto wanted = [&](long long f) { return gif && f >= o.from && f <= to && (f - o.from) % o.gifStep == 0; };
+
+    LineTally line;
+    nlohmann::ordered_json trace = nlohmann::ordered_json::array();
+    game::Replay played;
+    played.level = o.level;
+    Progress progress("play", static_cast<std::uint64_t>(frames), "frames");
+    if (wanted(0)) record();
+    for (long long f = 0; f < frames; ++f) {
+        const game::Input in = f < static_cast<long long>(replay.frames.size()) ? replay.frames[static_cast<std::size_t>(f)]
+                                                                               : game::Input{};
+        g.step(in);
+        line.see(g);
+        played.frames.push_back(in);
+        if (o.trace > 0 && g.frame() % static_cast<unsigned long long>(o.trace) == 0) {
+            if (o.json) trace.push_back(stateJson(g));
+            else std::printf("%s\n", stateLine(g).c_str());
+        }
+        if (wanted(f + 1)) record();
+        progress.update(static_cast<std::uint64_t>(f + 1));
+        if (o.stopAtGoal && g.goalReached()) break;
+    }
+    progress.finish();
+    if (!o.record.empty())
+        if (Status bad = game::saveReplay(o.record, played)) return fail(bad->message);
+    std::string wrote;
+    if (!o.png.empty()) {
+        render::drawGamePicture(*canvas, g);
+        const render::Canvas big = render::scaledUp(*canvas, o.scale);
+        if (auto err = render::writePng(big.surface(), o.png)) return fail("play: " + err->message);
+        wrote += "wrote    " + o.png + " (" + std::to_string(big.width()) + "x" + std::to_string(big.height()) +
+                 ", frame " + std::to_string(g.frame()) + ")\n";
+    }
+    if (gif) {
+        if (gif->frameCount() == 0) record(); // --stop-at-goal ended the run before --from
+        if (auto err = gif->writeFile(o.gif)) return fail("play: " + err->message);
+        wrote += "wrote    " + o.gif + " (" + std::to_string(gif->width()) + "x" + std::to_string(gif->height()) + ", " +
+                 std::to_string(gif->frameCount()) + " frames)\n";
+    }
+
+    if (o.json) std::printf("%s\n", resultJson(o, g, line, trace).dump().c_str());
+    else {
+        printText(o, g, line);
+        std::fputs(wrote.c_str(), stdout);
+    }
     if (o.requireGoal && !g.goalReached()) return 1;
     return 0;
 }
@@ -121,13 +310,25 @@ const Registrar reg{"play", "play a level headless from recorded inputs and prin
                     [](CLI::App& sub) -> Runner {
                         auto o = std::make_shared<PlayOptions>();
                         sub.add_option("level", o->level, "level file: Tiled .tmj or ASCII .txt")->required();
-                        sub.add_option("--replay", o->replay, "input file to replay (umirope-replay 1 format)");
-                        sub.add_option("--frames", o->frames, "frames to run (default: the replay's length, or 600)");
-                        sub.add_option("--preset", o->preset, "constants: umihara (default) or floaty");
-                        sub.add_option("--record", o->record, "write the inputs that were played to this file");
-                        sub.add_option("--trace", o->trace, "print the state every N frames");
+                        addText(sub, "--replay", o->replay, "input file to replay (umirope-replay 1 format)",
+                                "none: no buttons held");
+                        addWhole(sub, "--frames", o->frames, "frames to run", 0LL, kMaxFrames,
+                                 "the replay's length, or 600");
+                        addChoice(sub, "--preset", o->preset, "the gameplay constants", {"umihara", "floaty"});
+                        addText(sub, "--record", o->record, "write the inputs that were played to this file");
+                        addWhole(sub, "--trace", o->trace, "print the state every N frames, 0 for never", 0LL,
+                                 kMaxFrames);
                         sub.add_flag("--require-goal", o->requireGoal, "exit with 1 unless the goal is reached");
                         sub.add_flag("--stop-at-goal", o->stopAtGoal, "stop on the frame the goal is reached");
+                        sub.add_flag("--json", o->json,
+                                     "print one JSON object instead of the text (schema: docs/cli.md)");
+                        addText(sub, "--png", o->png, "draw the last frame (the whole level) to this PNG file");
+                        addText(sub, "--gif", o->gif, "draw the run (frames --from to --to) as an animated GIF");
+                        addWhole(sub, "--from", o->from, "first frame of the GIF (0: before the first step)", 0LL,
+                                 kMaxFrames);
+                        addWhole(sub, "--to", o->to, "last frame of the GIF", 0LL, kMaxFrames, "the last frame");
+                        addWhole(sub, "--scale", o->scale, "picture px per level px", 1, 8);
+                        addWhole(sub, "--gif-step", o->gifStep, "record every Nth frame in the GIF", 1, 60);
                         return [o] { return runPlay(*o); };
                     }};
 

@@ -6,7 +6,11 @@
 
 #include <SDL.h>
 
+#include "cli_util.hpp"
 #include "command.hpp"
+#include "umirope_game/game.hpp"
+#include "umirope_game/level.hpp"
+#include "umirope_render/game_view.hpp"
 #include "umirope_render/canvas.hpp"
 #include "umirope_render/gif.hpp"
 #include "umirope_render/png.hpp"
@@ -25,6 +29,7 @@ struct RenderOptions {
     std::string input;
     int gifStep = 2;
     std::string json;
+    std::string level;
 };
 
 // Frame f of the GIF is shown until 60 Hz frame f·step: delays in whole centiseconds that add
@@ -37,10 +42,18 @@ int delayFor(int recorded, int step) {
 int run(const RenderOptions& o) {
     const auto number = render::parseSceneName(o.scene);
     if (!number)
-        return fail("render: unknown scene '" + o.scene + "'; expected 1..4 or compare, wrap, game, three");
-    if (o.frames < 0 || o.frames > 1000000) return fail("render: --frames must be in 0..1000000");
-    if (o.scale < 1 || o.scale > 8) return fail("render: --scale must be a whole number in 1..8");
-    if (o.gifStep < 1 || o.gifStep > 60) return fail("render: --gif-step must be in 1..60");
+        return fail(optionError("render", "SCENE", "one of 1, 2, 3, 4, compare, wrap, game or three", o.scene));
+    if (*number == 3) {
+        // The game: the level must load (bad input, exit 2, before anything is drawn).
+        const std::string level = o.level.empty() ? render::defaultLevelPath() : o.level;
+        auto loaded = game::loadLevel(level);
+        if (!loaded) return fail(loaded.error().message);
+        if (auto made = game::Game::create(std::move(loaded).value()); !made)
+            return fail(level + ": " + made.error().message);
+        render::useGameScene(level);
+    } else if (!o.level.empty()) {
+        return fail(optionError("render", "--level", "given with scene 3 (the game) only", o.level));
+    }
     std::vector<render::ScriptEvent> script;
     if (!o.input.empty()) {
         auto loaded = render::loadScript(o.input);
@@ -53,7 +66,8 @@ int run(const RenderOptions& o) {
     std::unique_ptr<render::GifEncoder> gif;
     if (!o.gif.empty()) {
         auto made = render::GifEncoder::create(render::kScreenWidth * o.scale, render::kScreenHeight * o.scale,
-                                               render::standardPalette(render::scenePalette()));
+                                               render::standardPalette(*number == 3 ? render::gamePalette()
+                                                                                    : render::scenePalette()));
         if (!made) return fail("render: " + made.error().message);
         gif = std::make_unique<render::GifEncoder>(std::move(made).value());
     }
@@ -75,7 +89,7 @@ int run(const RenderOptions& o) {
                 o.frames);
     for (const auto& t : session.scene().ropeTraces()) {
         if (t.points.empty()) continue;
-        std::printf("  %-16s %zu points, A (%.1f, %.1f), B (%.1f, %.1f) screen px\n", t.name.c_str(), t.points.size(),
+        std::printf("  %-16s %zu points, A (%.1f, %.1f), B (%.1f, %.1f) px\n", t.name.c_str(), t.points.size(),
                     static_cast<double>(t.points.front().x), static_cast<double>(t.points.front().y),
                     static_cast<double>(t.points.back().x), static_cast<double>(t.points.back().y));
     }
@@ -105,15 +119,19 @@ const Registrar reg{"render", "run a demo scene headless and write PNG / animate
                         auto o = std::make_shared<RenderOptions>();
                         sub.add_option("scene", o->scene, "1 compare, 2 wrap, 3 game, 4 three (number or name)")
                             ->required();
-                        sub.add_option("--frames", o->frames, "frames to run at 60 Hz (default 180)");
-                        sub.add_option("--png", o->png, "write the last frame to this PNG file");
-                        sub.add_option("--gif", o->gif, "write the run as an animated GIF");
-                        sub.add_option("--scale", o->scale, "whole-pixel scale of the 256x224 screen, 1..8 (default 2)");
-                        sub.add_option("--input", o->input, "scripted events: lines 'FRAME key NAME' or "
-                                                            "'FRAME mousedown|mouseup|mousemove X Y'")
+                        addWhole(sub, "--frames", o->frames, "frames to run at 60 Hz", 0, 1000000);
+                        addText(sub, "--png", o->png, "write the last frame to this PNG file");
+                        addText(sub, "--gif", o->gif, "write the run as an animated GIF");
+                        addWhole(sub, "--scale", o->scale, "whole-pixel scale of the 256x224 screen", 1, 8);
+                        addText(sub, "--input", o->input,
+                                "scripted events, one a line: 'FRAME key NAME' (press), 'FRAME keyup NAME' "
+                                "(release a held key), 'FRAME mousedown|mouseup|mousemove X Y' (screen px)")
                             ->check(CLI::ExistingFile);
-                        sub.add_option("--gif-step", o->gifStep, "record every Nth frame in the GIF (default 2)");
-                        sub.add_option("--json", o->json, "write the ropes' polylines (screen px) as JSON");
+                        addWhole(sub, "--gif-step", o->gifStep, "record every Nth frame in the GIF", 1, 60);
+                        addText(sub, "--json", o->json,
+                                "write the ropes' polylines as JSON: world px and the view to the screen");
+                        addText(sub, "--level", o->level, "scene 3's level (Tiled .tmj or ASCII .txt)",
+                                render::defaultLevelPath());
                         return [o] { return run(*o); };
                     }};
 

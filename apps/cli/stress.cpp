@@ -1,38 +1,86 @@
 // umirope stress: random caves, dynamic ropes, every rope checked every frame.
 #include <cstdio>
+#include <memory>
+#include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "cli_util.hpp"
 #include "command.hpp"
 #include "umirope/stress.hpp"
 
 namespace umirope::cli {
 namespace {
 
+struct StressOptions {
+    StressDef def;
+    bool json = false;
+};
+
+nlohmann::ordered_json toJson(const StressDef& d, const StressReport& s) {
+    nlohmann::ordered_json j;
+    j["seed"] = d.seed;
+    j["ropes"] = d.ropes;
+    j["caves"] = s.maps;
+    j["frames"] = d.frames;
+    j["speed_max"] = d.speedMax;
+    j["rope_frames"] = s.ropeFrames;
+    j["wraps"] = s.wraps;
+    j["unwraps"] = s.unwraps;
+    j["end_stops"] = s.endBlocks;
+    j["max_bends"] = s.maxBends;
+    j["broken"] = {{"total", s.broken()},
+                   {"bend_off_convex_corner", s.violations[1]},
+                   {"segment_through_tile", s.violations[2]},
+                   {"bend_not_taut", s.violations[3]},
+                   {"end_inside_tile", s.endsInSolid},
+                   {"non_finite", s.violations[0]}};
+    j["first_problems"] = s.firstProblems;
+    return j;
+}
+
+int runStressCommand(const StressOptions& o) {
+    const StressDef& d = o.def;
+    const int caves = (d.ropes + d.ropesPerMap - 1) / d.ropesPerMap;
+    if (!o.json) {
+        // The header first, flushed, so a long run redirected to a file says what it is doing.
+        std::printf("stress: seed %llu, %d ropes in %d caves, %d frames, speed up to %g px/frame\n",
+                    static_cast<unsigned long long>(d.seed), d.ropes, caves, d.frames, double(d.speedMax));
+        std::fflush(stdout);
+    }
+    const std::string work = std::to_string(static_cast<unsigned long long>(d.ropes) * static_cast<unsigned>(d.frames)) +
+                             " rope-frames to check";
+    auto r = withTicker("stress", work, [&] { return runStress(d); });
+    if (!r) return fail(r.error().message);
+    const StressReport& s = r.value();
+    if (o.json) {
+        std::printf("%s\n", toJson(d, s).dump().c_str());
+        return s.broken() == 0 ? 0 : 1;
+    }
+    std::printf("checked %llu rope-frames: %llu wraps, %llu unwraps, %llu end stops, at most %llu bends\n",
+                static_cast<unsigned long long>(s.ropeFrames), static_cast<unsigned long long>(s.wraps),
+                static_cast<unsigned long long>(s.unwraps), static_cast<unsigned long long>(s.endBlocks),
+                static_cast<unsigned long long>(s.maxBends));
+    std::printf("broken: %llu (bend off a convex corner %llu, segment through a tile %llu, bend not taut %llu, "
+                "end inside a tile %llu, non-finite %llu)\n",
+                static_cast<unsigned long long>(s.broken()), static_cast<unsigned long long>(s.violations[1]),
+                static_cast<unsigned long long>(s.violations[2]), static_cast<unsigned long long>(s.violations[3]),
+                static_cast<unsigned long long>(s.endsInSolid), static_cast<unsigned long long>(s.violations[0]));
+    for (const auto& p : s.firstProblems) std::printf("  %s\n", p.c_str());
+    return s.broken() == 0 ? 0 : 1;
+}
+
 const Registrar reg{
     "stress", "Random caves and dynamic ropes, every rope checked every frame; exits 1 if an invariant breaks",
     [](CLI::App& sub) -> Runner {
-        auto d = std::make_shared<StressDef>();
-        sub.add_option("--seed", d->seed, "random seed");
-        sub.add_option("--ropes", d->ropes, "number of ropes")->check(CLI::Range(1, 1000000));
-        sub.add_option("--frames", d->frames, "frames per rope (60 a second)")->check(CLI::Range(0, 100000000));
-        sub.add_option("--speed-max", d->speedMax, "fastest drive or throw, px/frame")->check(CLI::Range(0.001f, 100000.0f));
-        return [d] {
-            auto r = runStress(*d);
-            if (!r) return fail(r.error().message);
-            const StressReport& s = r.value();
-            std::printf("stress: seed %llu, %d ropes in %d caves, %d frames, speed up to %g px/frame\n",
-                        static_cast<unsigned long long>(d->seed), d->ropes, s.maps, d->frames, double(d->speedMax));
-            std::printf("checked %llu rope-frames: %llu wraps, %llu unwraps, %llu end stops, at most %llu bends\n",
-                        static_cast<unsigned long long>(s.ropeFrames), static_cast<unsigned long long>(s.wraps),
-                        static_cast<unsigned long long>(s.unwraps), static_cast<unsigned long long>(s.endBlocks),
-                        static_cast<unsigned long long>(s.maxBends));
-            std::printf("broken: %llu (bend off a convex corner %llu, segment through a tile %llu, bend not taut %llu, "
-                        "end inside a tile %llu, non-finite %llu)\n",
-                        static_cast<unsigned long long>(s.broken()), static_cast<unsigned long long>(s.violations[1]),
-                        static_cast<unsigned long long>(s.violations[2]), static_cast<unsigned long long>(s.violations[3]),
-                        static_cast<unsigned long long>(s.endsInSolid), static_cast<unsigned long long>(s.violations[0]));
-            for (const auto& p : s.firstProblems) std::printf("  %s\n", p.c_str());
-            return s.broken() == 0 ? 0 : 1;
-        };
+        auto o = std::make_shared<StressOptions>();
+        StressDef& d = o->def;
+        addWhole(sub, "--seed", d.seed, "random seed", std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max());
+        addWhole(sub, "--ropes", d.ropes, "number of ropes", 1, 1000000);
+        addWhole(sub, "--frames", d.frames, "frames per rope (60 a second)", 0, 100000000);
+        addNumber(sub, "--speed-max", d.speedMax, "fastest drive or throw", NumberRange{0.0, 100000.0, true, "px/frame"});
+        sub.add_flag("--json", o->json, "print one JSON object instead of the text (schema: docs/cli.md)");
+        return [o] { return runStressCommand(*o); };
     }};
 
 } // namespace

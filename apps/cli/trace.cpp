@@ -1,5 +1,6 @@
 // umirope trace: the kinematic trace. End A is locked at the anchor, end B follows a path at a
 // set speed; the rope's length follows the motion (no solve), so only the geometry is shown.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -12,6 +13,9 @@
 namespace umirope::cli {
 namespace {
 
+/// The fastest end B may be driven, px/frame (as fast as stress drives its ends).
+constexpr double kMaxSpeed = 100000.0;
+
 struct TraceOptions {
     std::string map;
     int tile = 8;
@@ -21,21 +25,25 @@ struct TraceOptions {
 };
 
 int runTrace(const TraceOptions& o) {
-    const auto anchor = parsePair(o.anchor);
-    if (!anchor) return fail("--anchor: expected 'X,Y' in px, got '" + o.anchor + "'");
-    if (!(o.speed > 0.0f) || !std::isfinite(o.speed)) return fail("--speed: must be above 0 px/frame");
     auto map = TileMap::loadAscii(o.map, o.tile);
     if (!map) return fail(map.error().message);
+    const TileMap& m = map.value();
+    // The anchor must be a point of the map: elsewhere the rope's length is not a px count the
+    // float can hold (1e30 squared is inf), and no tile is there to wrap.
+    const float mapW = static_cast<float>(m.width() * m.tileSize()), mapH = static_cast<float>(m.height() * m.tileSize());
+    const std::string anchorRange = "X,Y in px inside the map (X from 0 to " + num(mapW) + ", Y from 0 to " + num(mapH) + ")";
+    const auto anchor = parsePair(o.anchor);
+    if (!anchor || anchor->x < 0.0f || anchor->y < 0.0f || anchor->x > mapW || anchor->y > mapH)
+        return fail(optionError("trace", "--anchor", anchorRange, o.anchor));
     auto path = loadPath(o.pathFile);
     if (!path) return fail(path.error().message);
-    const TileMap& m = map.value();
     auto inside = [&](Vec2<float> p) {
         const int ts = m.tileSize();
         const auto cx = static_cast<long>(std::floor(p.x / ts)), cy = static_cast<long>(std::floor(p.y / ts));
         return cx >= 0 && cy >= 0 && cx < m.width() && cy < m.height() && m.solid(int(cx), int(cy)) &&
                p.x != float(cx * ts) && p.y != float(cy * ts);
     };
-    if (inside(*anchor)) return fail("--anchor " + o.anchor + " is inside a solid tile");
+    if (inside(*anchor)) return fail(optionError("trace", "--anchor", "a point outside the solid tiles", o.anchor));
     for (std::size_t i = 0; i < path.value().size(); ++i)
         if (inside(path.value()[i]))
             return fail(o.pathFile + ": point " + std::to_string(i + 1) + " (" + num(path.value()[i].x) + " " +
@@ -82,10 +90,11 @@ const Registrar reg{"trace", "Drive end B along a path past the scenery and prin
                     [](CLI::App& sub) -> Runner {
                         auto o = std::make_shared<TraceOptions>();
                         sub.add_option("--map", o->map, "ASCII map file ('#' solid, '.' empty)")->required();
-                        sub.add_option("--tile", o->tile, "tile size, px")->check(CLI::Range(1, 4096));
-                        sub.add_option("--anchor", o->anchor, "end A, locked: X,Y in px")->required();
+                        addWhole(sub, "--tile", o->tile, "tile size, px", 1, TileMap::kMaxTileSize);
+                        sub.add_option("--anchor", o->anchor, "end A, locked: X,Y in px, inside the map")->required();
                         sub.add_option("--path-file", o->pathFile, "end B's path: 'x y' lines, px")->required();
-                        sub.add_option("--speed", o->speed, "px of arc length per frame")->check(CLI::PositiveNumber);
+                        addNumber(sub, "--speed", o->speed, "px of arc length per frame",
+                                  NumberRange{0.0, kMaxSpeed, true, "px/frame"});
                         return [o] { return runTrace(*o); };
                     }};
 

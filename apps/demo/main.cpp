@@ -16,13 +16,23 @@
 #include "umirope_render/png.hpp"
 #include "umirope_render/scenes.hpp"
 #if UMIROPE_DEMO_GAME
-#include "game_scene.hpp"
+#include "umirope_game/game.hpp"
+#include "umirope_game/level.hpp"
+#include "umirope_render/game_view.hpp"
 #endif
 
 namespace {
 
 using namespace umirope;
 using namespace umirope::render;
+
+std::string defaultLevel() {
+#if UMIROPE_DEMO_GAME
+    return defaultLevelPath();
+#else
+    return "none (this build has no game scene)";
+#endif
+}
 
 struct Options {
     int scene = 1;
@@ -36,14 +46,28 @@ struct Options {
 int usage(const char* why) {
     if (why) std::fprintf(stderr, "umirope-demo: %s\n", why);
     std::fprintf(stderr,
-                 "usage: umirope-demo [--scene N] [--scale K] [--frames N --input FILE] [--screenshot FILE]\n"
-                 "  --scene N        start on scene N (1 compare, 2 wrap, 3 game, 4 three ropes)\n"
-                 "  --scale K        initial window size: K x (256x224), 1..8 (default 3)\n"
-                 "  --frames N       run N frames of a scripted session and exit (no clock)\n"
-                 "  --input FILE     the script: lines 'FRAME key NAME' or 'FRAME mousedown|mouseup|mousemove X Y'\n"
-                 "  --screenshot F   save the last frame shown to F (PNG) and its ropes to F.json\n"
-                 "  --level FILE     the game scene's level (default levels/level1.txt of the source tree)\n"
-                 "keys: 1-4 scenes, F1 help, ESC quit (and each scene's own: see F1)\n");
+                 "usage: umirope-demo [--scene N] [--scale K] [--level FILE] [--frames N --input FILE] [--screenshot FILE]\n"
+                 "  --scene N        start on scene N: 1 compare, 2 wrap, 3 game, 4 three ropes (default 1)\n"
+                 "  --scale K        initial window size: K x (256x224), a whole number from 1 to 8 (default 3)\n"
+                 "  --level FILE     the game scene's level, Tiled .tmj or ASCII .txt (default %s)\n"
+                 "  --frames N       run N frames of a scripted session and exit (no clock), 0 to 10000000\n"
+                 "                   (default: play until the window is closed)\n"
+                 "  --input FILE     the script, one event a line (default none):\n"
+                 "                     FRAME key NAME        press key NAME (r, 1, f1, left, j, ...)\n"
+                 "                     FRAME keyup NAME      release it (the game's buttons are held until then)\n"
+                 "                     FRAME mousedown X Y   (also mouseup, mousemove) at screen px X, Y\n"
+                 "  --screenshot F   save the last frame shown to F (PNG) and its ropes to F.json, in world px\n"
+                 "                   with the view that maps them to the screen (default none)\n"
+                 "keys: 1-4 scenes, F1 help, ESC quit, and each scene's own (F1 lists them; the game's are the\n"
+                 "README's key table)\n",
+                 defaultLevel().c_str());
+    return 2;
+}
+
+// "--scale: must be a whole number from 1 to 8, got '9'": the shape of the umirope command's
+// complaints about a value.
+int badValue(const std::string& option, const std::string& what, const char* got) {
+    std::fprintf(stderr, "umirope-demo: %s: must be %s, got '%s'\n", option.c_str(), what.c_str(), got ? got : "");
     return 2;
 }
 
@@ -75,13 +99,42 @@ std::string keyName(SDL_Keycode k) {
     return n;
 }
 
+bool hasEnv(const char* name) {
+    const char* v = std::getenv(name);
+    return v && *v;
+}
+
+bool noDisplay(const std::string& why) {
+    std::fprintf(stderr,
+                 "umirope-demo: no display to open a window on (%s). "
+                 "Without a display, 'make demo' draws every scene as pictures in out/, and 'umirope render' "
+                 "and 'umirope play --gif' draw them one at a time.\n",
+                 why.c_str());
+    return false;
+}
+
 class Window {
 public:
     bool open(int scale) {
+        // With no display SDL falls back to its "offscreen" driver and the demo would run
+        // unseen until killed (and probing Wayland prints "XDG_RUNTIME_DIR is invalid"). So
+        // without DISPLAY or WAYLAND_DISPLAY only the console (KMSDRM) is tried, and a window
+        // nobody can see is refused. SDL_VIDEODRIVER, when set, is obeyed as it is.
+        const bool forced = hasEnv("SDL_VIDEODRIVER");
+        const bool display = hasEnv("DISPLAY") || hasEnv("WAYLAND_DISPLAY");
+        if (!forced && !display) SDL_SetHint(SDL_HINT_VIDEODRIVER, "KMSDRM");
         if (SDL_Init(SDL_INIT_VIDEO) != 0) {
+            if (!forced && !display)
+                return noDisplay(std::string("DISPLAY and WAYLAND_DISPLAY are not set, and no console display: ") +
+                                 SDL_GetError());
             std::fprintf(stderr, "umirope-demo: cannot start SDL video: %s\n", SDL_GetError());
             return false;
         }
+        const std::string driver = SDL_GetCurrentVideoDriver() ? SDL_GetCurrentVideoDriver() : "";
+        if (!forced && (driver == "offscreen" || driver == "dummy"))
+            return noDisplay(std::string(display ? "the display named in DISPLAY or WAYLAND_DISPLAY did not open"
+                                                 : "DISPLAY and WAYLAND_DISPLAY are not set") +
+                             "; SDL found only its '" + driver + "' driver");
         window_ = SDL_CreateWindow("umirope-demo", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, kScreenWidth * scale,
                                    kScreenHeight * scale, SDL_WINDOW_RESIZABLE);
         if (!window_) {
@@ -235,14 +288,14 @@ int main(int argc, char** argv) {
         } else if (a == "--scene") {
             const char* v = value();
             const auto n = v ? parseSceneName(v) : std::nullopt;
-            if (!n) return usage("--scene needs 1..4 (or compare, wrap, game, three)");
+            if (!n) return badValue(a, "one of 1, 2, 3, 4, compare, wrap, game or three", v);
             o.scene = *n;
         } else if (a == "--frames") {
             const char* v = value();
-            if (!v || !parseInt(v, 0, 10000000, o.frames)) return usage("--frames needs a whole number 0..10000000");
+            if (!v || !parseInt(v, 0, 10000000, o.frames)) return badValue(a, "a whole number from 0 to 10000000", v);
         } else if (a == "--scale") {
             const char* v = value();
-            if (!v || !parseInt(v, 1, 8, o.scale)) return usage("--scale needs a whole number 1..8");
+            if (!v || !parseInt(v, 1, 8, o.scale)) return badValue(a, "a whole number from 1 to 8", v);
         } else if (a == "--input") {
             const char* v = value();
             if (!v) return usage("--input needs a file");
@@ -271,7 +324,20 @@ int main(int argc, char** argv) {
     }
 
 #if UMIROPE_DEMO_GAME
-    demo::useGameScene(o.level.empty() ? std::string(UMIROPE_DEMO_LEVEL) : o.level);
+    {
+        // A level that does not load is bad input, said on stderr before any window opens.
+        const std::string level = o.level.empty() ? defaultLevelPath() : o.level;
+        auto loaded = game::loadLevel(level);
+        if (!loaded) {
+            std::fprintf(stderr, "umirope-demo: %s\n", loaded.error().message.c_str());
+            return 2;
+        }
+        if (auto made = game::Game::create(std::move(loaded).value()); !made) {
+            std::fprintf(stderr, "umirope-demo: %s: %s\n", level.c_str(), made.error().message.c_str());
+            return 2;
+        }
+        useGameScene(level);
+    }
 #else
     if (!o.level.empty()) return usage("--level: this build has no game scene (no umirope_game)");
 #endif

@@ -216,6 +216,8 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
     if (!made) return Error{src + ": " + made.error().message};
     TileMap map = std::move(made).value();
 
+    std::vector<Vec2<int>> decorations; // non-solid tiles
+
     // Tilesets: which global tile ids are solid.
     std::set<std::uint32_t> solidIds;
     bool anySolidProperty = false;
@@ -311,9 +313,10 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
             const std::uint32_t gid = gids[i] & 0x0FFFFFFFu; // drop Tiled's flip and rotation flags
             if (gid == 0) continue;
             const bool solid = anySolidProperty ? solidIds.count(gid) != 0 : true;
-            if (solid)
-                map.setSolid(static_cast<int>(i % static_cast<std::size_t>(width.value())),
-                             static_cast<int>(i / static_cast<std::size_t>(width.value())), true);
+            const Vec2<int> cell{static_cast<int>(i % static_cast<std::size_t>(width.value())),
+                                 static_cast<int>(i / static_cast<std::size_t>(width.value()))};
+            if (solid) map.setSolid(cell.x, cell.y, true);
+            else decorations.push_back(cell);
         }
     }
     (void)tileLayers;
@@ -441,7 +444,7 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
     }
     if (!haveStart) return Error{src + ": no player start: add an object of type \"start\" to an object layer"};
     if (!haveGoal) return Error{src + ": no goal: add a box object of type \"goal\" to an object layer"};
-    Level level{src, std::move(map), start, goal, std::move(platforms), std::move(stalks)};
+    Level level{src, std::move(map), start, goal, std::move(platforms), std::move(stalks), std::move(decorations)};
     if (Status bad = validateLevel(level)) return *bad;
     return level;
 }
@@ -555,6 +558,7 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
     float gx0 = 0, gy0 = 0, gx1 = 0, gy1 = 0;
     std::vector<PlatformDef> platforms;
     std::vector<StalkDef> stalks;
+    std::vector<Vec2<int>> decorations;
     for (std::size_t y = 0; y < rows.size(); ++y) {
         const std::string& r = rows[y].cells;
         for (std::size_t x = 0; x < r.size(); ++x) {
@@ -563,8 +567,10 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
             const std::string where = src + ":" + std::to_string(rows[y].line) + ":" + std::to_string(x + 1);
             switch (c) {
             case '#': map.setSolid(static_cast<int>(x), static_cast<int>(y), true); break;
-            case '.':
             case '~': // decoration: drawn by a renderer, never solid
+                decorations.push_back({static_cast<int>(x), static_cast<int>(y)});
+                break;
+            case '.':
             case ' ': break;
             case 'S':
                 if (haveStart) return Error{where + ": a second player start 'S' (there must be exactly one)"};
@@ -617,7 +623,13 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
     }
     if (!haveStart) return Error{src + ": no player start: put an 'S' in the map"};
     if (!haveGoal) return Error{src + ": no goal: put a 'G' in the map"};
-    Level level{src, std::move(map), start, Rect{gx0, gy0, gx1 - gx0, gy1 - gy0}, std::move(platforms), std::move(stalks)};
+    Level level{src,
+                std::move(map),
+                start,
+                Rect{gx0, gy0, gx1 - gx0, gy1 - gy0},
+                std::move(platforms),
+                std::move(stalks),
+                std::move(decorations)};
     if (Status bad = validateLevel(level)) return *bad;
     return level;
 }

@@ -9,7 +9,12 @@
 namespace umirope::game {
 
 namespace {
-constexpr char kLetters[] = "LRUDJCX";
+// The letters of kButtons, in bit order.
+constexpr std::array<char, kButtons.size() + 1> kLetters = [] {
+    std::array<char, kButtons.size() + 1> out{};
+    for (std::size_t i = 0; i < kButtons.size(); ++i) out[i] = kButtons[i].letter;
+    return out;
+}();
 constexpr long long kMaxFrames = 10'000'000;
 } // namespace
 

@@ -1,6 +1,7 @@
 #include "umirope_render/canvas.hpp"
 
 #include <SDL.h>
+#include <stb/stb_image.h>
 
 #include <algorithm>
 #include <cmath>
@@ -197,6 +198,60 @@ int Canvas::text(int x, int y, std::string_view s, Color c, int scale) {
         cx += kAdvance * k;
     }
     return textWidth(s, k);
+}
+
+void Canvas::drawImage(const Image& image, int sx, int sy, int w, int h, int x, int y, bool flipX) {
+    if (!surface_ || image.empty()) return;
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            const Color c = image.at(sx + (flipX ? w - 1 - i : i), sy + j);
+            if (c.a >= 128) setPixel(x + i, y + j, c);
+        }
+}
+
+Color Image::at(int x, int y) const {
+    if (x < 0 || y < 0 || x >= width || y >= height) return {0, 0, 0, 0};
+    const std::uint8_t* p = &rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4];
+    return {p[0], p[1], p[2], p[3]};
+}
+
+Image decodeImage(const std::uint8_t* bytes, std::size_t size, std::string* error) {
+    Image img;
+    int comp = 0;
+    stbi_uc* px = size > 0 && size < (std::size_t{1} << 30)
+                      ? stbi_load_from_memory(bytes, static_cast<int>(size), &img.width, &img.height, &comp, 4)
+                      : nullptr;
+    if (!px) {
+        if (error) *error = std::string("cannot decode the image: ") + (stbi_failure_reason() ? stbi_failure_reason() : "no data");
+        return {};
+    }
+    img.rgba.assign(px, px + static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4);
+    stbi_image_free(px);
+    return img;
+}
+
+Image imageFromArt(std::initializer_list<std::string_view> rows, std::initializer_list<std::pair<char, Color>> key) {
+    Image img;
+    img.height = static_cast<int>(rows.size());
+    for (std::string_view r : rows) img.width = std::max(img.width, static_cast<int>(r.size()));
+    img.rgba.assign(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4, 0);
+    int y = 0;
+    for (std::string_view r : rows) {
+        for (std::size_t x = 0; x < r.size(); ++x) {
+            const char ch = r[x];
+            if (ch == '.' || ch == ' ') continue;
+            Color c{255, 0, 255};
+            for (const auto& [k, v] : key)
+                if (k == ch) c = v;
+            std::uint8_t* p = &img.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + x) * 4];
+            p[0] = c.r;
+            p[1] = c.g;
+            p[2] = c.b;
+            p[3] = c.a;
+        }
+        ++y;
+    }
+    return img;
 }
 
 } // namespace umirope::render

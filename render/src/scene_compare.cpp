@@ -96,7 +96,8 @@ public:
             RopeTrace t;
             const VariantStats& s = experiment_->stats(i);
             t.name = std::string(metricName(s.metric)) + " " + std::string(compareEndsName(s.ends));
-            for (auto p : pts) t.points.push_back(view.toCanvas(p));
+            t.points = pts;
+            t.view = view;
             out.push_back(std::move(t));
         }
         return out;

@@ -1,6 +1,6 @@
-// Scene 3: the game scene. The render library does not link the gameplay library, so here the
-// scene says where the game is; the demo window replaces it with the playable scene when it is
-// built with umirope_game (see registerScene).
+// Scene 3 where the game is not built: the render library does not link the gameplay library,
+// so here the scene says so. Wherever umirope_game is built, umirope_render_game's
+// useGameScene() replaces this with the playable game (the window, `umirope render 3`).
 #include "scenes_internal.hpp"
 
 namespace umirope::render::detail {
@@ -18,7 +18,7 @@ public:
     void draw(Canvas& canvas) const override {
         canvas.clear(theme::kBackground);
         drawTitle(canvas, *this);
-        const std::string_view msg = "game scene: see umirope play";
+        const std::string_view msg = "this build has no game layer";
         canvas.text((kScreenWidth - Canvas::textWidth(msg)) / 2, kScreenHeight / 2 - 4, msg, theme::kText);
     }
     std::vector<RopeTrace> ropeTraces() const override { return {}; }

@@ -126,7 +126,7 @@ public:
             drawTileMap(canvas, map_, v, theme::kTile);
             RopeStyle style;
             if (i == 1) style.bendRadius = 0.5f; // the chain: a small dot per particle
-            drawRopePolyline(canvas, traces[static_cast<std::size_t>(i)].points, true, false, View{}, style);
+            drawRopePolyline(canvas, traces[static_cast<std::size_t>(i)].points, true, false, v, style);
             canvas.resetClip();
             const float stretch = lengths[i] / sets[i] - 1.0f;
             std::string line = format("%+5.1f%%", static_cast<double>(stretch * 100.0f));
@@ -143,8 +143,7 @@ public:
         chain_->points(out[1].points);
         out[2].name = "stiff";
         rope_->points(out[2].points);
-        for (int i = 0; i < 3; ++i)
-            for (auto& p : out[static_cast<std::size_t>(i)].points) p = view(i).toCanvas(p);
+        for (int i = 0; i < 3; ++i) out[static_cast<std::size_t>(i)].view = view(i);
         return out;
     }
 

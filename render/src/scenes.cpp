@@ -210,7 +210,9 @@ std::string traceJson(const Scene& scene) {
             out += detail::format("[%.3f, %.3f]", static_cast<double>(traces[i].points[j].x),
                                   static_cast<double>(traces[i].points[j].y));
         }
-        out += "]}";
+        const View& v = traces[i].view;
+        out += detail::format("], \"view\": {\"offset\": [%.3f, %.3f], \"scale\": %.3f}}", static_cast<double>(v.offset.x),
+                              static_cast<double>(v.offset.y), static_cast<double>(v.scale));
     }
     out += "]}";
     return out;

@@ -11,6 +11,7 @@
 /// A line with KEYS alone holds for one frame. Letters: L left, R right, U up (aim up, reel in),
 /// D down (aim down, reel out), J jump, C cast the lure, X release the line.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -30,6 +31,35 @@ enum Button : std::uint8_t {
     kCast = 1u << 5,    ///< cast the lure (on the press)
     kRelease = 1u << 6, ///< let go of the line
 };
+
+/// One button of the game's controls: its letter in replay files, its key in the demo window and
+/// what it does. kButtons is the one table of the controls: the replay reader, the window, its F1
+/// help and the README's key table follow it (test `GameKeys.ReadmeTableIsTheKeyTable`).
+struct ButtonInfo {
+    Button button;             ///< the bit
+    char letter;               ///< in replay files ("30 R")
+    std::string_view key;      ///< the window's key, as a scene event names it ("left", "j")
+    std::string_view keyLabel; ///< the same key as people write it ("Left", "J")
+    std::string_view what;     ///< what the button does
+};
+
+/// The controls, in bit order (kButtons[i].button == 1 << i).
+inline constexpr std::array<ButtonInfo, 7> kButtons{{
+    {kLeft, 'L', "left", "Left", "walk, swing, aim left"},
+    {kRight, 'R', "right", "Right", "walk, swing, aim right"},
+    {kUp, 'U', "up", "Up", "aim up; reel in while hooked"},
+    {kDown, 'D', "down", "Down", "aim down; reel out while hooked"},
+    {kJump, 'J', "j", "J", "jump"},
+    {kCast, 'C', "c", "C", "cast the lure"},
+    {kRelease, 'X', "x", "X", "let go of the line"},
+}};
+static_assert(
+    [] {
+        for (std::size_t i = 0; i < kButtons.size(); ++i)
+            if (kButtons[i].button != (1u << i)) return false;
+        return true;
+    }(),
+    "kButtons must list the buttons in bit order");
 
 /// The buttons held during one frame.
 struct Input {

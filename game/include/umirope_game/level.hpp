@@ -53,6 +53,8 @@ struct Level {
     Rect goal{};                       ///< px, the door: touching it finishes the level
     std::vector<PlatformDef> platforms; ///< moving platforms
     std::vector<StalkDef> stalks;      ///< decorative stalks
+    std::vector<Vec2<int>> decorations; ///< cells (tile coordinates) holding a decoration tile: drawn,
+                                        ///< never solid (ASCII '~', a Tiled tile whose `solid` is false)
 };
 
 /// Parses a Tiled JSON map (orthogonal, square tiles, CSV or uncompressed base64 tile data,

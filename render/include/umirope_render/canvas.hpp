@@ -3,14 +3,19 @@
 /// A software canvas: an SDL_Surface in RGBA32 with our own drawing primitives. Needs no
 /// display and no SDL_Init, so the same code draws into the demo window and into PNG files.
 ///
-/// Sections: Color · View · Canvas.
+/// Sections: Color · View · Image · Canvas.
 ///
 /// Canvas coordinates are px, x right, y down; pixel (x, y) covers [x, x+1) × [y, y+1), so its
 /// centre is (x + 0.5, y + 0.5). Shapes given in float coordinates cover the pixels whose centre
 /// they contain. Every primitive clips to the canvas; drawing overwrites (no blending).
 
+#include <cstddef>
 #include <cstdint>
+#include <initializer_list>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "umirope/vec2.hpp"
 
@@ -35,6 +40,27 @@ struct View {
     /// Canvas position of scene point p, px.
     constexpr Vec2<float> toCanvas(Vec2<float> p) const { return offset + p * scale; }
 };
+
+/// A small RGBA picture held in memory (a tileset, a sprite), 4 bytes a pixel, red first, rows
+/// width × 4 bytes apart.
+struct Image {
+    int width = 0;                  ///< px
+    int height = 0;                 ///< px
+    std::vector<std::uint8_t> rgba; ///< width × height × 4 bytes
+    /// The pixel at (x, y); transparent black outside.
+    Color at(int x, int y) const;
+    bool empty() const { return width <= 0 || height <= 0; }
+};
+
+/// Decodes a PNG (or any format stb_image reads) held in memory; an empty Image and a message in
+/// *error on failure.
+Image decodeImage(const std::uint8_t* bytes, std::size_t size, std::string* error = nullptr);
+
+/// A picture drawn as text: one string a row, one character a pixel; '.' and ' ' are transparent
+/// and every other character is looked up in key ({character, colour} pairs). Characters
+/// missing from key are drawn magenta, so that they show.
+Image imageFromArt(std::initializer_list<std::string_view> rows,
+                   std::initializer_list<std::pair<char, Color>> key);
 
 /// An RGBA32 software surface and the primitives we draw with. Move-only; owns its surface.
 class Canvas {
@@ -92,6 +118,10 @@ public:
     int text(int x, int y, std::string_view s, Color c, int scale = 1);
     /// Width that text(s, scale) would draw, px.
     static int textWidth(std::string_view s, int scale = 1);
+    /// Copies the w × h px part of image whose top-left is (sx, sy) so that its top-left lands on
+    /// canvas pixel (x, y), mirrored left to right when flipX. Pixels with alpha below 128 are
+    /// skipped (a sprite's or a decoration tile's transparent part); the rest overwrite.
+    void drawImage(const Image& image, int sx, int sy, int w, int h, int x, int y, bool flipX = false);
 
 private:
     SDL_Surface* surface_ = nullptr;

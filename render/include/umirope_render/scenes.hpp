@@ -71,8 +71,17 @@ Result<std::vector<ScriptEvent>> loadScript(const std::string& path);
 
 /// Where a scene's rope is, for tests and for the demo's screenshot sidecar.
 struct RopeTrace {
-    std::string name;                ///< e.g. "magnitude free", "wrap", "chain"
-    std::vector<Vec2<float>> points; ///< the drawn polyline, logical screen px
+    std::string name;                ///< e.g. "magnitude free", "wrap", "chain", "line"
+    std::vector<Vec2<float>> points; ///< the polyline in world px: its simulation's own px (the
+                                     ///< level's, the cell's scene), not moved by any camera
+    View view;                       ///< world px to logical screen px, as the scene drew it
+    /// points through view: logical screen px.
+    std::vector<Vec2<float>> screenPoints() const {
+        std::vector<Vec2<float>> out;
+        out.reserve(points.size());
+        for (auto p : points) out.push_back(view.toCanvas(p));
+        return out;
+    }
 };
 
 /// A demo scene: a simulation stepped at 60 Hz and drawn on the 256 × 224 screen.
@@ -93,7 +102,7 @@ public:
     virtual void step() = 0;
     /// Draws the scene on a kScreenWidth × kScreenHeight canvas.
     virtual void draw(Canvas& canvas) const = 0;
-    /// Where its ropes are drawn now, logical screen px.
+    /// Where its ropes are now (world px) and how they are drawn on the screen.
     virtual std::vector<RopeTrace> ropeTraces() const = 0;
     /// Frames stepped since the last reset.
     std::uint64_t frame() const { return frame_; }
@@ -150,7 +159,8 @@ std::vector<Rgb> scenePalette();
 Canvas scaledUp(const Canvas& canvas, int k);
 
 /// The rope traces as JSON: {"frame": F, "scene": N, "ropes": [{"name": ..., "points":
-/// [[x, y], ...]}, ...]}, logical screen px.
+/// [[x, y], ...], "view": {"offset": [x, y], "scale": s}}, ...]}. Points are world px (the
+/// simulation's); screen px = view.offset + point × view.scale.
 std::string traceJson(const Scene& scene);
 
 } // namespace umirope::render

@@ -1,38 +1,55 @@
-// Scene 3 of the window: the game (umirope_game) played with the keyboard. Plugged into the
-// scene list with setSceneMaker, since the render library does not link the game library.
-#include "game_scene.hpp"
-
+// Scene 3, playable: the game (umirope_game) with the keys of game::kButtons. Plugged into the
+// scene list with setSceneMaker by useGameScene(), since umirope_render does not link the game.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "umirope_game/game.hpp"
+#include "umirope_game/input.hpp"
 #include "umirope_game/level.hpp"
+#include "umirope_render/game_view.hpp"
 #include "umirope_render/scene.hpp"
 #include "umirope_render/scenes.hpp"
 
-namespace umirope::demo {
+#ifndef UMIROPE_LEVELS_DIR
+#define UMIROPE_LEVELS_DIR "levels"
+#endif
+
+namespace umirope::render {
 
 namespace {
 
-using namespace umirope::render;
-
 std::string gLevelPath; // set by useGameScene
+
+// Breaks text into lines of at most width px of the built-in font, at spaces where it can.
+std::string wrapText(const std::string& text, int width) {
+    const std::size_t perLine = static_cast<std::size_t>(std::max(1, width / Canvas::kAdvance));
+    std::string out, line;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        std::size_t end = text.find(' ', i);
+        if (end == std::string::npos) end = text.size();
+        std::string word = text.substr(i, end - i);
+        i = end + 1;
+        while (word.size() > perLine) { // a path longer than the screen: cut it
+            if (!line.empty()) out += line + "\n", line.clear();
+            out += word.substr(0, perLine) + "\n";
+            word.erase(0, perLine);
+        }
+        if (!line.empty() && line.size() + 1 + word.size() > perLine) out += line + "\n", line.clear();
+        line += (line.empty() ? "" : " ") + word;
+    }
+    return out + line;
+}
 
 class GameScene final : public Scene {
 public:
-    GameScene() { reset(); }
+    GameScene() : help_(gameKeyHelp()) { reset(); }
     int number() const override { return 3; }
     std::string_view title() const override { return "game"; }
-    std::string_view keyHelp() const override {
-        return "LEFT/RIGHT  walk, swing\n"
-               "UP/DOWN  aim; reel in / out\n"
-               "Z    jump    X  cast lure\n"
-               "C    let go  R  restart";
-    }
+    std::string_view keyHelp() const override { return help_; }
 
     void reset() override {
         held_ = {};
@@ -60,13 +77,8 @@ public:
             return;
         }
         std::uint8_t bit = 0;
-        if (e.key == "left") bit = game::kLeft;
-        if (e.key == "right") bit = game::kRight;
-        if (e.key == "up") bit = game::kUp;
-        if (e.key == "down") bit = game::kDown;
-        if (e.key == "z" || e.key == "space") bit = game::kJump;
-        if (e.key == "x") bit = game::kCast;
-        if (e.key == "c") bit = game::kRelease;
+        for (const auto& b : game::kButtons)
+            if (e.key == b.key) bit = b.button;
         if (down) held_.bits = static_cast<std::uint8_t>(held_.bits | bit);
         else held_.bits = static_cast<std::uint8_t>(held_.bits & ~bit);
     }
@@ -81,23 +93,10 @@ public:
         canvas.clear(theme::kBackground);
         if (!game_) {
             drawTitle(canvas, *this);
-            canvas.text(4, 20, "cannot load the level:\n" + error_, theme::kWarn);
+            canvas.text(4, 14, wrapText("cannot load the level: " + error_, kScreenWidth - 8), theme::kWarn);
             return;
         }
-        const View view = camera();
-        drawTileMap(canvas, game_->map(), view, theme::kTile);
-        const game::Rect goal = game_->level().goal;
-        box(canvas, view, goal, Color{90, 200, 120});
-        for (const auto& p : game_->platforms()) box(canvas, view, p.box(), Color{150, 130, 200});
-        for (const auto& s : game_->stalks()) {
-            const auto& pts = s.points();
-            for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-                canvas.line(view.toCanvas(pts[i]), view.toCanvas(pts[i + 1]), Color{90, 170, 90});
-        }
-        std::vector<Vec2<float>> line;
-        game_->linePoints(line);
-        drawRopePolyline(canvas, line, game_->lure().state == game::LureState::Hooked, false, view);
-        box(canvas, view, game_->playerBox(), Color{240, 110, 150});
+        drawGame(canvas, *game_, camera());
         drawTitle(canvas, *this);
         std::string hud;
         switch (game_->lure().state) {
@@ -122,32 +121,16 @@ public:
         RopeTrace t;
         t.name = "line";
         game_->linePoints(t.points);
-        const View view = camera();
-        for (auto& p : t.points) p = view.toCanvas(p);
         if (t.points.empty()) return {};
+        const Vec2<int> o = camera();
+        t.view.offset = {static_cast<float>(o.x), static_cast<float>(o.y)};
         return {t};
     }
 
 private:
-    // Follows the player, kept inside the map.
-    View camera() const {
-        const Vec2<float> c = game_->playerAnchor();
-        const float mapW = static_cast<float>(game_->map().width() * game_->map().tileSize());
-        const float mapH = static_cast<float>(game_->map().height() * game_->map().tileSize());
-        const float sw = static_cast<float>(kScreenWidth), sh = static_cast<float>(kScreenHeight);
-        const float x = std::clamp(c.x - sw * 0.5f, 0.0f, std::max(0.0f, mapW - sw));
-        const float y = std::clamp(c.y - sh * 0.5f, 0.0f, std::max(0.0f, mapH - sh));
-        View v;
-        v.offset = {-std::floor(x), -std::floor(y)};
-        return v;
-    }
+    Vec2<int> camera() const { return followCamera(*game_, kScreenWidth, kScreenHeight); }
 
-    static void box(Canvas& canvas, const View& view, const game::Rect& r, Color c) {
-        const Vec2<float> p = view.toCanvas({r.x, r.y});
-        canvas.fillRect(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)),
-                        static_cast<int>(r.w), static_cast<int>(r.h), c);
-    }
-
+    std::string help_;
     std::optional<game::Game> game_;
     game::Input held_{};
     std::string error_;
@@ -157,9 +140,22 @@ std::unique_ptr<Scene> makeGame() { return std::make_unique<GameScene>(); }
 
 } // namespace
 
+std::string defaultLevelPath() { return std::string(UMIROPE_LEVELS_DIR) + "/level1.tmj"; }
+
 void useGameScene(const std::string& levelPath) {
     gLevelPath = levelPath;
     setSceneMaker(3, &makeGame);
 }
 
-} // namespace umirope::demo
+std::string gameKeyHelp() {
+    std::string s;
+    for (const auto& b : game::kButtons) {
+        std::string label(b.keyLabel);
+        label.resize(std::max<std::size_t>(label.size() + 1, 7), ' ');
+        s += label + std::string(b.what) + "\n";
+    }
+    s += "R      restart the level";
+    return s;
+}
+
+} // namespace umirope::render
