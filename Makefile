@@ -34,13 +34,13 @@ demo: build
 	@mkdir -p out
 	$(BUILD)/bin/umirope compare --png out/compare.png
 	@if [ -n "$${DISPLAY:-}" ] && $(BUILD)/bin/umirope-demo; then :; else \
-	  echo; echo "no window (no display, or it would not open): drawing each scene instead"; \
+	  echo; echo "no window (no display, or it would not open): drawing each scene and each level's replay instead"; \
 	  tools/pictures out $(BUILD)/bin; \
 	fi
 
 # The README's pictures (docs/scene_*.png, docs/wrap_playground.gif), drawn headless.
 pictures: build
-	tools/pictures docs $(BUILD)/bin
+	LEVEL_GIFS=1 tools/pictures docs $(BUILD)/bin
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -1,7 +1,8 @@
 // The demo window under a virtual X server: for each scene, umirope-demo runs a scripted
 // session and exits 0, and its screenshot (read back from the window) shows rope pixels where
 // the simulation, recomputed here headless from the same script, says the ropes are, and no
-// rope pixels anywhere else.
+// rope pixels anywhere else. And without any display: it says so and exits 1; a bad --level
+// or value is bad input (exit 2) named on stderr.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -12,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +27,7 @@
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 
+#include "umirope_game/input.hpp"
 #include "umirope_render/game_view.hpp"
 #include "umirope_render/scene.hpp"
 #include "umirope_render/scenes.hpp"
@@ -313,4 +316,132 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         std::remove((shot + ".json").c_str());
     }
     ::rmdir(dir.c_str());
+}
+
+namespace {
+
+// Runs umirope-demo with args and the environment changed as given ("NAME=value" sets, "-NAME"
+// unsets); returns its exit code and stderr, killing it after timeout.
+struct DemoRun {
+    int code = -1;
+    bool timedOut = false;
+    double seconds = 0;
+    std::string err;
+};
+
+DemoRun runDemo(const std::vector<std::string>& args, const std::vector<std::string>& env,
+                std::chrono::seconds timeout = std::chrono::seconds(20)) {
+    DemoRun r;
+    const std::string demo = std::string(UMIROPE_BIN_DIR) + "/umirope-demo";
+    char errTemplate[] = "/tmp/umirope-demo-err-XXXXXX";
+    const int errFd = ::mkstemp(errTemplate);
+    if (errFd < 0) return r;
+    std::vector<std::string> argv{demo};
+    argv.insert(argv.end(), args.begin(), args.end());
+    // The environment: ours, less the unset names, plus the set ones.
+    std::vector<std::string> store;
+    for (char** e = environ; *e; ++e) {
+        const std::string entry = *e;
+        bool drop = false;
+        for (const auto& x : env) {
+            const std::string name = x[0] == '-' ? x.substr(1) : x.substr(0, x.find('='));
+            if (entry.compare(0, name.size() + 1, name + "=") == 0) drop = true;
+        }
+        if (!drop) store.push_back(entry);
+    }
+    for (const auto& x : env)
+        if (x[0] != '-') store.push_back(x);
+    std::vector<char*> envp, av;
+    for (auto& e : store) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    for (auto& a : argv) av.push_back(a.data());
+    av.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, errFd, 2);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    pid_t pid = -1;
+    const auto start = std::chrono::steady_clock::now();
+    const int spawned = posix_spawn(&pid, demo.c_str(), &actions, nullptr, av.data(), envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(errFd);
+    if (spawned == 0) {
+        r.code = waitFor(pid, timeout, &r.timedOut);
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    std::ifstream in(errTemplate);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    r.err = ss.str();
+    std::remove(errTemplate);
+    return r;
+}
+
+} // namespace
+
+TEST(DemoWindow, WithNoDisplayItSaysSoOnStderrAndExits1) {
+    const DemoRun r = runDemo({}, {"-DISPLAY", "-WAYLAND_DISPLAY", "-SDL_VIDEODRIVER", "LSAN_OPTIONS=detect_leaks=0"},
+                              std::chrono::seconds(10));
+    ASSERT_FALSE(r.timedOut) << "umirope-demo ran on for 10 s with no display";
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_LT(r.seconds, 10.0);
+    EXPECT_EQ(r.err.rfind("umirope-demo: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are not set", 0), 0u)
+        << r.err;
+    EXPECT_NE(r.err.find("make demo"), std::string::npos) << "it says what to do instead: " << r.err;
+    EXPECT_EQ(r.err.find("XDG_RUNTIME_DIR"), std::string::npos) << r.err;
+    std::printf("[ no display ] exit %d after %.2f s\n", r.code, r.seconds);
+}
+
+TEST(DemoWindow, ABadLevelIsNamedOnStderrWithExitCode2BeforeAnyWindow) {
+    // No display is needed: the level is loaded before the window is opened.
+    const DemoRun missing = runDemo({"--level", "/nonexistent/umirope/level.tmj"}, {"-DISPLAY", "-WAYLAND_DISPLAY"});
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_EQ(missing.err.rfind("umirope-demo: /nonexistent/umirope/level.tmj", 0), 0u) << missing.err;
+    EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+
+    char path[] = "/tmp/umirope-demo-level-XXXXXX";
+    const int fd = ::mkstemp(path);
+    ASSERT_GE(fd, 0);
+    const std::string bad = "####\n#S?#\n####\n";
+    ASSERT_EQ(::write(fd, bad.data(), bad.size()), static_cast<ssize_t>(bad.size()));
+    ::close(fd);
+    const DemoRun malformed = runDemo({"--level", path}, {"-DISPLAY", "-WAYLAND_DISPLAY"});
+    std::remove(path);
+    EXPECT_EQ(malformed.code, 2);
+    EXPECT_EQ(malformed.err.rfind("umirope-demo: " + std::string(path) + ":2:3: ", 0), 0u) << malformed.err;
+}
+
+TEST(DemoWindow, HelpDocumentsEveryScriptEventAndBadValuesHaveOneShape) {
+    const DemoRun help = runDemo({"--help"}, {});
+    EXPECT_EQ(help.code, 0);
+    for (const char* word : {"FRAME key NAME", "FRAME keyup NAME", "mousedown", "mouseup", "mousemove", "(default 3)",
+                             "(default 1)", "world px"})
+        EXPECT_NE(help.err.find(word), std::string::npos) << word << " in\n" << help.err;
+    const DemoRun scale = runDemo({"--scale", "9"}, {});
+    EXPECT_EQ(scale.code, 2);
+    EXPECT_EQ(scale.err.substr(0, scale.err.find('\n') + 1),
+              "umirope-demo: --scale: must be a whole number from 1 to 8, got '9'\n");
+    const DemoRun frames = runDemo({"--frames", "-1"}, {});
+    EXPECT_EQ(frames.code, 2);
+    EXPECT_EQ(frames.err.substr(0, frames.err.find('\n') + 1),
+              "umirope-demo: --frames: must be a whole number from 0 to 10000000, got '-1'\n");
+}
+
+TEST(DemoWindow, TheGameScenesKeyHelpIsTheKeyTable) {
+    const std::string help = gameKeyHelp();
+    for (const auto& b : game::kButtons) {
+        EXPECT_NE(help.find(std::string(b.keyLabel) + " "), std::string::npos) << b.keyLabel;
+        EXPECT_NE(help.find(std::string(b.what)), std::string::npos) << b.what;
+    }
+    // And the scene takes those keys: J jumps, C casts, X lets go (as in replay files).
+    useGameScene(defaultLevelPath());
+    Session s(3);
+    for (int f = 0; f < 20; ++f) s.step(); // land on the floor
+    SceneEvent c;
+    c.key = "c";
+    s.handle(c);
+    s.step();
+    const auto traces = s.scene().ropeTraces();
+    ASSERT_EQ(traces.size(), 1u) << "C cast the lure";
 }

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_run.hpp"
 
 #include "umirope_game/input.hpp"
@@ -73,4 +75,56 @@ TEST(PlayCommand, RecordWritesTheInputsThatWerePlayed) {
     ASSERT_TRUE(recorded.ok()) << recorded.error().message;
     ASSERT_TRUE(original.ok());
     EXPECT_EQ(recorded.value().frames, original.value().frames);
+}
+
+TEST(PlayCommand, JsonIsOneObjectWithWhatTheTextSays) {
+    const PlayRun r = play("levels/level1.tmj --replay tests/data/level1.replay --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_EQ(r.out.find('\n'), r.out.size() - 1) << "one line: " << r.out;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["level"]["file"], "levels/level1.tmj");
+    EXPECT_EQ(j["level"]["width"], 60);
+    EXPECT_EQ(j["level"]["height"], 30);
+    EXPECT_EQ(j["level"]["tile_size"], 8);
+    EXPECT_EQ(j["level"]["stalks"], 5);
+    EXPECT_EQ(j["preset"], "umihara");
+    EXPECT_EQ(j["frames"], 328);
+    EXPECT_EQ(j["player"]["position"][0].get<double>(), 464.0);
+    EXPECT_EQ(j["player"]["position"][1].get<double>(), 144.0);
+    EXPECT_EQ(j["player"]["feet"][1].get<double>(), 160.0);
+    EXPECT_TRUE(j["player"]["grounded"].get<bool>());
+    EXPECT_EQ(j["lure"]["state"], "idle");
+    EXPECT_TRUE(j["lure"]["position"].is_null());
+    EXPECT_TRUE(j["rope"].is_null());
+    EXPECT_TRUE(j["goal"]["reached"].get<bool>());
+    EXPECT_EQ(j["goal"]["frame"], 260);
+    EXPECT_EQ(j["stats"]["casts"], 1);
+    EXPECT_EQ(j["stats"]["releases"], 1);
+    EXPECT_EQ(j["line"]["max_bends"], 0); // this replay's line never bends
+    EXPECT_FALSE(j.contains("trace"));
+}
+
+TEST(PlayCommand, JsonShowsTheLiveRopeAndTheTraceInTheSameObject) {
+    const PlayRun r = play("levels/level1.tmj --replay tests/data/level1.replay --frames 100 --trace 50 --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["lure"]["state"], "hooked");
+    EXPECT_EQ(j["lure"]["on"], "tile");
+    ASSERT_TRUE(j["rope"].is_object());
+    EXPECT_EQ(j["rope"]["bends"], 0);
+    ASSERT_EQ(j["rope"]["points"].size(), 2u);
+    EXPECT_EQ(j["rope"]["points"][0], j["lure"]["position"]); // the line starts at the lure
+    ASSERT_EQ(j["trace"].size(), 2u);
+    EXPECT_EQ(j["trace"][0]["frame"], 50);
+    EXPECT_EQ(j["trace"][1]["frame"], 100);
+    EXPECT_EQ(j["trace"][1]["position"], j["player"]["position"]);
+    EXPECT_FALSE(j["goal"]["reached"].get<bool>());
+    EXPECT_TRUE(j["goal"]["frame"].is_null());
+}
+
+TEST(PlayCommand, AReplayGivenAsTheLevelIsNamedAsOne) {
+    const PlayRun r = play("tests/data/level1.replay");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err, "umirope: tests/data/level1.replay is a replay, not a level; give it with --replay: umirope play "
+                     "LEVEL --replay tests/data/level1.replay\n");
 }

@@ -1,9 +1,13 @@
 // Levels (Tiled JSON and ASCII), replays, and the shipped levels played from recorded inputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "umirope/check.hpp"
@@ -252,7 +256,24 @@ TEST(ShippedLevels, TiledAndAsciiVersionsAreTheSameLevel) {
         EXPECT_EQ(t.value().start.y, a.value().start.y) << name;
         EXPECT_EQ(t.value().platforms.size(), a.value().platforms.size()) << name;
         EXPECT_EQ(t.value().stalks.size(), a.value().stalks.size()) << name;
+        ASSERT_EQ(t.value().decorations.size(), a.value().decorations.size()) << name;
+        for (std::size_t i = 0; i < t.value().decorations.size(); ++i)
+            EXPECT_EQ(t.value().decorations[i], a.value().decorations[i]) << name << " decoration " << i;
     }
+}
+
+TEST(ShippedLevels, DecorationTilesAreKeptForDrawingAndAreNeverSolid) {
+    auto a = parseAsciiLevel("####\n#S~#\n#~G#\n####\n", "deco.txt");
+    ASSERT_TRUE(a.ok()) << a.error().message;
+    ASSERT_EQ(a.value().decorations.size(), 2u);
+    EXPECT_EQ(a.value().decorations[0], (Vec2<int>{2, 1}));
+    EXPECT_EQ(a.value().decorations[1], (Vec2<int>{1, 2}));
+    EXPECT_FALSE(a.value().map.solid(2, 1));
+    // level2's sign: three '~' cells (Tiled tile 2, `solid` false) on row 16.
+    auto l2 = loadLevel(kSource + "/levels/level2.tmj");
+    ASSERT_TRUE(l2.ok()) << l2.error().message;
+    ASSERT_EQ(l2.value().decorations.size(), 3u);
+    for (const auto& d : l2.value().decorations) EXPECT_EQ(d.y, 16);
 }
 
 namespace {
@@ -291,6 +312,64 @@ TEST(ShippedLevels, Levels2And3AreFinishedByTheirRecordedInputs) {
         EXPECT_TRUE(g.goalReached()) << name;
         EXPECT_EQ(g.stats().falls, 0u) << name;
         std::printf("[ %s ] goal reached at frame %lld\n", name, g.goalFrame());
+    }
+}
+
+TEST(ShippedLevels, EachLevelHasAWrapReplayWhoseLineBendsRoundACornerOnTheWayToTheGoal) {
+    // levels/levelN.wrap.replay: the pictures' replays (tools/pictures). Each bends the line
+    // round a tile corner (a bend the independent checker accepts, on a convex corner) and still
+    // reaches the door, on the Tiled level and on its ASCII twin alike.
+    for (const char* name : {"level1", "level2", "level3"}) {
+        for (const char* ext : {".tmj", ".txt"}) {
+            SCOPED_TRACE(std::string(name) + ext);
+            auto level = loadLevel(kSource + "/levels/" + name + ext);
+            ASSERT_TRUE(level.ok()) << level.error().message;
+            auto replay = loadReplay(kSource + "/levels/" + name + ".wrap.replay");
+            ASSERT_TRUE(replay.ok()) << replay.error().message;
+            Game g = Game::create(std::move(level).value()).value();
+            std::size_t maxBends = 0;
+            long long bentFrames = 0;
+            for (Input in : replay.value().frames) {
+                g.step(in);
+                if (const Rope* r = g.rope()) {
+                    const auto v = checkRope(g.map(), *r);
+                    ASSERT_TRUE(v.empty()) << "frame " << g.frame() << ": " << v.front().what;
+                    maxBends = std::max(maxBends, r->bends().size());
+                    bentFrames += r->bends().empty() ? 0 : 1;
+                    for (const auto& b : r->bends()) {
+                        // A bend sits on a tile corner: both coordinates on the 8 px grid.
+                        EXPECT_EQ(std::fmod(b.point.x, 8.0f), 0.0f) << "frame " << g.frame();
+                        EXPECT_EQ(std::fmod(b.point.y, 8.0f), 0.0f) << "frame " << g.frame();
+                    }
+                }
+            }
+            EXPECT_GE(maxBends, 1u);
+            EXPECT_GE(bentFrames, 10) << "the wrapped line shows for at least 10 frames";
+            EXPECT_TRUE(g.goalReached());
+            EXPECT_EQ(g.stats().falls, 0u);
+            std::printf("[ %s%s wrap ] %lld frames with a bend, goal at frame %lld\n", name, ext, bentFrames,
+                        g.goalFrame());
+        }
+    }
+}
+
+TEST(GameKeys, OneTableForTheReplayLettersTheWindowAndTheReadme) {
+    // The replay letters are the table's.
+    for (std::size_t i = 0; i < kButtons.size(); ++i) {
+        auto in = inputFromKeys(std::string(1, kButtons[i].letter));
+        ASSERT_TRUE(in.ok()) << kButtons[i].letter;
+        EXPECT_EQ(in.value().bits, kButtons[i].button);
+        EXPECT_EQ(keysOf(in.value()), std::string(1, kButtons[i].letter));
+    }
+    // The README's key table has one row per button, with the same key, letter and meaning.
+    std::ifstream in(kSource + "/README.md");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string readme = ss.str();
+    for (const auto& b : kButtons) {
+        const std::string row = "| " + std::string(b.keyLabel) + " | `" + std::string(1, b.letter) + "` | " +
+                                std::string(b.what) + " |";
+        EXPECT_NE(readme.find(row), std::string::npos) << "README.md lacks the row " << row;
     }
 }
 

@@ -216,7 +216,13 @@ int runPlay(const PlayOptions& o) {
     auto preset = game::presetByName(o.preset);
     if (!preset) return fail(optionError("play", "--preset", "one of umihara or floaty", o.preset));
     auto level = game::loadLevel(o.level);
-    if (!level) return fail(level.error().message);
+    if (!level) {
+        // A common slip: the replay where the level goes.
+        if (game::loadReplay(o.level).ok())
+            return fail(o.level + " is a replay, not a level; give it with --replay: umirope play LEVEL --replay " +
+                        o.level);
+        return fail(level.error().message);
+    }
     game::Replay replay;
     if (!o.replay.empty()) {
         auto r = game::loadReplay(o.replay);
