@@ -79,11 +79,14 @@ int run(const RenderOptions& o) {
     };
     std::size_t next = 0;
     if (gif) record();
+    Progress progress("render", static_cast<std::uint64_t>(o.frames), "frames");
     for (int f = 0; f < o.frames; ++f) {
         while (next < script.size() && script[next].frame <= f) session.handle(script[next++].event);
         session.step();
         if (gif && (f + 1) % o.gifStep == 0) record();
+        progress.update(static_cast<std::uint64_t>(f + 1));
     }
+    progress.finish();
     session.draw(canvas);
     std::printf("scene %d (%s): %d frames\n", session.scene().number(), std::string(session.scene().title()).c_str(),
                 o.frames);

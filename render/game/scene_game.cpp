@@ -151,10 +151,10 @@ std::string gameKeyHelp() {
     std::string s;
     for (const auto& b : game::kButtons) {
         std::string label(b.keyLabel);
-        label.resize(std::max<std::size_t>(label.size() + 1, 7), ' ');
+        label.resize(std::max<std::size_t>(label.size() + 1, 6), ' ');
         s += label + std::string(b.what) + "\n";
     }
-    s += "R      restart the level";
+    s += "R     restart the level";
     return s;
 }
 

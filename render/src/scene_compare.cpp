@@ -26,9 +26,9 @@ public:
     int number() const override { return 1; }
     std::string_view title() const override { return def_.stiffness < 1.0f ? "seed experiment: bouncy" : "seed experiment: rigid"; }
     std::string_view keyHelp() const override {
-        return "R    reset\n"
-               "B    rigid / bouncy (20%)\n"
-               "M    add / drop Octagonal";
+        return "R     reset\n"
+               "B     rigid / bouncy (20%)\n"
+               "M     add / drop Octagonal";
     }
     void reset() override { rebuild(); }
     void handle(const SceneEvent& e) override {

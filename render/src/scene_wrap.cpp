@@ -56,7 +56,7 @@ public:
     std::string_view keyHelp() const override {
         return "drag  move end B (the rope pays out)\n"
                "UP/DOWN  reel in / out 4 px\n"
-               "R    reset";
+               "R     reset";
     }
 
     void reset() override {

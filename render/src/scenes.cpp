@@ -159,8 +159,8 @@ void Session::draw(Canvas& canvas) const {
 
 void drawHelp(Canvas& canvas, const Scene& scene) {
     std::string text = "KEYS (F1 hides)\n"
-                       "1-4  switch scene\n"
-                       "ESC  quit\n";
+                       "1-4   switch scene\n"
+                       "ESC   quit\n";
     text += scene.keyHelp();
     int lines = 1;
     for (char c : text)
