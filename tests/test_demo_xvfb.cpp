@@ -381,6 +381,8 @@ DemoRun runDemo(const std::vector<std::string>& args, const std::vector<std::str
 } // namespace
 
 TEST(DemoWindow, WithNoDisplayItSaysSoOnStderrAndExits1) {
+    if (::access("/dev/dri", F_OK) == 0)
+        GTEST_SKIP() << "this machine has a console display (/dev/dri): the demo may rightly open there";
     const DemoRun r = runDemo({}, {"-DISPLAY", "-WAYLAND_DISPLAY", "-SDL_VIDEODRIVER", "LSAN_OPTIONS=detect_leaks=0"},
                               std::chrono::seconds(10));
     ASSERT_FALSE(r.timedOut) << "umirope-demo ran on for 10 s with no display";

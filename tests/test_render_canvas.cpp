@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <vector>
@@ -312,4 +314,48 @@ TEST(CompareView, GridDrawsEachRopeWhereTheSimulationHasIt) {
     EXPECT_EQ(differ, 0);
     stbi_image_free(px);
     std::filesystem::remove(path);
+}
+
+TEST(Canvas, DrawImageCopiesOpaquePixelsSkipsTransparentOnesAndMirrors) {
+    const Color red{200, 10, 10}, blue{10, 10, 200};
+    const Image img = imageFromArt({"R.B", "RRR"}, {{'R', red}, {'B', blue}});
+    ASSERT_EQ(img.width, 3);
+    ASSERT_EQ(img.height, 2);
+    EXPECT_EQ(img.at(1, 0).a, 0); // '.' is transparent
+    EXPECT_EQ(img.at(5, 5), (Color{0, 0, 0, 0}));
+    Canvas c(8, 4);
+    const Color back{1, 2, 3};
+    c.clear(back);
+    c.drawImage(img, 0, 0, 3, 2, 1, 1);
+    EXPECT_EQ(c.pixel(1, 1), red);
+    EXPECT_EQ(c.pixel(2, 1), back); // skipped, not overwritten
+    EXPECT_EQ(c.pixel(3, 1), blue);
+    EXPECT_EQ(c.pixel(2, 2), red);
+    c.drawImage(img, 0, 0, 3, 2, 4, 1, true); // mirrored left to right
+    EXPECT_EQ(c.pixel(4, 1), blue);
+    EXPECT_EQ(c.pixel(6, 1), red);
+    c.drawImage(img, 0, 0, 3, 2, 6, 3); // clipped at the canvas edge: no crash
+    EXPECT_EQ(c.pixel(6, 3), red);
+}
+
+TEST(Canvas, DecodeImageReadsAPngAndRefusesGarbage) {
+    const std::uint8_t junk[] = {1, 2, 3, 4, 5};
+    const auto bad = decodeImage(junk, sizeof junk);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().message.rfind("cannot decode the image: ", 0), 0u) << bad.error().message;
+    EXPECT_FALSE(decodeImage(junk, 0).ok());
+    // A PNG written by writePng reads back pixel for pixel.
+    Canvas c(3, 2);
+    c.clear({9, 8, 7});
+    c.setPixel(2, 1, {250, 0, 100});
+    const std::string path = ::testing::TempDir() + "/umirope_decode.png";
+    ASSERT_FALSE(writePng(c.surface(), path));
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::remove(path.c_str());
+    const auto good = decodeImage(bytes.data(), bytes.size());
+    ASSERT_TRUE(good.ok()) << good.error().message;
+    EXPECT_EQ(good.value().width, 3);
+    EXPECT_EQ(good.value().at(2, 1), (Color{250, 0, 100}));
+    EXPECT_EQ(good.value().at(0, 0), (Color{9, 8, 7}));
 }

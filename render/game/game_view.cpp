@@ -155,7 +155,10 @@ void drawPlatform(Canvas& canvas, const game::Rect& r, Vec2<int> o) {
 // -------------------------------------------------------------------------------------------
 
 const Image& tileset() {
-    static const Image img = decodeImage(kTilesPng, kTilesPng_size);
+    static const Image img = [] {
+        auto decoded = decodeImage(kTilesPng, kTilesPng_size);
+        return decoded ? std::move(decoded).value() : Image{};
+    }();
     return img;
 }
 

@@ -215,16 +215,14 @@ Color Image::at(int x, int y) const {
     return {p[0], p[1], p[2], p[3]};
 }
 
-Image decodeImage(const std::uint8_t* bytes, std::size_t size, std::string* error) {
+Result<Image> decodeImage(const std::uint8_t* bytes, std::size_t size) {
     Image img;
     int comp = 0;
     stbi_uc* px = size > 0 && size < (std::size_t{1} << 30)
                       ? stbi_load_from_memory(bytes, static_cast<int>(size), &img.width, &img.height, &comp, 4)
                       : nullptr;
-    if (!px) {
-        if (error) *error = std::string("cannot decode the image: ") + (stbi_failure_reason() ? stbi_failure_reason() : "no data");
-        return {};
-    }
+    if (!px)
+        return Error{std::string("cannot decode the image: ") + (stbi_failure_reason() ? stbi_failure_reason() : "no data")};
     img.rgba.assign(px, px + static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4);
     stbi_image_free(px);
     return img;

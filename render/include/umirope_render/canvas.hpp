@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "umirope/result.hpp"
 #include "umirope/vec2.hpp"
 
 struct SDL_Surface;
@@ -52,9 +53,9 @@ struct Image {
     bool empty() const { return width <= 0 || height <= 0; }
 };
 
-/// Decodes a PNG (or any format stb_image reads) held in memory; an empty Image and a message in
-/// *error on failure.
-Image decodeImage(const std::uint8_t* bytes, std::size_t size, std::string* error = nullptr);
+/// Decodes a PNG (or any format stb_image reads) held in memory, to RGBA. Refuses what stb_image
+/// cannot read, with its reason.
+[[nodiscard]] Result<Image> decodeImage(const std::uint8_t* bytes, std::size_t size);
 
 /// A picture drawn as text: one string a row, one character a pixel; '.' and ' ' are transparent
 /// and every other character is looked up in key ({character, colour} pairs). Characters
