@@ -1,11 +1,17 @@
 #pragma once
-// Moving a point through a tile map without entering a solid tile, at any speed.
+// Moving a point through a tile map without entering a solid tile, at any speed, exactly.
 //
-// The motion is traced through the grid cell by cell (Amanatides–Woo), so its length is not
-// limited to a tile per frame. Only a tile's open interior is solid: a point may rest on a face.
+// The motion from s to e is traced through the grid cell by cell (Amanatides–Woo), so its length
+// is not limited to a tile per frame. Which face the motion leaves a cell by is the sign of one
+// cross product of stored coordinates (predicates.hpp), so a motion exactly through a grid vertex
+// goes through it, and one that misses a corner by an ulp misses it. Only the interior of the solid
+// region is solid: a point may rest on a face; the crack between two solid tiles is solid.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
+#include "predicates.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
@@ -17,10 +23,16 @@ T tileCoord(std::int64_t cell, int tileSize) {
     return ScalarTraits<T>::fromInt(static_cast<int>(cell)) * ScalarTraits<T>::fromInt(tileSize);
 }
 
-/// Cell index along one axis holding coordinate v, px.
+/// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly (the
+/// rounded quotient is corrected against the grid line, which is exact).
 template <class T>
 std::int64_t cellOf(T v, int tileSize) {
-    return ScalarTraits<T>::floorToInt(ScalarTraits<T>::divide(v, ScalarTraits<T>::fromInt(tileSize)));
+    std::int64_t c = ScalarTraits<T>::floorToInt(ScalarTraits<T>::divide(v, ScalarTraits<T>::fromInt(tileSize)));
+    constexpr std::int64_t kFar = std::int64_t{1} << 30; // beyond every map: no grid line to compare
+    if (c <= -kFar || c >= kFar) return c;
+    if (v < tileCoord<T>(c, tileSize)) --c;
+    else if (!(v < tileCoord<T>(c + 1, tileSize))) ++c;
+    return c;
 }
 
 inline bool solidAt(const TileMap& map, std::int64_t cx, std::int64_t cy) {
@@ -46,68 +58,169 @@ bool insideSolid(const TileMap& map, Vec2<T> p) {
 }
 
 template <class T>
-struct Entry {
-    bool hit = false;
-    T t{};            // motion parameter in [0, 1] where the interior is entered
-    bool faceX = false; // entered through a face of constant x
-    bool faceY = false; // entered through a face of constant y
-};
-
-// Where the motion p + t·d, t in [0, 1], first enters the open interior of tile (cx, cy).
-template <class T>
-Entry<T> enterCell(Vec2<T> p, Vec2<T> d, std::int64_t cx, std::int64_t cy, int ts) {
-    using S = ScalarTraits<T>;
-    const T zero = S::fromInt(0);
-    const T one = S::fromInt(1);
-    Entry<T> none{};
-    T enter = zero, exit = one;
-    bool enterSet = false;
-    bool byX = false, byY = false;
-    auto axis = [&](T pv, T dv, std::int64_t c, bool isX) -> bool {
-        const T lo = tileCoord<T>(c, ts);
-        const T hi = tileCoord<T>(c + 1, ts);
-        if (dv == zero) return lo < pv && pv < hi;
-        T t1 = S::divide(lo - pv, dv);
-        T t2 = S::divide(hi - pv, dv);
-        if (t2 < t1) { const T tmp = t1; t1 = t2; t2 = tmp; }
-        if (!enterSet || enter < t1) {
-            enter = t1;
-            enterSet = true;
-            byX = isX;
-            byY = !isX;
-        } else if (t1 == enter) {
-            (isX ? byX : byY) = true;
-        }
-        if (t2 < exit) exit = t2;
-        return true;
-    };
-    if (!axis(p.x, d.x, cx, true)) return none;
-    if (!axis(p.y, d.y, cy, false)) return none;
-    if (!enterSet) return none; // d == 0
-    if (!(enter < exit)) return none;
-    if (!(zero < exit)) return none;
-    if (!(enter < one)) return none;
-    Entry<T> e;
-    e.hit = true;
-    e.t = enter < zero ? zero : enter;
-    e.faceX = byX;
-    e.faceY = byY;
-    return e;
+int compareOf(T a, T b) {
+    return b < a ? 1 : (a < b ? -1 : 0);
 }
 
-// First entry of the motion p + t·d (t in [0, 1]) into the open interior of a solid tile.
+/// Where a motion first enters the solid region's interior.
 template <class T>
-Entry<T> firstTileEntry(const TileMap& map, Vec2<T> p, Vec2<T> d) {
-    using S = ScalarTraits<T>;
-    const T zero = S::fromInt(0);
-    const T one = S::fromInt(1);
+struct Entry {
+    bool hit = false;
+    bool faceX = false;     ///< entered through a face of constant x (both: through a vertex)
+    bool faceY = false;     ///< entered through a face of constant y
+    Vec2<T> stop{};         ///< the last free point before the entry, px: on the entered face
+    bool exactStop = false; ///< stop lies exactly on the motion (else it is rounded onto the face)
+    bool haveVertex = false; ///< the motion passed exactly through a grid vertex before the entry
+    Vec2<T> vertex{};        ///< the last such vertex, px: a free point exactly on the motion
+};
+
+// The motion runs along the grid line it starts on (one coordinate constant and a multiple of
+// the tile size): it touches tiles on both sides but enters no interior, except the crack where
+// both sides are solid. First such entry: a stop at the crack's end.
+template <class T>
+Entry<T> firstCrackEntry(const TileMap& map, Vec2<T> s, Vec2<T> e, bool alongX) {
     const int ts = map.tileSize();
+    const T fixedCoord = alongX ? s.y : s.x;
+    const std::int64_t line = cellOf(fixedCoord, ts);
+    const T pv = alongX ? s.x : s.y;
+    const T ev = alongX ? e.x : e.y;
+    const int step = pv < ev ? 1 : -1;
+    std::int64_t c = cellOf(pv, ts);
+    if (step < 0 && pv == tileCoord<T>(c, ts)) --c;
+    const std::int64_t limit = alongX ? map.width() : map.height();
+    if (c < -1) c = -1;
+    if (c > limit) c = limit;
+    for (; (step > 0 ? c < limit : c >= 0); c += step) {
+        const T entryCoord = tileCoord<T>(step > 0 ? c : c + 1, ts);
+        // The cell starts at or beyond the motion's end: nothing more is entered.
+        if (step > 0 ? !(entryCoord < ev) : !(ev < entryCoord)) break;
+        const bool both = alongX ? (solidAt(map, c, line - 1) && solidAt(map, c, line))
+                                 : (solidAt(map, line - 1, c) && solidAt(map, line, c));
+        if (!both) continue;
+        Entry<T> out;
+        out.hit = true;
+        out.faceX = alongX;
+        out.faceY = !alongX;
+        const bool started = step > 0 ? !(pv < entryCoord) : !(entryCoord < pv);
+        const T at = started ? pv : entryCoord;
+        out.stop = alongX ? Vec2<T>{at, fixedCoord} : Vec2<T>{fixedCoord, at};
+        out.exactStop = true;
+        return out;
+    }
+    return {};
+}
+
+// The entry into solid cell (cx, cy) reached through a face (or the vertex) of the cell before:
+// the stop point on that face, rounded onto it and clamped to the face's span.
+template <class T>
+Entry<T> faceEntry(Vec2<T> s, Vec2<T> e, std::int64_t cx, std::int64_t cy, bool viaX, bool viaY, int sx, int sy,
+                   int ts) {
+    using S = ScalarTraits<T>;
+    Entry<T> out;
+    out.hit = true;
+    out.faceX = viaX;
+    out.faceY = viaY;
+    const T fx = tileCoord<T>(sx > 0 ? cx : cx + 1, ts); // the entered face of constant x
+    const T fy = tileCoord<T>(sy > 0 ? cy : cy + 1, ts);
+    if (viaX && viaY) {
+        out.stop = {fx, fy}; // the grid vertex: exactly on the motion
+        out.exactStop = true;
+        return out;
+    }
+    auto clampTo = [&](T v, std::int64_t cell) {
+        const T lo = tileCoord<T>(cell, ts), hi = tileCoord<T>(cell + 1, ts);
+        return v < lo ? lo : (hi < v ? hi : v);
+    };
+    if (viaX) {
+        const T t = S::divide(fx - s.x, e.x - s.x);
+        out.stop = {fx, clampTo(s.y + (e.y - s.y) * t, cy)};
+    } else {
+        const T t = S::divide(fy - s.y, e.y - s.y);
+        out.stop = {clampTo(s.x + (e.x - s.x) * t, cx), fy};
+    }
+    out.exactStop = out.stop == s;
+    return out;
+}
+
+// The cell the motion is in just after s (a start on a grid line belongs to the cell it moves into).
+template <class T>
+std::int64_t startCell(T v, int sign, int ts) {
+    std::int64_t c = cellOf(v, ts);
+    if (sign < 0 && v == tileCoord<T>(c, ts)) --c;
+    return c;
+}
+
+/// True when the segment s→e meets the open interior of cell (cx, cy): the separating-axis test
+/// on x, y and the segment's normal, with exact signs.
+template <class T>
+bool segmentMeetsOpenCell(Vec2<T> s, Vec2<T> e, std::int64_t cx, std::int64_t cy, int ts) {
+    const T x0 = tileCoord<T>(cx, ts), x1 = tileCoord<T>(cx + 1, ts);
+    const T y0 = tileCoord<T>(cy, ts), y1 = tileCoord<T>(cy + 1, ts);
+    if (!(x0 < maxOf(s.x, e.x)) || !(minOf(s.x, e.x) < x1)) return false;
+    if (!(y0 < maxOf(s.y, e.y)) || !(minOf(s.y, e.y) < y1)) return false;
+    const Dir<T> motion = dirOf(e, s);
+    bool above = false, below = false;
+    for (const Vec2<T> c : {Vec2<T>{x0, y0}, Vec2<T>{x1, y0}, Vec2<T>{x0, y1}, Vec2<T>{x1, y1}}) {
+        const int o = crossSign(motion, dirOf(c, s));
+        above = above || o > 0;
+        below = below || o < 0;
+    }
+    return above && below;
+}
+
+// A motion that starts far off the map skips the empty cells before it: the traversal resumes
+// from a cell about two tiles before the map (found in double), once an exact test confirms the
+// motion passes through that cell's interior. False when the motion misses the map altogether.
+template <class T>
+bool skipToMap(const TileMap& map, Vec2<T> s, Vec2<T> e, std::int64_t& cx, std::int64_t& cy) {
+    const std::int64_t w = map.width(), h = map.height();
+    if (cx >= -2 && cy >= -2 && cx <= w + 1 && cy <= h + 1) return true;
+    using S = ScalarTraits<T>;
+    const double ts = map.tileSize();
+    const double ax = S::toFloat(s.x), ay = S::toFloat(s.y);
+    const double dx = double{S::toFloat(e.x)} - ax, dy = double{S::toFloat(e.y)} - ay;
+    // Liang–Barsky against the map grown by a tile: rounding here is far below a tile.
+    double t0 = 0.0, t1 = 1.0;
+    const double lo[2] = {-ts, -ts}, hi[2] = {(w + 1) * ts, (h + 1) * ts};
+    const double p0[2] = {ax, ay}, d[2] = {dx, dy};
+    for (int i = 0; i < 2; ++i) {
+        if (d[i] == 0.0) {
+            if (p0[i] < lo[i] || p0[i] > hi[i]) return false;
+            continue;
+        }
+        double a = (lo[i] - p0[i]) / d[i], b = (hi[i] - p0[i]) / d[i];
+        if (b < a) std::swap(a, b);
+        t0 = std::max(t0, a);
+        t1 = std::min(t1, b);
+    }
+    if (t0 > t1) return false;
+    const double len = std::sqrt(dx * dx + dy * dy);
+    for (double back : {2.0, 3.5}) {
+        const double t = std::max(0.0, t0 - back * ts / len);
+        const std::int64_t jx = static_cast<std::int64_t>(std::floor((ax + dx * t) / ts));
+        const std::int64_t jy = static_cast<std::int64_t>(std::floor((ay + dy * t) / ts));
+        if (segmentMeetsOpenCell(s, e, jx, jy, map.tileSize())) {
+            cx = jx;
+            cy = jy;
+            return true;
+        }
+    }
+    return true; // no verified cell: walk from the start
+}
+
+// First entry of the motion s→e (not along a grid line) into a solid tile's interior.
+template <class T>
+Entry<T> firstTileEntry(const TileMap& map, Vec2<T> s, Vec2<T> e) {
+    const int ts = map.tileSize();
+    const int sx = compareOf(e.x, s.x), sy = compareOf(e.y, s.y);
+    std::int64_t cx = startCell(s.x, sx, ts), cy = startCell(s.y, sy, ts);
+    if (!skipToMap(map, s, e, cx, cy)) return {};
     {
-        // Most motions span a few cells: if none of the cells under the motion's bounding box
-        // is solid there is nothing to enter (cells are found by floor, so a box edge on a grid
-        // line adds only a cell whose interior the motion cannot reach).
-        const std::int64_t x0 = cellOf(minOf(p.x, p.x + d.x), ts), x1 = cellOf(maxOf(p.x, p.x + d.x), ts);
-        const std::int64_t y0 = cellOf(minOf(p.y, p.y + d.y), ts), y1 = cellOf(maxOf(p.y, p.y + d.y), ts);
+        // Most motions span a few cells: when none of the cells under the motion's bounding box
+        // is solid there is nothing to enter.
+        const std::int64_t ex = cellOf(e.x, ts), ey = cellOf(e.y, ts);
+        const std::int64_t x0 = cx < ex ? cx : ex, x1 = cx < ex ? ex : cx;
+        const std::int64_t y0 = cy < ey ? cy : ey, y1 = cy < ey ? ey : cy;
         if ((x1 - x0 + 1) * (y1 - y0 + 1) <= 16) {
             bool any = false;
             for (std::int64_t y = y0; y <= y1 && !any; ++y)
@@ -115,157 +228,109 @@ Entry<T> firstTileEntry(const TileMap& map, Vec2<T> p, Vec2<T> d) {
             if (!any) return {};
         }
     }
-    // Clip the motion to the map's rectangle: outside it nothing is solid, and the traversal
-    // must cost no more than the map's diagonal however far away the points are.
-    T t0 = zero, t1 = one;
-    auto clipAxis = [&](T pv, T dv, T hiBound) -> bool {
-        if (dv == zero) return !(pv < zero) && !(hiBound < pv);
-        T a = S::divide(zero - pv, dv);
-        T b = S::divide(hiBound - pv, dv);
-        if (b < a) { const T tmp = a; a = b; b = tmp; }
-        if (t0 < a) t0 = a;
-        if (b < t1) t1 = b;
-        return !(t1 < t0);
-    };
-    if (!clipAxis(p.x, d.x, tileCoord<T>(map.width(), ts))) return {};
-    if (!clipAxis(p.y, d.y, tileCoord<T>(map.height(), ts))) return {};
-    const Vec2<T> q = p + d * t0;
-    std::int64_t cx = cellOf(q.x, ts);
-    std::int64_t cy = cellOf(q.y, ts);
-    if (d.x < zero && q.x == tileCoord<T>(cx, ts)) --cx;
-    if (d.y < zero && q.y == tileCoord<T>(cy, ts)) --cy;
-    const int sx = d.x > zero ? 1 : (d.x < zero ? -1 : 0);
-    const int sy = d.y > zero ? 1 : (d.y < zero ? -1 : 0);
-    auto test = [&](std::int64_t x, std::int64_t y) -> Entry<T> {
-        if (x < 0 || y < 0 || x >= map.width() || y >= map.height()) return {};
-        if (!map.solid(static_cast<int>(x), static_cast<int>(y))) return {};
-        return enterCell(p, d, x, y, ts);
-    };
-    auto nextT = [&](T pv, T dv, std::int64_t c, int s) -> T {
-        const T bound = tileCoord<T>(s > 0 ? c + 1 : c, ts);
-        return S::divide(bound - pv, dv);
-    };
-    const std::int64_t maxSteps = std::int64_t{map.width()} + map.height() + 4;
-    for (std::int64_t step = 0; step <= maxSteps; ++step) {
-        if (Entry<T> e = test(cx, cy); e.hit) return e;
-        const bool hasX = sx != 0, hasY = sy != 0;
-        if (!hasX && !hasY) break;
-        const T tx = hasX ? nextT(p.x, d.x, cx, sx) : one;
-        const T ty = hasY ? nextT(p.y, d.y, cy, sy) : one;
-        const bool useX = hasX && (!hasY || !(ty < tx));
-        const bool useY = hasY && (!hasX || !(tx < ty));
-        const T tn = useX ? tx : ty;
-        if (t1 < tn) break;
-        if (useX && useY) {
-            // Through a grid vertex: the side cells are only touched, but test them so that a
-            // rounding of the vertex position cannot skip a tile.
-            if (Entry<T> e = test(cx + sx, cy); e.hit) return e;
-            if (Entry<T> e = test(cx, cy + sy); e.hit) return e;
-        }
-        if (useX) cx += sx;
-        if (useY) cy += sy;
+    if (solidAt(map, cx, cy)) {
+        // The motion enters a solid tile at once: s lies on its face (or vertex).
+        Entry<T> out;
+        out.hit = true;
+        out.faceX = sx != 0 && s.x == tileCoord<T>(sx > 0 ? cx : cx + 1, ts);
+        out.faceY = sy != 0 && s.y == tileCoord<T>(sy > 0 ? cy : cy + 1, ts);
+        out.stop = s;
+        out.exactStop = true;
+        return out;
     }
-    return {};
+    const Dir<T> motion = dirOf(e, s);
+    Entry<T> out;
+    const std::int64_t w = map.width(), h = map.height();
+    for (;;) {
+        const T x0 = tileCoord<T>(cx, ts), x1 = tileCoord<T>(cx + 1, ts);
+        const T y0 = tileCoord<T>(cy, ts), y1 = tileCoord<T>(cy + 1, ts);
+        if (!(e.x < x0) && !(x1 < e.x) && !(e.y < y0) && !(y1 < e.y)) return {}; // ends in this cell
+        // Outside the map and moving away from it: nothing solid lies ahead.
+        if ((cx < 0 && sx <= 0) || (cx >= w && sx >= 0) || (cy < 0 && sy <= 0) || (cy >= h && sy >= 0)) return {};
+        bool viaX = sx != 0, viaY = sy != 0;
+        if (viaX && viaY) {
+            const Vec2<T> corner{sx > 0 ? x1 : x0, sy > 0 ? y1 : y0};
+            const int k = crossSign(motion, dirOf(corner, s)) * sx * sy;
+            viaX = k >= 0;
+            viaY = k <= 0;
+            if (k == 0) {
+                out.haveVertex = true;
+                out.vertex = corner;
+            }
+        }
+        if (viaX) cx += sx;
+        if (viaY) cy += sy;
+        if (solidAt(map, cx, cy)) {
+            Entry<T> hit = faceEntry(s, e, cx, cy, viaX, viaY, sx, sy, ts);
+            hit.haveVertex = out.haveVertex;
+            hit.vertex = out.vertex;
+            return hit;
+        }
+    }
 }
 
-// A motion exactly along a grid line (d.y == 0 on y = k·T, or d.x == 0 on x = k·T) touches no
-// tile interior, but it must not slide into the crack between two solid tiles facing each other
-// across the line. First such entry, as a stop at the crack's end (a face of the moving axis).
+/// First entry of the motion s→e into the solid region's interior; no hit when it stays free
+/// (touching faces, corners and pinch points is free). Costs a cell per tile crossed, at most
+/// the map's width plus height once the motion is over the map.
 template <class T>
-Entry<T> firstCrackEntry(const TileMap& map, Vec2<T> p, Vec2<T> d) {
-    using S = ScalarTraits<T>;
-    const T zero = S::fromInt(0);
+Entry<T> firstSolidEntry(const TileMap& map, Vec2<T> s, Vec2<T> e) {
+    if (s == e) return {};
     const int ts = map.tileSize();
-    const bool alongX = d.y == zero && !(d.x == zero);
-    const bool alongY = d.x == zero && !(d.y == zero);
-    if (!alongX && !alongY) return {};
-    const T fixedCoord = alongX ? p.y : p.x;
-    const std::int64_t line = cellOf(fixedCoord, ts);
-    if (!(fixedCoord == tileCoord<T>(line, ts))) return {};
-    const T pv = alongX ? p.x : p.y;
-    const T dv = alongX ? d.x : d.y;
-    const int step = zero < dv ? 1 : -1;
-    std::int64_t c = cellOf(pv, ts);
-    if (step < 0 && pv == tileCoord<T>(c, ts)) --c;
-    const std::int64_t limit = alongX ? map.width() : map.height();
-    if (c < -1) c = -1;
-    if (c > limit) c = limit;
-    for (std::int64_t k = 0; k <= limit + 2; ++k, c += step) {
-        if (c < 0 && step < 0) break;
-        if (c >= limit && step > 0) break;
-        const bool both = alongX ? (solidAt(map, c, line - 1) && solidAt(map, c, line))
-                                 : (solidAt(map, line - 1, c) && solidAt(map, line, c));
-        const T entryCoord = tileCoord<T>(step > 0 ? c : c + 1, ts);
-        T t = S::divide(entryCoord - pv, dv);
-        if (t < zero) t = zero;
-        if (!(t < S::fromInt(1))) break;
-        if (both) {
-            Entry<T> e;
-            e.hit = true;
-            e.t = t;
-            e.faceX = alongX;
-            e.faceY = alongY;
-            return e;
-        }
-    }
-    return {};
+    if (s.y == e.y && s.y == tileCoord<T>(cellOf(s.y, ts), ts)) return firstCrackEntry(map, s, e, true);
+    if (s.x == e.x && s.x == tileCoord<T>(cellOf(s.x, ts), ts)) return firstCrackEntry(map, s, e, false);
+    return firstTileEntry(map, s, e);
 }
 
-// First entry of the motion p + t·d (t in [0, 1]) into any solid tile's interior.
+/// True when the segment a→b passes through the interior of the solid region.
 template <class T>
-Entry<T> firstSolidEntry(const TileMap& map, Vec2<T> p, Vec2<T> d) {
-    const Entry<T> crack = firstCrackEntry(map, p, d);
-    if (crack.hit && crack.t == ScalarTraits<T>::fromInt(0)) return crack;
-    Entry<T> tile = firstTileEntry(map, p, d);
-    if (crack.hit && (!tile.hit || crack.t < tile.t)) return crack;
-    return tile;
+bool segmentEntersSolid(const TileMap& map, Vec2<T> a, Vec2<T> b) {
+    return firstSolidEntry(map, a, b).hit;
 }
 
 template <class T>
 struct ClippedMotion {
-    Vec2<T> legEnd[4]{}; // where each straight leg of the motion ends, px
+    static constexpr int kMaxLegs = 4; // three slides, and one split at a grid vertex
+    Vec2<T> legEnd[kMaxLegs]{};        // where each straight leg of the motion ends, px
     int legs = 0;
     bool blockedX = false; // the motion was stopped by a face of constant x
     bool blockedY = false;
 };
 
 // Moves from `from` toward `to`, stopping at solid faces and sliding along them (the component
-// of the motion into a face is dropped, the rest kept). At most three legs.
+// of the motion into a face is dropped, the rest kept). Every leg is free: a stop rounded onto its
+// face is traced again, and when rounding would make the leg clip a corner the end stops at the
+// last grid vertex it passed exactly through, or where it was.
 template <class T>
 ClippedMotion<T> clipMotion(const TileMap& map, Vec2<T> from, Vec2<T> to) {
     ClippedMotion<T> out;
     Vec2<T> p = from;
     Vec2<T> target = to;
-    const T zero = ScalarTraits<T>::fromInt(0);
-    for (int leg = 0; leg < 3; ++leg) {
-        const Vec2<T> d = target - p;
-        if (d.x == zero && d.y == zero) break;
-        const Entry<T> e = firstSolidEntry(map, p, d);
-        if (!e.hit) {
-            if (insideSolid(map, target)) break; // rounding guard: never end inside a tile
+    // Each pass adds a leg, or stops the end on a face (dropping a component of the target);
+    // a start already inside the solid (a tile set under it) has neither, and the end stays.
+    for (int pass = 0; pass < ClippedMotion<T>::kMaxLegs + 2 && out.legs < ClippedMotion<T>::kMaxLegs; ++pass) {
+        if (p == target) break;
+        const Entry<T> en = firstSolidEntry(map, p, target);
+        if (!en.hit) {
             out.legEnd[out.legs++] = target;
-            p = target;
             break;
         }
-        Vec2<T> hit = p + d * e.t;
-        const int ts = map.tileSize();
-        // Put the stop exactly on the face so the end rests flush and outside the interior.
-        if (e.faceX) {
-            const std::int64_t c = cellOf(hit.x + (d.x > zero ? ScalarTraits<T>::fromFloat(0.5f) : -ScalarTraits<T>::fromFloat(0.5f)), ts);
-            hit.x = tileCoord<T>(d.x > zero ? c : c + 1, ts);
-            out.blockedX = true;
+        Vec2<T> stop = en.stop;
+        if (!en.exactStop && firstSolidEntry(map, p, stop).hit) {
+            if (en.haveVertex && !(en.vertex == p)) {
+                out.legEnd[out.legs++] = en.vertex; // go on from the vertex toward the same target
+                p = en.vertex;
+                continue;
+            }
+            out.blockedX = out.blockedY = true; // no free stop on the face: stay
+            break;
         }
-        if (e.faceY) {
-            const std::int64_t c = cellOf(hit.y + (d.y > zero ? ScalarTraits<T>::fromFloat(0.5f) : -ScalarTraits<T>::fromFloat(0.5f)), ts);
-            hit.y = tileCoord<T>(d.y > zero ? c : c + 1, ts);
-            out.blockedY = true;
-        }
-        // The snapped stop must still lie on the way (a face is never behind the start).
-        if (insideSolid(map, hit)) break;
-        if (!(hit == p)) out.legEnd[out.legs++] = hit;
-        p = hit;
-        if (e.faceX) target.x = hit.x;
-        if (e.faceY) target.y = hit.y;
+        if (!en.faceX && !en.faceY) break;
+        out.blockedX = out.blockedX || en.faceX;
+        out.blockedY = out.blockedY || en.faceY;
+        if (!(stop == p)) out.legEnd[out.legs++] = stop;
+        p = stop;
+        if (en.faceX) target.x = stop.x;
+        if (en.faceY) target.y = stop.y;
     }
     return out;
 }

@@ -7,101 +7,12 @@
 #include <string>
 
 #include "collide.hpp"
+#include "wrap.hpp"
 #include "umirope/rope.hpp"
 
 namespace umirope {
 
-namespace detail {
 
-template <class T>
-using Wide = typename ScalarTraits<T>::Wide;
-
-// cross(p − o, q − o) computed in the wide type: the orientation of o, p, q.
-template <class T>
-Wide<T> orient(Vec2<T> o, Vec2<T> p, Vec2<T> q) {
-    using S = ScalarTraits<T>;
-    const Wide<T> ax = S::toWide(p.x) - S::toWide(o.x);
-    const Wide<T> ay = S::toWide(p.y) - S::toWide(o.y);
-    const Wide<T> bx = S::toWide(q.x) - S::toWide(o.x);
-    const Wide<T> by = S::toWide(q.y) - S::toWide(o.y);
-    return ax * by - ay * bx;
-}
-
-// dot(p − o, q − o) in the wide type.
-template <class T>
-Wide<T> dotFrom(Vec2<T> o, Vec2<T> p, Vec2<T> q) {
-    using S = ScalarTraits<T>;
-    const Wide<T> ax = S::toWide(p.x) - S::toWide(o.x);
-    const Wide<T> ay = S::toWide(p.y) - S::toWide(o.y);
-    const Wide<T> bx = S::toWide(q.x) - S::toWide(o.x);
-    const Wide<T> by = S::toWide(q.y) - S::toWide(o.y);
-    return ax * bx + ay * by;
-}
-
-template <class W>
-int signOf(W v) {
-    return (W{} < v) ? 1 : ((v < W{}) ? -1 : 0);
-}
-
-// True when direction w lies strictly inside the open cone from u to v (angle below 180°).
-template <class W>
-bool strictlyInCone(W ux, W uy, W vx, W vy, W wx, W wy) {
-    const W uv = ux * vy - uy * vx;
-    const W uw = ux * wy - uy * wx;
-    const W wv = wx * vy - wy * vx;
-    const int s = signOf(uv);
-    return s != 0 && signOf(uw) == s && signOf(wv) == s;
-}
-
-// Do two open cones (each under 180°) intersect? Cone 1 from u1 to v1, cone 2 from u2 to v2.
-template <class W>
-bool quarterConesMeet(W u1x, W u1y, W v1x, W v1y, W u2x, W u2y, W v2x, W v2y) {
-    // Either a boundary ray or the bisector of one lies strictly inside the other.
-    if (strictlyInCone(u1x, u1y, v1x, v1y, u2x, u2y)) return true;
-    if (strictlyInCone(u1x, u1y, v1x, v1y, v2x, v2y)) return true;
-    if (strictlyInCone(u2x, u2y, v2x, v2y, u1x, u1y)) return true;
-    if (strictlyInCone(u2x, u2y, v2x, v2y, v1x, v1y)) return true;
-    if (strictlyInCone(u1x, u1y, v1x, v1y, u2x + v2x, u2y + v2y)) return true;
-    if (strictlyInCone(u2x, u2y, v2x, v2y, u1x + v1x, u1y + v1y)) return true;
-    return false;
-}
-
-// Does the segment through corner C, with direction d (from the pivot toward the end) and
-// moving toward side s, enter a solid tile at C? Near C the moved segment is the line shifted
-// toward its normal n, on both sides of C. When C is the end itself (the end passes over the
-// corner), only the part behind the end exists, and it moves with the end's motion m: the
-// swept wedge lies between m and −d.
-template <class W>
-bool blocksAt(std::uint8_t mask, W dx, W dy, int s, bool endOnCorner, W mx, W my) {
-    // Normal toward which the segment moves: cross(d, n) has sign s.
-    const W nx = s > 0 ? -dy : dy;
-    const W ny = s > 0 ? dx : -dx;
-    static constexpr int kQuadX[4] = {-1, 1, -1, 1}; // bit order of TileMap::cornerMask
-    static constexpr int kQuadY[4] = {-1, -1, 1, 1};
-    for (int q = 0; q < 4; ++q) {
-        if (!(mask & (1u << q))) continue;
-        const W qx = W(kQuadX[q]);
-        const W qy = W(kQuadY[q]);
-        // The solid quadrant: the open cone between (qx, 0) and (0, qy).
-        if (endOnCorner) {
-            if (quarterConesMeet(mx, my, -dx, -dy, qx, W(0), W(0), qy)) return true;
-            continue;
-        }
-        if (quarterConesMeet(dx, dy, nx, ny, qx, W(0), W(0), qy)) return true;
-        if (quarterConesMeet(-dx, -dy, nx, ny, qx, W(0), W(0), qy)) return true;
-    }
-    return false;
-}
-
-template <class T>
-Wide<T> manhattanW(Vec2<T> a, Vec2<T> b) {
-    using S = ScalarTraits<T>;
-    const Wide<T> dx = S::toWide(b.x) - S::toWide(a.x);
-    const Wide<T> dy = S::toWide(b.y) - S::toWide(a.y);
-    return (dx < Wide<T>{} ? -dx : dx) + (dy < Wide<T>{} ? -dy : dy);
-}
-
-} // namespace detail
 
 template <class T, class B>
 Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const TileMap* map) {
@@ -171,14 +82,13 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
         if (detail::insideSolid(*map, def.endA)) return Error{"rope end A starts inside a solid tile"};
         if (detail::insideSolid(*map, def.endB)) return Error{"rope end B starts inside a solid tile"};
         for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-            const auto e = detail::firstSolidEntry(*map, pts[i], pts[i + 1] - pts[i]);
-            if (e.hit)
+            if (detail::segmentEntersSolid(*map, pts[i], pts[i + 1]))
                 return Error{"the starting rope passes through a solid tile (segment " + std::to_string(i) +
                              "); start it straight in open space or give its bends"};
         }
     }
     for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
-        int side = detail::signOf(detail::orient(pts[i - 1], pts[i], pts[i + 1]));
+        const int side = detail::orientSign(pts[i - 1], pts[i], pts[i + 1]);
         if (map) {
             const int ts = map->tileSize();
             const std::int64_t vx = detail::cellOf(pts[i].x, ts);
@@ -257,10 +167,25 @@ void BasicRope<T, B>::popBend(RopeEnd e) {
     ++stats_.unwraps;
 }
 
+// The rope's chain as its moving end sees it, for the wrap (wrap.hpp).
+template <class T, class B>
+struct BasicRope<T, B>::EndChain {
+    BasicRope& rope;
+    RopeEnd e;
+    std::size_t count() const { return rope.bends_.size(); }
+    Vec2<T> pivot() const { return rope.neighbour(e); }
+    Vec2<T> beforePivot() const {
+        const std::size_t n = rope.bends_.size();
+        if (n >= 2) return e == RopeEnd::B ? rope.bends_[n - 2].point : rope.bends_[1].point;
+        return e == RopeEnd::B ? rope.a_.position : rope.b_.position;
+    }
+    int pivotSide() const { return e == RopeEnd::B ? rope.bends_.back().side : -rope.bends_.front().side; }
+    bool push(Vec2<T> corner, int side) { return rope.pushBend(e, corner, side); }
+    void pop() { rope.popBend(e); }
+};
+
 template <class T, class B>
 Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, bool* blocked) {
-    using S = ScalarTraits<T>;
-    using W = detail::Wide<T>;
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> start = end.position;
     if (!map) {
@@ -269,210 +194,35 @@ Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, 
         return target - start;
     }
     const detail::ClippedMotion<T> motion = detail::clipMotion(*map, start, target);
-    if (blocked) {
-        blocked[0] = motion.blockedX;
-        blocked[1] = motion.blockedY;
-    }
-    if (motion.blockedX || motion.blockedY) ++stats_.endBlocks;
-    const int ts = map->tileSize();
-    const T zero = S::fromInt(0);
-
-    bool held = false; // a wrap found the bend store full: the end stays where it was (bend_ring.hpp)
-    for (int leg = 0; leg < motion.legs && !held; ++leg) {
-        Vec2<T> sc = end.position;             // where the end is now
-        const Vec2<T> e1 = motion.legEnd[leg]; // where this leg takes it
-        // The exact direction of the segment from the pivot at the last event: after a wrap
-        // it runs through the new bend, after an unwrap along the straightened line. Taken
-        // from grid points, not from the end's rounded position, so that a corner lying exactly
-        // on the rope (collinear corners) is found by an exact test.
-        bool haveStartDir = false;
-        Vec2<T> startDir{};
-        // Each event (a wrap or an unwrap) either moves the sweep on or changes the pivot;
-        // the guard only bounds a pathological float loop.
-        // An end that starts the motion sitting exactly on its bend (a solve can pull it there)
-        // has no turn to judge: take the bend away, so that the sweep from the bend before
-        // decides afresh, with the motion's direction, whether the rope wraps that corner.
-        while (bends_.size() > 0 && neighbour(e) == sc) {
-            const std::size_t n = bends_.size();
-            const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point)
-                                     : (e == RopeEnd::B ? a_.position : b_.position);
-            startDir = sc - q;
-            haveStartDir = !(q == sc);
-            popBend(e);
+    bool blockedX = motion.blockedX, blockedY = motion.blockedY;
+    if (blockedX || blockedY) ++stats_.endBlocks;
+    // A store that can fill up is copied before each leg, so that a leg whose wrap finds it full
+    // is undone whole and the end held where the leg began (bend_ring.hpp).
+    const bool canFill = bends_.max_size() - bends_.size() <= kUndoableStore;
+    EndChain chain{*this, e};
+    for (int leg = 0; leg < motion.legs; ++leg) {
+        if (!canFill) {
+            detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg]);
+            end.position = motion.legEnd[leg];
+            continue;
         }
-        for (int guard = 0; guard < 4096; ++guard) {
-            const std::size_t n = bends_.size();
-            const Vec2<T> p = neighbour(e);
-            const Vec2<T> from = haveStartDir ? p + startDir : sc; // a point on the segment's line
-            const int s = detail::signOf(detail::orient(p, from, e1));
-
-            // Unwrap candidate: the pivot bend straightens when the end crosses the line Q→L.
-            bool haveUnwrap = false;
-            T uUnwrap = zero;
-            Vec2<T> dirUnwrap{};
-            if (n >= 1) {
-                const Vec2<T> l = p;
-                const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point)
-                                         : (e == RopeEnd::B ? a_.position : b_.position);
-                const int sideHere = e == RopeEnd::B ? bends_[n - 1].side : -bends_[0].side;
-                const Vec2<T> beyond = l + (l - q); // a point on the straightened line past L
-                const W f0 = W(sideHere) * detail::orient(q, l, sc);
-                const W f1 = W(sideHere) * detail::orient(q, l, e1);
-                // The turn flips when the end crosses the line Q→L on the ray past L: the rope
-                // straightens. (A crossing behind L means the end swept round the far side;
-                // a corner is met first.) An end moving exactly along the line back through L
-                // folds the rope onto the line it came by: the bend is gone as well.
-                // Reaching the line counts (a rope exactly straight has no bend); a corner met
-                // exactly at the end of a motion is left for the next one (below), so a path
-                // and its reverse pass through the same states.
-                bool crosses = f1 < W{} || (f1 == W{} && W{} < f0);
-                if (crosses) {
-                    uUnwrap = W{} < f0 ? S::ratio(f0, f0 - f1) : zero;
-                    const Vec2<T> at = sc + (e1 - sc) * uUnwrap;
-                    crosses = !(detail::dotFrom(l, beyond, at) < W{});
-                }
-                const bool foldsBack = f1 == W{} && f0 == W{} && detail::dotFrom(l, beyond, e1) < W{};
-                if ((crosses || foldsBack) && sideHere != 0) {
-                    haveUnwrap = true;
-                    if (!crosses) {
-                        // Along the line: the bend goes when the end passes through it.
-                        const W along = detail::dotFrom(sc, l, e1);
-                        const W whole = detail::dotFrom(sc, e1, e1);
-                        uUnwrap = (W{} < along && W{} < whole) ? S::ratio(along, whole) : zero;
-                    }
-                    dirUnwrap = l - q;
-                }
-            }
-
-            // Wrap candidates: convex corners inside the triangle (p, sc, e1).
-            bool haveWrap = false;
-            Vec2<T> best{};
-            if (s != 0) {
-                const float px = S::toFloat(p.x), py = S::toFloat(p.y);
-                const float ax = S::toFloat(sc.x), ay = S::toFloat(sc.y);
-                const float bx = S::toFloat(e1.x), by = S::toFloat(e1.y);
-                const float tsf = static_cast<float>(ts);
-                const W sideP = detail::orient(sc, e1, p);
-                // The exact tests of one convex corner (vx, vy) of the map.
-                auto consider = [&](int vx, int vy) {
-                        const Vec2<T> c{detail::tileCoord<T>(vx, ts), detail::tileCoord<T>(vy, ts)};
-                        if (c == p) return;
-                        const std::uint8_t mask = map->cornerMask(vx, vy);
-                        // Inside the wedge swept from direction sc − p to e1 − p.
-                        if (W(s) * detail::orient(p, from, c) < W{}) return;
-                        if (!(W{} < W(s) * detail::orient(p, c, e1))) return;
-                        // In front of the pivot and not beyond the end's path.
-                        if (!(W{} < detail::dotFrom(p, sc, c) || W{} < detail::dotFrom(p, e1, c))) return;
-                        // No farther from the pivot than the end ever is (decides nearly radial
-                        // motions, where the side test below is all rounding).
-                        const W reach = std::max(detail::dotFrom(p, sc, sc), detail::dotFrom(p, e1, e1));
-                        if (reach < detail::dotFrom(p, c, c)) return;
-                        const W sideC = detail::orient(sc, e1, c);
-                        const bool onPath = sideC == W{};
-                        if (!onPath && detail::signOf(sideC) != detail::signOf(sideP)) return;
-                        const W dx = S::toWide(c.x) - S::toWide(p.x);
-                        const W dy = S::toWide(c.y) - S::toWide(p.y);
-                        const W mx = S::toWide(e1.x) - S::toWide(sc.x);
-                        const W my = S::toWide(e1.y) - S::toWide(sc.y);
-                        if (!detail::blocksAt(mask, dx, dy, s, onPath, mx, my)) return;
-                        if (haveWrap) {
-                            const W order = W(s) * detail::orient(p, best, c);
-                            if (order > W{}) return; // c comes later in the sweep
-                            if (order == W{} && !(detail::dotFrom(p, best, best) < detail::dotFrom(p, c, c)))
-                                return; // same ray: keep the farther corner
-                        }
-                        haveWrap = true;
-                        best = c;
-                };
-                // Conservative in float, exact afterwards: the vertex lines that can hold a point
-                // of the closed triangle, padded for rounding only. The triangle is scanned
-                // along its shorter side, each line through the map's corner bits.
-                const float pad = 0.01f + 1.0e-6f * std::max({std::fabs(px), std::fabs(py), std::fabs(ax), std::fabs(ay),
-                                                              std::fabs(bx), std::fabs(by)});
-                const float minx = std::min({px, ax, bx}), maxx = std::max({px, ax, bx});
-                const float miny = std::min({py, ay, by}), maxy = std::max({py, ay, by});
-                const bool byColumn = (maxx - minx) <= (maxy - miny);
-                // In the scan frame: u along the scanned lines' index, v along the lines.
-                const float pu = byColumn ? px : py, pv = byColumn ? py : px;
-                const float au = byColumn ? ax : ay, av = byColumn ? ay : ax;
-                const float bu = byColumn ? bx : by, bv = byColumn ? by : bx;
-                const std::int64_t uMax = byColumn ? map->width() : map->height();
-                const std::int64_t vMax = byColumn ? map->height() : map->width();
-                const float invTs = 1.0f / tsf;
-                using F = ScalarTraits<float>;
-                auto ceilToInt = [](float v) { return -F::floorToInt(-v); };
-                std::int64_t u0 = ceilToInt(((byColumn ? minx : miny) - pad) * invTs);
-                std::int64_t u1 = F::floorToInt(((byColumn ? maxx : maxy) + pad) * invTs);
-                if (u0 < 0) u0 = 0;
-                if (u1 > uMax) u1 = uMax;
-                struct Edge {
-                    float u0, v0, u1, v1, slope;
-                    bool steep;
-                };
-                auto makeEdge = [&](float ua, float va, float ub, float vb) {
-                    const bool steep = std::fabs(ub - ua) <= pad;
-                    return Edge{std::min(ua, ub), ua <= ub ? va : vb, std::max(ua, ub), ua <= ub ? vb : va,
-                                steep ? 0.0f : (vb - va) / (ub - ua), steep};
-                };
-                const Edge edges[3] = {makeEdge(pu, pv, au, av), makeEdge(au, av, bu, bv), makeEdge(bu, bv, pu, pv)};
-                for (std::int64_t lu = u0; lu <= u1; ++lu) {
-                    const float at = static_cast<float>(lu) * tsf;
-                    float lo = 1e30f, hi = -1e30f;
-                    for (const Edge& ed : edges) {
-                        if (at < ed.u0 - pad || at > ed.u1 + pad) continue;
-                        if (ed.steep) {
-                            lo = std::min({lo, ed.v0, ed.v1});
-                            hi = std::max({hi, ed.v0, ed.v1});
-                            continue;
-                        }
-                        const float v = ed.v0 + (std::clamp(at, ed.u0, ed.u1) - ed.u0) * ed.slope;
-                        lo = std::min(lo, v);
-                        hi = std::max(hi, v);
-                    }
-                    if (lo > hi) continue;
-                    std::int64_t v0 = ceilToInt((lo - pad) * invTs);
-                    std::int64_t v1 = F::floorToInt((hi + pad) * invTs);
-                    if (v0 < 0) v0 = 0;
-                    if (v1 > vMax) v1 = vMax;
-                    if (v1 < v0) continue;
-                    if (byColumn)
-                        map->forEachConvexCornerInColumn(static_cast<int>(lu), static_cast<int>(v0), static_cast<int>(v1), consider);
-                    else
-                        map->forEachConvexCornerInRow(static_cast<int>(lu), static_cast<int>(v0), static_cast<int>(v1), consider);
-                }
-            }
-            if (haveWrap && haveUnwrap) {
-                // The unwrap comes first unless the corner is strictly earlier in the sweep.
-                if (!(W(s) * detail::orient(Vec2<T>{}, best - p, dirUnwrap) > W{})) haveWrap = false;
-                else haveUnwrap = false;
-            }
-            if (haveUnwrap) {
-                sc = sc + (e1 - sc) * uUnwrap;
-                popBend(e);
-                startDir = dirUnwrap;
-                haveStartDir = true;
-                continue;
-            }
-            if (haveWrap) {
-                W a = W(s) * detail::orient(p, sc, best);
-                const W b = W(s) * detail::orient(p, best, e1);
-                if (a < W{}) a = W{};
-                const T u = !(W{} < a + b) ? zero : S::ratio(a, a + b);
-                if (!pushBend(e, best, s)) {
-                    held = true;
-                    break;
-                }
-                sc = sc + (e1 - sc) * u;
-                startDir = best - p;
-                haveStartDir = true;
-                continue;
-            }
+        const B savedBends = bends_;
+        const T savedInner = inner_;
+        const RopeStats savedStats = stats_;
+        if (!detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg])) {
+            bends_ = savedBends;
+            inner_ = savedInner;
+            stats_ = savedStats;
+            ++stats_.bendOverflows;
+            blockedX = blockedY = true;
             break;
         }
-        end.position = held ? sc : e1;
+        end.position = motion.legEnd[leg];
     }
-    if (motion.legs == 0) end.position = start;
-    if (held && blocked) blocked[0] = blocked[1] = true;
+    if (blocked) {
+        blocked[0] = blockedX;
+        blocked[1] = blockedY;
+    }
     return end.position - start;
 }
 

@@ -1,0 +1,219 @@
+#pragma once
+// The wrap: how the rope's bends change while one end moves along a straight, free leg.
+//
+// The rule, in one place. The end moves from s to e; its segment turns about the pivot P (the
+// bend next to it, or the other end) and sweeps the triangle P, s, e. The sweep is tracked by
+// the segment's current direction, always the difference of two stored points (s − P at first,
+// then C − P after a wrap at C, then L − Q after the bend L is dropped in favour of Q), never by
+// a rounded position of the end. Events come in the order the turning segment meets them:
+//  - unwrap: the segment reaches the straight continuation L − Q of its pivot bend L: L is
+//    dropped and the sweep goes on about Q;
+//  - wrap: the segment reaches a convex corner C no farther than the end, and would enter the
+//    solid there: C becomes the pivot;
+//  - a leg along the line through its pivot (no turn) that reaches or passes the pivot bend drops
+//    it, like a rope pulled straight through its corner.
+// Every test is an exact sign (predicates.hpp) on stored coordinates, so a corner an ulp off a
+// line is on the side it is, and an end through its bend takes the rule above, not a special case.
+// docs/wrapping.md explains why this keeps the rope out of the walls.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "collide.hpp"
+#include "predicates.hpp"
+#include "umirope/tilemap.hpp"
+#include "umirope/vec2.hpp"
+
+namespace umirope::detail {
+
+/// A leg of the end's motion and the state of its sweep.
+template <class T>
+struct Sweep {
+    Vec2<T> start{}; ///< where the end starts the leg, px
+    Vec2<T> end{};   ///< where it ends the leg, px
+    Dir<T> ray{};    ///< the direction of the end's segment now, from the pivot toward the end
+    int side = 0;    ///< +1 or −1: the way the segment turns (sign of cross(ray, end − pivot))
+};
+
+/// A corner the sweep meets first.
+template <class T>
+struct WrapCorner {
+    bool found = false;
+    Vec2<T> point{};
+    bool onPath = false; ///< the end itself passes over the corner
+};
+
+// Does the segment entering corner c (direction d from the pivot) while turning toward `side`
+// move into one of the corner's solid quadrants? Near c the segment moves along its normal on
+// both sides of c: it sweeps the open half-plane on that side. When the end itself passes over c,
+// only the part behind the end exists; it sweeps the open cone between back (toward the pivot)
+// and the end's motion m.
+template <class T>
+bool blocksAt(std::uint8_t mask, Dir<T> d, int side, bool onPath, Dir<T> back, Dir<T> m) {
+    static constexpr int kQuadX[4] = {-1, 1, -1, 1}; // bit order of TileMap::cornerMask
+    static constexpr int kQuadY[4] = {-1, -1, 1, 1};
+    // The normal toward `side` is (−dy, dx)·side: its components' signs come from d's.
+    const int dxs = compareOf(d.to.x, d.from.x), dys = compareOf(d.to.y, d.from.y);
+    const int nx = -dys * side, ny = dxs * side;
+    for (int q = 0; q < 4; ++q) {
+        if (!(mask & (1u << q))) continue;
+        if (!onPath) {
+            // An open quadrant meets the open half-plane unless both its edges point away.
+            if (kQuadX[q] * nx > 0 || kQuadY[q] * ny > 0) return true;
+            continue;
+        }
+        if (openConesMeet(back, m, axisDir<T>(kQuadX[q], 0), axisDir<T>(0, kQuadY[q]))) return true;
+    }
+    return false;
+}
+
+// Is corner c inside the part of the sweep still to come, about pivot p? From the current ray
+// (included, in front of p) to the end's last direction (excluded), and on p's side of the
+// end's path or on the path itself.
+template <class T>
+bool ahead(Vec2<T> p, const Sweep<T>& sw, Vec2<T> c, int pathSideOfPivot, bool& onPath) {
+    const Dir<T> pc = dirOf(c, p);
+    const int fromRay = crossSign(sw.ray, pc);
+    if (fromRay != sw.side && !(fromRay == 0 && dotSign(sw.ray, pc) > 0)) return false;
+    const Dir<T> pe = dirOf(sw.end, p);
+    // Met exactly as the segment reaches its last direction: the corner lies on the final
+    // segment, flush; the next leg wraps it if it turns into the solid.
+    if (crossSign(pc, pe) != sw.side) return false;
+    const int path = orientSign(sw.start, sw.end, c);
+    if (path != 0 && path != pathSideOfPivot) return false;
+    onPath = path == 0;
+    return true;
+}
+
+// Calls f(vx, vy) for each convex corner that may lie in the closed triangle (p, a, b): the vertex
+// lines the triangle covers, found in double with a margin far above its rounding (exact tests
+// follow), scanned along the triangle's shorter side through the map's corner bits.
+template <class T, class F>
+void forEachCornerNear(const TileMap& map, Vec2<T> p, Vec2<T> a, Vec2<T> b, F&& f) {
+    using S = ScalarTraits<T>;
+    const double px = S::toFloat(p.x), py = S::toFloat(p.y);
+    const double ax = S::toFloat(a.x), ay = S::toFloat(a.y);
+    const double bx = S::toFloat(b.x), by = S::toFloat(b.y);
+    const double ts = map.tileSize();
+    const double pad = 1.0e-6 * (1.0 + std::max({std::fabs(px), std::fabs(py), std::fabs(ax), std::fabs(ay),
+                                                  std::fabs(bx), std::fabs(by)}));
+    const double minx = std::min({px, ax, bx}), maxx = std::max({px, ax, bx});
+    const double miny = std::min({py, ay, by}), maxy = std::max({py, ay, by});
+    const bool byColumn = (maxx - minx) <= (maxy - miny);
+    // In the scan frame: u indexes the scanned vertex lines, v runs along them.
+    const double u[3] = {byColumn ? px : py, byColumn ? ax : ay, byColumn ? bx : by};
+    const double v[3] = {byColumn ? py : px, byColumn ? ay : ax, byColumn ? by : bx};
+    const std::int64_t uMax = byColumn ? map.width() : map.height();
+    const std::int64_t vMax = byColumn ? map.height() : map.width();
+    const std::int64_t u0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil((std::min({u[0], u[1], u[2]}) - pad) / ts)));
+    const std::int64_t u1 = std::min<std::int64_t>(uMax, static_cast<std::int64_t>(std::floor((std::max({u[0], u[1], u[2]}) + pad) / ts)));
+    for (std::int64_t lu = u0; lu <= u1; ++lu) {
+        const double at = static_cast<double>(lu) * ts;
+        double lo = 1e300, hi = -1e300;
+        for (int i = 0; i < 3; ++i) {
+            const int j = (i + 1) % 3;
+            const double ua = std::min(u[i], u[j]), ub = std::max(u[i], u[j]);
+            if (at < ua - pad || at > ub + pad) continue;
+            if (ub - ua <= pad) {
+                lo = std::min({lo, v[i], v[j]});
+                hi = std::max({hi, v[i], v[j]});
+                continue;
+            }
+            const double t = (std::clamp(at, ua, ub) - u[i]) / (u[j] - u[i]);
+            const double vv = v[i] + (v[j] - v[i]) * t;
+            lo = std::min(lo, vv);
+            hi = std::max(hi, vv);
+        }
+        if (lo > hi) continue;
+        const std::int64_t v0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil((lo - pad) / ts)));
+        const std::int64_t v1 = std::min<std::int64_t>(vMax, static_cast<std::int64_t>(std::floor((hi + pad) / ts)));
+        if (v1 < v0) continue;
+        if (byColumn)
+            map.forEachConvexCornerInColumn(static_cast<int>(lu), static_cast<int>(v0), static_cast<int>(v1), f);
+        else
+            map.forEachConvexCornerInRow(static_cast<int>(lu), static_cast<int>(v0), static_cast<int>(v1), f);
+    }
+}
+
+// The first corner the sweep about p meets that the segment would enter the solid at. Corners
+// met at once (on one ray from p) are one event at the farthest of them: the rope bends there,
+// lying flush along the nearer ones.
+template <class T>
+WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw) {
+    const int ts = map.tileSize();
+    const int pathSideOfPivot = orientSign(sw.start, sw.end, p);
+    const Dir<T> m = dirOf(sw.end, sw.start);
+    WrapCorner<T> best;
+    forEachCornerNear(map, p, sw.start, sw.end, [&](int vx, int vy) {
+        const Vec2<T> c{tileCoord<T>(vx, ts), tileCoord<T>(vy, ts)};
+        if (c == p) return;
+        bool onPath = false;
+        if (!ahead(p, sw, c, pathSideOfPivot, onPath)) return;
+        if (!blocksAt(map.cornerMask(vx, vy), dirOf(c, p), sw.side, onPath, dirOf(p, c), m)) return;
+        if (best.found) {
+            const int order = crossSign(dirOf(best.point, p), dirOf(c, p));
+            if (order == sw.side) return; // c comes later in the sweep
+            if (order == 0 && dotSign(dirOf(c, best.point), dirOf(best.point, p)) <= 0) return; // nearer
+        }
+        best = WrapCorner<T>{true, c, onPath};
+    });
+    return best;
+}
+
+// Does the sweep about bend p reach the bend's straight continuation (p − q) before or as the
+// leg ends? Reaching the straight line unwraps, so a rope never stores a straight bend.
+template <class T>
+bool reachesStraight(const Sweep<T>& sw, Vec2<T> p, Dir<T> straight) {
+    const int fromRay = crossSign(sw.ray, straight);
+    if (fromRay != sw.side && !(fromRay == 0 && dotSign(sw.ray, straight) > 0)) return false;
+    const Dir<T> pe = dirOf(sw.end, p);
+    const int toEnd = crossSign(straight, pe);
+    return toEnd == sw.side || (toEnd == 0 && dotSign(straight, pe) > 0);
+}
+
+/// The sweep of one free leg s→e of an end's motion, over the rope's chain as seen from that end:
+///   count(), pivot(), beforePivot(), pivotSide() (the turn at the pivot walking toward the end),
+///   push(corner, side) -> bool (false when the bend store is full), pop().
+/// Returns false when a wrap found the store full; the chain is then part way through the leg.
+template <class T, class Chain>
+bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e) {
+    if (s == e) return true;
+    // An end sitting on its bend has no turn to judge: the sweep from the bend before decides.
+    while (chain.count() > 0 && chain.pivot() == s) chain.pop();
+    Sweep<T> sw{s, e, dirOf(s, chain.pivot()), 0};
+    // Each event moves the sweep on along the leg or changes the pivot, so the loop ends; the
+    // bound is a guard only.
+    for (int guard = 0; guard < 65536; ++guard) {
+        const Vec2<T> p = chain.pivot();
+        const bool bend = chain.count() > 0;
+        if (orientSign(s, e, p) == 0) {
+            // The leg runs along the line through the pivot: no turn. Reaching or passing the
+            // pivot bend drops it; the rest of the leg is swept about the point before.
+            if (!bend || dotSign(sw.ray, dirOf(e, p)) > 0) return true;
+            sw.ray = dirOf(p, chain.beforePivot());
+            chain.pop();
+            continue;
+        }
+        sw.side = crossSign(sw.ray, dirOf(e, p));
+        if (sw.side == 0) return true; // the last event happened where the leg ends
+        const WrapCorner<T> corner = firstWrapCorner(map, p, sw);
+        const Dir<T> straight = bend ? dirOf(p, chain.beforePivot()) : Dir<T>{};
+        bool unwrap = bend && chain.pivotSide() == -sw.side && reachesStraight(sw, p, straight);
+        // On one ray the unwrap goes first: the sweep about the point before meets the corner.
+        if (unwrap && corner.found && crossSign(dirOf(corner.point, p), straight) == sw.side) unwrap = false;
+        if (unwrap) {
+            sw.ray = straight;
+            chain.pop();
+            continue;
+        }
+        if (!corner.found) return true;
+        if (!chain.push(corner.point, sw.side)) return false;
+        // Wrapped where the end itself is: the rest of the leg runs straight out of the corner.
+        if (corner.onPath) return true;
+        sw.ray = dirOf(corner.point, p);
+    }
+    return true;
+}
+
+} // namespace umirope::detail
