@@ -72,6 +72,8 @@ struct Entry {
     bool exactStop = false; ///< stop lies exactly on the motion (else it is rounded onto the face)
     bool haveVertex = false; ///< the motion passed exactly through a grid vertex before the entry
     Vec2<T> vertex{};        ///< the last such vertex, px: a free point exactly on the motion
+    std::int64_t cx = 0;     ///< the solid tile entered (for a crack: the one below or right of it)
+    std::int64_t cy = 0;
 };
 
 // The motion runs along the grid line it starts on (one coordinate constant and a multiple of
@@ -105,6 +107,8 @@ Entry<T> firstCrackEntry(const TileMap& map, Vec2<T> s, Vec2<T> e, bool alongX) 
         const T at = started ? pv : entryCoord;
         out.stop = alongX ? Vec2<T>{at, fixedCoord} : Vec2<T>{fixedCoord, at};
         out.exactStop = true;
+        out.cx = alongX ? c : line;
+        out.cy = alongX ? line : c;
         return out;
     }
     return {};
@@ -120,6 +124,8 @@ Entry<T> faceEntry(Vec2<T> s, Vec2<T> e, std::int64_t cx, std::int64_t cy, bool 
     out.hit = true;
     out.faceX = viaX;
     out.faceY = viaY;
+    out.cx = cx;
+    out.cy = cy;
     const T fx = tileCoord<T>(sx > 0 ? cx : cx + 1, ts); // the entered face of constant x
     const T fy = tileCoord<T>(sy > 0 ? cy : cy + 1, ts);
     if (viaX && viaY) {
@@ -236,6 +242,8 @@ Entry<T> firstTileEntry(const TileMap& map, Vec2<T> s, Vec2<T> e) {
         out.faceY = sy != 0 && s.y == tileCoord<T>(sy > 0 ? cy : cy + 1, ts);
         out.stop = s;
         out.exactStop = true;
+        out.cx = cx;
+        out.cy = cy;
         return out;
     }
     const Dir<T> motion = dirOf(e, s);

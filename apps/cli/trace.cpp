@@ -1,11 +1,13 @@
 // umirope trace: the kinematic trace. End A is locked at the anchor, end B follows a path at a
 // set speed; the rope's length follows the motion (no solve), so only the geometry is shown.
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "cli_util.hpp"
 #include "command.hpp"
 #include "umirope/path.hpp"
+#include "umirope/raycast.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
 
@@ -19,6 +21,38 @@ struct TraceOptions {
     std::string pathFile;
     float speed = 1.0f;
 };
+
+// Drives end B to a frame's target; reached tells whether it got there (or to a float within
+// two ulps of it). A target interpolated along a free path segment is rounded off the segment;
+// where the segment passes within rounding of a corner that can make the motion clip the
+// corner, so the nearest floats around the target are tried before the end is called blocked.
+struct Drive {
+    Vec2<float> at{};
+    bool reached = false;
+};
+
+Result<Drive> driveAlongPath(Rope& rope, const TileMap& m, Vec2<float> target) {
+    const Rope before = rope;
+    auto moved = rope.driveEnd(RopeEnd::B, target, &m);
+    if (!moved) return moved.error();
+    if (moved.value() == target) return Drive{target, true};
+    for (int k = 1; k <= 2; ++k)
+        for (const float dx : {-1.0f, 0.0f, 1.0f})
+            for (const float dy : {-1.0f, 0.0f, 1.0f}) {
+                Vec2<float> t = target;
+                for (int i = 0; i < k; ++i) {
+                    if (dx != 0.0f) t.x = std::nextafter(t.x, dx * 1e30f);
+                    if (dy != 0.0f) t.y = std::nextafter(t.y, dy * 1e30f);
+                }
+                Rope attempt = before;
+                auto r = attempt.driveEnd(RopeEnd::B, t, &m);
+                if (r && r.value() == t) {
+                    rope = attempt;
+                    return Drive{t, true};
+                }
+            }
+    return Drive{moved.value(), false};
+}
 
 int runTrace(const TraceOptions& o) {
     const auto anchor = parsePair(o.anchor);
@@ -40,7 +74,21 @@ int runTrace(const TraceOptions& o) {
         if (inside(path.value()[i]))
             return fail(o.pathFile + ": point " + std::to_string(i + 1) + " (" + num(path.value()[i].x) + " " +
                         num(path.value()[i].y) + ") is inside a solid tile");
-    auto frames = resamplePath(path.value(), o.speed);
+    // The path is checked exactly, segment by segment: touching a corner or passing through a
+    // pinch point is free. The grid vertices it passes through become path points, so that the
+    // frames' interpolated (rounded) points never shift the end off such a contact.
+    std::vector<Vec2<float>> exact{path.value().front()};
+    for (std::size_t i = 1; i < path.value().size(); ++i) {
+        const Vec2<float> a = path.value()[i - 1], b = path.value()[i];
+        if (const MapHit hit = firstSolidHit(m, a, b); hit.hit)
+            return fail(o.pathFile + ": the path from point " + std::to_string(i) + " (" + num(a.x) + " " + num(a.y) +
+                        ") to point " + std::to_string(i + 1) + " (" + num(b.x) + " " + num(b.y) +
+                        ") enters solid tile (" + std::to_string(hit.tileX) + ", " + std::to_string(hit.tileY) +
+                        ") at (" + num(hit.stop.x) + " " + num(hit.stop.y) + ")");
+        for (const Vec2<float> v : gridVerticesOn(m, a, b)) exact.push_back(v);
+        exact.push_back(b);
+    }
+    auto frames = resamplePath(exact, o.speed);
     if (!frames) return fail(frames.error().message);
 
     RopeDef<float> def;
@@ -58,11 +106,16 @@ int runTrace(const TraceOptions& o) {
     std::string line;
     for (std::size_t f = 0; f < frames.value().size(); ++f) {
         for (const auto& target : frames.value()[f]) {
-            const auto moved = rope.driveEnd(RopeEnd::B, target, &m);
+            const auto moved = driveAlongPath(rope, m, target);
             if (!moved) return fail(moved.error().message);
-            if (!(moved.value() == target))
-                return fail(o.pathFile + ": end B is blocked by a solid tile near (" + num(target.x) + " " +
-                            num(target.y) + ") at frame " + std::to_string(f));
+            if (!moved.value().reached) {
+                const Vec2<float> at = moved.value().at;
+                const MapHit hit = firstSolidHit(m, at, target);
+                return fail(o.pathFile + ": end B stopped at (" + num(at.x) + " " + num(at.y) +
+                            ") short of (" + num(target.x) + " " + num(target.y) + ") at frame " +
+                            std::to_string(f) + ", against solid tile (" + std::to_string(hit.tileX) + ", " +
+                            std::to_string(hit.tileY) + ")");
+            }
         }
         const float len = rope.currentLength();
         if (len > 0.0f) (void)rope.setLength(len);

@@ -11,6 +11,7 @@
 #include "umirope/fixed.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/path.hpp"
+#include "umirope/raycast.hpp"
 #include "umirope/read_file.hpp"
 #include "umirope/spring.hpp"
 #include "umirope/stress.hpp"
