@@ -23,13 +23,14 @@ T tileCoord(std::int64_t cell, int tileSize) {
     return ScalarTraits<T>::fromInt(static_cast<int>(cell)) * ScalarTraits<T>::fromInt(tileSize);
 }
 
-/// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly (the
-/// rounded quotient is corrected against the grid line, which is exact).
+/// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly. Dividing
+/// by a power of two is exact (and Fixed's division rounds down exactly); any other float
+/// quotient is corrected against the grid lines, which are exact.
 template <class T>
 std::int64_t cellOf(T v, int tileSize) {
     std::int64_t c = ScalarTraits<T>::floorToInt(ScalarTraits<T>::divide(v, ScalarTraits<T>::fromInt(tileSize)));
     constexpr std::int64_t kFar = std::int64_t{1} << 30; // beyond every map: no grid line to compare
-    if (c <= -kFar || c >= kFar) return c;
+    if ((tileSize & (tileSize - 1)) == 0 || c <= -kFar || c >= kFar) return c;
     if (v < tileCoord<T>(c, tileSize)) --c;
     else if (!(v < tileCoord<T>(c + 1, tileSize))) ++c;
     return c;
