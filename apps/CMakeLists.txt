@@ -1,5 +1,7 @@
-foreach(dir cli demo)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# The command and the window, each behind its option (see the top-level CMakeLists.txt).
+if(UMIROPE_BUILD_TOOLS)
+  add_subdirectory(cli)
+endif()
+if(UMIROPE_BUILD_DEMO)
+  add_subdirectory(demo)
+endif()
