@@ -4,6 +4,8 @@
 #include <iostream>
 #include <memory>
 
+#include <umirope/version.hpp>
+
 #include "command.hpp"
 
 namespace umirope::cli {
@@ -26,6 +28,7 @@ int fail(const std::string& message) {
 int main(int argc, char** argv) {
     using namespace umirope::cli;
     CLI::App app{"umirope: the Umihara Kawase rope, headless (compare, trace, stress, ...)"};
+    app.set_version_flag("--version", std::string("umirope ") + umirope::kVersionString);
     app.require_subcommand(1);
     auto& registry = commandRegistry();
     std::sort(registry.begin(), registry.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
@@ -40,6 +43,8 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
         return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e); // "umirope 0.2.0" on stdout, exit 0
     } catch (const CLI::ParseError& e) {
         // One line, exit code 2: a missing file, a malformed number, an unknown option.
         // CLI11's messages are one line; keep it so if one ever is not.
