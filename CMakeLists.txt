@@ -92,6 +92,7 @@ if(UMIROPE_BUILD_TESTS)
   # Without this ctest finds no tests and `make test` passes vacuously.
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/consumers)
 endif()
 if(UMIROPE_BUILD_BENCH)
   add_subdirectory(bench)
