@@ -19,9 +19,8 @@ target_link_libraries(umirope_render
 # umirope_render_game: the game (umirope_game) drawn, for the window's scene 3, `umirope render 3`
 # and `umirope play --png/--gif`: the tileset (levels/tiles.png, compiled in), the sea, the goal
 # door, the sprites and the playable scene. Its own library so that umirope_render stays free of
-# the game layer; built whenever the game layer is (the game target is defined after this file,
-# which CMake resolves when it generates).
-if(EXISTS ${PROJECT_SOURCE_DIR}/game/CMakeLists.txt)
+# the game layer; built whenever the game layer is (UMIROPE_BUILD_GAME).
+if(TARGET umirope_game)
   set(UMIROPE_TILES_CPP ${CMAKE_CURRENT_BINARY_DIR}/tiles_png.cpp)
   add_custom_command(OUTPUT ${UMIROPE_TILES_CPP}
     COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/levels/tiles.png -DOUT=${UMIROPE_TILES_CPP}

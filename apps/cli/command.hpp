@@ -33,7 +33,7 @@ struct Registrar {
 /// Prints "umirope: <message>" to stderr and returns 2, the exit code for bad input.
 int fail(const std::string& message);
 
-/// The version `umirope --version` prints: the CMake project's version (UMIROPE_VERSION).
+/// The version `umirope --version` prints: the CMake project's version (umirope/version.hpp).
 std::string versionString();
 
 /// Edits between a and b (insert, delete, replace, swap two neighbours), for "did you mean".

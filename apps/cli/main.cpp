@@ -7,11 +7,9 @@
 #include <string_view>
 #include <vector>
 
-#include "command.hpp"
+#include <umirope/version.hpp>
 
-#ifndef UMIROPE_VERSION
-#define UMIROPE_VERSION "unknown"
-#endif
+#include "command.hpp"
 
 namespace umirope::cli {
 
@@ -28,7 +26,7 @@ int fail(const std::string& message) {
     return 2;
 }
 
-std::string versionString() { return UMIROPE_VERSION; }
+std::string versionString() { return umirope::kVersionString; }
 
 std::size_t editDistance(std::string_view a, std::string_view b) {
     // Optimal string alignment: insertions, deletions, substitutions and swaps of two
