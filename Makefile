@@ -3,7 +3,7 @@
 BUILD    ?= build
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 PACKAGES := cmake g++ make libgtest-dev libbenchmark-dev libsdl2-dev libstb-dev \
-            nlohmann-json3-dev libcli11-dev libbox2d-dev xvfb xauth clang
+            nlohmann-json3-dev libcli11-dev libbox2d-dev xvfb xauth clang libgmp-dev
 CMAKE_FLAGS ?=
 ifeq ($(CI),true)
 CMAKE_FLAGS += -DUMIROPE_WERROR=ON
@@ -14,7 +14,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 ASAN_BUILD   ?= build-asan
 
-.PHONY: demo test build deps bench clean fuzz fuzz-deps sanitize pictures ci
+.PHONY: demo test test-slow build deps bench clean fuzz fuzz-deps sanitize pictures ci
 
 deps:
 	@missing=""; for p in $(PACKAGES); do \
@@ -42,8 +42,13 @@ demo: build
 pictures: build
 	tools/pictures docs $(BUILD)/bin
 
+# The default suite leaves out the tests labelled `slow` (the long stress and property sweeps);
+# `make test-slow` runs those alone.
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE slow
+
+test-slow: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L slow
 
 bench: build
 	$(BUILD)/bin/umirope-bench

@@ -14,7 +14,17 @@ endforeach()
 target_compile_definitions(umirope-tests PRIVATE
   UMIROPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   UMIROPE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-gtest_discover_tests(umirope-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The exact reference checker (exact_check.cpp) computes with GMP rationals: the test binary
+# alone links GMP, never the library.
+find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(GMPXX_LIBRARY gmpxx REQUIRED)
+target_include_directories(umirope-tests SYSTEM PRIVATE ${GMPXX_INCLUDE_DIR})
+target_link_libraries(umirope-tests PRIVATE ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+# Suites whose name ends in "Slow" (the long stress and property sweeps) carry the ctest label
+# `slow`: `make test` leaves them out (ctest -LE slow), `make test-slow` runs them alone.
+gtest_discover_tests(umirope-tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*" PROPERTIES TIMEOUT 600)
+gtest_discover_tests(umirope-tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*" PROPERTIES TIMEOUT 1800 LABELS slow)
 # Fixed point must give the same bits with g++ and clang++ at -O0 and -O2 (issue 6).
 add_test(NAME FixedHash.SameAcrossCompilersAndOptimisation
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/fixed-hash

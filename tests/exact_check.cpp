@@ -1,0 +1,309 @@
+// The exact reference checker (exact_check.hpp): GMP rationals, no tolerance, no product code.
+#include "exact_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace umirope::exact {
+
+namespace {
+
+using detail::cat;
+
+template <class N>
+std::string num(N v) {
+    return std::to_string(v);
+}
+
+// Where a point lies relative to the solid region.
+enum class Place {
+    Free,         // open space, or on the region's boundary (a face, a convex or concave corner)
+    TileInterior, // inside the open square of a solid tile
+    Crack,        // on the open edge shared by two solid tiles
+    FullVertex,   // on a grid vertex with four solid tiles around it
+};
+
+const char* placeName(Place p) {
+    switch (p) {
+    case Place::Free: return "free";
+    case Place::TileInterior: return "the interior of solid tile";
+    case Place::Crack: return "the crack between solid tiles";
+    case Place::FullVertex: return "the vertex inside four solid tiles at";
+    }
+    return "?";
+}
+
+// floor(q) clamped to [lo, hi] (values beyond are all outside the map alike).
+long floorClamped(const mpq_class& q, long lo, long hi) {
+    mpz_class f;
+    mpz_fdiv_q(f.get_mpz_t(), q.get_num_mpz_t(), q.get_den_mpz_t());
+    if (f < lo) return lo;
+    if (f > hi) return hi;
+    return f.get_si();
+}
+
+bool isInteger(const mpq_class& q) { return q.get_den() == 1; }
+
+int sgn(const mpq_class& q) { return ::sgn(q); }
+
+// A place and the tile or vertex it names (for messages).
+struct Located {
+    Place place = Place::Free;
+    long cx = 0, cy = 0;          // tile (interior), vertex (full vertex), or the crack's tile pair
+    bool crackVertical = false;   // the crack runs along x = const (tiles (cx-1, cy) and (cx, cy))
+};
+
+class Grid {
+public:
+    explicit Grid(const TileMap& map)
+        : map_(map), ts_(map.tileSize()), loX_(-2), hiX_(static_cast<long>(map.width()) + 2), loY_(-2),
+          hiY_(static_cast<long>(map.height()) + 2) {}
+
+    bool solid(long cx, long cy) const {
+        if (cx < 0 || cy < 0 || cx >= map_.width() || cy >= map_.height()) return false;
+        return map_.solid(static_cast<int>(cx), static_cast<int>(cy));
+    }
+
+    Located locate(const mpq_class& x, const mpq_class& y) const {
+        const mpq_class u = x / ts_, v = y / ts_;
+        const bool iu = isInteger(u), iv = isInteger(v);
+        const long fu = floorClamped(u, loX_, hiX_), fv = floorClamped(v, loY_, hiY_);
+        Located l;
+        l.cx = fu;
+        l.cy = fv;
+        if (!iu && !iv) {
+            if (solid(fu, fv)) l.place = Place::TileInterior;
+        } else if (iu && !iv) {
+            if (solid(fu - 1, fv) && solid(fu, fv)) {
+                l.place = Place::Crack;
+                l.crackVertical = true;
+            }
+        } else if (!iu && iv) {
+            if (solid(fu, fv - 1) && solid(fu, fv)) l.place = Place::Crack;
+        } else {
+            if (solid(fu - 1, fv - 1) && solid(fu, fv - 1) && solid(fu - 1, fv) && solid(fu, fv))
+                l.place = Place::FullVertex;
+        }
+        return l;
+    }
+
+    // Grid-line parameters t in (0, 1) where segment p + t·d crosses x = k·ts (axis 0) or
+    // y = k·ts (axis 1), for the lines of the map's vertex grid only (beyond them all is empty).
+    void crossings(const QPoint& p, const QPoint& d, int axis, std::vector<mpq_class>& ts) const {
+        const mpq_class& p0 = axis == 0 ? p.x : p.y;
+        const mpq_class& d0 = axis == 0 ? d.x : d.y;
+        if (sgn(d0) == 0) return;
+        const long lines = axis == 0 ? map_.width() : map_.height();
+        const mpq_class q0 = p0 / ts_, q1 = (p0 + d0) / ts_;
+        const mpq_class& lo = q0 < q1 ? q0 : q1;
+        const mpq_class& hi = q0 < q1 ? q1 : q0;
+        // ceil(lo) .. floor(hi), within [0, lines].
+        mpz_class c;
+        mpz_cdiv_q(c.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());
+        const long k0 = c < 0 ? 0 : (c > lines ? lines + 1 : c.get_si());
+        const long k1 = floorClamped(hi, -1, lines);
+        for (long k = k0; k <= k1; ++k) {
+            mpq_class t = (mpq_class(k * ts_) - p0) / d0;
+            if (sgn(t) > 0 && t < 1) ts.push_back(std::move(t));
+        }
+    }
+
+    int tileSize() const { return ts_; }
+
+private:
+    const TileMap& map_;
+    int ts_;
+    long loX_, hiX_, loY_, hiY_;
+};
+
+std::string numText(const mpq_class& q) {
+    char buf[64];
+    const double d = q.get_d();
+    if (std::isfinite(d) && mpq_class(d) == q) {
+        const float f = static_cast<float>(d);
+        if (static_cast<double>(f) == d) std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
+        else std::snprintf(buf, sizeof buf, "%.17g", d);
+        return buf;
+    }
+    std::snprintf(buf, sizeof buf, "~%.17g", d);
+    return buf;
+}
+
+std::string where(const Located& l) {
+    std::string s = placeName(l.place);
+    if (l.place == Place::Crack)
+        s += l.crackVertical ? cat(" (", num(l.cx - 1), ", ", num(l.cy), ") | (", num(l.cx), ", ", num(l.cy), ")")
+                             : cat(" (", num(l.cx), ", ", num(l.cy - 1), ") / (", num(l.cx), ", ", num(l.cy), ")");
+    else s += cat(" (", num(l.cx), ", ", num(l.cy), ")");
+    return s;
+}
+
+std::string pointName(std::size_t i, std::size_t n) {
+    if (i == 0) return "end A";
+    if (i + 1 == n) return "end B";
+    return cat("bend ", num(i - 1));
+}
+
+QPoint lerp(const QPoint& p, const QPoint& d, const mpq_class& t) { return {p.x + d.x * t, p.y + d.y * t}; }
+
+mpq_class cross(const mpq_class& ax, const mpq_class& ay, const mpq_class& bx, const mpq_class& by) {
+    return ax * by - ay * bx;
+}
+
+// Invariant 2 for one segment: the first point of it inside the solid region, if any.
+bool segmentEnters(const Grid& g, const QPoint& p, const QPoint& q, QPoint& at, Located& loc) {
+    const QPoint d{q.x - p.x, q.y - p.y};
+    std::vector<mpq_class> ts{mpq_class(0), mpq_class(1)};
+    g.crossings(p, d, 0, ts);
+    g.crossings(p, d, 1, ts);
+    std::sort(ts.begin(), ts.end());
+    ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+    // Between two consecutive crossings the open piece lies in one tile (or along one grid
+    // line): its midpoint decides for all of it. The crossings themselves are tested too.
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+        const QPoint c = lerp(p, d, ts[i]);
+        const Located l = g.locate(c.x, c.y);
+        if (l.place != Place::Free) {
+            at = c;
+            loc = l;
+            return true;
+        }
+        if (i + 1 < ts.size()) {
+            const QPoint m = lerp(p, d, (ts[i] + ts[i + 1]) / 2);
+            const Located lm = g.locate(m.x, m.y);
+            if (lm.place != Place::Free) {
+                at = m;
+                loc = lm;
+                return true;
+            }
+        }
+    }
+    return false;
+}
+
+// The closed cone from u to v (less than 180°, orientation w = sign(cross(u, v)) != 0): does it
+// hold direction r?
+bool inClosedCone(const mpq_class& ux, const mpq_class& uy, const mpq_class& vx, const mpq_class& vy, int w,
+                  int rx, int ry) {
+    const mpq_class ur = cross(ux, uy, mpq_class(rx), mpq_class(ry));
+    const mpq_class rv = cross(mpq_class(rx), mpq_class(ry), vx, vy);
+    return w * sgn(ur) >= 0 && w * sgn(rv) >= 0;
+}
+
+} // namespace
+
+bool toRational(float v, mpq_class& out) {
+    if (!std::isfinite(v)) return false;
+    out = mpq_class(static_cast<double>(v)); // exact: mpq_set_d converts without rounding
+    return true;
+}
+
+bool toRational(Fixed v, mpq_class& out) {
+    if (v.raw() == Fixed::kMaxRaw || v.raw() == Fixed::kMinRaw) return false;
+    out = mpq_class(mpz_class(static_cast<long>(v.raw())), mpz_class(65536));
+    out.canonicalize();
+    return true;
+}
+
+std::string pointText(const QPoint& p) { return cat("(", numText(p.x), ", ", numText(p.y), ")"); }
+
+std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoint>& points,
+                                     const std::vector<int>& sides) {
+    std::vector<Violation> bad;
+    const std::size_t n = points.size();
+    if (n < 2) {
+        bad.push_back({2, 0, cat("a rope has at least two points, got ", num(n))});
+        return bad;
+    }
+    if (sides.size() != n - 2)
+        bad.push_back({3, 0, cat(num(sides.size()), " sides for ", num(n - 2), " bends")});
+    const Grid g(map);
+    const int ts = g.tileSize();
+
+    // Ends: not inside the solid region.
+    for (std::size_t i : {std::size_t{0}, n - 1}) {
+        const Located l = g.locate(points[i].x, points[i].y);
+        if (l.place != Place::Free)
+            bad.push_back({2, i, cat(pointName(i, n), " at ", pointText(points[i]), " lies in ", where(l))});
+    }
+    // Invariant 1 and 3, bend by bend.
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        const QPoint& c = points[i];
+        const std::string name = cat(pointName(i, n), " at ", pointText(c));
+        const mpq_class u = c.x / ts, v = c.y / ts;
+        const bool onVertex = isInteger(u) && isInteger(v);
+        int mask = 0; // bit 0 up-left, 1 up-right, 2 down-left, 3 down-right (as TileMap documents)
+        if (!onVertex) {
+            bad.push_back({1, i, cat(name, " is not on a grid vertex")});
+        } else {
+            const long vx = floorClamped(u, -2, static_cast<long>(map.width()) + 2);
+            const long vy = floorClamped(v, -2, static_cast<long>(map.height()) + 2);
+            mask = (g.solid(vx - 1, vy - 1) ? 1 : 0) | (g.solid(vx, vy - 1) ? 2 : 0) | (g.solid(vx - 1, vy) ? 4 : 0) |
+                   (g.solid(vx, vy) ? 8 : 0);
+            const int count = __builtin_popcount(static_cast<unsigned>(mask));
+            const bool convex = count == 1 || mask == (1 | 8) || mask == (2 | 4);
+            if (!convex)
+                bad.push_back({1, i, cat(name, " (vertex ", num(vx), ", ", num(vy), ") is not a convex corner: ", num(count),
+                                         " solid tiles around it", count == 2 ? " side by side" : "")});
+        }
+        const QPoint& p = points[i - 1];
+        const QPoint& q = points[i + 1];
+        const mpq_class inx = c.x - p.x, iny = c.y - p.y, outx = q.x - c.x, outy = q.y - c.y;
+        const bool inZero = sgn(inx) == 0 && sgn(iny) == 0, outZero = sgn(outx) == 0 && sgn(outy) == 0;
+        if (inZero || outZero) {
+            bad.push_back({3, i, cat(name, ": zero-length segment (", pointName(inZero ? i - 1 : i + 1, n),
+                                     " lies exactly on it)")});
+            continue;
+        }
+        const int turn = sgn(cross(inx, iny, outx, outy));
+        if (turn == 0) {
+            const bool folds = sgn(inx * outx + iny * outy) < 0;
+            bad.push_back({3, i, cat(name, folds ? " folds the rope back on itself (180°)" : " does not turn (straight)")});
+            continue;
+        }
+        const int side = i - 1 < sides.size() ? sides[i - 1] : 0;
+        if (side != turn)
+            bad.push_back({3, i, cat(name, " turns ", turn > 0 ? "+1" : "-1", " but stores side ", num(side))});
+        if (onVertex) {
+            // The turn's cone, from the reversed incoming direction to the outgoing one.
+            const mpq_class ux = -inx, uy = -iny;
+            const int w = sgn(cross(ux, uy, outx, outy));
+            static constexpr int kQuadX[4] = {-1, 1, -1, 1};
+            static constexpr int kQuadY[4] = {-1, -1, 1, 1};
+            bool inside = false;
+            for (int k = 0; k < 4 && !inside; ++k)
+                if ((mask & (1 << k)) && inClosedCone(ux, uy, outx, outy, w, kQuadX[k], 0) &&
+                    inClosedCone(ux, uy, outx, outy, w, 0, kQuadY[k]))
+                    inside = true;
+            if (!inside) bad.push_back({3, i, cat(name, ": no solid tile of the corner lies inside the turn")});
+        }
+    }
+    // Invariant 2, segment by segment.
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        QPoint at;
+        Located loc;
+        if (segmentEnters(g, points[i], points[i + 1], at, loc))
+            bad.push_back({2, i, cat("segment ", num(i), " ", pointText(points[i]), " -> ", pointText(points[i + 1]), " meets ",
+                                     where(loc), " at ", pointText(at))});
+    }
+    return bad;
+}
+
+std::vector<Violation> checkPolylineF(const TileMap& map, const std::vector<Vec2<float>>& points,
+                                      const std::vector<int>& sides) {
+    std::vector<QPoint> q(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (!toRational(points[i].x, q[i].x) || !toRational(points[i].y, q[i].y))
+            return {{2, i, cat("point ", num(i), " is not finite")}};
+    return checkPolyline(map, q, sides);
+}
+
+std::string describe(const std::vector<Violation>& violations) {
+    std::string out;
+    for (const auto& v : violations) out += cat("[", num(v.invariant), "] ", v.what, "; ");
+    return out;
+}
+
+} // namespace umirope::exact

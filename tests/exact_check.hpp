@@ -1,0 +1,134 @@
+#pragma once
+/// @file exact_check.hpp
+/// The exact reference checker of the rope's invariants, for the tests and the geometry fuzzer.
+///
+/// Sections: Violation · exact conversion · checkPolyline · checkRope · describe.
+///
+/// It shares no code with the product: it includes nothing from src/, does not use check.hpp or
+/// collide.hpp, and reads only the TileMap's tile solidity and size and the points (and Bend::side
+/// signs) the rope stores. Every coordinate is converted exactly to a GMP rational (a float is a
+/// double is a dyadic rational; a Fixed is raw / 65536) and every test is exact: zero tolerance.
+///
+/// The solid region is the union of the closed solid tiles. A point on a face (between a solid
+/// and an empty tile) is free; the open edge shared by two solid tiles (a crack) is inside; a
+/// grid vertex is inside only with four solid tiles around it. For the polyline end A, bends...,
+/// end B:
+///  1. every bend lies exactly on a grid vertex that is a convex corner: exactly one of the four
+///     tiles around it solid, or two diagonal ones (a pinch);
+///  2. no segment meets the open interior of a solid tile, runs along a crack with positive
+///     length, or passes through a vertex with four solid tiles; no end lies inside the region;
+///  3. at every bend the turn is strict (cross(in, out) != 0, both segments of positive length),
+///     its sign is the stored Bend::side (walking from A to B), and a solid quadrant at the corner
+///     lies inside the turn: in the closed cone between the outgoing direction and the reversed
+///     incoming direction.
+
+#include <gmpxx.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "umirope/fixed.hpp"
+#include "umirope/rope.hpp"
+#include "umirope/tilemap.hpp"
+#include "umirope/vec2.hpp"
+
+namespace umirope::exact {
+
+namespace detail {
+/// The pieces joined into one string (appending, so no temporary chains of operator+).
+template <class... Piece>
+std::string cat(const Piece&... pieces) {
+    std::string out;
+    (out.append(pieces), ...);
+    return out;
+}
+} // namespace detail
+
+// ---------------------------------------------------------------------------------------------
+// Violation
+
+/// One broken invariant, and where.
+struct Violation {
+    int invariant = 0;     ///< 1, 2 or 3 as listed in the file comment
+    std::size_t index = 0; ///< polyline point index from A (bends and ends) or segment index (2)
+    std::string what;      ///< one line for people, with the exact place
+};
+
+/// A point with rational coordinates, px.
+struct QPoint {
+    mpq_class x;
+    mpq_class y;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Exact conversion
+
+/// v as an exact rational; false (out untouched) when v is not finite.
+bool toRational(float v, mpq_class& out);
+/// v as the exact rational raw / 65536; false for the saturated extremes (overflowed values).
+bool toRational(Fixed v, mpq_class& out);
+
+// ---------------------------------------------------------------------------------------------
+// checkPolyline
+
+/// Checks the polyline points (A, bends..., B) with sides[i] the stored side of bend i
+/// (points[i + 1]); sides.size() must be points.size() - 2 (a mismatch is reported). Empty: every
+/// invariant holds.
+std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoint>& points,
+                                     const std::vector<int>& sides);
+
+/// The same on float points; a non-finite point is reported (invariant 2) and nothing else.
+std::vector<Violation> checkPolylineF(const TileMap& map, const std::vector<Vec2<float>>& points,
+                                      const std::vector<int>& sides);
+
+// ---------------------------------------------------------------------------------------------
+// checkRope
+
+/// Checks what a rope stores: points() and each bend's side.
+template <class T, class B>
+std::vector<Violation> checkRope(const TileMap& map, const BasicRope<T, B>& rope) {
+    std::vector<Vec2<T>> pts;
+    rope.points(pts);
+    std::vector<QPoint> q(pts.size());
+    std::vector<Violation> bad;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (!toRational(pts[i].x, q[i].x) || !toRational(pts[i].y, q[i].y)) {
+            bad.push_back({2, i, detail::cat("point ", std::to_string(i), " is not finite (or overflowed)")});
+        }
+    }
+    if (!bad.empty()) return bad;
+    std::vector<int> sides;
+    sides.reserve(rope.bends().size());
+    for (std::size_t i = 0; i < rope.bends().size(); ++i) sides.push_back(rope.bends()[i].side);
+    return checkPolyline(map, q, sides);
+}
+
+// ---------------------------------------------------------------------------------------------
+// describe
+
+/// The violations as one string ("" when none): "[inv] what; " each.
+std::string describe(const std::vector<Violation>& violations);
+
+/// The rope's points and sides as text, for failure messages ("(x, y) (x, y)... sides +1 -1").
+template <class T, class B>
+std::string ropeText(const BasicRope<T, B>& rope);
+
+std::string pointText(const QPoint& p);
+
+template <class T, class B>
+std::string ropeText(const BasicRope<T, B>& rope) {
+    std::vector<Vec2<T>> pts;
+    rope.points(pts);
+    std::string out;
+    for (const auto& p : pts) {
+        QPoint q;
+        if (toRational(p.x, q.x) && toRational(p.y, q.y)) out += detail::cat(pointText(q), " ");
+        else out += "(non-finite) ";
+    }
+    out += "sides";
+    for (std::size_t i = 0; i < rope.bends().size(); ++i) out += detail::cat(" ", std::to_string(rope.bends()[i].side));
+    return out;
+}
+
+} // namespace umirope::exact
