@@ -1,0 +1,44 @@
+// `umirope stress` in ctest: 200 ropes x 2000 frames per seed, expecting exit 0 (no broken
+// check). The default suite runs seeds 1-20 at 40 px/frame and 1-5 at --speed-max 1000, split
+// into entries that ctest runs in parallel; the long sweep (issue 12: seeds 1-100 at the default
+// speed, 1-20 at 1000 and at 100000 px/frame) is the StressCliSlow suite, ctest label `slow`.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "cli_run.hpp"
+
+using namespace umirope::testing;
+
+namespace {
+
+// Runs seeds [first, last] at speedMax px/frame; fails naming each seed that broke.
+void stressSeeds(int first, int last, const char* speedMax) {
+    std::string broken;
+    for (int seed = first; seed <= last; ++seed) {
+        const CliRun r = runUmirope("stress --seed " + std::to_string(seed) + " --ropes 200 --frames 2000 --speed-max " +
+                                    speedMax);
+        if (r.code == 0) continue;
+        broken += "seed " + std::to_string(seed) + " (exit " + std::to_string(r.code) + "):\n" + r.out.substr(0, 600) +
+                  r.err.substr(0, 300) + "\n";
+    }
+    EXPECT_EQ(broken, "") << "at --speed-max " << speedMax;
+}
+
+} // namespace
+
+TEST(StressCli, Seeds1To5At40PxPerFrameBreakNothing) { stressSeeds(1, 5, "40"); }
+TEST(StressCli, Seeds6To10At40PxPerFrameBreakNothing) { stressSeeds(6, 10, "40"); }
+TEST(StressCli, Seeds11To15At40PxPerFrameBreakNothing) { stressSeeds(11, 15, "40"); }
+TEST(StressCli, Seeds16To20At40PxPerFrameBreakNothing) { stressSeeds(16, 20, "40"); }
+TEST(StressCli, Seeds1To2At1000PxPerFrameBreakNothing) { stressSeeds(1, 2, "1000"); }
+TEST(StressCli, Seeds3To5At1000PxPerFrameBreakNothing) { stressSeeds(3, 5, "1000"); }
+
+TEST(StressCliSlow, Seeds1To25At40PxPerFrameBreakNothing) { stressSeeds(1, 25, "40"); }
+TEST(StressCliSlow, Seeds26To50At40PxPerFrameBreakNothing) { stressSeeds(26, 50, "40"); }
+TEST(StressCliSlow, Seeds51To75At40PxPerFrameBreakNothing) { stressSeeds(51, 75, "40"); }
+TEST(StressCliSlow, Seeds76To100At40PxPerFrameBreakNothing) { stressSeeds(76, 100, "40"); }
+TEST(StressCliSlow, Seeds1To10At1000PxPerFrameBreakNothing) { stressSeeds(1, 10, "1000"); }
+TEST(StressCliSlow, Seeds11To20At1000PxPerFrameBreakNothing) { stressSeeds(11, 20, "1000"); }
+TEST(StressCliSlow, Seeds1To10At100000PxPerFrameBreakNothing) { stressSeeds(1, 10, "100000"); }
+TEST(StressCliSlow, Seeds11To20At100000PxPerFrameBreakNothing) { stressSeeds(11, 20, "100000"); }
