@@ -39,6 +39,19 @@ endfunction()
 umirope_fuzzer(fuzz_ascii_map)
 umirope_fuzzer(fuzz_path)
 
+# The wrap's geometry, judged by the exact checker of the tests (GMP rationals), when GMP is there.
+find_path(GMPXX_INCLUDE_DIR gmpxx.h)
+find_library(GMP_LIBRARY gmp)
+find_library(GMPXX_LIBRARY gmpxx)
+if(GMPXX_INCLUDE_DIR AND GMP_LIBRARY AND GMPXX_LIBRARY)
+  umirope_fuzzer(fuzz_geometry ${GMPXX_LIBRARY} ${GMP_LIBRARY})
+  target_sources(fuzz_geometry PRIVATE ${ROOT}/tests/exact_check.cpp)
+  target_include_directories(fuzz_geometry PRIVATE ${ROOT}/tests)
+  target_include_directories(fuzz_geometry SYSTEM PRIVATE ${GMPXX_INCLUDE_DIR})
+else()
+  message(STATUS "fuzz_geometry: not built (GMP not found: install libgmp-dev)")
+endif()
+
 # The game's readers (Tiled JSON and ASCII levels, replays), when the game layer is there.
 find_package(nlohmann_json 3 CONFIG QUIET)
 if(EXISTS ${ROOT}/game/include/umirope_game/level.hpp AND nlohmann_json_FOUND)
