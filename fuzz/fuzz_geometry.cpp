@@ -71,7 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     def.mode = src.below(2) ? RopeMode::Rod : RopeMode::Rope;
     def.stiffness = src.below(2) ? 1.0f : 0.2f;
     auto made = Rope::create(def, &map);
-    if (!made) return 0; // create() refuses some starts the exact checker accepts (tangent ones)
+    if (!made) fail(map, "create() refused a start the exact checker finds free: " + made.error().message);
     Rope rope = std::move(made).value();
     std::string problem = exactProblem(map, rope, "start");
     if (!problem.empty()) fail(map, problem);

@@ -71,7 +71,8 @@ std::string runHardCase(std::uint64_t seed, const HardCase& hc) {
     }
     if (!placed) return "";
     auto made = straightRope<T>(map, fromF<T>(a), fromF<T>(b));
-    if (!made) return ""; // create() is stricter than the exact checker at tangent starts
+    if (!made) // the start is exactly free, so create() must take it
+        return "seed " + std::to_string(seed) + ": create() refused a free start: " + made.error().message;
     BasicRope<T> rope = std::move(made).value();
     const std::string where = "seed " + std::to_string(seed) + " map\n" + map.toAscii();
     std::string p = exactProblem(map, rope, "start");
