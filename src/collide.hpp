@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 #include "predicates.hpp"
 #include "umirope/scalar.hpp"
@@ -23,14 +24,22 @@ T tileCoord(std::int64_t cell, int tileSize) {
     return ScalarTraits<T>::fromInt(static_cast<int>(cell)) * ScalarTraits<T>::fromInt(tileSize);
 }
 
-/// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly. Dividing
-/// by a power of two is exact (and Fixed's division rounds down exactly); any other float
-/// quotient is corrected against the grid lines, which are exact.
+/// True for float and counted float: their division rounds (Fixed's rounds down, exactly).
+template <class T>
+struct RoundingDivide : std::false_type {};
+template <>
+struct RoundingDivide<float> : std::true_type {};
+template <class S>
+struct RoundingDivide<Counted<S>> : RoundingDivide<S> {};
+
+/// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly. A float
+/// quotient can round onto the next integer (any tile size: even v / 8 underflows for a
+/// subnormal v), so it is corrected against the grid lines, which are exact.
 template <class T>
 std::int64_t cellOf(T v, int tileSize) {
     std::int64_t c = ScalarTraits<T>::floorToInt(ScalarTraits<T>::divide(v, ScalarTraits<T>::fromInt(tileSize)));
     constexpr std::int64_t kFar = std::int64_t{1} << 30; // beyond every map: no grid line to compare
-    if ((tileSize & (tileSize - 1)) == 0 || c <= -kFar || c >= kFar) return c;
+    if (!RoundingDivide<T>::value || c <= -kFar || c >= kFar) return c;
     if (v < tileCoord<T>(c, tileSize)) --c;
     else if (!(v < tileCoord<T>(c + 1, tileSize))) ++c;
     return c;

@@ -3,6 +3,7 @@
 // tests/data/repro (README there). Tiles are 8 px.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -192,4 +193,26 @@ TEST(WrapExact, TraceAcceptsAPathThroughAPinch) {
             EXPECT_FALSE(blocked) << "speed " << speed << ": driveEnd stopped end B short on free legs";
         }
     }
+}
+
+// Found by the slow sweep: floor(x / 8) of a subnormal x rounds (the quotient underflows to 0),
+// so a point an ulp left of the map was put in column 0 and called inside its solid tile.
+TEST(WrapExact, SubnormalCoordinatesFallInTheRightCell) {
+    auto made = TileMap::fromAscii("#.\n..\n");
+    ASSERT_TRUE(made.ok());
+    const TileMap& map = made.value();
+    const float left = -std::numeric_limits<float>::denorm_min() * 3.0f; // -4.2e-45 px
+    const float right = std::numeric_limits<float>::denorm_min() * 3.0f;
+    Rope rope = ropeThrough(map, {left, 4.0f}, {}, {left, 12.0f});
+    EXPECT_EQ(exactProblem(map, rope, "start"), "");
+    RopeDef<float> inside;
+    inside.endA = {right, 4.0f};
+    inside.endB = {right, 12.0f};
+    inside.length = 8.0f;
+    EXPECT_FALSE(Rope::create(inside, &map).ok()) << "an end 3 subnormal ulps inside tile (0, 0)";
+    // End B driven from the left straight through tile (0, 0) stops on its left face, x = 0.
+    auto moved = rope.driveEnd(RopeEnd::B, {right, 4.0f}, &map);
+    ASSERT_TRUE(moved.ok());
+    EXPECT_EQ(moved.value().x, 0.0f);
+    EXPECT_EQ(exactProblem(map, rope, "drive"), "");
 }
