@@ -107,7 +107,7 @@ void PulleyBends(benchmark::State& state) {
     const int bends = static_cast<int>(state.range(0));
     World w = World::create(worldDef()).value();
     runSteady(state, kRestartFrames, [&]() -> World& {
-        w.ropes().clear();
+        w.destroyAllRopes();
         for (int i = 0; i < kPulleyRopes; ++i)
             if (!w.createRope(ropeDefFrom(makePulleyRope(bends, 4096.0f * float(i))))) state.SkipWithError("pulley rope refused");
         return w;
@@ -121,7 +121,7 @@ void WoundBends(benchmark::State& state) {
     const int bends = woundBendsFor(static_cast<int>(state.range(0)));
     World w = World::create(worldDef(), makePostMap()).value();
     runSteady(state, kRestartFrames, [&]() -> World& {
-        w.ropes().clear();
+        w.destroyAllRopes();
         for (int i = 0; i < kPulleyRopes; ++i) {
             auto made = w.createRope(ropeDefFrom(makeWoundRope(bends)));
             if (!made) state.SkipWithError(("wound rope refused: " + made.error().message).c_str());
@@ -146,7 +146,7 @@ void caveMap(benchmark::State& state, bool spread) {
     base.emplace(World::create(worldDef(), makeCaveMap(side)).value());
     runSteady(state, kCaveRestartFrames, [&]() -> World& {
         World& w = *base;
-        w.ropes().clear(); // the same world, map and all, with fresh ropes
+        w.destroyAllRopes(); // the same world, map and all, with fresh ropes
         for (std::size_t i = 0; i < hooks.size(); ++i) {
             umirope::RopeDef<float> def;
             def.endA = hooks[i];
@@ -178,8 +178,8 @@ void MemoryUmirope(benchmark::State& state) {
     for (auto _ : state) {
         std::optional<World> w;
         w.emplace(World::create(worldDef(), makePostMap()).value());
-        // Ropes are kept in a std::vector: measure with a vector that never regrows.
-        w->ropes().reserve(kMemoryRopes);
+        // Ropes are kept in a std::vector of slots: measure with one that never regrows.
+        w->reserveRopes(kMemoryRopes);
         const std::uint64_t h0 = liveHeapBytes();
         const std::uint64_t a0 = allocationCount();
         for (int i = 0; i < kMemoryRopes; ++i) benchmark::DoNotOptimize(w->createRope(def));

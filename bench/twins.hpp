@@ -54,7 +54,7 @@ struct UmiropeScene {
             pts.push_back(conv(r.endA().position));
             for (std::size_t i = 0; i < r.bends().size(); ++i) pts.push_back(conv(r.bends()[i].point));
             pts.push_back(conv(r.endB().position));
-            noteLength(acc, polylineLength(pts), S::toFloat(r.setLength()));
+            noteLength(acc, polylineLength(pts), S::toFloat(r.length()));
             if (polylineCrosses(map, pts)) crossing = true;
             if (!umirope::checkRopePolyline(map, pts).empty()) *invariantBroken = true;
         }

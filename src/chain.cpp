@@ -144,7 +144,7 @@ Result<Vec2<float>> Chain::driveEnd(bool last, Vec2<float> target, const TileMap
 Status Chain::setVelocity(Vec2<float> v) {
     if (!finite(v)) return Error{"velocity is not finite"};
     for (auto& p : particles_) p.previous = p.position - v;
-    return std::nullopt;
+    return {};
 }
 
 float Chain::currentLength() const {

@@ -5,14 +5,14 @@
 
 namespace umirope {
 
-float CompareScene::setLength() const {
+float CompareScene::length() const {
     float sum = 0.0f;
     Vec2<float> prev = endA;
     for (const Vec2<float>& p : bends) {
-        sum += length(p - prev, Metric::Magnitude);
+        sum += umirope::length(p - prev, Metric::Magnitude);
         prev = p;
     }
-    return sum + length(endB - prev, Metric::Magnitude);
+    return sum + umirope::length(endB - prev, Metric::Magnitude);
 }
 
 Result<CompareExperiment> CompareExperiment::create(const CompareDef& def) {
@@ -27,7 +27,7 @@ Result<CompareExperiment> CompareExperiment::create(const CompareDef& def) {
     CompareExperiment ex(def, std::move(world).value());
     ex.metrics_ = {Metric::Magnitude, Metric::Manhattan};
     if (def.allMetrics) ex.metrics_.push_back(Metric::Octagonal);
-    const float setLength = s.setLength();
+    const float setLength = s.length();
     for (CompareEnds ends : {CompareEnds::Free, CompareEnds::Locked}) {
         for (Metric m : ex.metrics_) {
             RopeDef<float> rd;
@@ -45,6 +45,7 @@ Result<CompareExperiment> CompareExperiment::create(const CompareDef& def) {
             rd.friction = s.friction;
             auto id = ex.world_.createRope(rd);
             if (!id) return id.error();
+            ex.ids_.push_back(id.value());
             VariantStats st;
             st.metric = m;
             st.ends = ends;

@@ -8,6 +8,7 @@
 
 #include "collide.hpp"
 #include "wrap.hpp"
+#include "umirope/limits.hpp"
 #include "umirope/rope.hpp"
 
 namespace umirope {
@@ -15,7 +16,7 @@ namespace umirope {
 
 
 template <class T, class B>
-Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const TileMap* map) {
+Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
     using S = ScalarTraits<T>;
     const T zero = S::fromInt(0);
     const T one = S::fromInt(1);
@@ -35,7 +36,7 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     if (!S::isFinite(def.inverseMassA) || !(zero < def.inverseMassA) || !S::isFinite(def.inverseMassB) ||
         !(zero < def.inverseMassB))
         return Error{"rope inverse masses must be finite and above 0 (lock an end to pin it)"};
-    const float limit = 16777216.0f;
+    const float limit = kCoordinateLimit;
     auto inRange = [&](Vec2<T> v) {
         const float x = S::toFloat(v.x), y = S::toFloat(v.y);
         return x > -limit && x < limit && y > -limit && y < limit;
@@ -46,12 +47,58 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     for (const auto& p : def.bends)
         if (!inRange(p)) return Error{"rope bend is over 16777216 px from the origin"};
     if (!(S::toFloat(def.length) <= limit)) return Error{"rope length is over 16777216 px"};
-    if (!(S::toFloat(def.inverseMassA) <= 65536.0f) || !(S::toFloat(def.inverseMassB) <= 65536.0f))
+    if (!(S::toFloat(def.inverseMassA) <= kMaxInverseMass) || !(S::toFloat(def.inverseMassB) <= kMaxInverseMass))
         return Error{"rope inverse masses must be at most 65536 (lock an end to pin it)"};
     if (def.metric != Metric::Magnitude && def.metric != Metric::Manhattan && def.metric != Metric::Octagonal)
         return Error{"rope metric is not one of magnitude, manhattan, octagonal"};
     if (def.mode != RopeMode::Rod && def.mode != RopeMode::Rope) return Error{"rope mode is not rod or rope"};
     if (def.divide != Divide::Exact && def.divide != Divide::Table) return Error{"rope divide is not exact or table"};
+    const std::size_t room = B{}.max_size();
+    if (def.bends.size() > room)
+        return Error{"rope has " + std::to_string(def.bends.size()) + " bends but its bend store holds " +
+                     std::to_string(room) + "; increase the store's capacity"};
+    return {};
+}
+
+template <class T, class B>
+Status BasicRope<T, B>::validateShape(const RopeDef<T>& def, const TileMap* map) {
+    std::vector<Vec2<T>> pts;
+    pts.push_back(def.endA);
+    for (const auto& p : def.bends) pts.push_back(p);
+    pts.push_back(def.endB);
+    if (map) {
+        if (detail::insideSolid(*map, def.endA)) return Error{"rope end A starts inside a solid tile"};
+        if (detail::insideSolid(*map, def.endB)) return Error{"rope end B starts inside a solid tile"};
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+            if (detail::segmentEntersSolid(*map, pts[i], pts[i + 1]))
+                return Error{"the starting rope passes through a solid tile (segment " + std::to_string(i) +
+                             "); start it straight in open space or give its bends"};
+        }
+    }
+    for (std::size_t i = 1; i + 1 < pts.size() && map; ++i) {
+        const int side = detail::orientSign(pts[i - 1], pts[i], pts[i + 1]);
+        const int ts = map->tileSize();
+        const std::int64_t vx = detail::cellOf(pts[i].x, ts);
+        const std::int64_t vy = detail::cellOf(pts[i].y, ts);
+        const bool onVertex = pts[i].x == detail::tileCoord<T>(vx, ts) && pts[i].y == detail::tileCoord<T>(vy, ts);
+        if (!onVertex || vx < 0 || vy < 0 || vx > map->width() || vy > map->height() ||
+            !map->isConvexCorner(static_cast<int>(vx), static_cast<int>(vy)))
+            return Error{"rope bend " + std::to_string(i - 1) + " is not on a convex tile corner"};
+        if (side == 0) return Error{"rope bend " + std::to_string(i - 1) + " does not turn"};
+    }
+    return {};
+}
+
+template <class T, class B>
+Status BasicRope<T, B>::validate(const RopeDef<T>& def, const TileMap* map) {
+    if (Status values = validateValues(def); !values) return values;
+    return validateShape(def, map);
+}
+
+template <class T, class B>
+Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const TileMap* map) {
+    using S = ScalarTraits<T>;
+    if (Status valid = validate(def, map); !valid) return valid.error();
 
     BasicRope r;
     r.a_.position = def.endA;
@@ -70,39 +117,17 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     r.divide_ = def.divide;
     r.massShareA_ = S::divide(def.inverseMassA, def.inverseMassA + def.inverseMassB);
     r.massShareB_ = S::divide(def.inverseMassB, def.inverseMassA + def.inverseMassB);
-    if (def.bends.size() > r.bends_.max_size())
-        return Error{"rope has " + std::to_string(def.bends.size()) + " bends but its bend store holds " +
-                     std::to_string(r.bends_.max_size()) + "; increase the store's capacity"};
 
     std::vector<Vec2<T>> pts;
     pts.push_back(def.endA);
     for (const auto& p : def.bends) pts.push_back(p);
     pts.push_back(def.endB);
-    if (map) {
-        if (detail::insideSolid(*map, def.endA)) return Error{"rope end A starts inside a solid tile"};
-        if (detail::insideSolid(*map, def.endB)) return Error{"rope end B starts inside a solid tile"};
-        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-            if (detail::segmentEntersSolid(*map, pts[i], pts[i + 1]))
-                return Error{"the starting rope passes through a solid tile (segment " + std::to_string(i) +
-                             "); start it straight in open space or give its bends"};
-        }
-    }
     for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
         const int side = detail::orientSign(pts[i - 1], pts[i], pts[i + 1]);
-        if (map) {
-            const int ts = map->tileSize();
-            const std::int64_t vx = detail::cellOf(pts[i].x, ts);
-            const std::int64_t vy = detail::cellOf(pts[i].y, ts);
-            const bool onVertex = pts[i].x == detail::tileCoord<T>(vx, ts) && pts[i].y == detail::tileCoord<T>(vy, ts);
-            if (!onVertex || vx < 0 || vy < 0 || vx > map->width() || vy > map->height() ||
-                !map->isConvexCorner(static_cast<int>(vx), static_cast<int>(vy)))
-                return Error{"rope bend " + std::to_string(i - 1) + " is not on a convex tile corner"};
-            if (side == 0) return Error{"rope bend " + std::to_string(i - 1) + " does not turn"};
-        }
         r.bends_.push_back(Bend<T>{pts[i], static_cast<std::int8_t>(side)});
     }
-    T inner = zero;
-    for (std::size_t i = 1; i + 2 < pts.size(); ++i) inner = inner + length(pts[i + 1] - pts[i], r.metric_);
+    T inner = S::fromInt(0);
+    for (std::size_t i = 1; i + 2 < pts.size(); ++i) inner = inner + umirope::length(pts[i + 1] - pts[i], r.metric_);
     r.inner_ = inner;
     return r;
 }
@@ -115,9 +140,9 @@ Vec2<T> BasicRope<T, B>::neighbour(RopeEnd e) const {
 
 template <class T, class B>
 T BasicRope<T, B>::currentLength() const {
-    if (bends_.size() == 0) return length(b_.position - a_.position, metric_);
-    return length(bends_.front().point - a_.position, metric_) + inner_ +
-           length(b_.position - bends_.back().point, metric_);
+    if (bends_.size() == 0) return umirope::length(b_.position - a_.position, metric_);
+    return umirope::length(bends_.front().point - a_.position, metric_) + inner_ +
+           umirope::length(b_.position - bends_.back().point, metric_);
 }
 
 template <class T, class B>
@@ -125,10 +150,10 @@ T BasicRope<T, B>::trueLength() const {
     T sum = ScalarTraits<T>::fromInt(0);
     Vec2<T> prev = a_.position;
     for (std::size_t i = 0; i < bends_.size(); ++i) {
-        sum = sum + length(bends_[i].point - prev, Metric::Magnitude);
+        sum = sum + umirope::length(bends_[i].point - prev, Metric::Magnitude);
         prev = bends_[i].point;
     }
-    return sum + length(b_.position - prev, Metric::Magnitude);
+    return sum + umirope::length(b_.position - prev, Metric::Magnitude);
 }
 
 template <class T, class B>
@@ -145,7 +170,7 @@ bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
         ++stats_.bendOverflows;
         return false;
     }
-    if (bends_.size() > 0) inner_ = inner_ + length(corner - neighbour(e), metric_);
+    if (bends_.size() > 0) inner_ = inner_ + umirope::length(corner - neighbour(e), metric_);
     const Bend<T> bend{corner, static_cast<std::int8_t>(e == RopeEnd::B ? side : -side)};
     if (e == RopeEnd::B) bends_.push_back(bend);
     else bends_.push_front(bend);
@@ -159,7 +184,7 @@ void BasicRope<T, B>::popBend(RopeEnd e) {
     if (n >= 2) {
         const Vec2<T> l = e == RopeEnd::B ? bends_[n - 1].point : bends_[0].point;
         const Vec2<T> q = e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point;
-        inner_ = inner_ - length(l - q, metric_);
+        inner_ = inner_ - umirope::length(l - q, metric_);
     }
     if (e == RopeEnd::B) bends_.pop_back();
     else bends_.pop_front();
@@ -254,8 +279,8 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     const T wsum = wa + wb;
     if (!(zero < wsum)) return;
     // The end segments' lengths (the seed's CalcRopeLength); the inner part is cached.
-    const T lenA = length(neighbour(RopeEnd::A) - a_.position, metric_);
-    const T lenB = bends_.size() == 0 ? lenA : length(b_.position - neighbour(RopeEnd::B), metric_);
+    const T lenA = umirope::length(neighbour(RopeEnd::A) - a_.position, metric_);
+    const T lenB = bends_.size() == 0 ? lenA : umirope::length(b_.position - neighbour(RopeEnd::B), metric_);
     const T total = bends_.size() == 0 ? lenA : lenA + inner_ + lenB;
     const T error = total - length_;
     if (mode_ == RopeMode::Rope && !(zero < error)) return;
@@ -301,7 +326,7 @@ template <class T, class B>
 Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileMap* map) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(target.x) || !S::isFinite(target.y)) return Error{"drive target is not finite"};
-    const float limit = 16777216.0f;
+    const float limit = kCoordinateLimit;
     if (!(std::abs(S::toFloat(target.x)) < limit) || !(std::abs(S::toFloat(target.y)) < limit))
         return Error{"drive target is over 16777216 px from the origin"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
@@ -317,7 +342,7 @@ Status BasicRope<T, B>::setLength(T len) {
     if (!S::isFinite(len) || !(S::fromInt(0) < len)) return Error{"rope length must be a finite number of px above 0"};
     if (!(S::toFloat(len) <= 16777216.0f)) return Error{"rope length is over 16777216 px"};
     length_ = len;
-    return std::nullopt;
+    return {};
 }
 
 template <class T, class B>
@@ -331,7 +356,7 @@ Status BasicRope<T, B>::reel(T delta, T minLength) {
     if (!S::isFinite(next) || !(S::toFloat(next) <= 16777216.0f))
         return Error{"reeling out would make the rope longer than 16777216 px"};
     length_ = next;
-    return std::nullopt;
+    return {};
 }
 
 template <class T, class B>
@@ -339,7 +364,7 @@ Status BasicRope<T, B>::setStiffness(T k) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(k) || k < S::fromInt(0) || S::fromInt(1) < k) return Error{"rope stiffness must be in [0, 1]"};
     stiffness_ = k;
-    return std::nullopt;
+    return {};
 }
 
 template <class T, class B>
@@ -357,7 +382,7 @@ Status BasicRope<T, B>::setVelocity(RopeEnd e, Vec2<T> v) {
         return Error{"velocity is over 16777216 px/frame"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     p.previous = p.position - v;
-    return std::nullopt;
+    return {};
 }
 
 } // namespace umirope

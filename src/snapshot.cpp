@@ -17,7 +17,7 @@ Status writeSnapshotFile(const std::string& path, const std::vector<std::uint8_t
     if (!out) return Error{path + ": cannot open for writing"};
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     if (!out) return Error{path + ": write error"};
-    return std::nullopt;
+    return {};
 }
 
 Result<std::vector<std::uint8_t>> readSnapshotFile(const std::string& path) {

@@ -1,5 +1,7 @@
 #include "world_impl.hpp"
 
 namespace umirope {
+
 template class BasicWorld<float>;
+
 } // namespace umirope

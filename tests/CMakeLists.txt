@@ -30,3 +30,16 @@ add_test(NAME FixedHash.SameAcrossCompilersAndOptimisation
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DWORK_DIR=${CMAKE_BINARY_DIR}/fixed-hash
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/hash/compare_compilers.cmake)
 set_tests_properties(FixedHash.SameAcrossCompilersAndOptimisation PROPERTIES TIMEOUT 600)
+# An ignored Result or Status does not compile under -Werror (issue 14): the compiler is run on
+# tests/compile_fail/ignored_result.cpp, which must fail as is and compile with its results used.
+foreach(case Ignored Used)
+  set(extra "")
+  if(case STREQUAL "Used")
+    set(extra "-DUMIROPE_USE_RESULTS")
+  endif()
+  add_test(NAME NoDiscard.${case}ResultCompiles
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -Wall -Wextra -Werror -fsyntax-only ${extra}
+                   -I${CMAKE_SOURCE_DIR}/include -I${CMAKE_BINARY_DIR}/include
+                   ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/ignored_result.cpp)
+endforeach()
+set_tests_properties(NoDiscard.IgnoredResultCompiles PROPERTIES WILL_FAIL TRUE)

@@ -66,10 +66,10 @@ template <class T, class B>
 void stepScript(BasicWorld<T, B>& w) {
     using S = ScalarTraits<T>;
     const std::uint64_t f = w.frame();
-    auto& hook = w.rope(RopeId{0});
+    const std::vector<RopeId> ids = w.ropeIds(); // hook, over, bouncy
     const T delta = (f % 600) < 300 ? S::fromFloat(0.125f) : S::fromFloat(-0.125f);
-    (void)hook.reel(delta, S::fromInt(20));
-    if (f % 1000 == 500) (void)w.rope(RopeId{2}).setVelocity(RopeEnd::B, Vec2<T>{S::fromInt(-6), S::fromInt(-3)});
+    (void)w.reel(ids[0], delta, S::fromInt(20));
+    if (f % 1000 == 500) (void)w.setVelocity(ids[2], RopeEnd::B, Vec2<T>{S::fromInt(-6), S::fromInt(-3)});
     w.step();
 }
 

@@ -107,7 +107,7 @@ TEST(Chain, ParticlesNeverEnterSolidTilesWhenSwungFastIntoAWall) {
     for (int f = 0; f < 600; ++f) {
         c.step(kGravity, &map);
         if (f % 50 == 0) {
-            ASSERT_FALSE(c.setVelocity({25.0f, -10.0f}).has_value()); // keep throwing it
+            ASSERT_TRUE(c.setVelocity({25.0f, -10.0f}).ok()); // keep throwing it
         }
         for (std::size_t i = 0; i < c.particles().size(); ++i) {
             const Vec2<float> p = c.particles()[i].position;

@@ -72,14 +72,14 @@ TEST(CompareExperiment, VariantsAreTheGridRowByRowFedTheSameData) {
         EXPECT_EQ(r.endB().position, scene.endB);
         EXPECT_EQ(r.endA().locked, i >= 3);
         EXPECT_FALSE(r.endB().locked);
-        EXPECT_EQ(r.setLength(), scene.setLength());
+        EXPECT_EQ(r.length(), scene.length());
         EXPECT_EQ(r.stiffness(), 1.0f);
         EXPECT_EQ(r.friction(), scene.friction);
         ASSERT_EQ(r.bends().size(), scene.bends.size());
         for (std::size_t b = 0; b < scene.bends.size(); ++b) EXPECT_EQ(r.bends()[b].point, scene.bends[b]);
     }
     // The set length is the starting polyline's true length: 4 segments of the default scene.
-    EXPECT_NEAR(scene.setLength(), std::hypot(40.0f, 70.0f) + 100.0f + 100.0f + std::hypot(60.0f, 110.0f), 1e-3f);
+    EXPECT_NEAR(scene.length(), std::hypot(40.0f, 70.0f) + 100.0f + 100.0f + std::hypot(60.0f, 110.0f), 1e-3f);
 }
 
 TEST(CompareExperiment, ManhattanRestsShorterThanItsSetLengthWhileMagnitudeRestsAtIt) {

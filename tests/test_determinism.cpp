@@ -72,6 +72,7 @@ TEST(StateHash, SeesEveryBitOfTheState) {
     auto w = scene::makeWorld<Fixed>();
     const std::uint64_t h0 = stateHash(w);
     EXPECT_EQ(stateHash(scene::makeWorld<Fixed>()), h0);
-    (void)w.rope(RopeId{1}).setLength(Fixed::fromRaw(w.rope(RopeId{1}).setLength().raw() + 1));
+    const RopeId over = w.ropeIds()[1];
+    (void)w.setLength(over, Fixed::fromRaw(w.rope(over).length().raw() + 1));
     EXPECT_NE(stateHash(w), h0); // one unit of 1/65536 px
 }

@@ -111,7 +111,7 @@ struct RopeState {
             put(r.bends()[i].point);
             flags.push_back(r.bends()[i].side);
         }
-        values.push_back(r.setLength());
+        values.push_back(r.length());
         values.push_back(r.stiffness());
         values.push_back(r.friction());
         values.push_back(r.innerLength());
@@ -266,7 +266,7 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
                 // loadSnapshot of this world with one 4-byte word rewritten (often to a hostile
                 // float) and the checksum made right, as a crafted file would be. It is refused,
                 // or it loads a world that steps and stays finite.
-                using Store = std::remove_cvref_t<decltype(world.ropes()[0].bends())>;
+                using Store = std::remove_cvref_t<decltype(world.ropes().begin()->bends())>;
                 std::vector<std::uint8_t> bytes = saveSnapshot(world);
                 const std::size_t header = 25, payload = bytes.size() - header - 8;
                 const std::size_t at = header + h.rng().below(payload - 3);
@@ -293,7 +293,7 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
                     }
                 continue;
             }
-            R& rope = world.ropes()[h.rng().below(world.ropeCount())];
+            R& rope = world.rope(world.ropeIds()[h.rng().below(world.ropeCount())]);
             const RopeState<R> before(rope);
             const RopeEnd end = h.chance(0.5) ? RopeEnd::A : RopeEnd::B;
             Status st;
@@ -353,15 +353,15 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
             }
             }
             const RopeState<R> after(rope);
-            if (st) {
+            if (!st) {
                 ++t.refused;
-                if (st->message.empty()) {
+                if (st.error().message.empty()) {
                     ++t.silentError;
                     t.problem(std::string(what) + " refused without a message");
                 }
                 if (!(after == before)) {
                     ++t.changedOnRefusal;
-                    t.problem(std::string(what) + " refused (" + st->message + ") but changed the rope");
+                    t.problem(std::string(what) + " refused (" + st.error().message + ") but changed the rope");
                 }
             }
             if (!after.allFinite()) {
@@ -382,7 +382,7 @@ RopeDef<float> plainDef() {
     return d;
 }
 
-bool says(const Status& st, const char* what) { return st && st->message.find(what) != std::string::npos; }
+bool says(const Status& st, const char* what) { return !st && st.error().message.find(what) != std::string::npos; }
 template <class V>
 bool says(const Result<V>& r, const char* what) {
     return !r.ok() && r.error().message.find(what) != std::string::npos;
@@ -448,7 +448,7 @@ TEST(HostileApi, SettersRefuseAndKeepTheRope) {
     EXPECT_TRUE(says(rope.driveEnd(RopeEnd::B, {0, 3.0e7f}, nullptr), "over 16777216 px"));
     EXPECT_TRUE(RopeState<Rope>(rope) == before) << "a refused call changed the rope";
     // A rope lengthened to the limit and pushed apart by a rigid rod stays finite.
-    ASSERT_FALSE(rope.setLength(16777216.0f).has_value());
+    ASSERT_TRUE(rope.setLength(16777216.0f).ok());
     StepContext<float> ctx;
     for (int i = 0; i < 10; ++i) rope.step(ctx);
     EXPECT_TRUE(RopeState<Rope>(rope).allFinite());

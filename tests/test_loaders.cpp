@@ -132,7 +132,15 @@ bool readSnapshotLike(const std::vector<std::uint8_t>& body, bool sealed) {
     auto r = loadSnapshot<T, B>(bytes);
     if (!r.ok()) return !r.error().message.empty();
     auto& world = r.value();
-    if (saveSnapshot(world) != bytes) return false;
+    // A snapshot of the current version saves back to its own bytes; an older one (the version
+    // 1 seeds) saves as the current version, which then round-trips.
+    const std::vector<std::uint8_t> saved = saveSnapshot(world);
+    const bool current = bytes.size() >= 12 && bytes[8] == (kSnapshotVersion & 0xffu) && bytes[9] == 0 && bytes[10] == 0 && bytes[11] == 0;
+    if (current && saved != bytes) return false;
+    if (!current) {
+        auto again = loadSnapshot<T, B>(saved);
+        if (!again.ok() || saveSnapshot(again.value()) != saved) return false;
+    }
     if (world.ropeCount() > 64) return true;
     world.step(4);
     for (const auto& rope : world.ropes())

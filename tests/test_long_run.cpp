@@ -116,9 +116,10 @@ TEST(LongRun, BusyRopesDoNotGrowMemory) {
             heading[world.ropeCount() - 1] = rng.uniform(0, 6.28);
         }
         const auto ctx = world.context();
+        const std::vector<RopeId> ids = world.ropeIds();
         for (int f = 0; f < kFrames; ++f) {
-            for (std::size_t i = 0; i < world.ropeCount(); ++i) {
-                auto& rope = world.ropes()[i];
+            for (std::size_t i = 0; i < ids.size(); ++i) {
+                auto& rope = world.rope(ids[i]);
                 if (i % 2 == 0) {
                     // Driven: end B carried along a random walk at up to 20 px/frame.
                     heading[i] += rng.uniform(-0.4, 0.4);
@@ -132,7 +133,7 @@ TEST(LongRun, BusyRopesDoNotGrowMemory) {
                     rope.solve(ctx);
                 } else {
                     // Swinging and reeling in and out.
-                    ASSERT_FALSE(rope.setLength(20.0f + 60.0f * (1.0f + std::sin(0.01f * static_cast<float>(f) + float(i)))).has_value());
+                    ASSERT_TRUE(rope.setLength(20.0f + 60.0f * (1.0f + std::sin(0.01f * static_cast<float>(f) + float(i)))).ok());
                     rope.step(ctx);
                 }
                 broken += checkRope(map, rope).size();

@@ -176,7 +176,7 @@ TEST(Png, WrittenFileReadsBackWithItsSizeAndPixels) {
     c.setPixel(5, 7, Color{1, 2, 3, 128});
     c.line({0.5f, 11.5f}, {36.5f, 11.5f}, Color{200, 100, 50});
     const std::string path = tempPath("rt.png");
-    ASSERT_FALSE(writePng(c.surface(), path).has_value());
+    ASSERT_TRUE(writePng(c.surface(), path).ok());
     int w = 0, h = 0, n = 0;
     unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 4);
     ASSERT_NE(px, nullptr) << stbi_failure_reason();
@@ -201,7 +201,7 @@ TEST(Png, ConvertsOtherSurfaceFormats) {
     ASSERT_NE(s, nullptr);
     SDL_FillRect(s, nullptr, SDL_MapRGBA(s->format, 9, 99, 199, 255));
     const std::string path = tempPath("argb.png");
-    ASSERT_FALSE(writePng(s, path).has_value());
+    ASSERT_TRUE(writePng(s, path).ok());
     SDL_FreeSurface(s);
     int w = 0, h = 0, n = 0;
     unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 4);
@@ -218,13 +218,13 @@ TEST(Png, ConvertsOtherSurfaceFormats) {
 TEST(Png, UnwritablePathIsAnErrorNamingIt) {
     Canvas c(4, 4);
     const auto err = writePng(c.surface(), "/nonexistent-umirope-dir/out.png");
-    ASSERT_TRUE(err.has_value());
-    EXPECT_NE(err->message.find("/nonexistent-umirope-dir/out.png"), std::string::npos) << err->message;
-    EXPECT_NE(err->message.find("No such file"), std::string::npos) << err->message;
+    ASSERT_FALSE(err.ok());
+    EXPECT_NE(err.error().message.find("/nonexistent-umirope-dir/out.png"), std::string::npos) << err.error().message;
+    EXPECT_NE(err.error().message.find("No such file"), std::string::npos) << err.error().message;
     const auto dir = writePng(c.surface(), std::filesystem::temp_directory_path().string());
-    ASSERT_TRUE(dir.has_value());
-    EXPECT_TRUE(writePng(nullptr, tempPath("null.png")).has_value());
-    EXPECT_TRUE(writePng(c.surface(), "").has_value());
+    ASSERT_FALSE(dir.ok());
+    EXPECT_FALSE(writePng(nullptr, tempPath("null.png")).ok());
+    EXPECT_FALSE(writePng(c.surface(), "").ok());
 }
 
 TEST(SceneDraw, RopeShowsItsEndsBendsAndDimmerInnerPart) {

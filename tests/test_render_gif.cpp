@@ -178,6 +178,6 @@ TEST(GifEncoder, RefusesSizesAndPalettesOutOfRange) {
     auto r = GifEncoder::create(10, 10, standardPalette());
     ASSERT_TRUE(r.ok());
     const auto s = r.value().writeFile("/nonexistent-dir/x.gif");
-    ASSERT_TRUE(s.has_value());
-    EXPECT_NE(s->message.find("/nonexistent-dir/x.gif"), std::string::npos);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.error().message.find("/nonexistent-dir/x.gif"), std::string::npos);
 }

@@ -754,7 +754,7 @@ TEST(Rope, CreateAcceptsAValidDefinition) {
     EXPECT_EQ(made.value().endA().position, (Vec2<float>{10.0f, 10.0f}));
     EXPECT_EQ(made.value().endB().position, (Vec2<float>{90.0f, 40.0f}));
     EXPECT_EQ(made.value().bends().size(), 1u);
-    EXPECT_EQ(made.value().setLength(), 96.0f);
+    EXPECT_EQ(made.value().length(), 96.0f);
     // The ends of the closed intervals are allowed.
     for (float v : {0.0f, 1.0f}) {
         RopeDef<float> d = validDef();
@@ -812,14 +812,14 @@ TEST(Rope, SetLengthRefusesBadValuesAndLeavesRopeUnchanged) {
     Rope r = makeRope(validDef());
     for (float bad : {0.0f, -5.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
         const Status s = r.setLength(bad);
-        ASSERT_TRUE(s.has_value()) << "setLength(" << bad << ") was accepted";
-        EXPECT_NE(s->message.find("length"), std::string::npos) << s->message;
-        EXPECT_EQ(r.setLength(), 96.0f);
+        ASSERT_FALSE(s.ok()) << "setLength(" << bad << ") was accepted";
+        EXPECT_NE(s.error().message.find("length"), std::string::npos) << s.error().message;
+        EXPECT_EQ(r.length(), 96.0f);
     }
     EXPECT_EQ(r.endA().position, (Vec2<float>{10.0f, 10.0f}));
     EXPECT_EQ(r.endB().position, (Vec2<float>{90.0f, 40.0f}));
-    EXPECT_FALSE(r.setLength(120.0f).has_value());
-    EXPECT_EQ(r.setLength(), 120.0f);
+    EXPECT_TRUE(r.setLength(120.0f).ok());
+    EXPECT_EQ(r.length(), 120.0f);
 }
 
 TEST(Rope, SetStiffnessRefusesBadValuesAndLeavesRopeUnchanged) {
@@ -828,10 +828,10 @@ TEST(Rope, SetStiffnessRefusesBadValuesAndLeavesRopeUnchanged) {
     Rope r = makeRope(d);
     for (float bad : {-0.1f, 1.5f, std::numeric_limits<float>::quiet_NaN()}) {
         const Status s = r.setStiffness(bad);
-        ASSERT_TRUE(s.has_value()) << "setStiffness(" << bad << ") was accepted";
-        EXPECT_NE(s->message.find("stiffness"), std::string::npos) << s->message;
+        ASSERT_FALSE(s.ok()) << "setStiffness(" << bad << ") was accepted";
+        EXPECT_NE(s.error().message.find("stiffness"), std::string::npos) << s.error().message;
         EXPECT_EQ(r.stiffness(), 0.2f);
     }
-    EXPECT_FALSE(r.setStiffness(1.0f).has_value());
+    EXPECT_TRUE(r.setStiffness(1.0f).ok());
     EXPECT_EQ(r.stiffness(), 1.0f);
 }

@@ -43,7 +43,7 @@ TEST(Snapshot, RoundTripsThroughAFile) {
     auto w = scene::makeWorld<Fixed>();
     for (int f = 0; f < 777; ++f) scene::stepScript(w);
     const std::string path = (std::filesystem::temp_directory_path() / "umirope_test_snapshot.bin").string();
-    ASSERT_FALSE(saveSnapshotFile(w, path).has_value());
+    ASSERT_TRUE(saveSnapshotFile(w, path).ok());
     auto back = loadSnapshotFile<Fixed>(path);
     ASSERT_TRUE(back.ok()) << back.error().message;
     EXPECT_EQ(stateHash(back.value()), stateHash(w));
@@ -94,12 +94,13 @@ TEST(Snapshot, RefusesDamagedOrTruncatedData) {
 
 namespace {
 // Payload offsets in the determinism scene's float snapshot (see snapshot.hpp's format): a
-// 25-byte header; frame u64, gravity, map flag, map 40×30 header and tiles, rope count; then
+// 25-byte header; frame u64, gravity, map flag, map 40×30 header and tiles, slot count; slot 0's
+// generation and live flag; then
 // rope 0: end A position (x, y), previous, inverse mass, lock; end B likewise; length,
 // stiffness, friction.
 constexpr std::size_t kHeader = 25;
 constexpr std::size_t kGravityY = kHeader + 8 + 4;
-constexpr std::size_t kRope0 = kHeader + 8 + 8 + 1 + 12 + 40 * 30 + 4;
+constexpr std::size_t kRope0 = kHeader + 8 + 8 + 1 + 12 + 40 * 30 + 4 + 5;
 constexpr std::size_t kRope0EndAX = kRope0;
 constexpr std::size_t kRope0PreviousBX = kRope0 + 21 + 8;
 constexpr std::size_t kRope0Length = kRope0 + 42;
@@ -120,10 +121,10 @@ TEST(Snapshot, RefusesRopesThatCreateWouldRefuseEvenWithAValidChecksum) {
     const std::vector<std::uint8_t> good = saveSnapshot(w);
     ASSERT_EQ(loadError(good), "(loaded)");
     // The offsets are right: rewriting the stored stiffness with its own value still loads.
-    ASSERT_EQ(loadError(withFloat(good, kRope0Stiffness, w.ropes()[0].stiffness())), "(loaded)");
-    ASSERT_EQ(loadError(withFloat(good, kRope0Length, w.ropes()[0].setLength())), "(loaded)");
+    ASSERT_EQ(loadError(withFloat(good, kRope0Stiffness, w.ropes().begin()->stiffness())), "(loaded)");
+    ASSERT_EQ(loadError(withFloat(good, kRope0Length, w.ropes().begin()->length())), "(loaded)");
 
-    EXPECT_NE(loadError(withFloat(good, kRope0Stiffness, 5.0f)).find("stiffness is not in [0, 1]"), std::string::npos);
+    EXPECT_NE(loadError(withFloat(good, kRope0Stiffness, 5.0f)).find("stiffness must be in [0, 1]"), std::string::npos);
     EXPECT_NE(loadError(withFloat(good, kRope0Stiffness, -0.5f)).find("stiffness"), std::string::npos);
     EXPECT_NE(loadError(withFloat(good, kRope0Friction, 1.5f)).find("friction"), std::string::npos);
     EXPECT_NE(loadError(withFloat(good, kRope0Length, 1e30f)).find("length"), std::string::npos);
@@ -148,7 +149,7 @@ TEST(Snapshot, RefusesARopeThroughAWall) {
     def.length = 10;
     ASSERT_TRUE(w.createRope(def).ok());
     const std::vector<std::uint8_t> good = saveSnapshot(w);
-    const std::size_t endAX = kHeader + 8 + 8 + 1 + 12 + 10 * 10 + 4;
+    const std::size_t endAX = kHeader + 8 + 8 + 1 + 12 + 10 * 10 + 4 + 5; // slot count, slot 0's generation and flag
     ASSERT_EQ(loadError(withFloat(good, endAX, 25.0f)), "(loaded)");
     // End A moved to x = 60 px: in open space, but the rope to B now runs through the wall.
     const std::string e = loadError(withFloat(good, endAX, 60.0f));

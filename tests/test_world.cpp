@@ -97,8 +97,8 @@ TEST(World, CreateRefusesNonFiniteGravity) {
 TEST(World, CreateRopeAddsRopesInOrderAndRefusesBadOnes) {
     World w = makeWorld();
     ASSERT_EQ(w.ropeCount(), 3u);
-    EXPECT_EQ(w.rope(RopeId{0}).endA().position, (Vec2<float>{100.0f, 20.0f}));
-    EXPECT_EQ(w.rope(RopeId{2}).metric(), Metric::Octagonal);
+    EXPECT_EQ(w.rope(w.ropeIds()[0]).endA().position, (Vec2<float>{100.0f, 20.0f}));
+    EXPECT_EQ(w.rope(w.ropeIds()[2]).metric(), Metric::Octagonal);
 
     RopeDef<float> bad = sampleRopes()[0];
     bad.length = -3.0f;
@@ -113,8 +113,10 @@ TEST(World, CreateRopeAddsRopesInOrderAndRefusesBadOnes) {
 
 TEST(World, UnknownRopeIdIsAnErrorNotAStrayRead) {
     World w = makeWorld();
-    EXPECT_EQ(w.findRope(RopeId{2}), &w.rope(RopeId{2}));
+    const RopeId last = w.ropeIds()[2];
+    EXPECT_EQ(w.findRope(last), &w.rope(last));
     EXPECT_EQ(w.findRope(RopeId{3}), nullptr);
+    EXPECT_EQ(w.findRope(RopeId{2}), nullptr); // a bare index is no id: generation 0, no world
     EXPECT_EQ(w.findRope(RopeId{0xffffffffu}), nullptr);
     EXPECT_THROW((void)w.rope(RopeId{3}), std::out_of_range);
     const World& cw = w;
@@ -152,13 +154,13 @@ TEST(World, StepAppliesItsGravityToEveryRope) {
         for (auto& r : byHand) r.step(ctx);
     }
     for (std::size_t i = 0; i < byHand.size(); ++i) {
-        const auto& r = w.rope(RopeId{static_cast<std::uint32_t>(i)});
+        const auto& r = w.rope(w.ropeIds()[i]);
         EXPECT_EQ(r.endA().position, byHand[i].endA().position) << "rope " << i;
         EXPECT_EQ(r.endB().position, byHand[i].endB().position) << "rope " << i;
         EXPECT_EQ(r.endB().previous, byHand[i].endB().previous) << "rope " << i;
     }
     // And the ropes did move: the free end of the pendulum is not where it started.
-    EXPECT_NE(w.rope(RopeId{0}).endB().position, sampleRopes()[0].endB);
+    EXPECT_NE(w.rope(w.ropeIds()[0]).endB().position, sampleRopes()[0].endB);
 }
 
 TEST(World, SameRunTwiceIsBitIdentical) {

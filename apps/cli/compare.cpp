@@ -84,7 +84,7 @@ void printTable(const CompareExperiment& ex, long long frames) {
                 static_cast<double>(s.gravity.y), static_cast<double>(s.friction));
     std::printf("same data for every rope: end A (%.0f, %.0f), end B (%.0f, %.0f), %zu pulleys, set length %.3f px\n",
                 static_cast<double>(s.endA.x), static_cast<double>(s.endA.y), static_cast<double>(s.endB.x),
-                static_cast<double>(s.endB.y), s.bends.size(), static_cast<double>(s.setLength()));
+                static_cast<double>(s.endB.y), s.bends.size(), static_cast<double>(s.length()));
     std::printf("rest_length: Euclidean length at the last frame; max_stretch: true/set - 1 of largest size over\n"
                 "all frames, sign kept; rest_frame: first frame from which the free ends' kinetic energy\n"
                 "sum |v|^2 stayed below %.0e px^2/frame^2 to the end ('-': still moving)\n\n",
@@ -128,7 +128,7 @@ int run(const CompareOptions& o) {
         if (!canvas.valid()) return fail("compare: cannot allocate a " + std::to_string(size.x) + "x" +
                                          std::to_string(size.y) + " px picture");
         render::drawCompareGrid(canvas, ex, o.scale);
-        if (auto err = render::writePng(canvas.surface(), o.png)) return fail("compare: " + err->message);
+        if (auto err = render::writePng(canvas.surface(), o.png); !err) return fail("compare: " + err.error().message);
     }
 
     if (o.json) {

@@ -85,7 +85,7 @@ int runPlay(const PlayOptions& o) {
         if (o.stopAtGoal && g.goalReached()) break;
     }
     if (!o.record.empty())
-        if (Status bad = game::saveReplay(o.record, played)) return fail(bad->message);
+        if (Status saved = game::saveReplay(o.record, played); !saved) return fail(saved.error().message);
 
     const auto& p = g.player();
     const auto box = g.playerBox();

@@ -81,11 +81,11 @@ int run(const RenderOptions& o) {
     }
     if (!o.png.empty()) {
         const render::Canvas big = render::scaledUp(canvas, o.scale);
-        if (auto err = render::writePng(big.surface(), o.png)) return fail("render: " + err->message);
+        if (auto err = render::writePng(big.surface(), o.png); !err) return fail("render: " + err.error().message);
         std::printf("wrote %s (%dx%d)\n", o.png.c_str(), big.width(), big.height());
     }
     if (gif) {
-        if (auto err = gif->writeFile(o.gif)) return fail("render: " + err->message);
+        if (auto err = gif->writeFile(o.gif); !err) return fail("render: " + err.error().message);
         std::printf("wrote %s (%dx%d, %d frames, %zu bytes)\n", o.gif.c_str(), gif->width(), gif->height(),
                     gif->frameCount(), gif->finish().size());
     }

@@ -149,8 +149,8 @@ public:
         bool ok = SDL_RenderReadPixels(renderer_, nullptr, SDL_PIXELFORMAT_RGBA32, shot->pixels, shot->pitch) == 0;
         if (!ok) std::fprintf(stderr, "umirope-demo: cannot read the window back: %s\n", SDL_GetError());
         if (ok) {
-            if (auto err = writePng(shot, path)) {
-                std::fprintf(stderr, "umirope-demo: %s\n", err->message.c_str());
+            if (auto err = writePng(shot, path); !err) {
+                std::fprintf(stderr, "umirope-demo: %s\n", err.error().message.c_str());
                 ok = false;
             }
         }

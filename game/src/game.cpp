@@ -98,7 +98,21 @@ constexpr float kTouch = 1.0e-2f; // px: how close counts as touching for platfo
 
 } // namespace
 
-Game::Game(Level level, const Preset& preset) : level_(std::move(level)), preset_(preset) {}
+namespace {
+// The game never steps its world: both ends of the line are locked and driven (the lure by its
+// flight or its platform, the player by the box), so the world's gravity is never read.
+World lineWorld(const TileMap& map) { return World::create(WorldDef<float>{{0.0f, 0.0f}}, map).value(); }
+} // namespace
+
+Game::Game(Level level, const Preset& preset)
+    : level_(std::move(level)), preset_(preset), world_(lineWorld(level_.map)) {}
+
+const Rope* Game::rope() const { return rope_ ? world_.findRope(*rope_) : nullptr; }
+
+void Game::releaseLine() {
+    if (rope_) (void)world_.destroyRope(*rope_);
+    rope_.reset();
+}
 
 Result<Game> Game::create(Level level, const Preset& preset) {
     const auto positive = [](float v) { return std::isfinite(v) && v > 0.0f; };
@@ -127,17 +141,17 @@ Result<Game> Game::create(Level level, const Preset& preset) {
 }
 
 float Game::restLength() const {
-    return rope_ && lure_.state == LureState::Hooked ? rope_->setLength() : 0.0f;
+    return rope_ && lure_.state == LureState::Hooked ? rope()->length() : 0.0f;
 }
 
 float Game::stretch() const {
     if (!rope_ || lure_.state != LureState::Hooked) return 0.0f;
-    return std::max(0.0f, rope_->currentLength() - rope_->setLength());
+    return std::max(0.0f, rope()->currentLength() - rope()->length());
 }
 
 void Game::linePoints(std::vector<Vec2<float>>& out) const {
     out.clear();
-    if (rope_) rope_->points(out);
+    if (rope_) rope()->points(out);
     else if (lure_.state == LureState::Returning) out = returning_;
 }
 
@@ -263,7 +277,7 @@ void Game::movePlatforms() {
         }
         // A lure hooked in the platform moves with it (rope end A, wrapping on the way).
         if (rope_ && lure_.state == LureState::Hooked && lure_.platform == static_cast<int>(i)) {
-            auto at = rope_->driveEnd(RopeEnd::A, p.position + lure_.offset, &level_.map);
+            auto at = world_.driveEnd(*rope_, RopeEnd::A, p.position + lure_.offset);
             if (at) lure_.position = at.value();
         }
     }
@@ -307,15 +321,15 @@ void Game::applyControls(Input in, bool jumpPressed) {
 
 void Game::applyRopeTension() {
     if (!rope_ || lure_.state != LureState::Hooked) return;
-    const float s = rope_->currentLength() - rope_->setLength();
+    const float s = rope()->currentLength() - rope()->length();
     if (s > preset_.ropeBreakStretch) {
         ++stats_.snaps;
         dropLine();
         return;
     }
     if (!(s > 0.0f)) return;
-    const V b = rope_->endB().position;
-    const V towardPoint = rope_->bends().empty() ? rope_->endA().position : rope_->bends().back().point;
+    const V b = rope()->endB().position;
+    const V towardPoint = rope()->bends().empty() ? rope()->endA().position : rope()->bends().back().point;
     const V d = towardPoint - b;
     const float len = lengthOf(d);
     if (!(len > 1.0e-6f)) return;
@@ -349,8 +363,8 @@ void Game::movePlayer() {
         pl.velocity.y = std::max(pl.velocity.y, preset_.walkOffSpeed);
     // Rope end B follows the box's centre along the same two legs, so it stays in open space.
     if (rope_) {
-        rope_->driveEnd(RopeEnd::B, mid, &level_.map);
-        rope_->driveEnd(RopeEnd::B, playerAnchor(), &level_.map);
+        (void)world_.driveEnd(*rope_, RopeEnd::B, mid);
+        (void)world_.driveEnd(*rope_, RopeEnd::B, playerAnchor());
     }
 }
 
@@ -361,9 +375,9 @@ void Game::startCast() {
     def.length = preset_.maxLine;
     def.lockedA = def.lockedB = true;
     def.mode = RopeMode::Rope;
-    auto made = Rope::create(def, &level_.map);
+    auto made = world_.createRope(def);
     if (!made) return;
-    rope_.emplace(std::move(made).value());
+    rope_ = made.value();
     lure_.state = LureState::Flying;
     lure_.position = def.endA;
     lure_.platform = -1;
@@ -372,14 +386,14 @@ void Game::startCast() {
 
 void Game::startReturn() {
     returning_.clear();
-    if (rope_) rope_->points(returning_);
-    rope_.reset();
+    if (rope_) rope()->points(returning_);
+    releaseLine();
     lure_.state = LureState::Returning;
     ++stats_.misses;
 }
 
 void Game::dropLine() {
-    rope_.reset();
+    releaseLine();
     returning_.clear();
     lure_.state = LureState::Idle;
     lure_.platform = -1;
@@ -402,7 +416,7 @@ void Game::updateLure(Input in, bool castPressed) {
             target = lure_.position + step * hit.t;
             (hit.faceX ? target.x : target.y) = hit.face; // exactly on the face it touched
         }
-        auto at = rope_->driveEnd(RopeEnd::A, target, &level_.map);
+        auto at = world_.driveEnd(*rope_, RopeEnd::A, target);
         if (!at) {
             startReturn();
             return;
@@ -415,10 +429,10 @@ void Game::updateLure(Input in, bool castPressed) {
             lure_.platform = hit.hit && !stopped ? hit.platform : -1;
             if (lure_.platform >= 0)
                 lure_.offset = lure_.position - platforms_[static_cast<std::size_t>(lure_.platform)].position;
-            const float len = rope_->currentLength();
-            (void)rope_->setLength(std::clamp(len, preset_.minLine, preset_.maxLine));
+            const float len = rope()->currentLength();
+            (void)world_.setLength(*rope_, std::clamp(len, preset_.minLine, preset_.maxLine));
             ++stats_.hooks;
-        } else if (rope_->currentLength() >= preset_.maxLine) {
+        } else if (rope()->currentLength() >= preset_.maxLine) {
             startReturn();
         }
     } else if (lure_.state == LureState::Returning) {
@@ -464,8 +478,8 @@ void Game::step(Input in) {
         dropLine();
     }
     if (rope_ && lure_.state == LureState::Hooked) {
-        if (in.has(kUp)) (void)rope_->reel(preset_.reelSpeed, preset_.minLine);
-        else if (in.has(kDown)) (void)rope_->setLength(std::min(preset_.maxLine, rope_->setLength() + preset_.reelSpeed));
+        if (in.has(kUp)) (void)world_.reel(*rope_, preset_.reelSpeed, preset_.minLine);
+        else if (in.has(kDown)) (void)world_.setLength(*rope_, std::min(preset_.maxLine, rope()->length() + preset_.reelSpeed));
     }
     applyControls(in, jumpPressed);
     applyRopeTension();

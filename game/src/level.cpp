@@ -57,7 +57,7 @@ Status validateLevel(const Level& level) {
         if (!std::isfinite(s.base.x) || !std::isfinite(s.base.y))
             return Error{src + ": stalk " + std::to_string(i) + " has a non-finite base"};
     }
-    return std::nullopt;
+    return {};
 }
 
 // --- Tiled ---------------------------------------------------------------------------------
@@ -442,7 +442,7 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
     if (!haveStart) return Error{src + ": no player start: add an object of type \"start\" to an object layer"};
     if (!haveGoal) return Error{src + ": no goal: add a box object of type \"goal\" to an object layer"};
     Level level{src, std::move(map), start, goal, std::move(platforms), std::move(stalks)};
-    if (Status bad = validateLevel(level)) return *bad;
+    if (Status checked = validateLevel(level); !checked) return checked.error();
     return level;
 }
 
@@ -618,7 +618,7 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
     if (!haveStart) return Error{src + ": no player start: put an 'S' in the map"};
     if (!haveGoal) return Error{src + ": no goal: put a 'G' in the map"};
     Level level{src, std::move(map), start, Rect{gx0, gy0, gx1 - gx0, gy1 - gy0}, std::move(platforms), std::move(stalks)};
-    if (Status bad = validateLevel(level)) return *bad;
+    if (Status checked = validateLevel(level); !checked) return checked.error();
     return level;
 }
 

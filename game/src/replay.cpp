@@ -116,7 +116,7 @@ Status saveReplay(const std::string& path, const Replay& replay) {
     if (!out) return Error{path + ": cannot write replay file"};
     out << formatReplay(replay);
     if (!out) return Error{path + ": write error"};
-    return std::nullopt;
+    return {};
 }
 
 } // namespace umirope::game

@@ -39,7 +39,7 @@ struct CompareScene {
 
     /// The set length every variant gets, px: the Euclidean length of the starting polyline
     /// A → bends → B, so the Magnitude rope starts exactly at its set length.
-    float setLength() const;
+    float length() const;
 };
 
 /// Which end of a variant is locked.
@@ -96,7 +96,7 @@ public:
     const VariantStats& stats(std::size_t i) const { return stats_[i]; }
     const std::vector<VariantStats>& stats() const { return stats_; }
     /// The rope of variant i.
-    const Rope& rope(std::size_t i) const { return world_.rope(RopeId{static_cast<std::uint32_t>(i)}); }
+    const Rope& rope(std::size_t i) const { return world_.rope(ids_[i]); }
     /// Frames stepped so far.
     std::uint64_t frame() const { return world_.frame(); }
     /// Where end e of variant i was after each of the last kTrailFrames frames (oldest first,
@@ -113,6 +113,7 @@ private:
 
     CompareDef def_;
     World world_;
+    std::vector<RopeId> ids_; ///< variant i's rope
     std::vector<Metric> metrics_;
     std::vector<VariantStats> stats_;
     // Per variant and end (index 2·i + end): a ring of the last kTrailFrames positions.

@@ -84,7 +84,7 @@ void hashRope(StateHash& h, const BasicRope<T, B>& r) {
         h.vec(r.bends()[i].point);
         h.byte(static_cast<std::uint8_t>(r.bends()[i].side));
     }
-    h.scalar(r.setLength());
+    h.scalar(r.length());
     h.scalar(r.innerLength());
     h.scalar(r.stiffness());
     h.scalar(r.friction());

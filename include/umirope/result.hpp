@@ -1,9 +1,11 @@
 #pragma once
 /// @file result.hpp
 /// Failures a caller must handle come back as values: an Error that says what was wrong and,
-/// where it helps, what to change.
+/// where it helps, what to change. Result<V> holds a value or an Error; Status holds nothing or
+/// an Error. Both test true on success (ok(), operator bool), both are [[nodiscard]], and reading
+/// the missing half throws BadResultAccess, whose what() is the error's own message.
 
-#include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <variant>
@@ -15,25 +17,68 @@ struct Error {
     std::string message;
 };
 
+/// Thrown by Result::value() on an error (what() is the error's message) and by error() on a
+/// success. Reading the wrong half is a programming error: check ok() first.
+class BadResultAccess : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 /// Either a value or an Error. Check with ok() (or operator bool) before value().
 template <class V>
-class Result {
+class [[nodiscard]] Result {
 public:
     Result(V value) : data_(std::move(value)) {}
     Result(Error error) : data_(std::move(error)) {}
 
-    bool ok() const { return std::holds_alternative<V>(data_); }
+    [[nodiscard]] bool ok() const { return std::holds_alternative<V>(data_); }
     explicit operator bool() const { return ok(); }
-    V& value() & { return std::get<V>(data_); }
-    const V& value() const& { return std::get<V>(data_); }
-    V&& value() && { return std::get<V>(std::move(data_)); }
-    const Error& error() const { return std::get<Error>(data_); }
+    /// The value; on an error throws BadResultAccess carrying the error's message.
+    [[nodiscard]] V& value() & {
+        check();
+        return std::get<V>(data_);
+    }
+    [[nodiscard]] const V& value() const& {
+        check();
+        return std::get<V>(data_);
+    }
+    [[nodiscard]] V&& value() && {
+        check();
+        return std::get<V>(std::move(data_));
+    }
+    /// The error; on a success throws BadResultAccess.
+    [[nodiscard]] const Error& error() const {
+        if (ok()) throw BadResultAccess("Result::error() called on a success");
+        return std::get<Error>(data_);
+    }
 
 private:
+    void check() const {
+        if (!ok()) throw BadResultAccess(std::get<Error>(data_).message);
+    }
     std::variant<V, Error> data_;
 };
 
-/// Result of an operation with no value: empty optional on success.
-using Status = std::optional<Error>;
+/// The result of an operation with no value: success (the default) or an Error. Tests true on
+/// success, as Result does.
+class [[nodiscard]] Status {
+public:
+    /// Success.
+    Status() = default;
+    /// Failure with this error.
+    Status(Error error) : error_(std::move(error)), failed_(true) {}
+
+    [[nodiscard]] bool ok() const { return !failed_; }
+    explicit operator bool() const { return ok(); }
+    /// The error; on a success throws BadResultAccess.
+    [[nodiscard]] const Error& error() const {
+        if (!failed_) throw BadResultAccess("Status::error() called on a success");
+        return error_;
+    }
+
+private:
+    Error error_{};
+    bool failed_ = false;
+};
 
 } // namespace umirope

@@ -92,7 +92,10 @@ public:
     /// velocities over 16777216 px/frame), unknown enum values, and more bends than the bend
     /// store holds. With a map, also refuses ends inside solid tiles, bends
     /// that are not convex corners, and a starting rope that passes through a solid tile.
-    static Result<BasicRope> create(const RopeDef<T>& def, const TileMap* map = nullptr);
+    [[nodiscard]] static Result<BasicRope> create(const RopeDef<T>& def, const TileMap* map = nullptr);
+    /// What create checks, without making a rope: the one validator, used by create and by
+    /// loadSnapshot (which describes each loaded rope as a RopeDef).
+    [[nodiscard]] static Status validate(const RopeDef<T>& def, const TileMap* map = nullptr);
 
     /// One frame: Verlet-integrate the free ends (colliding when ctx.map is set), then solve.
     void step(const StepContext<T>& ctx);
@@ -105,25 +108,25 @@ public:
     /// is carried, a player who walks): with a map the end collides and the rope wraps on the
     /// way. The Verlet velocity is kept (previous moves by the same amount). Returns where the
     /// end stopped, px. Refuses a non-finite target, leaving the rope unchanged.
-    Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map);
+    [[nodiscard]] Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map);
 
     /// Sets the set length, px (> 0, at most 16777216).
-    Status setLength(T length);
+    [[nodiscard]] Status setLength(T length);
     /// Shortens (positive) or lengthens (negative) the set length by delta px; the length
     /// never drops below minLength px (> 0); a reel that would pass 16777216 px is refused.
-    Status reel(T delta, T minLength);
+    [[nodiscard]] Status reel(T delta, T minLength);
     /// Sets the stiffness, in [0, 1].
-    Status setStiffness(T stiffness);
+    [[nodiscard]] Status setStiffness(T stiffness);
     /// Locks or frees an end. A freed end starts at rest.
     void setLocked(RopeEnd end, bool locked);
     /// Sets the velocity of an end, px/frame (finite, each component under 16777216).
-    Status setVelocity(RopeEnd end, Vec2<T> velocity);
+    [[nodiscard]] Status setVelocity(RopeEnd end, Vec2<T> velocity);
 
     const Particle<T>& end(RopeEnd e) const { return e == RopeEnd::A ? a_ : b_; }
     const Particle<T>& endA() const { return a_; }
     const Particle<T>& endB() const { return b_; }
     const BendStore& bends() const { return bends_; }
-    T setLength() const { return length_; }  ///< px
+    T length() const { return length_; } ///< px, the set length (setLength() writes it)
     T stiffness() const { return stiffness_; }
     Metric metric() const { return metric_; }
     Divide divide() const { return divide_; }
@@ -132,7 +135,7 @@ public:
     const RopeStats& stats() const { return stats_; }
 
     /// The rope's length now under its own metric, px: what the solver compares with
-    /// setLength(). Costs the same for any number of bends (the inner part is cached).
+    /// length(). Costs the same for any number of bends (the inner part is cached).
     T currentLength() const;
     /// The cached length of the part between the first and the last bend, px (rope's metric).
     T innerLength() const { return inner_; }
@@ -145,6 +148,9 @@ public:
 
 private:
     BasicRope() = default;
+    /// validate()'s two halves: the values and ranges, and the shape against the map.
+    static Status validateValues(const RopeDef<T>& def);
+    static Status validateShape(const RopeDef<T>& def, const TileMap* map);
     /// Moves one end from where it is to target through the map (when set): clipped at tile
     /// faces, sliding along them, the rope wrapping on each leg. Returns the motion's velocity
     /// with the blocked components removed (for the Verlet previous position).

@@ -5,12 +5,16 @@
 ///
 /// Format (little-endian): magic "UMIRSNAP" (8 bytes) · version u32 (kSnapshotVersion) · scalar
 /// u8 (0 float, 1 fixed) · bend capacity u32 (0 for std::deque) · payload size u64 · payload ·
-/// FNV-1a 64 of the payload u64. The payload holds the frame count, gravity, the tile map and
-/// every rope's private state (ends, bends, lengths, settings, mass shares, stats), each scalar
-/// as its exact bits (hash.hpp's scalarBits). A snapshot loads only into the same scalar and bend
+/// FNV-1a 64 of the payload u64. The payload holds the frame count, gravity, the tile map, the
+/// slot count and, per slot, its generation u32, a live flag u8 and, when live, the rope's
+/// private state (ends, bends, lengths, settings, mass shares, stats), each scalar as its exact
+/// bits (hash.hpp's scalarBits). Version 1 (read, not written) had a rope count and the live ropes
+/// alone. A loaded world is a new world (a new tag): ids of the saved world are foreign to it,
+/// and its own come from ropeIds(). A snapshot loads only into the same scalar and bend
 /// store type; anything damaged, truncated or inconsistent is refused with an Error saying what,
-/// and so is a rope BasicRope::create would refuse (a value out of its range, an end inside a
-/// solid tile, a bend off a convex corner, a segment through a tile), checksum or not.
+/// and so is a rope BasicRope::create would refuse (BasicRope::validate, the same validator:
+/// a value out of its range, an end inside a solid tile, a bend off a convex corner, a segment
+/// through a tile), checksum or not.
 
 #include <cmath>
 #include <cstdint>
@@ -19,7 +23,7 @@
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
-#include "umirope/check.hpp"
+#include "umirope/limits.hpp"
 #include "umirope/hash.hpp"
 #include "umirope/result.hpp"
 #include "umirope/rope.hpp"
@@ -27,8 +31,11 @@
 
 namespace umirope {
 
-/// Version of the snapshot format written by saveSnapshot.
-inline constexpr std::uint32_t kSnapshotVersion = 1;
+/// Version of the snapshot format written by saveSnapshot: 2 adds the world's slots (a
+/// generation and a live flag each), so that a world with destroyed ropes round-trips.
+inline constexpr std::uint32_t kSnapshotVersion = 2;
+/// The oldest version loadSnapshot reads (version 1: every slot live, generation 1).
+inline constexpr std::uint32_t kOldestSnapshotVersion = 1;
 
 namespace detail {
 
@@ -141,7 +148,7 @@ struct RopeSnapshotAccess {
         }
     }
 
-    static Result<BasicRope<T, B>> load(detail::SnapshotReader& in, std::size_t index) {
+    static Result<BasicRope<T, B>> load(detail::SnapshotReader& in, std::size_t index, const TileMap* map) {
         using S = ScalarTraits<T>;
         const std::string where = "snapshot rope " + std::to_string(index) + ": ";
         BasicRope<T, B> r;
@@ -187,32 +194,39 @@ struct RopeSnapshotAccess {
                           r.b_.position.y, r.b_.previous.x, r.b_.previous.y, r.length_, r.stiffness_, r.friction_,
                           r.inner_, r.a_.inverseMass, r.b_.inverseMass, r.massShareA_, r.massShareB_})
             if (!S::isFinite(v)) return Error{where + "holds a value that is not finite"};
-        // The ranges BasicRope::create enforces: a finite but absurd value (a 1e30 px length, a
-        // stiffness of 5) would overflow or blow up a few frames after loading.
+        // What BasicRope::create would refuse (a value out of its range, an end inside a solid
+        // tile, a bend off a convex corner, a segment through a tile) is refused by the same
+        // validator, on the rope described as a definition.
+        RopeDef<T> def;
+        def.endA = r.a_.position;
+        def.endB = r.b_.position;
+        def.velocityA = r.a_.position - r.a_.previous;
+        def.velocityB = r.b_.position - r.b_.previous;
+        for (std::size_t i = 0; i < r.bends_.size(); ++i) def.bends.push_back(r.bends_[i].point);
+        def.length = r.length_;
+        def.stiffness = r.stiffness_;
+        def.friction = r.friction_;
+        def.metric = r.metric_;
+        def.mode = r.mode_;
+        def.divide = r.divide_;
+        def.lockedA = r.a_.locked;
+        def.lockedB = r.b_.locked;
+        def.inverseMassA = r.a_.inverseMass;
+        def.inverseMassB = r.b_.inverseMass;
+        if (Status valid = BasicRope<T, B>::validate(def, map); !valid) return Error{where + valid.error().message};
+        // What only a saved state has: previous positions, the mass shares and the cached inner
+        // length, each within what a running rope reaches.
         const T zero = S::fromInt(0), one = S::fromInt(1);
-        const float limit = 16777216.0f;
-        auto within = [](Vec2<T> v, float lim) {
-            const float x = S::toFloat(v.x), y = S::toFloat(v.y);
-            return x > -lim && x < lim && y > -lim && y < lim;
-        };
         for (const Particle<T>* p : {&r.a_, &r.b_}) {
-            if (!within(p->position, limit)) return Error{where + "end is over 16777216 px from the origin"};
-            if (!within(p->previous, 2.0f * limit) || !within(p->position - p->previous, limit))
+            const float x = S::toFloat(p->previous.x), y = S::toFloat(p->previous.y);
+            if (!(std::abs(x) < 2.0f * kCoordinateLimit) || !(std::abs(y) < 2.0f * kCoordinateLimit))
                 return Error{where + "end velocity is over 16777216 px/frame"};
-            if (!(zero < p->inverseMass) || !(S::toFloat(p->inverseMass) <= 65536.0f))
-                return Error{where + "inverse mass is not in (0, 65536]"};
         }
-        if (!(zero < r.length_) || !(S::toFloat(r.length_) <= limit))
-            return Error{where + "length is not in (0, 16777216] px"};
-        if (r.stiffness_ < zero || one < r.stiffness_) return Error{where + "stiffness is not in [0, 1]"};
-        if (r.friction_ < zero || one < r.friction_) return Error{where + "friction is not in [0, 1]"};
         if (r.massShareA_ < zero || one < r.massShareA_ || r.massShareB_ < zero || one < r.massShareB_)
             return Error{where + "mass share is not in [0, 1]"};
-        const float innerLimit = 4.0f * limit * static_cast<float>(n + 1);
+        const float innerLimit = 4.0f * kCoordinateLimit * static_cast<float>(n + 1);
         if (r.inner_ < zero || !(S::toFloat(r.inner_) <= innerLimit))
             return Error{where + "inner length is negative or longer than its bends allow"};
-        for (std::size_t i = 0; i < r.bends_.size(); ++i)
-            if (!within(r.bends_[i].point, limit)) return Error{where + "bend is over 16777216 px from the origin"};
         return r;
     }
 };
@@ -233,8 +247,12 @@ struct WorldSnapshotAccess {
             for (int y = 0; y < m.height(); ++y)
                 for (int x = 0; x < m.width(); ++x) p.u8(m.solid(x, y) ? 1 : 0);
         }
-        p.u32(static_cast<std::uint32_t>(world.ropes_.size()));
-        for (const auto& r : world.ropes_) RopeSnapshotAccess<T, B>::save(p, r);
+        p.u32(static_cast<std::uint32_t>(world.slots_.size()));
+        for (const auto& slot : world.slots_) {
+            p.u32(slot.generation);
+            p.u8(slot.rope ? 1 : 0);
+            if (slot.rope) RopeSnapshotAccess<T, B>::save(p, *slot.rope);
+        }
 
         return detail::sealSnapshot<T, B>(p.out.data(), p.out.size());
     }
@@ -251,9 +269,9 @@ struct WorldSnapshotAccess {
         const std::uint32_t capacity = h.u32();
         const std::uint64_t payload = h.u64();
         if (!h.ok) return Error{"snapshot header is truncated"};
-        if (version != kSnapshotVersion)
-            return Error{"snapshot version " + std::to_string(version) + " is not supported (expected " +
-                         std::to_string(kSnapshotVersion) + ")"};
+        if (version < kOldestSnapshotVersion || version > kSnapshotVersion)
+            return Error{"snapshot version " + std::to_string(version) + " is not supported (this build reads " +
+                         std::to_string(kOldestSnapshotVersion) + " to " + std::to_string(kSnapshotVersion) + ")"};
         if (scalar != detail::snapshotScalarTag<T>())
             return Error{std::string("snapshot holds ") + (scalar == 0 ? "float" : scalar == 1 ? "fixed" : "unknown") +
                          " scalars; it cannot load into a " + S::name + " world"};
@@ -272,18 +290,19 @@ struct WorldSnapshotAccess {
 
         detail::SnapshotReader in{body, payload};
         BasicWorld<T, B> world;
+        world.tag_ = detail::newWorldTag();
         world.frame_ = in.u64();
         world.gravity_ = in.vec<T>();
         if (!S::isFinite(world.gravity_.x) || !S::isFinite(world.gravity_.y))
             return Error{"snapshot gravity is not finite"};
-        if (!(std::abs(S::toFloat(world.gravity_.x)) <= 4096.0f) || !(std::abs(S::toFloat(world.gravity_.y)) <= 4096.0f))
+        if (!(std::abs(S::toFloat(world.gravity_.x)) <= kMaxGravity) || !(std::abs(S::toFloat(world.gravity_.y)) <= kMaxGravity))
             return Error{"snapshot gravity is over 4096 px/frame²"};
         const std::uint8_t hasMap = in.u8();
         if (hasMap > 1) return Error{"snapshot map flag is " + std::to_string(hasMap) + ", expected 0 or 1"};
         if (hasMap) {
             const std::uint32_t w = in.u32(), hgt = in.u32(), ts = in.u32();
             if (!in.ok) return Error{"snapshot map header is truncated"};
-            if (w > 65536 || hgt > 65536 || ts > 4096) return Error{"snapshot map size is out of range"};
+            if (w > TileMap::kMaxSide || hgt > TileMap::kMaxSide || ts > TileMap::kMaxTileSize) return Error{"snapshot map size is out of range"};
             auto m = TileMap::create(static_cast<int>(w), static_cast<int>(hgt), static_cast<int>(ts));
             if (!m) return Error{"snapshot map: " + m.error().message};
             if (std::uint64_t{w} * hgt > in.size - in.at) return Error{"snapshot map tiles are truncated"};
@@ -296,23 +315,29 @@ struct WorldSnapshotAccess {
                 }
             world.map_ = std::move(map);
         }
-        const std::uint32_t ropes = in.u32();
+        // Version 1 holds the live ropes alone (no slots were ever freed); version 2 each slot's
+        // generation, a live flag and, when live, its rope.
+        const std::uint32_t slots = in.u32();
         if (!in.ok) return Error{"snapshot is truncated before its ropes"};
-        for (std::uint32_t i = 0; i < ropes; ++i) {
-            auto r = RopeSnapshotAccess<T, B>::load(in, i);
-            if (!r) return r.error();
-            if (world.map_) {
-                // A rope the scenery would never allow (an end in a wall, a bend off a corner, a
-                // segment through a tile) is refused, not loaded to misbehave later.
-                const TileMap& m = *world.map_;
-                const std::string where = "snapshot rope " + std::to_string(i) + ": ";
-                for (const Particle<T>* p : {&r.value().endA(), &r.value().endB()})
-                    if (pointInSolid(m, Vec2<double>{S::toFloat(p->position.x), S::toFloat(p->position.y)}))
-                        return Error{where + "an end is inside a solid tile"};
-                const auto broken = checkRope(m, r.value());
-                if (!broken.empty()) return Error{where + broken.front().what};
+        const TileMap* map = world.map_ ? &*world.map_ : nullptr;
+        for (std::uint32_t i = 0; i < slots; ++i) {
+            std::uint32_t generation = 1;
+            bool live = true;
+            if (version >= 2) {
+                generation = in.u32();
+                const std::uint8_t flag = in.u8();
+                if (!in.ok) return Error{"snapshot slot " + std::to_string(i) + " is truncated"};
+                if (flag > 1) return Error{"snapshot slot " + std::to_string(i) + " live flag is " + std::to_string(flag) + ", expected 0 or 1"};
+                live = flag == 1;
+                if (live && generation == 0) return Error{"snapshot slot " + std::to_string(i) + " holds a rope of generation 0"};
             }
-            world.ropes_.push_back(std::move(r).value());
+            auto& slot = world.slots_.emplace_back();
+            slot.generation = generation;
+            if (!live) continue;
+            auto r = RopeSnapshotAccess<T, B>::load(in, i, map);
+            if (!r) return r.error();
+            slot.rope.emplace(std::move(r).value());
+            ++world.live_;
         }
         if (in.at != in.size) return Error{"snapshot has " + std::to_string(in.size - in.at) + " unread payload bytes"};
         return world;

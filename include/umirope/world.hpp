@@ -1,12 +1,26 @@
 #pragma once
 /// @file world.hpp
 /// A fixed-step world: a tile map (optional), gravity, and the ropes stepped in it at 60 Hz.
+///
+/// Sections: WorldDef · RopeId · BasicWorld (create, ropes by id, the operations a game needs,
+/// stepping, iteration) · World.
+///
+/// The world owns its scenery and its ropes; a game names a rope by the RopeId createRope gave
+/// and never passes the map by hand. An id carries its slot, a generation and its world's tag:
+/// once its rope is destroyed, or in another world, the id is refused with a message (findRope
+/// gives nullptr), and it never names the rope that later takes its slot.
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
+#include <iterator>
 #include <optional>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <vector>
 
+#include "umirope/limits.hpp"
 #include "umirope/result.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
@@ -16,18 +30,31 @@ namespace umirope {
 /// The world's settings. Time is counted in frames of a fixed 1/60 s.
 template <class T>
 struct WorldDef {
-    Vec2<T> gravity{ScalarTraits<T>::fromInt(0), ScalarTraits<T>::fromFloat(18.0f / 64.0f)};
+    Vec2<T> gravity{ScalarTraits<T>::fromInt(0), ScalarTraits<T>::fromFloat(kUmiharaGravity)};
     ///< px/frame², y down; the default is Umihara Kawase's 18/64
 };
 
-/// Index of a rope in its world; stays valid for the world's life (ropes are never removed).
+/// Names a rope of one world. The default id names no rope.
 struct RopeId {
-    std::uint32_t index = 0;
+    std::uint32_t index = 0;      ///< slot in the world
+    std::uint32_t generation = 0; ///< the slot's use; 0 never names a rope
+    std::uint32_t world = 0;      ///< tag of the world that made it; 0 never names a world
+    friend bool operator==(RopeId, RopeId) = default;
 };
 
-/// Owns the ropes and steps them with one fixed step per frame, in creation order (so a run is
-/// deterministic). The hot path never allocates once the ropes exist, except when a std::deque
-/// of bends grows past what it had.
+namespace detail {
+/// A tag no other world made in this process has (never 0). A copy of a world keeps its tag, so
+/// its ids name the same ropes in the copy; a world loaded from a snapshot gets a new one.
+std::uint32_t newWorldTag();
+/// "rope id {index 3, generation 2}" for messages.
+std::string describe(RopeId id);
+} // namespace detail
+
+/// Owns the scenery and the ropes and steps them with one fixed step per frame, in slot order:
+/// creation order until a rope is destroyed (a new rope takes the lowest free slot). Ropes do not
+/// touch each other, so the order changes no rope's motion; it fixes the order of iteration and
+/// of hashes. The hot path never allocates once the ropes exist, except when a std::deque of
+/// bends grows past what it had.
 template <class T, class BendStore = std::deque<Bend<T>>>
 class BasicWorld {
 public:
@@ -36,13 +63,48 @@ public:
     /// Frames per second of the fixed step.
     static constexpr int kFramesPerSecond = 60;
 
-    /// A world without scenery. Refuses a non-finite gravity or one over 4096 px/frame².
-    static Result<BasicWorld> create(const WorldDef<T>& def);
+    /// A world without scenery. Refuses a non-finite gravity or one over kMaxGravity.
+    [[nodiscard]] static Result<BasicWorld> create(const WorldDef<T>& def);
     /// A world with scenery.
-    static Result<BasicWorld> create(const WorldDef<T>& def, TileMap map);
+    [[nodiscard]] static Result<BasicWorld> create(const WorldDef<T>& def, TileMap map);
 
-    /// Adds a rope; the definition is validated against the map. Returns its id.
-    Result<RopeId> createRope(const RopeDef<T>& def);
+    // --- Ropes by id -------------------------------------------------------------------------
+
+    /// Adds a rope; the definition is validated against the map (see BasicRope::create).
+    [[nodiscard]] Result<RopeId> createRope(const RopeDef<T>& def);
+    /// Removes the rope; its id and every copy of it are refused from now on.
+    [[nodiscard]] Status destroyRope(RopeId id);
+    /// Removes every rope (their ids are refused from now on); the map and frame count stay.
+    void destroyAllRopes();
+    /// Whether id names a live rope of this world.
+    [[nodiscard]] bool contains(RopeId id) const { return findRope(id) != nullptr; }
+    /// The rope with this id, or nullptr when id is stale, destroyed, foreign or null.
+    [[nodiscard]] RopeType* findRope(RopeId id);
+    [[nodiscard]] const RopeType* findRope(RopeId id) const;
+    /// The rope with this id. An id that names no live rope here throws std::out_of_range
+    /// saying so (a programming error, like a bad std::vector::at index); findRope asks
+    /// without throwing, and the operations below return the refusal as an Error.
+    [[nodiscard]] RopeType& rope(RopeId id);
+    [[nodiscard]] const RopeType& rope(RopeId id) const;
+
+    // --- What a game does to a rope --------------------------------------------------------
+
+    /// Moves an end to target through the world's map (see BasicRope::driveEnd). Returns where
+    /// the end stopped, px.
+    [[nodiscard]] Result<Vec2<T>> driveEnd(RopeId id, RopeEnd end, Vec2<T> target);
+    /// Shortens (positive) or lengthens (negative) the set length by delta px, never below
+    /// minLength px (see BasicRope::reel).
+    [[nodiscard]] Status reel(RopeId id, T delta, T minLength);
+    /// Sets the set length, px.
+    [[nodiscard]] Status setLength(RopeId id, T length);
+    /// Sets the stiffness, in [0, 1].
+    [[nodiscard]] Status setStiffness(RopeId id, T stiffness);
+    /// Locks or frees an end. A freed end starts at rest.
+    [[nodiscard]] Status setLocked(RopeId id, RopeEnd end, bool locked);
+    /// Sets the velocity of an end, px/frame.
+    [[nodiscard]] Status setVelocity(RopeId id, RopeEnd end, Vec2<T> velocity);
+
+    // --- Stepping ----------------------------------------------------------------------------
 
     /// Advances every rope by one frame.
     void step();
@@ -51,32 +113,92 @@ public:
         for (int i = 0; i < frames; ++i) step();
     }
 
-    std::size_t ropeCount() const { return ropes_.size(); }
-    /// The rope with this id. An id this world never returned throws std::out_of_range (a
-    /// programming error, like a bad std::vector::at index); findRope asks without throwing.
-    RopeType& rope(RopeId id) { return ropes_.at(id.index); }
-    const RopeType& rope(RopeId id) const { return ropes_.at(id.index); }
-    /// The rope with this id, or nullptr when this world never returned it.
-    RopeType* findRope(RopeId id) { return id.index < ropes_.size() ? &ropes_[id.index] : nullptr; }
-    const RopeType* findRope(RopeId id) const { return id.index < ropes_.size() ? &ropes_[id.index] : nullptr; }
-    const std::vector<RopeType>& ropes() const { return ropes_; }
-    std::vector<RopeType>& ropes() { return ropes_; }
-    const TileMap* map() const { return map_ ? &*map_ : nullptr; }
-    Vec2<T> gravity() const { return gravity_; }
+    // --- Iteration and state -----------------------------------------------------------------
+
+    /// Live ropes, in slot order: `for (const Rope& r : world.ropes())`.
+    template <bool Const>
+    class RopeRange;
+    [[nodiscard]] RopeRange<false> ropes() { return RopeRange<false>{&slots_}; }
+    [[nodiscard]] RopeRange<true> ropes() const { return RopeRange<true>{&slots_}; }
+    /// The ids of the live ropes, in slot order (allocates: not for the hot path).
+    [[nodiscard]] std::vector<RopeId> ropeIds() const;
+    /// Number of live ropes.
+    [[nodiscard]] std::size_t ropeCount() const { return live_; }
+    /// Number of slots, live or free.
+    [[nodiscard]] std::size_t slotCount() const { return slots_.size(); }
+    /// Makes room for n slots, so that creating that many ropes does not reallocate.
+    void reserveRopes(std::size_t n) { slots_.reserve(n); }
+
+    [[nodiscard]] const TileMap* map() const { return map_ ? &*map_ : nullptr; }
+    [[nodiscard]] Vec2<T> gravity() const { return gravity_; }
     /// Frames stepped so far.
-    std::uint64_t frame() const { return frame_; }
+    [[nodiscard]] std::uint64_t frame() const { return frame_; }
     /// What a rope's step() needs.
-    StepContext<T> context() const { return StepContext<T>{gravity_, map()}; }
+    [[nodiscard]] StepContext<T> context() const { return StepContext<T>{gravity_, map()}; }
 
 private:
+    struct Slot {
+        std::optional<RopeType> rope;
+        std::uint32_t generation = 0; ///< of the live rope, or of the last one (free slot)
+    };
     BasicWorld() = default;
+    /// The live slot id names, or an Error saying why there is none.
+    Result<Slot*> slotOf(RopeId id);
+
     std::optional<TileMap> map_;
     Vec2<T> gravity_{};
-    std::vector<RopeType> ropes_;
+    std::vector<Slot> slots_;
+    std::size_t live_ = 0;
+    std::uint32_t tag_ = 0;
     std::uint64_t frame_ = 0;
 
     template <class, class>
     friend struct WorldSnapshotAccess; // snapshot.hpp: saves and restores the private state
+};
+
+template <class T, class B>
+template <bool Const>
+class BasicWorld<T, B>::RopeRange {
+    using Slots = std::conditional_t<Const, const std::vector<Slot>, std::vector<Slot>>;
+    using Rope = std::conditional_t<Const, const RopeType, RopeType>;
+
+public:
+    class iterator {
+    public:
+        using iterator_category = std::forward_iterator_tag;
+        using value_type = RopeType;
+        using difference_type = std::ptrdiff_t;
+        using pointer = Rope*;
+        using reference = Rope&;
+        iterator() = default;
+        iterator(Slots* slots, std::size_t at) : slots_(slots), at_(at) { skip(); }
+        reference operator*() const { return *(*slots_)[at_].rope; }
+        pointer operator->() const { return &*(*slots_)[at_].rope; }
+        iterator& operator++() {
+            ++at_;
+            skip();
+            return *this;
+        }
+        iterator operator++(int) {
+            iterator before = *this;
+            ++*this;
+            return before;
+        }
+        friend bool operator==(const iterator& a, const iterator& b) { return a.at_ == b.at_; }
+
+    private:
+        void skip() {
+            while (at_ < slots_->size() && !(*slots_)[at_].rope) ++at_;
+        }
+        Slots* slots_ = nullptr;
+        std::size_t at_ = 0;
+    };
+    explicit RopeRange(Slots* slots) : slots_(slots) {}
+    iterator begin() const { return iterator(slots_, 0); }
+    iterator end() const { return iterator(slots_, slots_->size()); }
+
+private:
+    Slots* slots_;
 };
 
 /// The float world most games want.

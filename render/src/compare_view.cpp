@@ -106,7 +106,7 @@ void drawCompareGrid(Canvas& canvas, const CompareExperiment& ex, int scale) {
     if (stiffness == 1.0f) head += " (rigid)";
     else if (stiffness == 0.2f) head += " (bouncy)";
     head += fmt("   frame %.0f", static_cast<double>(ex.frame())) +
-            fmt("   set length %.1f px   gravity %.4f px/frame^2", scene.setLength(), scene.gravity.y);
+            fmt("   set length %.1f px   gravity %.4f px/frame^2", scene.length(), scene.gravity.y);
     canvas.text(kMargin * k, kMargin * k, head, kInk, k);
 
     const int gridX = kMargin + kRowLabel;

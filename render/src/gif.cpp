@@ -236,7 +236,7 @@ Status GifEncoder::writeFile(const std::string& path) {
     if (!f) return Error{path + ": cannot open for writing"};
     f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     if (!f) return Error{path + ": write failed"};
-    return std::nullopt;
+    return {};
 }
 
 } // namespace umirope::render

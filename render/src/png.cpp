@@ -37,7 +37,7 @@ Status writePng(const SDL_Surface* surface, const std::string& path) {
         std::remove(path.c_str());
         return Error{"cannot write PNG '" + path + "': the encoder failed (disk full?)"};
     }
-    return std::nullopt;
+    return {};
 }
 
 } // namespace umirope::render

@@ -114,7 +114,7 @@ public:
         const auto traces = ropeTraces();
         // Numbers under each panel: length now against the length it should have.
         const float lengths[3] = {spring_->currentLength(), chain_->currentLength(), rope_->trueLength()};
-        const float sets[3] = {spring_->restLength(), chain_->restLength(), rope_->setLength()};
+        const float sets[3] = {spring_->restLength(), chain_->restLength(), rope_->length()};
         for (int i = 0; i < 3; ++i) {
             const View v = view(i);
             const int x = static_cast<int>(v.offset.x);

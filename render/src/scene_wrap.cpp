@@ -117,7 +117,7 @@ public:
         drawTitle(canvas, *this);
         const std::string hud =
             format("bends %zu  length %.1f px (set %.1f)", rope_->bends().size(),
-                   static_cast<double>(rope_->trueLength()), static_cast<double>(rope_->setLength()));
+                   static_cast<double>(rope_->trueLength()), static_cast<double>(rope_->length()));
         drawLabel(canvas, 2, kScreenHeight - 11, hud, theme::kText, theme::kLabelBox);
         const std::string counts = format("wraps %llu unwraps %llu",
                                           static_cast<unsigned long long>(rope_->stats().wraps),

@@ -5,7 +5,7 @@ find_program(GXX NAMES g++ REQUIRED)
 find_program(CLANGXX NAMES clang++ clang++-14 REQUIRED)
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(SOURCES ${SOURCE_DIR}/tests/hash/fixed_hash.cpp ${SOURCE_DIR}/src/fixed.cpp ${SOURCE_DIR}/src/tilemap.cpp
-    ${SOURCE_DIR}/src/read_file.cpp)
+    ${SOURCE_DIR}/src/read_file.cpp ${SOURCE_DIR}/src/world_id.cpp)
 set(first "")
 foreach(cxx ${GXX} ${CLANGXX})
   get_filename_component(name ${cxx} NAME)

@@ -24,6 +24,7 @@
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
+#include "umirope/world.hpp"
 #include "umirope_game/input.hpp"
 #include "umirope_game/level.hpp"
 #include "umirope_game/preset.hpp"
@@ -97,8 +98,8 @@ public:
     }
     const Lure& lure() const { return lure_; }
     /// The live rope (lure flying or hooked), null otherwise. End A is the lure, end B the player.
-    const Rope* rope() const { return rope_ ? &*rope_ : nullptr; }
-    /// The rope's rest length, px (its setLength()); 0 without a hooked rope.
+    const Rope* rope() const;
+    /// The rope's rest length, px (its length()); 0 without a hooked rope.
     float restLength() const;
     /// How far the hooked rope is stretched past its rest length, px (0 when slack or unhooked).
     float stretch() const;
@@ -128,6 +129,8 @@ private:
     void startCast();
     void startReturn();
     void dropLine();
+    /// Destroys the line's rope, if any.
+    void releaseLine();
     void respawn();
     /// Moves the box by d along one axis through tiles and platforms; returns true if blocked.
     bool sweep(Vec2<float>& pos, float d, bool xAxis, int* hitPlatform) const;
@@ -136,7 +139,8 @@ private:
     Preset preset_;
     Player player_{};
     Lure lure_{};
-    std::optional<Rope> rope_;
+    World world_; ///< the level's map and the line's rope (the game drives it, never steps it)
+    std::optional<RopeId> rope_;
     std::vector<Vec2<float>> returning_; ///< the line's polyline while the lure comes back, px
     std::vector<Platform> platforms_;
     std::vector<Stalk> stalks_;
