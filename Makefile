@@ -14,7 +14,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 ASAN_BUILD   ?= build-asan
 
-.PHONY: demo test test-slow build deps bench clean fuzz fuzz-deps sanitize pictures ci
+.PHONY: demo test test-slow build deps bench clean fuzz fuzz-deps sanitize pictures ci format format-check
 
 deps:
 	@missing=""; for p in $(PACKAGES); do \
@@ -72,10 +72,26 @@ sanitize: deps
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -LE slow
 
+# The committed .clang-format. format-check fails (and lists the files) when a C++ file under
+# FORMAT_DIRS is not formatted; `make format` rewrites them in place.
+FORMAT_DIRS ?= include src game render apps tests bench fuzz
+FORMAT_FILES = $(shell git ls-files $(FORMAT_DIRS) | grep -E '\.(cpp|hpp|h)$$')
+format-check:
+	@command -v clang-format >/dev/null || $(MAKE) --no-print-directory deps PACKAGES=clang-format
+	@bad=""; for f in $(FORMAT_FILES); do \
+	  clang-format --dry-run --Werror "$$f" >/dev/null 2>&1 || bad="$$bad $$f"; \
+	done; \
+	if [ -n "$$bad" ]; then echo "not formatted (make format):$$bad" | fold -s -w 100; exit 1; fi; \
+	echo "format-check: $(words $(FORMAT_FILES)) files formatted"
+
+format:
+	clang-format -i $(FORMAT_FILES)
+
 # What CI runs (.ci/run): the README's test command, then the sanitizer job, then every fuzzer
 # for 60 s. About 12 minutes on a 2-core machine.
 ci:
 	@start=$$(date +%s); \
+	$(MAKE) --no-print-directory format-check && \
 	$(MAKE) --no-print-directory test && t1=$$(date +%s) && \
 	$(MAKE) --no-print-directory sanitize && t2=$$(date +%s) && \
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=60 && t3=$$(date +%s) && \

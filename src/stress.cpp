@@ -35,8 +35,8 @@ Vec2<float> freePoint(const TileMap& map, Random& rng) {
 } // namespace
 
 Result<StressReport> runStress(const StressDef& def) {
-    if (def.ropes <= 0 || def.ropes > 1000000) return Error{"stress: --ropes must be in [1, 1000000]"};
-    if (def.frames < 0 || def.frames > 100000000) return Error{"stress: --frames must be in [0, 100000000]"};
+    if (def.ropes <= 0 || def.ropes > 1000000) return Error{"stress: the number of ropes must be in [1, 1000000]"};
+    if (def.frames < 0 || def.frames > 100000000) return Error{"stress: the number of frames must be in [0, 100000000]"};
     if (!std::isfinite(def.speedMax) || !(def.speedMax > 0.0f) || def.speedMax > 100000.0f)
         return Error{"stress: --speed-max must be in (0, 100000] px/frame"};
     if (def.ropesPerMap <= 0) return Error{"stress: ropes per map must be above 0"};
@@ -94,7 +94,7 @@ Result<StressReport> runStress(const StressDef& def) {
                 Rope& rope = world.rope(d.id);
                 if (d.kind == Kind::Reel) {
                     const float target = d.baseLength * (1.0f + 0.6f * std::sin(d.phase + 0.02f * static_cast<float>(f)));
-                    (void)rope.setLength(std::max(2.0f, target));
+                    (void)world.setLength(d.id, std::max(2.0f, target));
                 }
                 if (d.kind == Kind::Driven) {
                     // End B is carried (a player running, teleport-fast at times), the solve on top.
@@ -102,7 +102,7 @@ Result<StressReport> runStress(const StressDef& def) {
                     const Vec2<float> b = rope.endB().position;
                     const Vec2<float> target{static_cast<float>(b.x + d.speed * std::cos(d.heading)),
                                              static_cast<float>(b.y + d.speed * std::sin(d.heading))};
-                    const auto moved = rope.driveEnd(RopeEnd::B, target, &map);
+                    const auto moved = world.driveEnd(d.id, RopeEnd::B, target);
                     if (!moved || !(moved.value() == target)) d.heading += M_PI * rng.uniform(0.5, 1.5);
                     rope.solve(ctx);
                 } else {

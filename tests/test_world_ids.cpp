@@ -45,7 +45,8 @@ TEST(WorldIds, DestroyRemovesTheRopeAndRefusesItsId) {
     EXPECT_EQ(w.findRope(a), nullptr);
     EXPECT_FALSE(w.contains(a));
     EXPECT_TRUE(says(w.destroyRope(a), "destroyed"));
-    EXPECT_TRUE(says(w.setLength(a, 10.0f), "setLength: rope id {index 0, generation 1} names a rope that was destroyed"));
+    EXPECT_TRUE(
+        says(w.setLength(a, 10.0f), "setLength: rope id {index 0, generation 1} names a rope that was destroyed"));
     EXPECT_TRUE(says(w.reel(a, 1.0f, 1.0f), "destroyed"));
     EXPECT_TRUE(says(w.setLocked(a, RopeEnd::B, true), "destroyed"));
     EXPECT_TRUE(says(w.setVelocity(a, RopeEnd::B, {1.0f, 0.0f}), "destroyed"));

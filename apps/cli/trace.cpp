@@ -9,6 +9,7 @@
 #include "umirope/path.hpp"
 #include "umirope/raycast.hpp"
 #include "umirope/rope.hpp"
+#include "umirope/world.hpp"
 #include "umirope/tilemap.hpp"
 
 namespace umirope::cli {
@@ -31,9 +32,9 @@ struct Drive {
     bool reached = false;
 };
 
-Result<Drive> driveAlongPath(Rope& rope, const TileMap& m, Vec2<float> target) {
-    const Rope before = rope;
-    auto moved = rope.driveEnd(RopeEnd::B, target, &m);
+Result<Drive> driveAlongPath(World& world, RopeId id, Vec2<float> target) {
+    const World before = world; // a copy is the same world: id names the rope in it too
+    auto moved = world.driveEnd(id, RopeEnd::B, target);
     if (!moved) return moved.error();
     if (moved.value() == target) return Drive{target, true};
     for (int k = 1; k <= 2; ++k)
@@ -44,10 +45,10 @@ Result<Drive> driveAlongPath(Rope& rope, const TileMap& m, Vec2<float> target) {
                     if (dx != 0.0f) t.x = std::nextafter(t.x, dx * 1e30f);
                     if (dy != 0.0f) t.y = std::nextafter(t.y, dy * 1e30f);
                 }
-                Rope attempt = before;
-                auto r = attempt.driveEnd(RopeEnd::B, t, &m);
+                World attempt = before;
+                auto r = attempt.driveEnd(id, RopeEnd::B, t);
                 if (r && r.value() == t) {
-                    rope = attempt;
+                    world = std::move(attempt);
                     return Drive{t, true};
                 }
             }
@@ -98,15 +99,16 @@ int runTrace(const TraceOptions& o) {
     def.lockedB = true;
     const float start = length(def.endB - def.endA, Metric::Magnitude);
     def.length = start > 0.0f ? start : 1.0f;
-    auto made = Rope::create(def, &m);
+    World world = World::create(WorldDef<float>{}, m).value(); // never stepped: both ends driven
+    auto made = world.createRope(def);
     if (!made) return fail("the starting rope is blocked: " + made.error().message);
-    Rope rope = std::move(made).value();
+    const RopeId id = made.value();
 
     std::vector<Vec2<float>> pts;
     std::string line;
     for (std::size_t f = 0; f < frames.value().size(); ++f) {
         for (const auto& target : frames.value()[f]) {
-            const auto moved = driveAlongPath(rope, m, target);
+            const auto moved = driveAlongPath(world, id, target);
             if (!moved) return fail(moved.error().message);
             if (!moved.value().reached) {
                 const Vec2<float> at = moved.value().at;
@@ -117,9 +119,9 @@ int runTrace(const TraceOptions& o) {
                             std::to_string(hit.tileY) + ")");
             }
         }
-        const float len = rope.currentLength();
-        if (len > 0.0f) (void)rope.setLength(len);
-        rope.points(pts);
+        const float len = world.rope(id).currentLength();
+        if (len > 0.0f) (void)world.setLength(id, len);
+        world.rope(id).points(pts);
         line = "{\"frame\":" + std::to_string(f) + ",\"points\":[";
         for (std::size_t i = 0; i < pts.size(); ++i) {
             if (i) line += ',';

@@ -8,6 +8,7 @@
 #include "umirope/rope.hpp"
 #include "umirope/spring.hpp"
 #include "umirope/tilemap.hpp"
+#include "umirope/world.hpp"
 #include "umirope_render/scene.hpp"
 
 namespace umirope::render::detail {
@@ -49,7 +50,7 @@ constexpr const char* kPanel =
 constexpr Vec2<float> kHook{40.0f, 8.0f};      // px, under the ceiling
 constexpr Vec2<float> kStartB{76.0f, 45.5f};   // px, out to the right: 52 px from the hook
 constexpr float kFriction = 0.998f;            // velocity kept per frame (all three)
-constexpr Vec2<float> kGravity{0.0f, 18.0f / 64.0f};
+constexpr Vec2<float> kGravity{0.0f, kUmiharaGravity};
 constexpr int kPanelWidth = 85;                // px on screen
 constexpr int kPanelTop = 20;                  // px
 
@@ -92,7 +93,8 @@ public:
         rd.length = length;
         rd.lockedA = true;
         rd.friction = kFriction;
-        rope_.emplace(Rope::create(rd, &map_).value());
+        world_.emplace(World::create(WorldDef<float>{kGravity}, map_).value());
+        rope_ = world_->createRope(rd).value();
         frame_ = 0;
     }
 
@@ -103,7 +105,7 @@ public:
     void step() override {
         spring_->step(kGravity, &map_);
         chain_->step(kGravity, &map_);
-        rope_->step(StepContext<float>{kGravity, &map_});
+        world_->step();
         ++frame_;
     }
 
@@ -113,8 +115,8 @@ public:
         const char* names[3] = {"spring", "chain", "stiff rope"};
         const auto traces = ropeTraces();
         // Numbers under each panel: length now against the length it should have.
-        const float lengths[3] = {spring_->currentLength(), chain_->currentLength(), rope_->trueLength()};
-        const float sets[3] = {spring_->restLength(), chain_->restLength(), rope_->length()};
+        const float lengths[3] = {spring_->currentLength(), chain_->currentLength(), rope().trueLength()};
+        const float sets[3] = {spring_->restLength(), chain_->restLength(), rope().length()};
         for (int i = 0; i < 3; ++i) {
             const View v = view(i);
             const int x = static_cast<int>(v.offset.x);
@@ -130,7 +132,7 @@ public:
             canvas.resetClip();
             const float stretch = lengths[i] / sets[i] - 1.0f;
             std::string line = format("%+5.1f%%", static_cast<double>(stretch * 100.0f));
-            if (i == 2) line += format(" %zu bends", rope_->bends().size());
+            if (i == 2) line += format(" %zu bends", rope().bends().size());
             canvas.text(x, kPanelTop + h + 2, line, std::fabs(stretch) > 0.03f ? theme::kWarn : theme::kDimText);
         }
     }
@@ -142,7 +144,7 @@ public:
         out[1].name = "chain";
         chain_->points(out[1].points);
         out[2].name = "stiff";
-        rope_->points(out[2].points);
+        rope().points(out[2].points);
         for (int i = 0; i < 3; ++i)
             for (auto& p : out[static_cast<std::size_t>(i)].points) p = view(i).toCanvas(p);
         return out;
@@ -158,7 +160,9 @@ private:
     TileMap map_;
     std::optional<Spring> spring_;
     std::optional<Chain> chain_;
-    std::optional<Rope> rope_;
+    const Rope& rope() const { return world_->rope(rope_); }
+    std::optional<World> world_; ///< the panel (a copy of map_) and the stiff rope
+    RopeId rope_{};
 };
 
 } // namespace

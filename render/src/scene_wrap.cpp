@@ -1,11 +1,12 @@
 // Scene 2: the wrap playground. A cave; end A hangs from a hook in the ceiling, end B follows
-// the mouse while the button is down (driven through the cave with Rope::driveEnd, so it stops
+// the mouse while the button is down (driven through the cave with World::driveEnd, so it stops
 // at walls), and the rope wraps around corners and unwraps live. Released, B swings.
 #include <cmath>
 
 #include "scenes_internal.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
+#include "umirope/world.hpp"
 #include "umirope_render/scene.hpp"
 
 namespace umirope::render::detail {
@@ -66,7 +67,8 @@ public:
         def.length = kStartLength;
         def.lockedA = true;
         def.friction = 0.995f;
-        rope_.emplace(Rope::create(def, &map_).value());
+        world_.emplace(World::create(WorldDef<float>{}, map_).value()); // Umihara's gravity
+        rope_ = world_->createRope(def).value();
         dragging_ = false;
         frame_ = 0;
     }
@@ -75,13 +77,13 @@ public:
         switch (e.type) {
         case SceneEvent::Type::Key:
             if (e.key == "r") reset();
-            if (e.key == "up") (void)rope_->reel(kReelStep, kMinLength);
-            if (e.key == "down") (void)rope_->reel(-kReelStep, kMinLength);
+            if (e.key == "up") (void)world_->reel(rope_, kReelStep, kMinLength);
+            if (e.key == "down") (void)world_->reel(rope_, -kReelStep, kMinLength);
             break;
         case SceneEvent::Type::MouseDown:
             dragging_ = true;
             mouse_ = e.at;
-            rope_->setLocked(RopeEnd::B, true);
+            (void)world_->setLocked(rope_, RopeEnd::B, true);
             break;
         case SceneEvent::Type::KeyUp: break;
         case SceneEvent::Type::MouseMove: mouse_ = e.at; break;
@@ -89,9 +91,9 @@ public:
             mouse_ = e.at;
             if (dragging_) {
                 dragging_ = false;
-                rope_->setLocked(RopeEnd::B, false);
+                (void)world_->setLocked(rope_, RopeEnd::B, false);
                 // Let go with the hand's last motion, so a flick throws the end.
-                (void)rope_->setVelocity(RopeEnd::B, fling_);
+                (void)world_->setVelocity(rope_, RopeEnd::B, fling_);
             }
             break;
         }
@@ -99,42 +101,44 @@ public:
 
     void step() override {
         if (dragging_) {
-            const Vec2<float> before = rope_->endB().position;
-            (void)rope_->driveEnd(RopeEnd::B, mouse_, &map_);
-            fling_ = rope_->endB().position - before;
+            const Vec2<float> before = rope().endB().position;
+            (void)world_->driveEnd(rope_, RopeEnd::B, mouse_);
+            fling_ = rope().endB().position - before;
             // The rope pays out or takes in as the hand moves: it stays taut at its new length.
-            (void)rope_->setLength(std::max(rope_->currentLength(), kMinLength));
+            (void)world_->setLength(rope_, std::max(rope().currentLength(), kMinLength));
         }
-        rope_->step(StepContext<float>{{0.0f, 18.0f / 64.0f}, &map_});
+        world_->step();
         ++frame_;
     }
 
     void draw(Canvas& canvas) const override {
         canvas.clear(theme::kBackground);
         drawTileMap(canvas, map_, View{}, theme::kTile);
-        drawRope(canvas, *rope_, View{});
+        drawRope(canvas, rope(), View{});
         if (dragging_) canvas.fillCircle(mouse_, 1.5f, theme::kDimText);
         drawTitle(canvas, *this);
         const std::string hud =
-            format("bends %zu  length %.1f px (set %.1f)", rope_->bends().size(),
-                   static_cast<double>(rope_->trueLength()), static_cast<double>(rope_->length()));
+            format("bends %zu  length %.1f px (set %.1f)", rope().bends().size(),
+                   static_cast<double>(rope().trueLength()), static_cast<double>(rope().length()));
         drawLabel(canvas, 2, kScreenHeight - 11, hud, theme::kText, theme::kLabelBox);
         const std::string counts = format("wraps %llu unwraps %llu",
-                                          static_cast<unsigned long long>(rope_->stats().wraps),
-                                          static_cast<unsigned long long>(rope_->stats().unwraps));
+                                          static_cast<unsigned long long>(rope().stats().wraps),
+                                          static_cast<unsigned long long>(rope().stats().unwraps));
         canvas.text(kScreenWidth - Canvas::textWidth(counts) - 3, 11, counts, theme::kDimText);
     }
 
     std::vector<RopeTrace> ropeTraces() const override {
         RopeTrace t;
         t.name = "wrap";
-        rope_->points(t.points);
+        rope().points(t.points);
         return {t};
     }
 
 private:
     TileMap map_;
-    std::optional<Rope> rope_;
+    const Rope& rope() const { return world_->rope(rope_); }
+    std::optional<World> world_; ///< the cave (a copy of map_) and the rope
+    RopeId rope_{};
     bool dragging_ = false;
     Vec2<float> mouse_{};
     Vec2<float> fling_{};
