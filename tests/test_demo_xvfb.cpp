@@ -1,7 +1,8 @@
 // The demo window under a virtual X server: for each scene, umirope-demo runs a scripted
 // session and exits 0, and its screenshot (read back from the window) shows rope pixels where
 // the simulation, recomputed here headless from the same script, says the ropes are, and no
-// rope pixels anywhere else.
+// rope pixels anywhere else. And without any display: it says so and exits 1; a bad --level
+// or value is bad input (exit 2) named on stderr.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -12,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +27,8 @@
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 
+#include "umirope_game/input.hpp"
+#include "umirope_render/game_view.hpp"
 #include "umirope_render/scene.hpp"
 #include "umirope_render/scenes.hpp"
 
@@ -134,7 +138,7 @@ private:
     std::string display_;
 };
 
-struct Image {
+struct Picture {
     int w = 0, h = 0;
     std::vector<std::uint8_t> rgba;
     Color at(int x, int y) const {
@@ -144,8 +148,8 @@ struct Image {
     }
 };
 
-Image loadPng(const std::string& path) {
-    Image img;
+Picture loadPng(const std::string& path) {
+    Picture img;
     int comp = 0;
     stbi_uc* px = stbi_load(path.c_str(), &img.w, &img.h, &comp, 4);
     if (!px) return img;
@@ -154,10 +158,12 @@ Image loadPng(const std::string& path) {
     return img;
 }
 
+bool sameRgb(Color a, Color b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+
+// The ropes' colours: the scenes' rope style, and the game's fishing line.
 bool isRopeColour(Color c) {
     const RopeStyle s;
-    return (c.r == s.rope.r && c.g == s.rope.g && c.b == s.rope.b) ||
-           (c.r == s.asleep.r && c.g == s.asleep.g && c.b == s.asleep.b);
+    return sameRgb(c, s.rope) || sameRgb(c, s.asleep) || sameRgb(c, gameLook::kLine);
 }
 
 // Distance from p to the segment a–b, px.
@@ -184,6 +190,7 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
     const std::string demo = std::string(UMIROPE_BIN_DIR) + "/umirope-demo";
     ASSERT_EQ(::access(demo.c_str(), X_OK), 0) << demo << " was not built";
 
+    useGameScene(defaultLevelPath()); // scene 3 as the window has it
     VirtualDisplay x(xvfb);
     ASSERT_FALSE(x.display().empty()) << "Xvfb did not report a display within 30 s";
 
@@ -195,7 +202,7 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         {1, 90, "20 key b\n40 key m\n"},                                 // bouncy, then the Octagonal column
         {2, 150, "5 mousedown 160 60\n20 mousemove 120 120\n45 mousemove 40 140\n"
                  "70 mousemove 30 60\n95 mousemove 60 40\n110 mouseup 60 40\n"}, // drag B round the cave
-        {3, 30, "2 key f1\n4 key f1\n5 key up\n6 key x\n"},          // help on and off; cast the lure up
+        {3, 30, "2 key f1\n4 key f1\n5 key up\n6 key c\n"},          // help on and off; cast the lure up
         {4, 100, "60 key space\n"},                                      // swing again
     };
     for (const SceneRun& run : runs) {
@@ -219,7 +226,7 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         ASSERT_EQ(code, 0);
 
         // The window's pixels and what the demo says about them.
-        const Image img = loadPng(shot);
+        const Picture img = loadPng(shot);
         ASSERT_GT(img.w, 0) << "no readable screenshot at " << shot;
         std::ifstream jf(shot + ".json");
         ASSERT_TRUE(jf.good()) << "no sidecar " << shot << ".json";
@@ -228,42 +235,39 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         EXPECT_EQ(img.w, j["window"]["width"].get<int>());
         EXPECT_EQ(k, 2);
 
-        // The same session recomputed here, headless, from the same script. Scene 3 is the
-        // exception: in a window built with the game library it is the playable game, whose
-        // scene code lives in apps/demo and not in the render library, so for it the ropes
-        // come from the demo's sidecar.
+        // The same session recomputed here, headless, from the same script (scene 3 is the
+        // playable game, as in the window: both come from umirope_render_game). The sidecar
+        // gives the ropes in world px and the view that put them on the screen.
         auto script = parseScript(run.script);
         ASSERT_TRUE(script.ok()) << script.error().message;
-        std::vector<RopeTrace> traces;
-        if (run.scene == 3) {
-            for (const auto& rope : j["trace"]["ropes"]) {
-                RopeTrace t;
-                t.name = rope["name"].get<std::string>();
-                for (const auto& p : rope["points"]) t.points.push_back({p[0].get<float>(), p[1].get<float>()});
-                traces.push_back(std::move(t));
-            }
-            EXPECT_EQ(j["trace"]["scene"].get<int>(), 3);
-        } else {
-            Session session(run.scene);
-            std::size_t next = 0;
-            for (int f = 0; f < run.frames; ++f) {
-                while (next < script.value().size() && script.value()[next].frame <= f)
-                    session.handle(script.value()[next++].event);
-                session.step();
-            }
-            traces = session.scene().ropeTraces();
-            EXPECT_EQ(j["trace"]["scene"].get<int>(), run.scene);
-            EXPECT_EQ(j["trace"]["frame"].get<std::uint64_t>(), session.scene().frame()); // since its last reset
-            ASSERT_EQ(j["trace"]["ropes"].size(), traces.size());
-            for (std::size_t r = 0; r < traces.size(); ++r) {
-                const auto& pts = j["trace"]["ropes"][r]["points"];
-                ASSERT_EQ(pts.size(), traces[r].points.size()) << traces[r].name;
-                for (std::size_t i = 0; i < pts.size(); ++i) {
-                    EXPECT_NEAR(pts[i][0].get<float>(), traces[r].points[i].x, 1e-2f) << traces[r].name << " point " << i;
-                    EXPECT_NEAR(pts[i][1].get<float>(), traces[r].points[i].y, 1e-2f) << traces[r].name << " point " << i;
-                }
-            }
+        Session session(run.scene);
+        std::size_t next = 0;
+        for (int f = 0; f < run.frames; ++f) {
+            while (next < script.value().size() && script.value()[next].frame <= f)
+                session.handle(script.value()[next++].event);
+            session.step();
         }
+        const std::vector<RopeTrace> traces = session.scene().ropeTraces();
+        EXPECT_EQ(j["trace"]["scene"].get<int>(), run.scene);
+        EXPECT_EQ(j["trace"]["frame"].get<std::uint64_t>(), session.scene().frame()); // since its last reset
+        ASSERT_EQ(j["trace"]["ropes"].size(), traces.size());
+        if (run.scene == 3) {
+            EXPECT_EQ(traces.size(), 1u) << "the cast lure's line";
+        }
+        for (std::size_t r = 0; r < traces.size(); ++r) {
+            const auto& rope = j["trace"]["ropes"][r];
+            const auto& pts = rope["points"];
+            ASSERT_EQ(pts.size(), traces[r].points.size()) << traces[r].name;
+            for (std::size_t i = 0; i < pts.size(); ++i) {
+                EXPECT_NEAR(pts[i][0].get<float>(), traces[r].points[i].x, 1e-2f) << traces[r].name << " point " << i;
+                EXPECT_NEAR(pts[i][1].get<float>(), traces[r].points[i].y, 1e-2f) << traces[r].name << " point " << i;
+            }
+            EXPECT_NEAR(rope["view"]["offset"][0].get<float>(), traces[r].view.offset.x, 1e-3f) << traces[r].name;
+            EXPECT_NEAR(rope["view"]["offset"][1].get<float>(), traces[r].view.offset.y, 1e-3f) << traces[r].name;
+            EXPECT_NEAR(rope["view"]["scale"].get<float>(), traces[r].view.scale, 1e-3f) << traces[r].name;
+        }
+        std::vector<std::vector<Vec2<float>>> onScreen;
+        for (const auto& t : traces) onScreen.push_back(t.screenPoints());
 
         // Along every rope: sample the middle of its segments (away from the ends' and bends'
         // discs); the window must show a rope colour within one screen px of each sample.
@@ -272,9 +276,9 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
                           vy + (static_cast<int>(std::floor(sy)) + dy) * k + k / 2);
         };
         int samples = 0, hits = 0;
-        for (const auto& t : traces) {
-            for (std::size_t i = 0; i + 1 < t.points.size(); ++i) {
-                const Vec2<float> a = t.points[i], b = t.points[i + 1];
+        for (const auto& t : onScreen) {
+            for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+                const Vec2<float> a = t[i], b = t[i + 1];
                 const float len = std::sqrt(dot(b - a, b - a));
                 for (float s = 5.0f; s < len - 5.0f; s += 3.0f) {
                     const Vec2<float> p = a + (b - a) * (s / len);
@@ -301,9 +305,9 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
                 const Vec2<float> p{(static_cast<float>(x - vx) + 0.5f) / static_cast<float>(k),
                                     (static_cast<float>(y - vy) + 0.5f) / static_cast<float>(k)};
                 float best = 1e9f;
-                for (const auto& t : traces)
-                    for (std::size_t i = 0; i + 1 < t.points.size(); ++i)
-                        best = std::fmin(best, segmentDistance(p, t.points[i], t.points[i + 1]));
+                for (const auto& t : onScreen)
+                    for (std::size_t i = 0; i + 1 < t.size(); ++i)
+                        best = std::fmin(best, segmentDistance(p, t[i], t[i + 1]));
                 if (best > 2.0f) ++stray;
             }
         EXPECT_EQ(stray, 0) << "rope-coloured window pixels away from every simulated rope";
@@ -312,4 +316,134 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         std::remove((shot + ".json").c_str());
     }
     ::rmdir(dir.c_str());
+}
+
+namespace {
+
+// Runs umirope-demo with args and the environment changed as given ("NAME=value" sets, "-NAME"
+// unsets); returns its exit code and stderr, killing it after timeout.
+struct DemoRun {
+    int code = -1;
+    bool timedOut = false;
+    double seconds = 0;
+    std::string err;
+};
+
+DemoRun runDemo(const std::vector<std::string>& args, const std::vector<std::string>& env,
+                std::chrono::seconds timeout = std::chrono::seconds(20)) {
+    DemoRun r;
+    const std::string demo = std::string(UMIROPE_BIN_DIR) + "/umirope-demo";
+    char errTemplate[] = "/tmp/umirope-demo-err-XXXXXX";
+    const int errFd = ::mkstemp(errTemplate);
+    if (errFd < 0) return r;
+    std::vector<std::string> argv{demo};
+    argv.insert(argv.end(), args.begin(), args.end());
+    // The environment: ours, less the unset names, plus the set ones.
+    std::vector<std::string> store;
+    for (char** e = environ; *e; ++e) {
+        const std::string entry = *e;
+        bool drop = false;
+        for (const auto& x : env) {
+            const std::string name = x[0] == '-' ? x.substr(1) : x.substr(0, x.find('='));
+            if (entry.compare(0, name.size() + 1, name + "=") == 0) drop = true;
+        }
+        if (!drop) store.push_back(entry);
+    }
+    for (const auto& x : env)
+        if (x[0] != '-') store.push_back(x);
+    std::vector<char*> envp, av;
+    for (auto& e : store) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    for (auto& a : argv) av.push_back(a.data());
+    av.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, errFd, 2);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    pid_t pid = -1;
+    const auto start = std::chrono::steady_clock::now();
+    const int spawned = posix_spawn(&pid, demo.c_str(), &actions, nullptr, av.data(), envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(errFd);
+    if (spawned == 0) {
+        r.code = waitFor(pid, timeout, &r.timedOut);
+        r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    std::ifstream in(errTemplate);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    r.err = ss.str();
+    std::remove(errTemplate);
+    return r;
+}
+
+} // namespace
+
+TEST(DemoWindow, WithNoDisplayItSaysSoOnStderrAndExits1) {
+    if (::access("/dev/dri", F_OK) == 0)
+        GTEST_SKIP() << "this machine has a console display (/dev/dri): the demo may rightly open there";
+    const DemoRun r = runDemo({}, {"-DISPLAY", "-WAYLAND_DISPLAY", "-SDL_VIDEODRIVER", "LSAN_OPTIONS=detect_leaks=0"},
+                              std::chrono::seconds(10));
+    ASSERT_FALSE(r.timedOut) << "umirope-demo ran on for 10 s with no display";
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_LT(r.seconds, 10.0);
+    EXPECT_EQ(r.err.rfind("umirope-demo: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are not set", 0), 0u)
+        << r.err;
+    EXPECT_NE(r.err.find("make demo"), std::string::npos) << "it says what to do instead: " << r.err;
+    EXPECT_EQ(r.err.find("XDG_RUNTIME_DIR"), std::string::npos) << r.err;
+    std::printf("[ no display ] exit %d after %.2f s\n", r.code, r.seconds);
+}
+
+TEST(DemoWindow, ABadLevelIsNamedOnStderrWithExitCode2BeforeAnyWindow) {
+    // No display is needed: the level is loaded before the window is opened.
+    const DemoRun missing = runDemo({"--level", "/nonexistent/umirope/level.tmj"}, {"-DISPLAY", "-WAYLAND_DISPLAY"});
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_EQ(missing.err.rfind("umirope-demo: /nonexistent/umirope/level.tmj", 0), 0u) << missing.err;
+    EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+
+    char path[] = "/tmp/umirope-demo-level-XXXXXX";
+    const int fd = ::mkstemp(path);
+    ASSERT_GE(fd, 0);
+    const std::string bad = "####\n#S?#\n####\n";
+    ASSERT_EQ(::write(fd, bad.data(), bad.size()), static_cast<ssize_t>(bad.size()));
+    ::close(fd);
+    const DemoRun malformed = runDemo({"--level", path}, {"-DISPLAY", "-WAYLAND_DISPLAY"});
+    std::remove(path);
+    EXPECT_EQ(malformed.code, 2);
+    EXPECT_EQ(malformed.err.rfind("umirope-demo: " + std::string(path) + ":2:3: ", 0), 0u) << malformed.err;
+}
+
+TEST(DemoWindow, HelpDocumentsEveryScriptEventAndBadValuesHaveOneShape) {
+    const DemoRun help = runDemo({"--help"}, {});
+    EXPECT_EQ(help.code, 0);
+    for (const char* word : {"FRAME key NAME", "FRAME keyup NAME", "mousedown", "mouseup", "mousemove", "(default 3)",
+                             "(default 1)", "world px"})
+        EXPECT_NE(help.err.find(word), std::string::npos) << word << " in\n" << help.err;
+    const DemoRun scale = runDemo({"--scale", "9"}, {});
+    EXPECT_EQ(scale.code, 2);
+    EXPECT_EQ(scale.err.substr(0, scale.err.find('\n') + 1),
+              "umirope-demo: --scale: must be a whole number from 1 to 8, got '9'\n");
+    const DemoRun frames = runDemo({"--frames", "-1"}, {});
+    EXPECT_EQ(frames.code, 2);
+    EXPECT_EQ(frames.err.substr(0, frames.err.find('\n') + 1),
+              "umirope-demo: --frames: must be a whole number from 0 to 10000000, got '-1'\n");
+}
+
+TEST(DemoWindow, TheGameScenesKeyHelpIsTheKeyTable) {
+    const std::string help = gameKeyHelp();
+    for (const auto& b : game::kButtons) {
+        EXPECT_NE(help.find(std::string(b.keyLabel) + " "), std::string::npos) << b.keyLabel;
+        EXPECT_NE(help.find(std::string(b.what)), std::string::npos) << b.what;
+    }
+    // And the scene takes those keys: J jumps, C casts, X lets go (as in replay files).
+    useGameScene(defaultLevelPath());
+    Session s(3);
+    for (int f = 0; f < 20; ++f) s.step(); // land on the floor
+    SceneEvent c;
+    c.key = "c";
+    s.handle(c);
+    s.step();
+    const auto traces = s.scene().ropeTraces();
+    ASSERT_EQ(traces.size(), 1u) << "C cast the lure";
 }

@@ -26,9 +26,9 @@ public:
     int number() const override { return 1; }
     std::string_view title() const override { return def_.stiffness < 1.0f ? "seed experiment: bouncy" : "seed experiment: rigid"; }
     std::string_view keyHelp() const override {
-        return "R    reset\n"
-               "B    rigid / bouncy (20%)\n"
-               "M    add / drop Octagonal";
+        return "R     reset\n"
+               "B     rigid / bouncy (20%)\n"
+               "M     add / drop Octagonal";
     }
     void reset() override { rebuild(); }
     void handle(const SceneEvent& e) override {
@@ -96,7 +96,8 @@ public:
             RopeTrace t;
             const VariantStats& s = experiment_->stats(i);
             t.name = std::string(metricName(s.metric)) + " " + std::string(compareEndsName(s.ends));
-            for (auto p : pts) t.points.push_back(view.toCanvas(p));
+            t.points = pts;
+            t.view = view;
             out.push_back(std::move(t));
         }
         return out;
