@@ -349,7 +349,7 @@ TEST(Canvas, DecodeImageReadsAPngAndRefusesGarbage) {
     c.clear({9, 8, 7});
     c.setPixel(2, 1, {250, 0, 100});
     const std::string path = ::testing::TempDir() + "/umirope_decode.png";
-    ASSERT_FALSE(writePng(c.surface(), path));
+    ASSERT_TRUE(writePng(c.surface(), path).ok());
     std::ifstream in(path, std::ios::binary);
     const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::remove(path.c_str());
