@@ -1,3 +1,4 @@
+#include "umirope/limits.hpp"
 #include "umirope/path.hpp"
 #include "umirope/read_file.hpp"
 
@@ -16,7 +17,7 @@ bool parseFloat(std::string_view s, float& out, bool& tooFar) {
     double v = 0.0;
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v)) return false;
-    tooFar = std::fabs(v) > 16777216.0;
+    tooFar = std::fabs(v) > static_cast<double>(kCoordinateLimit);
     out = static_cast<float>(v);
     return true;
 }

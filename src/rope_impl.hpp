@@ -340,7 +340,7 @@ template <class T, class B>
 Status BasicRope<T, B>::setLength(T len) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(len) || !(S::fromInt(0) < len)) return Error{"rope length must be a finite number of px above 0"};
-    if (!(S::toFloat(len) <= 16777216.0f)) return Error{"rope length is over 16777216 px"};
+    if (!(S::toFloat(len) <= kCoordinateLimit)) return Error{"rope length is over 16777216 px"};
     length_ = len;
     return {};
 }
@@ -350,10 +350,10 @@ Status BasicRope<T, B>::reel(T delta, T minLength) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(delta)) return Error{"reel amount is not finite"};
     if (!S::isFinite(minLength) || !(S::fromInt(0) < minLength)) return Error{"reel minimum length must be above 0 px"};
-    if (!(S::toFloat(minLength) <= 16777216.0f)) return Error{"reel minimum length is over 16777216 px"};
+    if (!(S::toFloat(minLength) <= kCoordinateLimit)) return Error{"reel minimum length is over 16777216 px"};
     T next = length_ - delta;
     if (next < minLength) next = minLength;
-    if (!S::isFinite(next) || !(S::toFloat(next) <= 16777216.0f))
+    if (!S::isFinite(next) || !(S::toFloat(next) <= kCoordinateLimit))
         return Error{"reeling out would make the rope longer than 16777216 px"};
     length_ = next;
     return {};
@@ -378,7 +378,7 @@ template <class T, class B>
 Status BasicRope<T, B>::setVelocity(RopeEnd e, Vec2<T> v) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(v.x) || !S::isFinite(v.y)) return Error{"velocity is not finite"};
-    if (!(std::abs(S::toFloat(v.x)) < 16777216.0f) || !(std::abs(S::toFloat(v.y)) < 16777216.0f))
+    if (!(std::abs(S::toFloat(v.x)) < kCoordinateLimit) || !(std::abs(S::toFloat(v.y)) < kCoordinateLimit))
         return Error{"velocity is over 16777216 px/frame"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     p.previous = p.position - v;

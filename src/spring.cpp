@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "collide.hpp"
+#include "umirope/limits.hpp"
 
 namespace umirope {
 
@@ -10,7 +11,7 @@ namespace {
 
 bool finite(Vec2<float> v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
-constexpr float kCoordinateLimit = 16777216.0f; // px
+// kCoordinateLimit (umirope/limits.hpp): the same bound as the stiff rope's.
 
 bool inRange(Vec2<float> v) {
     return std::fabs(v.x) < kCoordinateLimit && std::fabs(v.y) < kCoordinateLimit;
