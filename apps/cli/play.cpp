@@ -287,18 +287,18 @@ int runPlay(const PlayOptions& o) {
     }
     progress.finish();
     if (!o.record.empty())
-        if (Status bad = game::saveReplay(o.record, played)) return fail(bad->message);
+        if (Status saved = game::saveReplay(o.record, played); !saved) return fail(saved.error().message);
     std::string wrote;
     if (!o.png.empty()) {
         render::drawGamePicture(*canvas, g);
         const render::Canvas big = render::scaledUp(*canvas, o.scale);
-        if (auto err = render::writePng(big.surface(), o.png)) return fail("play: " + err->message);
+        if (auto err = render::writePng(big.surface(), o.png); !err) return fail("play: " + err.error().message);
         wrote += "wrote    " + o.png + " (" + std::to_string(big.width()) + "x" + std::to_string(big.height()) +
                  ", frame " + std::to_string(g.frame()) + ")\n";
     }
     if (gif) {
         if (gif->frameCount() == 0) record(); // --stop-at-goal ended the run before --from
-        if (auto err = gif->writeFile(o.gif)) return fail("play: " + err->message);
+        if (auto err = gif->writeFile(o.gif); !err) return fail("play: " + err.error().message);
         wrote += "wrote    " + o.gif + " (" + std::to_string(gif->width()) + "x" + std::to_string(gif->height()) + ", " +
                  std::to_string(gif->frameCount()) + " frames)\n";
     }
