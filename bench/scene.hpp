@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "umirope/check.hpp"
+#include "umirope/limits.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 
@@ -26,7 +27,7 @@ namespace bench {
 // Units
 inline constexpr int kTile = 8;                          // px per tile side
 inline constexpr float kPxPerMeter = 8.0f;               // Box2D: 1 m = one tile
-inline constexpr float kGravity = 18.0f / 64.0f;          // px/frame², y down
+inline constexpr float kGravity = umirope::kUmiharaGravity; // px/frame², y down
 inline constexpr float kHz = 60.0f;                      // frames per second
 inline constexpr float kDt = 1.0f / kHz;                 // s per frame
 inline constexpr float kGravityMeters = kGravity * kHz * kHz / kPxPerMeter; // m/s², y down

@@ -12,6 +12,7 @@
 
 #include "command.hpp"
 #include "umirope/counted.hpp"
+#include "umirope/limits.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
@@ -169,7 +170,7 @@ Measured measure(const Config& c, const TileMap& map) {
             def.length = px(120);
         }
         auto rope = made(BasicRope<T>::create(def, &map), "frame scene");
-        const StepContext<T> ctx{Vec2<T>{px(0), px(18.0f / 64.0f)}, &map};
+        const StepContext<T> ctx{Vec2<T>{px(0), px(kUmiharaGravity)}, &map};
         const int frames = 600;
         const OpCounts start = opCounts();
         for (int f = 0; f < frames; ++f) rope.step(ctx);

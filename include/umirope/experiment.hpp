@@ -33,7 +33,7 @@ struct CompareScene {
     Vec2<float> velocityB{-2.0f, 0.5f};      ///< px/frame, initial velocity of end B
     std::vector<Vec2<float>> bends{{90.0f, 110.0f}, {170.0f, 170.0f}, {250.0f, 110.0f}}; ///< px, pulleys A to B
     float friction = 0.98f;                  ///< velocity kept per frame, in [0, 1] (the seed's hack)
-    Vec2<float> gravity{0.0f, 18.0f / 64.0f}; ///< px/frame², y down (Umihara Kawase's 18/64)
+    Vec2<float> gravity{0.0f, kUmiharaGravity}; ///< px/frame², y down (Umihara Kawase's)
     float restThreshold = 1.0e-4f;           ///< px²/frame²: the rope is at rest while the kinetic
                                              ///< energy of its free ends (Σ|velocity|²) stays below
 

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <optional>
 
+#include "umirope/limits.hpp"
 #include "umirope/vec2.hpp"
 
 namespace umirope::game {
@@ -20,7 +21,7 @@ struct Preset {
     Vec2<float> playerSize{8.0f, 16.0f}; ///< px, width × height of the player's box (ours: one
                                          ///< tile wide, two tall)
     // Gravity and speed limits.
-    float gravity = 18.0f / 64.0f;   ///< px/frame², added to the vertical speed every frame
+    float gravity = kUmiharaGravity; ///< px/frame², added to the vertical speed every frame
     float maxSpeed = 384.0f / 64.0f; ///< px/frame, cap on |vx| and on |vy| separately (6)
     // Walking and jumping.
     float walkSpeed = 96.0f / 64.0f;          ///< px/frame, walking control never pushes past this (1.5)
