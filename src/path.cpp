@@ -1,3 +1,4 @@
+#include "umirope/lines.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/path.hpp"
 #include "umirope/read_file.hpp"
@@ -26,15 +27,10 @@ bool parseFloat(std::string_view s, float& out, bool& tooFar) {
 
 Result<std::vector<Vec2<float>>> parsePath(std::string_view text, std::string_view sourceName) {
     std::vector<Vec2<float>> pts;
-    std::size_t start = 0;
-    int lineNo = 0;
-    while (start <= text.size()) {
-        std::size_t end = text.find('\n', start);
-        if (end == std::string_view::npos) end = text.size();
-        std::string_view line = text.substr(start, end - start);
-        ++lineNo;
-        const bool last = end == text.size();
-        start = end + 1;
+    LineReader lines(text);
+    while (const auto next = lines.next()) {
+        const std::string_view line = next->text;
+        const int lineNo = next->number;
         // Split into fields.
         std::vector<std::string_view> fields;
         std::size_t i = 0;
@@ -56,7 +52,6 @@ Result<std::vector<Vec2<float>>> parsePath(std::string_view text, std::string_vi
                              ": point is over 16777216 px from the origin"};
             pts.push_back(p);
         }
-        if (last) break;
     }
     if (pts.empty()) return Error{std::string(sourceName) + ": the path has no points"};
     return pts;

@@ -1,3 +1,4 @@
+#include "umirope/lines.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/read_file.hpp"
 
@@ -43,16 +44,12 @@ Result<TileMap> TileMap::create(int width, int height, int tileSize) {
 
 Result<TileMap> TileMap::fromAscii(std::string_view text, int tileSize, std::string_view sourceName) {
     std::vector<std::string_view> rows;
-    std::size_t lineStart = 0;
-    int lineNo = 0;
     std::vector<int> rowLine;
-    while (lineStart <= text.size()) {
-        std::size_t end = text.find('\n', lineStart);
-        if (end == std::string_view::npos) end = text.size();
-        std::string_view line = text.substr(lineStart, end - lineStart);
-        ++lineNo;
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        const bool last = end == text.size();
+    LineReader lines(text);
+    while (const auto next = lines.next()) {
+        const std::string_view line = next->text;
+        const int lineNo = next->number;
+        const bool last = next->last;
         if (!(line.empty() && last) && !(line.size() > 0 && line.front() == ';')) {
             for (std::size_t i = 0; i < line.size(); ++i) {
                 const char c = line[i];
@@ -66,8 +63,6 @@ Result<TileMap> TileMap::fromAscii(std::string_view text, int tileSize, std::str
             rows.push_back(line);
             rowLine.push_back(lineNo);
         }
-        if (last) break;
-        lineStart = end + 1;
     }
     // Trailing empty rows carry no tiles; keep interior empty rows (they are empty tile rows).
     while (!rows.empty() && rows.back().empty()) rows.pop_back();

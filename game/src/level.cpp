@@ -1,6 +1,7 @@
 // Level loading: Tiled JSON (.tmj) and the ASCII fallback. Every error names the source and
 // what is wrong; malformed input never throws out of here.
 #include "umirope_game/level.hpp"
+#include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -468,23 +469,17 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
     };
     std::vector<Row> rows;
     std::vector<std::pair<std::string, int>> directives;
-    int lineNo = 0;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string_view::npos) end = text.size();
-        std::string line(text.substr(pos, end - pos));
-        ++lineNo;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        const bool last = end == text.size();
+    LineReader lines(text);
+    while (const auto next = lines.next()) {
+        const std::string line(next->text);
+        const int lineNo = next->number;
+        const bool last = next->last;
         if (!line.empty() && line[0] == ';') {
         } else if (!line.empty() && line[0] == '@') {
             directives.emplace_back(line, lineNo);
         } else if (!(last && line.empty())) {
             rows.push_back({line, lineNo});
         }
-        if (last) break;
-        pos = end + 1;
     }
     while (!rows.empty() && rows.back().cells.find_first_not_of(' ') == std::string::npos) rows.pop_back();
     if (rows.empty()) return Error{src + ": no map rows"};

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "umirope_game/input.hpp"
+#include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
 
 namespace umirope::game {
@@ -47,22 +48,13 @@ Result<Replay> parseReplay(std::string_view text, std::string_view sourceName) {
     const std::string src(sourceName);
     Replay replay;
     bool haveHeader = false;
-    int lineNo = 0;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string_view::npos) end = text.size();
-        std::string line(text.substr(pos, end - pos));
-        ++lineNo;
-        const bool last = end == text.size();
-        pos = end + 1;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
+    LineReader lines(text);
+    while (const auto next = lines.next()) {
+        const std::string line(next->text);
+        const int lineNo = next->number;
         std::istringstream in(line);
         std::string first;
-        if (!(in >> first) || first[0] == '#') {
-            if (last) break;
-            continue;
-        }
+        if (!(in >> first) || first[0] == '#') continue;
         const std::string where = src + ":" + std::to_string(lineNo);
         if (!haveHeader) {
             std::string version;
@@ -91,7 +83,6 @@ Result<Replay> parseReplay(std::string_view text, std::string_view sourceName) {
                 return Error{where + ": the replay is longer than 10000000 frames"};
             replay.frames.insert(replay.frames.end(), static_cast<std::size_t>(count), input.value());
         }
-        if (last) break;
     }
     if (!haveHeader) return Error{src + ": empty replay (expected the header \"umirope-replay 1\")"};
     return replay;

@@ -1,4 +1,5 @@
 #include "umirope_render/scenes.hpp"
+#include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
 
 #include <SDL.h>
@@ -44,19 +45,12 @@ bool parseFloat(std::string_view s, float& out) {
 
 Result<std::vector<ScriptEvent>> parseScript(std::string_view text, std::string_view sourceName) {
     std::vector<ScriptEvent> events;
-    int lineNo = 0;
-    std::size_t pos = 0;
     int lastFrame = 0;
-    while (pos <= text.size()) {
-        std::size_t end = text.find('\n', pos);
-        if (end == std::string_view::npos) end = text.size();
-        const std::string_view line = trim(text.substr(pos, end - pos));
-        ++lineNo;
-        pos = end + 1;
-        if (line.empty() || line.front() == '#') {
-            if (end == text.size()) break;
-            continue;
-        }
+    LineReader lines(text);
+    while (const auto next = lines.next()) {
+        const std::string_view line = trim(next->text);
+        const int lineNo = next->number;
+        if (line.empty() || line.front() == '#') continue;
         const std::string where = std::string(sourceName) + ":" + std::to_string(lineNo) + ": ";
         const auto w = words(line);
         int frame = 0;
@@ -92,7 +86,6 @@ Result<std::vector<ScriptEvent>> parseScript(std::string_view text, std::string_
                          "'; expected key, keyup, mousedown, mouseup or mousemove"};
         }
         events.push_back(std::move(ev));
-        if (end == text.size()) break;
     }
     return events;
 }
