@@ -58,13 +58,15 @@ endif()
 # The library: standard library only. version.hpp is generated from project(VERSION).
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/umirope/version.hpp @ONLY)
 file(GLOB UMIROPE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-file(GLOB UMIROPE_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/umirope/*.hpp)
+# include/umirope/detail/ holds the rope's template implementation (rope_impl.hpp and what it
+# includes), public so that a new scalar or bend store can instantiate the rope without src/.
+file(GLOB UMIROPE_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/umirope/*.hpp
+     ${PROJECT_SOURCE_DIR}/include/umirope/detail/*.hpp)
 add_library(umirope ${UMIROPE_SOURCES})
 add_library(umirope::umirope ALIAS umirope)
 target_sources(umirope PUBLIC FILE_SET HEADERS
   BASE_DIRS ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
   FILES ${UMIROPE_HEADERS} ${PROJECT_BINARY_DIR}/include/umirope/version.hpp)
-target_include_directories(umirope PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(umirope PUBLIC cxx_std_20)
 # Determinism: no fused multiply-add contraction, in the library and in every target that links
 # it. The public headers hold inline float code (Vec2's operators, dot, cross, length, Particle)
@@ -81,6 +83,9 @@ set_target_properties(umirope PROPERTIES EXPORT_NAME umirope)
 # The other parts, in dependency order (apps and tests look for the libraries they use).
 if(UMIROPE_BUILD_GAME)
   add_subdirectory(game)
+endif()
+if(UMIROPE_BUILD_TOOLS OR UMIROPE_BUILD_DEMO OR UMIROPE_BUILD_TESTS OR UMIROPE_BUILD_BENCH)
+  add_subdirectory(toolkit)
 endif()
 if(UMIROPE_BUILD_TOOLS OR UMIROPE_BUILD_DEMO OR UMIROPE_BUILD_TESTS)
   add_subdirectory(render)

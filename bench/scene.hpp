@@ -16,7 +16,7 @@
 #include <ctime>
 #include <vector>
 
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 
@@ -223,7 +223,7 @@ inline std::vector<umirope::Vec2<float>> placeCaveHooks(const umirope::TileMap& 
 }
 
 // ---------------------------------------------------------------------------------------------
-// Accuracy over a run, measured by the library's independent checker (umirope/check.hpp), which
+// Accuracy over a run, measured by the library's independent checker (umirope_tools/check.hpp), which
 // shares no code with the wrapping.
 struct Accuracy {
     double maxStretch = -1.0;        // largest (true length / set length − 1) over ropes and frames

@@ -21,10 +21,11 @@ endif()
 set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 
-# The rope library, instrumented (coverage for the fuzzer, ASan and UBSan for the checks).
-file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/src/*.cpp)
+# The rope library and its tools (toolkit/), instrumented (coverage for the fuzzer, ASan and
+# UBSan for the checks).
+file(GLOB LIB_SOURCES CONFIGURE_DEPENDS ${ROOT}/src/*.cpp ${ROOT}/toolkit/src/*.cpp)
 add_library(umirope_fuzzlib STATIC ${LIB_SOURCES})
-target_include_directories(umirope_fuzzlib PUBLIC ${ROOT}/include PRIVATE ${ROOT}/src)
+target_include_directories(umirope_fuzzlib PUBLIC ${ROOT}/include ${ROOT}/toolkit/include)
 target_compile_options(umirope_fuzzlib PUBLIC -ffp-contract=off -fsanitize=fuzzer-no-link,address,undefined
                        -fno-sanitize-recover=all -fno-omit-frame-pointer)
 target_link_options(umirope_fuzzlib PUBLIC -fsanitize=address,undefined)

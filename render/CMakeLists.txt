@@ -13,7 +13,7 @@ target_include_directories(umirope_render
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${UMIROPE_STB_INCLUDE_DIR})
 target_link_libraries(umirope_render
-  PUBLIC umirope::umirope SDL2::SDL2 ${UMIROPE_STB_LIBRARY} m
+  PUBLIC umirope::umirope umirope_tools SDL2::SDL2 ${UMIROPE_STB_LIBRARY} m
   PRIVATE umirope_warnings)
 
 # umirope_render_game: the game (umirope_game) drawn, for the window's scene 3, `umirope render 3`

@@ -1,7 +1,7 @@
 #include "umirope/bend_ring.hpp"
 
-#include "rope_impl.hpp"
-#include "world_impl.hpp"
+#include "umirope/detail/rope_impl.hpp"
+#include "umirope/detail/world_impl.hpp"
 
 namespace umirope {
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "collide.hpp"
-#include "predicates.hpp"
+#include "umirope/detail/collide.hpp"
+#include "umirope/detail/predicates.hpp"
 
 namespace umirope {
 

@@ -1,4 +1,4 @@
-#include "rope_impl.hpp"
+#include "umirope/detail/rope_impl.hpp"
 
 namespace umirope {
 template class BasicRope<float>;

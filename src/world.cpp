@@ -1,4 +1,4 @@
-#include "world_impl.hpp"
+#include "umirope/detail/world_impl.hpp"
 
 namespace umirope {
 

@@ -4,7 +4,7 @@
 // block, a pillar and a floor; three ropes that wrap, unwrap, reel and swing.
 #include <cstdint>
 
-#include "umirope/hash.hpp"
+#include "umirope_tools/hash.hpp"
 #include "umirope/world.hpp"
 
 namespace umirope::scene {

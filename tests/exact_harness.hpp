@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "exact_check.hpp"
-#include "umirope/cave.hpp"
+#include "umirope_tools/cave.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/path.hpp"
 #include "umirope/rope.hpp"

@@ -4,9 +4,9 @@
 #include <deque>
 #include <random>
 
-#include "rope_impl.hpp" // instantiates the rope for a 2-bend ring
+#include "umirope/detail/rope_impl.hpp" // instantiates the rope for a 2-bend ring
 #include "umirope/bend_ring.hpp"
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
 
 using namespace umirope;
 

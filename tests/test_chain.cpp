@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "umirope/chain.hpp"
-#include "umirope/spring.hpp"
+#include "umirope_tools/chain.hpp"
+#include "umirope_tools/spring.hpp"
 
 using namespace umirope;
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
 
 using namespace umirope;
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <sys/wait.h>
 
-#include "umirope/experiment.hpp"
+#include "umirope_tools/experiment.hpp"
 
 using namespace umirope;
 

@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
-#include "umirope/counted.hpp"
+#include "umirope_tools/counted.hpp"
 #include "umirope/fixed.hpp"
-#include "umirope/hash.hpp"
+#include "umirope_tools/hash.hpp"
 #include "umirope/rope.hpp"
 
 using namespace umirope;

@@ -4,7 +4,7 @@
 
 #include "determinism_scene.hpp"
 #include "umirope/bend_ring.hpp"
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
 
 using namespace umirope;
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
-#include "umirope/cave.hpp"
-#include "umirope/check.hpp"
+#include "umirope_tools/cave.hpp"
+#include "umirope_tools/check.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/rope.hpp"

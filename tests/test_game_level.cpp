@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
 #include "umirope_game/game.hpp"
 
 using namespace umirope;

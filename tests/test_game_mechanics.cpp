@@ -1,5 +1,5 @@
 // Scripted-input tests of the gameplay layer, one per mechanic. Every run checks the rope's wrap
-// invariants on every frame with the independent checker (umirope/check.hpp).
+// invariants on every frame with the independent checker (umirope_tools/check.hpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
 #include "umirope_game/game.hpp"
 
 using namespace umirope;

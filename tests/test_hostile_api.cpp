@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
-#include "umirope/cave.hpp"
+#include "umirope_tools/cave.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
 

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "umirope/bend_ring.hpp"
-#include "umirope/hash.hpp"
+#include "umirope_tools/hash.hpp"
 #include "umirope/path.hpp"
 #include "umirope/read_file.hpp"
 #include "umirope/snapshot.hpp"

@@ -12,14 +12,14 @@
 #include <deque>
 #include <memory>
 
-#include "umirope/cave.hpp"
-#include "umirope/check.hpp"
-#include "umirope/stress.hpp"
+#include "umirope_tools/cave.hpp"
+#include "umirope_tools/check.hpp"
+#include "umirope_tools/stress.hpp"
 #include "umirope/world.hpp"
 
 // The rope and world templates, to instantiate them with a counting bend store.
-#include "rope_impl.hpp"
-#include "world_impl.hpp"
+#include "umirope/detail/rope_impl.hpp"
+#include "umirope/detail/world_impl.hpp"
 
 namespace umirope {
 namespace {

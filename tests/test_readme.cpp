@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include <umirope/check.hpp>
+#include <umirope_tools/check.hpp>
 #include <umirope/umirope.hpp>
 
 using namespace umirope;

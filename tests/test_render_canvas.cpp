@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "umirope/experiment.hpp"
+#include "umirope_tools/experiment.hpp"
 #include "umirope_render/canvas.hpp"
 #include "umirope_render/compare_view.hpp"
 #include "umirope_render/png.hpp"

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "rope_impl.hpp" // for BasicRope over the counting bend store below
+#include "umirope/detail/rope_impl.hpp" // for BasicRope over the counting bend store below
 #include "umirope/rope.hpp"
 
 using namespace umirope;

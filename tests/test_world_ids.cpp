@@ -9,6 +9,7 @@
 
 #include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
+#include "umirope_tools/hash.hpp"
 
 using namespace umirope;
 

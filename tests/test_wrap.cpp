@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
 #include "umirope/rope.hpp"
 #include "wrap_harness.hpp"
 

@@ -9,7 +9,7 @@
 
 #include "cli_run.hpp"
 #include "exact_harness.hpp"
-#include "umirope/stress.hpp"
+#include "umirope_tools/stress.hpp"
 
 using namespace umirope;
 using namespace umirope::testing;

@@ -3,7 +3,7 @@
 // must find nothing on any rope-frame.
 #include <gtest/gtest.h>
 
-#include "umirope/stress.hpp"
+#include "umirope_tools/stress.hpp"
 
 using namespace umirope;
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "umirope/cave.hpp"
-#include "umirope/check.hpp"
+#include "umirope_tools/cave.hpp"
+#include "umirope_tools/check.hpp"
 #include "umirope/rope.hpp"
 
 namespace umirope::testing {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "command.hpp"
-#include "umirope/counted.hpp"
+#include "umirope_tools/counted.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"

@@ -11,7 +11,7 @@
 
 #include "cli_util.hpp"
 #include "command.hpp"
-#include "umirope/experiment.hpp"
+#include "umirope_tools/experiment.hpp"
 #include "umirope_render/canvas.hpp"
 #include "umirope_render/compare_view.hpp"
 #include "umirope_render/png.hpp"

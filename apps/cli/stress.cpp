@@ -7,7 +7,7 @@
 
 #include "cli_util.hpp"
 #include "command.hpp"
-#include "umirope/stress.hpp"
+#include "umirope_tools/stress.hpp"
 
 namespace umirope::cli {
 namespace {

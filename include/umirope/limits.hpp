@@ -8,7 +8,7 @@ namespace umirope {
 
 /// The largest coordinate, length or speed the library accepts, px (or px/frame): 2^24. Up to
 /// it a float holds every whole pixel exactly, so tile coordinates, corners and the exact wrap
-/// predicates (src/predicates.hpp) stay exact; beyond it a float cannot tell neighbouring
+/// predicates (detail/predicates.hpp) stay exact; beyond it a float cannot tell neighbouring
 /// pixels apart. Positions must lie strictly inside (-limit, limit), lengths at most limit.
 inline constexpr float kCoordinateLimit = 16777216.0f;
 

@@ -159,7 +159,7 @@ private:
     bool pushBend(RopeEnd e, Vec2<T> corner, int side);
     void popBend(RopeEnd e);
     Vec2<T> neighbour(RopeEnd e) const;
-    /// The chain of bends as one end sees it, for the wrap (src/wrap.hpp).
+    /// The chain of bends as one end sees it, for the wrap (detail/wrap.hpp).
     struct EndChain;
     /// A bend store with at most this much room left is copied before each leg of a motion, so
     /// that a leg whose wrap finds it full can be undone (a deque never fills; a ring is small).

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "umirope/exact_sign.hpp"
+
 namespace umirope {
 
 /// Operations on scalar T that plain operators do not cover.
@@ -17,6 +19,8 @@ struct ScalarTraits<float> {
     /// The type used for exact-as-possible geometric predicates (cross products of positions).
     using Wide = double;
     static constexpr const char* name = "float";
+    /// Division rounds: a quotient can land on the next integer (detail/collide.hpp's cellOf).
+    static constexpr bool roundingDivide = true;
     static constexpr float fromFloat(float v) { return v; }
     static constexpr float fromInt(int v) { return static_cast<float>(v); }
     static constexpr float toFloat(float v) { return v; }
@@ -36,6 +40,11 @@ struct ScalarTraits<float> {
     static bool isFinite(float v) { return std::isfinite(v); }
     /// Divides; returns 0 for a zero divisor instead of infinity so no non-finite value enters.
     static float divide(float num, float den) { return den == 0.0f ? 0.0f : num / den; }
+    /// The exact sign (−1, 0, +1) of (a − b)(c − d) − (e − f)(g − h) (exact_sign.hpp): double
+    /// alone could round it, so the rope's predicates take this instead of the Wide expression.
+    static int exactSign(float a, float b, float c, float d, float e, float f, float g, float h) {
+        return detail::exactSignFloat(a, b, c, d, e, f, g, h);
+    }
 };
 
 /// |v| for any scalar.

@@ -8,7 +8,7 @@
 /// FNV-1a 64 of the payload u64. The payload holds the frame count, gravity, the tile map, the
 /// slot count and, per slot, its generation u32, a live flag u8 and, when live, the rope's
 /// private state (ends, bends, lengths, settings, mass shares, stats), each scalar as its exact
-/// bits (hash.hpp's scalarBits). Version 1 (read, not written) had a rope count and the live ropes
+/// bits (encode.hpp's scalarBits). Version 1 (read, not written) had a rope count and the live ropes
 /// alone. A loaded world is a new world (a new tag): ids of the saved world are foreign to it,
 /// and its own come from ropeIds(). A snapshot loads only into the same scalar and bend
 /// store type; anything damaged, truncated or inconsistent is refused with an Error saying what,
@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
+#include "umirope/encode.hpp"
 #include "umirope/limits.hpp"
-#include "umirope/hash.hpp"
 #include "umirope/result.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/world.hpp"

@@ -1,21 +1,21 @@
 #pragma once
 /// @file umirope.hpp
-/// Everything in the library: vectors and scalars, metrics, particles, tile maps, ropes, worlds,
-/// the other rope models (chain, spring), the checker, paths, caves and the stress run, fixed point
-/// and the bend ring (the retro world), snapshots and the file reader.
+/// Everything a game needs of the library: vectors and scalars, metrics, particles, tile maps,
+/// ropes, worlds, ray casts, paths, fixed point and the bend ring (the retro world), snapshots
+/// and the file reader. The tools (the checker, caves, the stress run, the compare experiment,
+/// counted scalars, the chain and spring models and the state hash) are a separate target,
+/// umirope_tools, under umirope_tools/.
 
 #include "umirope/bend_ring.hpp"
-#include "umirope/cave.hpp"
-#include "umirope/chain.hpp"
-#include "umirope/check.hpp"
+#include "umirope/encode.hpp"
 #include "umirope/fixed.hpp"
+#include "umirope/limits.hpp"
 #include "umirope/metric.hpp"
+#include "umirope/particle.hpp"
 #include "umirope/path.hpp"
 #include "umirope/raycast.hpp"
 #include "umirope/read_file.hpp"
-#include "umirope/spring.hpp"
-#include "umirope/stress.hpp"
-#include "umirope/particle.hpp"
+#include "umirope/reciprocal.hpp"
 #include "umirope/result.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/scalar.hpp"

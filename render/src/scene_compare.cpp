@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "scenes_internal.hpp"
-#include "umirope/experiment.hpp"
+#include "umirope_tools/experiment.hpp"
 #include "umirope_render/scene.hpp"
 
 namespace umirope::render::detail {

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "scenes_internal.hpp"
-#include "umirope/chain.hpp"
+#include "umirope_tools/chain.hpp"
 #include "umirope/rope.hpp"
-#include "umirope/spring.hpp"
+#include "umirope_tools/spring.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/world.hpp"
 #include "umirope_render/scene.hpp"

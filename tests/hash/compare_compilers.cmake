@@ -12,7 +12,7 @@ foreach(cxx ${GXX} ${CLANGXX})
   foreach(opt -O0 -O2)
     set(exe ${WORK_DIR}/fixed_hash_${name}${opt})
     execute_process(COMMAND ${cxx} -std=c++20 ${opt} -ffp-contract=off -Wall -Wextra -Wpedantic
-                            -I${SOURCE_DIR}/include -I${SOURCE_DIR}/src -I${SOURCE_DIR}/tests ${SOURCES} -o ${exe}
+                            -I${SOURCE_DIR}/include -I${SOURCE_DIR}/toolkit/include -I${SOURCE_DIR}/tests ${SOURCES} -o ${exe}
                     RESULT_VARIABLE rc ERROR_VARIABLE err)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "${name} ${opt} failed to build fixed_hash:\n${err}")

@@ -1,9 +1,9 @@
-#include "umirope/chain.hpp"
+#include "umirope_tools/chain.hpp"
 
 #include <cmath>
 #include <string>
 
-#include "collide.hpp"
+#include "umirope/detail/collide.hpp"
 #include "umirope/limits.hpp"
 
 namespace umirope {

@@ -14,79 +14,27 @@
 #include <cmath>
 #include <cstdint>
 
-#include "umirope/counted.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/vec2.hpp"
 
 namespace umirope::detail {
 
-/// The sign (−1, 0, +1) of the sum of n doubles, exactly: they are added into a nonoverlapping
-/// expansion (each two-sum keeps the rounding error as a further component).
-inline int exactSignOfSum(const double* terms, int n) {
-    double e[8];
-    int m = 0;
-    for (int i = 0; i < n; ++i) {
-        double q = terms[i];
-        int k = 0;
-        for (int j = 0; j < m; ++j) {
-            const double x = q + e[j];
-            const double bv = x - q;
-            const double av = x - bv;
-            const double err = (q - av) + (e[j] - bv);
-            if (err != 0.0) e[k++] = err;
-            q = x;
-        }
-        if (q != 0.0) e[k++] = q;
-        m = k;
-    }
-    return m == 0 ? 0 : (e[m - 1] > 0.0 ? 1 : -1);
-}
-
-/// The sign of (a − b)(c − d) − (e − f)(g − h) for floats, exactly.
-inline int exactSignFloat(float a, float b, float c, float d, float e, float f, float g, float h) {
-    const double l = (double{a} - b) * (double{c} - d);
-    const double r = (double{e} - f) * (double{g} - h);
-    const double det = l - r;
-    // Each difference and product rounds once (relative error u = 2^-53), the subtraction once:
-    // |error| <= (3u + 16u²)(|l| + |r|) (Shewchuk's orient2d bound A). 4e-16 exceeds 3.33e-16.
-    const double bound = 4.0e-16 * (std::fabs(l) + std::fabs(r));
-    if (det > bound) return 1;
-    if (det < -bound) return -1;
-    // A product of two floats is exact in double; the expanded sum has eight such terms.
-    const double t[8] = {double{a} * c, -(double{a} * d), -(double{b} * c), double{b} * d,
-                         -(double{e} * g), double{e} * h, double{f} * g, -(double{f} * h)};
-    return exactSignOfSum(t, 8);
-}
-
-/// Exact sign of (a − b)(c − d) − (e − f)(g − h) for the rope's scalar T.
+/// Exact sign of (a − b)(c − d) − (e − f)(g − h) for the rope's scalar T: the scalar's own
+/// ScalarTraits<T>::exactSign when it has one (float: a filter, then an expansion), else the
+/// expression computed in its wide type (Fixed: 128 bits, where it cannot round).
 template <class T>
 struct ExactSign {
-    // Fixed and Counted<Fixed>: the wide type is exact.
     static int of(T a, T b, T c, T d, T e, T f, T g, T h) {
         using S = ScalarTraits<T>;
-        using W = typename S::Wide;
-        const W v = (S::toWide(a) - S::toWide(b)) * (S::toWide(c) - S::toWide(d)) -
-                    (S::toWide(e) - S::toWide(f)) * (S::toWide(g) - S::toWide(h));
-        return (W{} < v) ? 1 : ((v < W{}) ? -1 : 0);
-    }
-};
-
-template <>
-struct ExactSign<float> {
-    static int of(float a, float b, float c, float d, float e, float f, float g, float h) {
-        return exactSignFloat(a, b, c, d, e, f, g, h);
-    }
-};
-
-template <>
-struct ExactSign<Counted<float>> {
-    // Counted as the filter's work: four differences, two products, one subtraction.
-    static int of(Counted<float> a, Counted<float> b, Counted<float> c, Counted<float> d, Counted<float> e,
-                  Counted<float> f, Counted<float> g, Counted<float> h) {
-        opCounts().wideAdd += 5;
-        opCounts().wideMul += 2;
-        return exactSignFloat(a.v, b.v, c.v, d.v, e.v, f.v, g.v, h.v);
+        if constexpr (requires { S::exactSign(a, b, c, d, e, f, g, h); }) {
+            return S::exactSign(a, b, c, d, e, f, g, h);
+        } else {
+            using W = typename S::Wide;
+            const W v = (S::toWide(a) - S::toWide(b)) * (S::toWide(c) - S::toWide(d)) -
+                        (S::toWide(e) - S::toWide(f)) * (S::toWide(g) - S::toWide(h));
+            return (W{} < v) ? 1 : ((v < W{}) ? -1 : 0);
+        }
     }
 };
 

@@ -20,8 +20,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "collide.hpp"
-#include "predicates.hpp"
+#include "umirope/detail/collide.hpp"
+#include "umirope/detail/predicates.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 

@@ -1,11 +1,11 @@
-#include "umirope/stress.hpp"
+#include "umirope_tools/stress.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
-#include "umirope/cave.hpp"
-#include "umirope/check.hpp"
+#include "umirope_tools/cave.hpp"
+#include "umirope_tools/check.hpp"
 #include "umirope/world.hpp"
 
 namespace umirope {

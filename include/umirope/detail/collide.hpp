@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "predicates.hpp"
+#include "umirope/detail/predicates.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
@@ -24,13 +24,10 @@ T tileCoord(std::int64_t cell, int tileSize) {
     return ScalarTraits<T>::fromInt(static_cast<int>(cell)) * ScalarTraits<T>::fromInt(tileSize);
 }
 
-/// True for float and counted float: their division rounds (Fixed's rounds down, exactly).
+/// True for a scalar whose division rounds, as ScalarTraits<T>::roundingDivide says (float and
+/// counted float); false when the traits do not say (Fixed's division rounds down, exactly).
 template <class T>
-struct RoundingDivide : std::false_type {};
-template <>
-struct RoundingDivide<float> : std::true_type {};
-template <class S>
-struct RoundingDivide<Counted<S>> : RoundingDivide<S> {};
+struct RoundingDivide : std::bool_constant<requires { requires ScalarTraits<T>::roundingDivide; }> {};
 
 /// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly. A float
 /// quotient can round onto the next integer (any tile size: even v / 8 underflows for a

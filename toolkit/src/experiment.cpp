@@ -1,4 +1,4 @@
-#include "umirope/experiment.hpp"
+#include "umirope_tools/experiment.hpp"
 
 #include <cmath>
 #include <utility>

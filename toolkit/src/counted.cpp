@@ -1,6 +1,6 @@
-#include "umirope/counted.hpp"
+#include "umirope_tools/counted.hpp"
 
-#include "rope_impl.hpp"
+#include "umirope/detail/rope_impl.hpp"
 #include "umirope/fixed.hpp"
 
 namespace umirope {

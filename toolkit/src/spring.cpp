@@ -1,8 +1,8 @@
-#include "umirope/spring.hpp"
+#include "umirope_tools/spring.hpp"
 
 #include <cmath>
 
-#include "collide.hpp"
+#include "umirope/detail/collide.hpp"
 #include "umirope/limits.hpp"
 
 namespace umirope {

@@ -121,6 +121,8 @@ struct ScalarTraits<Counted<S>> {
     using Wide = CountedWide<typename Base::Wide>;
     using C = Counted<S>;
     static constexpr const char* name = "counted";
+    /// Division rounds when the base's does (detail/collide.hpp's cellOf).
+    static constexpr bool roundingDivide = requires { requires Base::roundingDivide; };
     static C fromFloat(float v) { return C::of(Base::fromFloat(v)); }
     static C fromInt(int v) { return C::of(Base::fromInt(v)); }
     static float toFloat(C v) { return Base::toFloat(v.v); }
@@ -141,6 +143,19 @@ struct ScalarTraits<Counted<S>> {
         const bool pow2 = S{} < den.v && TableOps<S>::scale(den.v, -TableOps<S>::exponent(den.v)) == one;
         ++(pow2 ? opCounts().divPow2 : opCounts().div);
         return C::of(Base::divide(num.v, den.v));
+    }
+    /// The exact sign of (a − b)(c − d) − (e − f)(g − h), counted as the filter's work (four
+    /// differences, two products, one subtraction): the base's exactSign when it has one (float),
+    /// else the expression in the counted wide type (Fixed), which counts the same five and two.
+    static int exactSign(C a, C b, C c, C d, C e, C f, C g, C h) {
+        if constexpr (requires { Base::exactSign(a.v, b.v, c.v, d.v, e.v, f.v, g.v, h.v); }) {
+            opCounts().wideAdd += 5;
+            opCounts().wideMul += 2;
+            return Base::exactSign(a.v, b.v, c.v, d.v, e.v, f.v, g.v, h.v);
+        } else {
+            const Wide v = (toWide(a) - toWide(b)) * (toWide(c) - toWide(d)) - (toWide(e) - toWide(f)) * (toWide(g) - toWide(h));
+            return (Wide{} < v) ? 1 : ((v < Wide{}) ? -1 : 0);
+        }
     }
 };
 

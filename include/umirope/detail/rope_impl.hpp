@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "collide.hpp"
-#include "wrap.hpp"
+#include "umirope/detail/collide.hpp"
+#include "umirope/detail/wrap.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/rope.hpp"
 

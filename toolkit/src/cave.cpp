@@ -1,4 +1,4 @@
-#include "umirope/cave.hpp"
+#include "umirope_tools/cave.hpp"
 
 #include <cmath>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
 
 #include <algorithm>
 #include <cmath>
