@@ -1,5 +1,9 @@
 #pragma once
 // The rope's implementation, shared by every scalar type it is instantiated for (rope.cpp).
+//
+// Implementation, not API: include it (and world_impl.hpp for a world) only to instantiate the
+// rope for a new scalar or bend store, in one .cpp: `template class BasicRope<T, MyStore>;`
+// (docs/design.md, section 2). Everything here may change without notice.
 
 #include <algorithm>
 #include <cmath>

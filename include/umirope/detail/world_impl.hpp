@@ -1,4 +1,6 @@
 #pragma once
+// The world's implementation. Implementation, not API: include it only to instantiate the world
+// for a new scalar or bend store (`template class BasicWorld<T, MyStore>;`), as rope_impl.hpp.
 #include <cmath>
 #include <stdexcept>
 
