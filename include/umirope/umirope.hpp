@@ -13,6 +13,7 @@
 #include "umirope/metric.hpp"
 #include "umirope/particle.hpp"
 #include "umirope/path.hpp"
+#include "umirope/lines.hpp"
 #include "umirope/raycast.hpp"
 #include "umirope/read_file.hpp"
 #include "umirope/reciprocal.hpp"
