@@ -75,7 +75,8 @@ sanitize: deps
 # The committed .clang-format. format-check fails (and lists the files) when a C++ file under
 # FORMAT_DIRS is not formatted; `make format` rewrites them in place.
 FORMAT_DIRS ?= include src game render apps tests bench fuzz
-FORMAT_FILES = $(shell git ls-files $(FORMAT_DIRS) | grep -E '\.(cpp|hpp|h)$$')
+# The consumer programs are the README's snippets, byte for byte (Readme.ConsumerFilesAreTheReadmeSnippets).
+FORMAT_FILES = $(shell git ls-files $(FORMAT_DIRS) | grep -E '\.(cpp|hpp|h)$$' | grep -v '^tests/consumers/')
 format-check:
 	@command -v clang-format >/dev/null || $(MAKE) --no-print-directory deps PACKAGES=clang-format
 	@bad=""; for f in $(FORMAT_FILES); do \

@@ -80,7 +80,8 @@ void runSteady(benchmark::State& state, int restartFrames, Reset reset) {
     state.counters["wraps_per_rope_step"] = double(wraps) / double(ropeSteps);
     state.counters["unwraps_per_rope_step"] = double(unwraps) / double(ropeSteps);
     state.counters["allocs_per_rope_step"] = double(allocs) / double(ropeSteps);
-    state.counters["swinging_share"] = double(swinging) / double(runs); // ends still moving (> 0.1 px/frame) when a run stops
+    state.counters["swinging_share"] =
+        double(swinging) / double(runs); // ends still moving (> 0.1 px/frame) when a run stops
     state.counters["ropes"] = double(world->ropeCount());
 }
 
@@ -109,12 +110,23 @@ void PulleyBends(benchmark::State& state) {
     runSteady(state, kRestartFrames, [&]() -> World& {
         w.destroyAllRopes();
         for (int i = 0; i < kPulleyRopes; ++i)
-            if (!w.createRope(ropeDefFrom(makePulleyRope(bends, 4096.0f * float(i))))) state.SkipWithError("pulley rope refused");
+            if (!w.createRope(ropeDefFrom(makePulleyRope(bends, 4096.0f * float(i)))))
+                state.SkipWithError("pulley rope refused");
         return w;
     });
     state.counters["bends"] = bends;
 }
-BENCHMARK(PulleyBends)->Name("Pulley/bends")->Arg(0)->Arg(1)->Arg(2)->Arg(4)->Arg(16)->Arg(64)->Arg(200)->Arg(256)->Apply(repeated);
+BENCHMARK(PulleyBends)
+    ->Name("Pulley/bends")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(16)
+    ->Arg(64)
+    ->Arg(200)
+    ->Arg(256)
+    ->Apply(repeated);
 
 // ---------------------------------------------------------------------------------------------
 void WoundBends(benchmark::State& state) {
@@ -162,8 +174,22 @@ void caveMap(benchmark::State& state, bool spread) {
 }
 void CaveMap(benchmark::State& state) { caveMap(state, true); }
 void CaveMapOneSpot(benchmark::State& state) { caveMap(state, false); }
-BENCHMARK(CaveMap)->Name("Cave/map")->Arg(64)->Arg(256)->Arg(1024)->Arg(4096)->Unit(benchmark::kMicrosecond)->Apply(repeated);
-BENCHMARK(CaveMapOneSpot)->Name("Cave/map_one_spot")->Arg(64)->Arg(256)->Arg(1024)->Arg(4096)->Unit(benchmark::kMicrosecond)->Apply(repeated);
+BENCHMARK(CaveMap)
+    ->Name("Cave/map")
+    ->Arg(64)
+    ->Arg(256)
+    ->Arg(1024)
+    ->Arg(4096)
+    ->Unit(benchmark::kMicrosecond)
+    ->Apply(repeated);
+BENCHMARK(CaveMapOneSpot)
+    ->Name("Cave/map_one_spot")
+    ->Arg(64)
+    ->Arg(256)
+    ->Arg(1024)
+    ->Arg(4096)
+    ->Unit(benchmark::kMicrosecond)
+    ->Apply(repeated);
 
 // ---------------------------------------------------------------------------------------------
 // Memory per rope: heap bytes live after making N ropes (glibc's count, so Box2D's own block
@@ -195,7 +221,13 @@ void MemoryUmirope(benchmark::State& state) {
     state.counters["allocs_per_rope"] = allocsPerRope;
     state.counters["bends"] = bends;
 }
-BENCHMARK(MemoryUmirope)->Name("Memory/umirope/bends")->Arg(0)->Arg(4)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(MemoryUmirope)
+    ->Name("Memory/umirope/bends")
+    ->Arg(0)
+    ->Arg(4)
+    ->Arg(64)
+    ->Arg(256)
+    ->Unit(benchmark::kMillisecond);
 
 // For the Box2D chain (all ropes in one b2World), the static tile boxes are measured apart (a
 // world with the tiles and no ropes) and left out of the rope's share.

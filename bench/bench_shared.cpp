@@ -127,9 +127,8 @@ void runShared(benchmark::State& state, const std::string& kind, Make make) {
 }
 
 void SharedUmirope(benchmark::State& state) {
-    runShared<UmiropeScene<float>>(state, "umirope", [](const SharedLayout& l) {
-        return UmiropeScene<float>(l, umirope::Metric::Magnitude);
-    });
+    runShared<UmiropeScene<float>>(
+        state, "umirope", [](const SharedLayout& l) { return UmiropeScene<float>(l, umirope::Metric::Magnitude); });
 }
 
 // Shared/box2d_chain: each rope in its own b2World (Box2D's cost per rope independent of N; the

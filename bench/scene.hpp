@@ -16,20 +16,20 @@
 #include <ctime>
 #include <vector>
 
-#include "umirope_tools/check.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
+#include "umirope_tools/check.hpp"
 
 namespace bench {
 
 // ---------------------------------------------------------------------------------------------
 // Units
-inline constexpr int kTile = 8;                          // px per tile side
-inline constexpr float kPxPerMeter = 8.0f;               // Box2D: 1 m = one tile
-inline constexpr float kGravity = umirope::kUmiharaGravity; // px/frame², y down
-inline constexpr float kHz = 60.0f;                      // frames per second
-inline constexpr float kDt = 1.0f / kHz;                 // s per frame
+inline constexpr int kTile = 8;                                             // px per tile side
+inline constexpr float kPxPerMeter = 8.0f;                                  // Box2D: 1 m = one tile
+inline constexpr float kGravity = umirope::kUmiharaGravity;                 // px/frame², y down
+inline constexpr float kHz = 60.0f;                                         // frames per second
+inline constexpr float kDt = 1.0f / kHz;                                    // s per frame
 inline constexpr float kGravityMeters = kGravity * kHz * kHz / kPxPerMeter; // m/s², y down
 
 // ---------------------------------------------------------------------------------------------
@@ -37,13 +37,13 @@ inline constexpr float kGravityMeters = kGravity * kHz * kHz / kPxPerMeter; // m
 // horizontally to the right and swinging down past a 2×5-tile column that they wrap around.
 // Each rope has its own cell of a wide map, so ropes never share tiles (the Box2D chains would
 // otherwise pay for each other in the broad phase even with collisions between them filtered).
-inline constexpr int kRopeTiles = 20;                            // links in the Box2D chain
-inline constexpr float kRopeLength = kRopeTiles * float(kTile);   // px (160)
-inline constexpr int kSharedFrames = 600;                        // 10 s at 60 Hz
-inline constexpr int kCellW = 44;                                // tiles per cell, x
-inline constexpr int kCellH = 24;                                // tiles per cell, y
-inline constexpr int kHookTileX = 22;                            // ceiling tile in the cell
-inline constexpr int kColumnX0 = 30, kColumnX1 = 31;             // column tiles (inclusive)
+inline constexpr int kRopeTiles = 20;                           // links in the Box2D chain
+inline constexpr float kRopeLength = kRopeTiles * float(kTile); // px (160)
+inline constexpr int kSharedFrames = 600;                       // 10 s at 60 Hz
+inline constexpr int kCellW = 44;                               // tiles per cell, x
+inline constexpr int kCellH = 24;                               // tiles per cell, y
+inline constexpr int kHookTileX = 22;                           // ceiling tile in the cell
+inline constexpr int kColumnX0 = 30, kColumnX1 = 31;            // column tiles (inclusive)
 inline constexpr int kColumnY0 = 5, kColumnY1 = 9;
 
 struct TileXY {
@@ -166,10 +166,10 @@ inline int woundBendsFor(int requested) { return requested - requested % 4; }
 // to the left or the right, some thrown upward (caveRopeDef); they wrap or unwrap a pillar every
 // 18 frames on average, but many end up wound round a pillar, hanging still, within a couple of
 // seconds, so the benchmark restarts them every kCaveRestartFrames frames.
-inline constexpr int kCaveBlock = 5;    // tiles per block side: one pillar per block
-inline constexpr int kCavePeriod = 40;  // tiles: the cave repeats
-inline constexpr int kCaveHookX = 22;   // hook tile in the period, x
-inline constexpr int kCaveHookY = 3;    // hook tile in the period, y (the rope starts under it)
+inline constexpr int kCaveBlock = 5;   // tiles per block side: one pillar per block
+inline constexpr int kCavePeriod = 40; // tiles: the cave repeats
+inline constexpr int kCaveHookX = 22;  // hook tile in the period, x
+inline constexpr int kCaveHookY = 3;   // hook tile in the period, y (the rope starts under it)
 inline constexpr int kCaveRestartFrames = 100;
 
 inline std::uint32_t hash32(std::uint32_t x) {
@@ -227,18 +227,19 @@ inline std::vector<umirope::Vec2<float>> placeCaveHooks(const umirope::TileMap& 
 // Accuracy over a run, measured by the library's independent checker (umirope_tools/check.hpp), which
 // shares no code with the wrapping.
 struct Accuracy {
-    double maxStretch = -1.0;        // largest (true length / set length − 1) over ropes and frames
-    double maxCompression = 0.0;     // largest (1 − true length / set length)
-    std::int64_t crossingFrames = 0; // frames in which some rope passes through a solid tile
+    double maxStretch = -1.0;         // largest (true length / set length − 1) over ropes and frames
+    double maxCompression = 0.0;      // largest (1 − true length / set length)
+    std::int64_t crossingFrames = 0;  // frames in which some rope passes through a solid tile
     std::int64_t invariantFrames = 0; // frames in which some rope breaks any invariant (umirope only)
-    std::int64_t frames = 0;         // frames checked
-    double wrapEvents = -1.0;        // umirope: bends pushed + popped per rope over the run
+    std::int64_t frames = 0;          // frames checked
+    double wrapEvents = -1.0;         // umirope: bends pushed + popped per rope over the run
 };
 
 // Length of a polyline, px.
 inline double polylineLength(const std::vector<umirope::Vec2<double>>& pts) {
     double sum = 0.0;
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) sum += std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y);
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+        sum += std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y);
     return sum;
 }
 

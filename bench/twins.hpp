@@ -118,7 +118,8 @@ struct Box2DChainScene {
         pts.clear();
         auto px = [](b2Vec2 v) { return umirope::Vec2<double>{double(v.x) * kPxPerMeter, double(v.y) * kPxPerMeter}; };
         pts.push_back(px(c.hook));
-        for (std::size_t k = 1; k < c.joints.size(); ++k) pts.push_back(px(0.5f * (c.joints[k]->GetAnchorA() + c.joints[k]->GetAnchorB())));
+        for (std::size_t k = 1; k < c.joints.size(); ++k)
+            pts.push_back(px(0.5f * (c.joints[k]->GetAnchorA() + c.joints[k]->GetAnchorB())));
         pts.push_back(px(c.links.back()->GetWorldPoint(b2Vec2(0.5f * linkLength(), 0.0f))));
     }
     bool check(Accuracy& acc, bool*) const {
@@ -146,7 +147,8 @@ private:
         const float tileM = kTile / kPxPerMeter;
         for (std::size_t i = 0; i < count; ++i) {
             b2PolygonShape box;
-            box.SetAsBox(0.5f * tileM, 0.5f * tileM, b2Vec2((tiles[i].x + 0.5f) * tileM, (tiles[i].y + 0.5f) * tileM), 0.0f);
+            box.SetAsBox(0.5f * tileM, 0.5f * tileM, b2Vec2((tiles[i].x + 0.5f) * tileM, (tiles[i].y + 0.5f) * tileM),
+                         0.0f);
             b2FixtureDef fd;
             fd.shape = &box;
             fd.filter.categoryBits = 0x0001;

@@ -47,7 +47,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                          : std::vector<std::uint8_t>(data, data + size));
     } else {
         using Deque = std::deque<umirope::Bend<float>>;
-        check<float, Deque>(wrap ? wrapPayload<float, Deque>(data, size) : std::vector<std::uint8_t>(data, data + size));
+        check<float, Deque>(wrap ? wrapPayload<float, Deque>(data, size)
+                                 : std::vector<std::uint8_t>(data, data + size));
     }
     return 0;
 }

@@ -18,8 +18,10 @@ void write(const std::string& name, std::uint8_t mode, const std::vector<std::ui
     // Header: 8 magic + 4 version + 1 scalar + 4 capacity + 8 payload size; 8 checksum at the end.
     const std::size_t head = 25;
     std::vector<std::uint8_t> bytes{mode};
-    if (mode & 2) bytes.insert(bytes.end(), file.begin() + head, file.end() - 8);
-    else bytes.insert(bytes.end(), file.begin(), file.end());
+    if (mode & 2)
+        bytes.insert(bytes.end(), file.begin() + head, file.end() - 8);
+    else
+        bytes.insert(bytes.end(), file.begin(), file.end());
     std::ofstream(std::string("fuzz/corpus/snapshot/") + name, std::ios::binary)
         .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }

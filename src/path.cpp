@@ -1,6 +1,6 @@
-#include "umirope/lines.hpp"
-#include "umirope/limits.hpp"
 #include "umirope/path.hpp"
+#include "umirope/limits.hpp"
+#include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
 
 #include <charconv>
@@ -64,7 +64,8 @@ Result<std::vector<Vec2<float>>> loadPath(const std::string& file) {
 }
 
 Result<std::vector<std::vector<Vec2<float>>>> resamplePath(const std::vector<Vec2<float>>& path, float spacing) {
-    if (!std::isfinite(spacing) || !(spacing > 0.0f)) return Error{"path spacing (speed) must be a finite number above 0 px/frame"};
+    if (!std::isfinite(spacing) || !(spacing > 0.0f))
+        return Error{"path spacing (speed) must be a finite number above 0 px/frame"};
     if (path.empty()) return Error{"the path has no points"};
     double total = 0.0;
     for (std::size_t i = 1; i < path.size(); ++i)
@@ -72,8 +73,8 @@ Result<std::vector<std::vector<Vec2<float>>>> resamplePath(const std::vector<Vec
     if (total / spacing > 1.0e7) return Error{"the path needs over 10 million frames at this speed"};
     std::vector<std::vector<Vec2<float>>> frames;
     frames.push_back({path[0]});
-    std::size_t seg = 1;        // next path vertex
-    double along = 0.0;         // distance covered along segment seg-1 → seg
+    std::size_t seg = 1; // next path vertex
+    double along = 0.0;  // distance covered along segment seg-1 → seg
     std::vector<Vec2<float>> pending;
     while (seg < path.size()) {
         double budget = spacing;

@@ -18,9 +18,8 @@ Result<std::string> readWholeFile(const std::string& path, const char* what, std
         in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
         const auto got = static_cast<std::size_t>(in.gcount());
         if (got > maxBytes - text.size()) {
-            const std::string limit = maxBytes % (std::size_t{1} << 20) == 0
-                                          ? std::to_string(maxBytes >> 20) + " MiB"
-                                          : std::to_string(maxBytes) + " bytes";
+            const std::string limit = maxBytes % (std::size_t{1} << 20) == 0 ? std::to_string(maxBytes >> 20) + " MiB"
+                                                                             : std::to_string(maxBytes) + " bytes";
             return Error{path + ": " + what + " file is over " + limit};
         }
         text.append(chunk.data(), got);

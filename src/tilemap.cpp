@@ -1,7 +1,6 @@
-#include "umirope/lines.hpp"
 #include "umirope/tilemap.hpp"
+#include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
-
 
 namespace umirope {
 
@@ -31,8 +30,7 @@ Result<TileMap> TileMap::create(int width, int height, int tileSize) {
     if (width <= 0 || height <= 0)
         return Error{"map size " + std::to_string(width) + "x" + std::to_string(height) +
                      " tiles is empty; both sides must be at least 1"};
-    if (width > kMaxSide || height > kMaxSide ||
-        std::int64_t{width} * std::int64_t{height} > kMaxTiles)
+    if (width > kMaxSide || height > kMaxSide || std::int64_t{width} * std::int64_t{height} > kMaxTiles)
         return Error{"map size " + std::to_string(width) + "x" + std::to_string(height) +
                      " tiles is too large (at most " + std::to_string(kMaxSide) + " a side and " +
                      std::to_string(kMaxTiles) + " tiles)"};
@@ -55,9 +53,9 @@ Result<TileMap> TileMap::fromAscii(std::string_view text, int tileSize, std::str
                 const char c = line[i];
                 if (c != '#' && c != '.' && c != ' ') {
                     std::string shown = (c >= 32 && c < 127) ? std::string(1, c)
-                                                              : "byte " + std::to_string(static_cast<unsigned char>(c));
-                    return Error{std::string(sourceName) + ":" + std::to_string(lineNo) + ":" +
-                                 std::to_string(i + 1) + ": expected '#', '.' or ' ', got '" + shown + "'"};
+                                                             : "byte " + std::to_string(static_cast<unsigned char>(c));
+                    return Error{std::string(sourceName) + ":" + std::to_string(lineNo) + ":" + std::to_string(i + 1) +
+                                 ": expected '#', '.' or ' ', got '" + shown + "'"};
                 }
             }
             rows.push_back(line);
@@ -71,8 +69,8 @@ Result<TileMap> TileMap::fromAscii(std::string_view text, int tileSize, std::str
     for (auto r : rows) width = r.size() > width ? r.size() : width;
     if (width == 0) return Error{std::string(sourceName) + ": every map row is empty"};
     if (width > static_cast<std::size_t>(kMaxSide) || rows.size() > static_cast<std::size_t>(kMaxSide))
-        return Error{std::string(sourceName) + ": map of " + std::to_string(width) + "x" +
-                     std::to_string(rows.size()) + " tiles is too large"};
+        return Error{std::string(sourceName) + ": map of " + std::to_string(width) + "x" + std::to_string(rows.size()) +
+                     " tiles is too large"};
     auto made = create(static_cast<int>(width), static_cast<int>(rows.size()), tileSize);
     if (!made) return Error{std::string(sourceName) + ": " + made.error().message};
     TileMap map = std::move(made).value();
@@ -100,7 +98,8 @@ std::string TileMap::toAscii() const {
 
 void TileMap::setSolid(int cx, int cy, bool isSolid) {
     if (cx < 0 || cy < 0 || cx >= width_ || cy >= height_) return;
-    std::uint8_t& t = tiles_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)];
+    std::uint8_t& t =
+        tiles_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)];
     if ((t != 0) == isSolid) return;
     t = isSolid ? 1 : 0;
     for (int dy = 0; dy <= 1; ++dy)

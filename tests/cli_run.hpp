@@ -46,7 +46,8 @@ inline std::string tempFilePath(const std::string& prefix, const std::string& su
 inline CliRun runUmirope(const std::string& args, const std::string& cwd = "") {
     const std::string out = tempFilePath("umirope_cli_", ".out"), err = tempFilePath("umirope_cli_", ".err");
     const std::string cd = cwd.empty() ? std::string() : "cd '" + cwd + "' && ";
-    const std::string cmd = cd + "'" + UMIROPE_BIN_DIR + "/umirope' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+    const std::string cmd =
+        cd + "'" + UMIROPE_BIN_DIR + "/umirope' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
     const int status = std::system(cmd.c_str());
     CliRun r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
@@ -74,7 +75,8 @@ inline CliRun runUmiropeOnTerminal(const std::string& args, std::string* stdoutS
     if (!slaveName) return r;
     const std::string slave = slaveName;
     const std::string out = tempFilePath("umirope_tty_", ".out");
-    const std::string cmd = "exec '" + std::string(UMIROPE_BIN_DIR) + "/umirope' " + args + " >'" + out + "' </dev/null";
+    const std::string cmd =
+        "exec '" + std::string(UMIROPE_BIN_DIR) + "/umirope' " + args + " >'" + out + "' </dev/null";
     const pid_t pid = ::fork();
     if (pid < 0) return r;
     if (pid == 0) {

@@ -4,8 +4,8 @@
 // block, a pillar and a floor; three ropes that wrap, unwrap, reel and swing.
 #include <cstdint>
 
-#include "umirope_tools/hash.hpp"
 #include "umirope/world.hpp"
+#include "umirope_tools/hash.hpp"
 
 namespace umirope::scene {
 

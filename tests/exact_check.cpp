@@ -27,10 +27,14 @@ enum class Place {
 
 const char* placeName(Place p) {
     switch (p) {
-    case Place::Free: return "free";
-    case Place::TileInterior: return "the interior of solid tile";
-    case Place::Crack: return "the crack between solid tiles";
-    case Place::FullVertex: return "the vertex inside four solid tiles at";
+    case Place::Free:
+        return "free";
+    case Place::TileInterior:
+        return "the interior of solid tile";
+    case Place::Crack:
+        return "the crack between solid tiles";
+    case Place::FullVertex:
+        return "the vertex inside four solid tiles at";
     }
     return "?";
 }
@@ -51,8 +55,8 @@ int sgn(const mpq_class& q) { return ::sgn(q); }
 // A place and the tile or vertex it names (for messages).
 struct Located {
     Place place = Place::Free;
-    long cx = 0, cy = 0;          // tile (interior), vertex (full vertex), or the crack's tile pair
-    bool crackVertical = false;   // the crack runs along x = const (tiles (cx-1, cy) and (cx, cy))
+    long cx = 0, cy = 0;        // tile (interior), vertex (full vertex), or the crack's tile pair
+    bool crackVertical = false; // the crack runs along x = const (tiles (cx-1, cy) and (cx, cy))
 };
 
 class Grid {
@@ -123,8 +127,10 @@ std::string numText(const mpq_class& q) {
     const double d = q.get_d();
     if (std::isfinite(d) && mpq_class(d) == q) {
         const float f = static_cast<float>(d);
-        if (static_cast<double>(f) == d) std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
-        else std::snprintf(buf, sizeof buf, "%.17g", d);
+        if (static_cast<double>(f) == d)
+            std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(f));
+        else
+            std::snprintf(buf, sizeof buf, "%.17g", d);
         return buf;
     }
     std::snprintf(buf, sizeof buf, "~%.17g", d);
@@ -136,7 +142,8 @@ std::string where(const Located& l) {
     if (l.place == Place::Crack)
         s += l.crackVertical ? cat(" (", num(l.cx - 1), ", ", num(l.cy), ") | (", num(l.cx), ", ", num(l.cy), ")")
                              : cat(" (", num(l.cx), ", ", num(l.cy - 1), ") / (", num(l.cx), ", ", num(l.cy), ")");
-    else s += cat(" (", num(l.cx), ", ", num(l.cy), ")");
+    else
+        s += cat(" (", num(l.cx), ", ", num(l.cy), ")");
     return s;
 }
 
@@ -185,8 +192,8 @@ bool segmentEnters(const Grid& g, const QPoint& p, const QPoint& q, QPoint& at, 
 
 // The closed cone from u to v (less than 180°, orientation w = sign(cross(u, v)) != 0): does it
 // hold direction r?
-bool inClosedCone(const mpq_class& ux, const mpq_class& uy, const mpq_class& vx, const mpq_class& vy, int w,
-                  int rx, int ry) {
+bool inClosedCone(const mpq_class& ux, const mpq_class& uy, const mpq_class& vx, const mpq_class& vy, int w, int rx,
+                  int ry) {
     const mpq_class ur = cross(ux, uy, mpq_class(rx), mpq_class(ry));
     const mpq_class rv = cross(mpq_class(rx), mpq_class(ry), vx, vy);
     return w * sgn(ur) >= 0 && w * sgn(rv) >= 0;
@@ -217,8 +224,7 @@ std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoin
         bad.push_back({2, 0, cat("a rope has at least two points, got ", num(n))});
         return bad;
     }
-    if (sides.size() != n - 2)
-        bad.push_back({3, 0, cat(num(sides.size()), " sides for ", num(n - 2), " bends")});
+    if (sides.size() != n - 2) bad.push_back({3, 0, cat(num(sides.size()), " sides for ", num(n - 2), " bends")});
     const Grid g(map);
     const int ts = g.tileSize();
 
@@ -245,22 +251,25 @@ std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoin
             const int count = __builtin_popcount(static_cast<unsigned>(mask));
             const bool convex = count == 1 || mask == (1 | 8) || mask == (2 | 4);
             if (!convex)
-                bad.push_back({1, i, cat(name, " (vertex ", num(vx), ", ", num(vy), ") is not a convex corner: ", num(count),
-                                         " solid tiles around it", count == 2 ? " side by side" : "")});
+                bad.push_back({1, i,
+                               cat(name, " (vertex ", num(vx), ", ", num(vy), ") is not a convex corner: ", num(count),
+                                   " solid tiles around it", count == 2 ? " side by side" : "")});
         }
         const QPoint& p = points[i - 1];
         const QPoint& q = points[i + 1];
         const mpq_class inx = c.x - p.x, iny = c.y - p.y, outx = q.x - c.x, outy = q.y - c.y;
         const bool inZero = sgn(inx) == 0 && sgn(iny) == 0, outZero = sgn(outx) == 0 && sgn(outy) == 0;
         if (inZero || outZero) {
-            bad.push_back({3, i, cat(name, ": zero-length segment (", pointName(inZero ? i - 1 : i + 1, n),
-                                     " lies exactly on it)")});
+            bad.push_back(
+                {3, i,
+                 cat(name, ": zero-length segment (", pointName(inZero ? i - 1 : i + 1, n), " lies exactly on it)")});
             continue;
         }
         const int turn = sgn(cross(inx, iny, outx, outy));
         if (turn == 0) {
             const bool folds = sgn(inx * outx + iny * outy) < 0;
-            bad.push_back({3, i, cat(name, folds ? " folds the rope back on itself (180°)" : " does not turn (straight)")});
+            bad.push_back(
+                {3, i, cat(name, folds ? " folds the rope back on itself (180°)" : " does not turn (straight)")});
             continue;
         }
         const int side = i - 1 < sides.size() ? sides[i - 1] : 0;
@@ -285,8 +294,9 @@ std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoin
         QPoint at;
         Located loc;
         if (segmentEnters(g, points[i], points[i + 1], at, loc))
-            bad.push_back({2, i, cat("segment ", num(i), " ", pointText(points[i]), " -> ", pointText(points[i + 1]), " meets ",
-                                     where(loc), " at ", pointText(at))});
+            bad.push_back({2, i,
+                           cat("segment ", num(i), " ", pointText(points[i]), " -> ", pointText(points[i + 1]),
+                               " meets ", where(loc), " at ", pointText(at))});
     }
     return bad;
 }

@@ -123,8 +123,10 @@ std::string ropeText(const BasicRope<T, B>& rope) {
     std::string out;
     for (const auto& p : pts) {
         QPoint q;
-        if (toRational(p.x, q.x) && toRational(p.y, q.y)) out += detail::cat(pointText(q), " ");
-        else out += "(non-finite) ";
+        if (toRational(p.x, q.x) && toRational(p.y, q.y))
+            out += detail::cat(pointText(q), " ");
+        else
+            out += "(non-finite) ";
     }
     out += "sides";
     for (std::size_t i = 0; i < rope.bends().size(); ++i) out += detail::cat(" ", std::to_string(rope.bends()[i].side));

@@ -3,18 +3,18 @@
 // repro files, kinematic drives checked after every motion by the exact checker, and targets
 // snapped onto the hard places (grid lines, vertices, 45° diagonals, a few ulps off them).
 // Everything goes through the public API; the only judge is exact_check.hpp.
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "exact_check.hpp"
-#include "umirope_tools/cave.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/path.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
+#include "umirope_tools/cave.hpp"
 
 namespace umirope::testing {
 
@@ -68,13 +68,14 @@ std::string driveChecked(BasicRope<T, B>& rope, const TileMap& map, RopeEnd end,
         const Vec2<T> at = rope.end(end).position;
         const float dx = toF(target.x) - toF(at.x), dy = toF(target.y) - toF(at.y);
         const float len = std::sqrt(dx * dx + dy * dy);
-        const Vec2<T> next = len <= speed ? target
-                                          : Vec2<T>{at.x + fromF<T>(dx * (speed / len)), at.y + fromF<T>(dy * (speed / len))};
+        const Vec2<T> next =
+            len <= speed ? target : Vec2<T>{at.x + fromF<T>(dx * (speed / len)), at.y + fromF<T>(dy * (speed / len))};
         const auto moved = rope.driveEnd(end, next, &map);
         if (!moved) return "driveEnd refused: " + moved.error().message;
-        const std::string p = exactProblem(map, rope,
-                                           std::string("drive ") + (end == RopeEnd::A ? "A" : "B") + " step " +
-                                               std::to_string(i) + " to " + exact::detail::cat("(", std::to_string(toF(next.x)), ", ", std::to_string(toF(next.y)), ")"));
+        const std::string p = exactProblem(
+            map, rope,
+            std::string("drive ") + (end == RopeEnd::A ? "A" : "B") + " step " + std::to_string(i) + " to " +
+                exact::detail::cat("(", std::to_string(toF(next.x)), ", ", std::to_string(toF(next.y)), ")"));
         if (!p.empty()) return p;
         if (next == target || moved.value() == at) return "";
     }
@@ -113,7 +114,6 @@ inline std::string traceChecked(const TileMap& map, Vec2<float> anchor, const st
     return "";
 }
 
-
 // ---------------------------------------------------------------------------------------------
 // Hard places: a source of choices (umirope::Random, or the fuzzer's bytes) picks maps, points
 // and motions where rounding decides: grid lines, vertices, 45° diagonals through vertices, lines
@@ -146,16 +146,15 @@ inline std::vector<Vec2<float>> convexCorners(const TileMap& map) {
     for (int vy = 0; vy <= map.height(); ++vy)
         for (int vx = 0; vx <= map.width(); ++vx) {
             const int n = map.solid(vx - 1, vy - 1) + map.solid(vx, vy - 1) + map.solid(vx - 1, vy) + map.solid(vx, vy);
-            const bool diag = (map.solid(vx - 1, vy - 1) && map.solid(vx, vy)) || (map.solid(vx, vy - 1) && map.solid(vx - 1, vy));
+            const bool diag =
+                (map.solid(vx - 1, vy - 1) && map.solid(vx, vy)) || (map.solid(vx, vy - 1) && map.solid(vx - 1, vy));
             if (n == 1 || (n == 2 && diag)) out.push_back({static_cast<float>(vx) * ts, static_cast<float>(vy) * ts});
         }
     return out;
 }
 
 /// True when the closed point p is free (exact): not inside the solid region.
-inline bool freePoint(const TileMap& map, Vec2<float> p) {
-    return exact::checkPolylineF(map, {p, p}, {}).empty();
-}
+inline bool freePoint(const TileMap& map, Vec2<float> p) { return exact::checkPolylineF(map, {p, p}, {}).empty(); }
 /// True when the segment a-b stays out of the solid region (exact).
 inline bool freeSegment(const TileMap& map, Vec2<float> a, Vec2<float> b) {
     return exact::checkPolylineF(map, {a, b}, {}).empty();
@@ -184,8 +183,10 @@ Vec2<float> hardTarget(Source& src, const TileMap& map, const std::vector<Vec2<f
     Vec2<float> t{};
     const int kind = focus >= 0 && src.below(2) == 0 ? focus : static_cast<int>(src.below(8));
     switch (kind) {
-    case 0: t = vertex(); break; // onto a vertex
-    case 1: {                    // along a grid line through a vertex (sliding along faces)
+    case 0:
+        t = vertex();
+        break; // onto a vertex
+    case 1: {  // along a grid line through a vertex (sliding along faces)
         const Vec2<float> v = vertex();
         t = src.below(2) ? Vec2<float>{v.x + reach, v.y} : Vec2<float>{v.x, v.y + reach};
         break;

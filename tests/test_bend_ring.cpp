@@ -4,8 +4,8 @@
 #include <deque>
 #include <random>
 
-#include "umirope/detail/rope_impl.hpp" // instantiates the rope for a 2-bend ring
 #include "umirope/bend_ring.hpp"
+#include "umirope/detail/rope_impl.hpp" // instantiates the rope for a 2-bend ring
 #include "umirope_tools/check.hpp"
 
 using namespace umirope;
@@ -100,8 +100,9 @@ TEST(BendRing, FullRingHoldsTheEndBackInsteadOfPassingThroughAWall) {
     auto big = BasicRope<float, BendRing<Bend<float>, kRetroBends>>::create(def, &map).value();
     for (int i = 1; i <= 720; ++i) {
         const double a = -1.5707963267948966 + i * (3.141592653589793 / 90.0);
-        (void)big.driveEnd(RopeEnd::B, {84.0f + 20.0f * static_cast<float>(std::cos(a)),
-                                        84.0f + 20.0f * static_cast<float>(std::sin(a))}, &map);
+        (void)big.driveEnd(
+            RopeEnd::B,
+            {84.0f + 20.0f * static_cast<float>(std::cos(a)), 84.0f + 20.0f * static_cast<float>(std::sin(a))}, &map);
     }
     EXPECT_EQ(big.stats().bendOverflows, 0u);
     EXPECT_GE(big.bends().size(), 8u);

@@ -38,8 +38,8 @@ TEST(Checker, HostilePointsAreReportedNotIndexed) {
     const TileMap m = oneBlock();
     const double inf = std::numeric_limits<double>::infinity();
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (Vec2<double> bad : {Vec2<double>{nan, 4}, Vec2<double>{4, inf}, Vec2<double>{-inf, -inf}, Vec2<double>{1e30, 4},
-                             Vec2<double>{4, -1e300}}) {
+    for (Vec2<double> bad : {Vec2<double>{nan, 4}, Vec2<double>{4, inf}, Vec2<double>{-inf, -inf},
+                             Vec2<double>{1e30, 4}, Vec2<double>{4, -1e300}}) {
         for (std::size_t at : {std::size_t{0}, std::size_t{1}, std::size_t{2}}) {
             std::vector<Vec2<double>> pts = {{4, 12}, {24, 16}, {28, 40}};
             pts[at] = bad;

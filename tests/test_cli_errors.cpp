@@ -186,9 +186,12 @@ TEST(CliErrors, VersionPrintsTheProjectVersionAndExitsZero) {
     // "0.1.0\n": the CMake project's version.
     std::size_t dots = 0, digits = 0;
     for (char c : v) {
-        if (c == '.') ++dots;
-        else if (c >= '0' && c <= '9') ++digits;
-        else EXPECT_EQ(c, '\n') << r.out;
+        if (c == '.')
+            ++dots;
+        else if (c >= '0' && c <= '9')
+            ++digits;
+        else
+            EXPECT_EQ(c, '\n') << r.out;
     }
     EXPECT_EQ(dots, 2u) << r.out;
     EXPECT_GE(digits, 3u) << r.out;
@@ -205,14 +208,15 @@ TEST(CliErrors, AnUnknownCommandGetsTheNearestOneSuggested) {
               "umirope: unknown option '--verison'; did you mean '--version'? (give a command first: budget, compare, "
               "play, render, stress, trace)\n");
     EXPECT_EQ(run("").err, "umirope: a command is required: budget, compare, play, render, stress, trace (see "
-                               "'umirope --help')\n");
+                           "'umirope --help')\n");
     for (const char* args : {"comapre", "xyzzy", "--verison", ""}) EXPECT_EQ(run(args).code, 2) << args;
 }
 
 TEST(CliErrors, AnUnknownOptionGetsTheNearestOneSuggested) {
     const CliRun r = run("stress --frmaes 3");
     EXPECT_EQ(r.code, 2);
-    EXPECT_EQ(r.err, "umirope: stress: unknown option '--frmaes'; did you mean '--frames'? (see 'umirope stress --help')\n");
+    EXPECT_EQ(r.err,
+              "umirope: stress: unknown option '--frmaes'; did you mean '--frames'? (see 'umirope stress --help')\n");
     EXPECT_EQ(run("play '" + kSrc + "/levels/level1.tmj' --jsno").err,
               "umirope: play: unknown option '--jsno'; did you mean '--json'? (see 'umirope play --help')\n");
 }
@@ -220,7 +224,8 @@ TEST(CliErrors, AnUnknownOptionGetsTheNearestOneSuggested) {
 TEST(CliErrors, EveryValueOutOfRangeIsRefusedInOneShape) {
     const std::string level = "play '" + kSrc + "/levels/level1.tmj' ";
     const std::string trace = "trace " + kBoxMap + " --anchor 4,4 " + kBoxPath + " ";
-    expectValueRefused("stress --seed -1", "stress --seed: must be a whole number from 0 to 18446744073709551615, got '-1'");
+    expectValueRefused("stress --seed -1",
+                       "stress --seed: must be a whole number from 0 to 18446744073709551615, got '-1'");
     expectValueRefused("stress --ropes 1.5", "stress --ropes: must be a whole number from 1 to 1000000, got '1.5'");
     expectValueRefused("stress --frames -5", "stress --frames: must be a whole number from 0 to 100000000, got '-5'");
     expectValueRefused("stress --speed-max 0",
@@ -232,14 +237,16 @@ TEST(CliErrors, EveryValueOutOfRangeIsRefusedInOneShape) {
     expectValueRefused(level + "--preset heavy", "play --preset: must be one of umihara or floaty, got 'heavy'");
     expectValueRefused(level + "--scale 0", "play --scale: must be a whole number from 1 to 8, got '0'");
     expectValueRefused(level + "--frames 10 --to 11", "play --to: must be a frame of the run, from 0 to 10, got '11'");
-    expectValueRefused(level + "--frames 10 --from 6 --to 5", "play --from: must be a frame from 0 to --to (5), got '6'");
+    expectValueRefused(level + "--frames 10 --from 6 --to 5",
+                       "play --from: must be a frame from 0 to --to (5), got '6'");
     for (const char* speed : {"0", "-1", "inf", "nan", "1e400"})
         expectValueRefused(trace + "--speed " + speed,
                            std::string("trace --speed: must be a number above 0 and at most 100000 px/frame, got '") +
                                speed + "'");
     expectValueRefused(trace + "--tile 0", "trace --tile: must be a whole number from 1 to 4096, got '0'");
-    expectValueRefused("trace " + kBoxMap + " --anchor 1e30,1 " + kBoxPath,
-                       "trace --anchor: must be X,Y in px inside the map (X from 0 to 112, Y from 0 to 80), got '1e30,1'");
+    expectValueRefused(
+        "trace " + kBoxMap + " --anchor 1e30,1 " + kBoxPath,
+        "trace --anchor: must be X,Y in px inside the map (X from 0 to 112, Y from 0 to 80), got '1e30,1'");
     expectValueRefused("compare --frames -5", "compare --frames: must be a whole number from 0 to 10000000, got '-5'");
     expectValueRefused("compare --stiffness nan", "compare --stiffness: must be a number from 0 to 1, got 'nan'");
     expectValueRefused("render 1 --scale 9", "render --scale: must be a whole number from 1 to 8, got '9'");
@@ -296,7 +303,8 @@ TEST(CliProgress, ALongRunShowsProgressOnATerminalWithTheHeaderAlreadyWritten) {
     EXPECT_NE(r.err.find("\rstress: running, 1 s (5120000 rope-frames to check)"), std::string::npos) << r.err;
     EXPECT_NE(r.out.find("broken: 0 "), std::string::npos) << r.out;
 
-    const CliRun play = umirope::testing::runUmiropeOnTerminal("play '" + kSrc + "/levels/level1.txt' --frames 10000000");
+    const CliRun play =
+        umirope::testing::runUmiropeOnTerminal("play '" + kSrc + "/levels/level1.txt' --frames 10000000");
     EXPECT_EQ(play.code, 0) << play.err;
     EXPECT_NE(play.err.find("\rplay: "), std::string::npos) << play.err;
     EXPECT_NE(play.err.find(" of 10000000 frames), 1 s"), std::string::npos) << play.err;
@@ -325,7 +333,8 @@ TEST(StressCli, JsonIsOneObjectWithTheReport) {
     EXPECT_EQ(j["broken"]["total"].get<std::uint64_t>(), 0u);
     for (const char* k : {"speed_max", "wraps", "unwraps", "end_stops", "max_bends", "first_problems"})
         EXPECT_TRUE(j.contains(k)) << k;
-    for (const char* k : {"bend_off_convex_corner", "segment_through_tile", "bend_not_taut", "end_inside_tile", "non_finite"})
+    for (const char* k :
+         {"bend_off_convex_corner", "segment_through_tile", "bend_not_taut", "end_inside_tile", "non_finite"})
         EXPECT_TRUE(j["broken"].contains(k)) << k;
     // The same numbers as the text.
     const CliRun text = run("stress --ropes 16 --frames 300 --seed 7");

@@ -96,7 +96,8 @@ TEST(CompareExperiment, ManhattanRestsShorterThanItsSetLengthWhileMagnitudeRests
         // Manhattan at rest: the hanging ends are vertical (Manhattan is exact there), so the true
         // length falls short by exactly Manhattan's excess on the diagonal segments that stay:
         // the two inner pulley segments, and with end A locked also A's segment.
-        float excess = manhattanExcess(scene.bends[0], scene.bends[1]) + manhattanExcess(scene.bends[1], scene.bends[2]);
+        float excess =
+            manhattanExcess(scene.bends[0], scene.bends[1]) + manhattanExcess(scene.bends[1], scene.bends[2]);
         if (ends == CompareEnds::Locked) excess += manhattanExcess(scene.endA, scene.bends[0]);
         EXPECT_NEAR(man.trueLength, man.setLength - excess, 0.5f) << compareEndsName(ends);
         EXPECT_LT(man.trueLength, 0.85f * man.setLength) << compareEndsName(ends);
@@ -251,7 +252,8 @@ TEST(CompareCli, JsonHasTheFourVariantsWithTheSimulatedNumbers) {
             EXPECT_TRUE(v.at("rest_frame").is_null());
         }
     }
-    EXPECT_EQ(seen, (std::set<std::string>{"magnitude/free", "manhattan/free", "magnitude/locked", "manhattan/locked"}));
+    EXPECT_EQ(seen,
+              (std::set<std::string>{"magnitude/free", "manhattan/free", "magnitude/locked", "manhattan/locked"}));
     // 300 frames is too short for the rigid ropes to rest: rest_frame must be null.
     EXPECT_TRUE(vs[0].at("rest_frame").is_null());
 }

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "umirope_tools/counted.hpp"
 #include "umirope/fixed.hpp"
-#include "umirope_tools/hash.hpp"
 #include "umirope/rope.hpp"
+#include "umirope_tools/counted.hpp"
+#include "umirope_tools/hash.hpp"
 
 using namespace umirope;
 

@@ -199,10 +199,11 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
     const std::string dir = dirTemplate;
 
     const std::vector<SceneRun> runs = {
-        {1, 90, "20 key b\n40 key m\n"},                                 // bouncy, then the Octagonal column
-        {2, 150, "5 mousedown 160 60\n20 mousemove 120 120\n45 mousemove 40 140\n"
-                 "70 mousemove 30 60\n95 mousemove 60 40\n110 mouseup 60 40\n"}, // drag B round the cave
-        {3, 30, "2 key f1\n4 key f1\n5 key up\n6 key c\n"},          // help on and off; cast the lure up
+        {1, 90, "20 key b\n40 key m\n"}, // bouncy, then the Octagonal column
+        {2, 150,
+         "5 mousedown 160 60\n20 mousemove 120 120\n45 mousemove 40 140\n"
+         "70 mousemove 30 60\n95 mousemove 60 40\n110 mouseup 60 40\n"}, // drag B round the cave
+        {3, 30, "2 key f1\n4 key f1\n5 key up\n6 key c\n"},              // help on and off; cast the lure up
         {4, 100, "60 key space\n"},                                      // swing again
     };
     for (const SceneRun& run : runs) {
@@ -388,7 +389,8 @@ TEST(DemoWindow, WithNoDisplayItSaysSoOnStderrAndExits1) {
     ASSERT_FALSE(r.timedOut) << "umirope-demo ran on for 10 s with no display";
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_LT(r.seconds, 10.0);
-    EXPECT_EQ(r.err.rfind("umirope-demo: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are not set", 0), 0u)
+    EXPECT_EQ(r.err.rfind("umirope-demo: no display to open a window on (DISPLAY and WAYLAND_DISPLAY are not set", 0),
+              0u)
         << r.err;
     EXPECT_NE(r.err.find("make demo"), std::string::npos) << "it says what to do instead: " << r.err;
     EXPECT_EQ(r.err.find("XDG_RUNTIME_DIR"), std::string::npos) << r.err;

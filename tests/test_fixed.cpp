@@ -5,12 +5,12 @@
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
-#include "umirope_tools/cave.hpp"
-#include "umirope_tools/check.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/world.hpp"
+#include "umirope_tools/cave.hpp"
+#include "umirope_tools/check.hpp"
 
 using namespace umirope;
 
@@ -184,7 +184,8 @@ TEST(Fixed, RetroRopeKeepsWrapInvariantsOnRandomCavesAndRetracesExactly) {
         Random rng(seed * 7919 + 1);
         auto freePoint = [&]() {
             for (int tries = 0; tries < 100000; ++tries) {
-                const Vec2<Fixed> p = fx({static_cast<float>(rng.uniform(0, 320)), static_cast<float>(rng.uniform(0, 240))});
+                const Vec2<Fixed> p =
+                    fx({static_cast<float>(rng.uniform(0, 320)), static_cast<float>(rng.uniform(0, 240))});
                 if (!pointInSolid(map, dbl(p), -0.5)) return p;
             }
             return Vec2<Fixed>{};
@@ -222,8 +223,8 @@ TEST(Fixed, RetroRopeKeepsWrapInvariantsOnRandomCavesAndRetracesExactly) {
                 heading += rng.uniform(-0.6, 0.6) + (tries > 8 ? rng.uniform(0, 6.283185307179586) : 0.0);
                 target = fx({static_cast<float>(here.x.toDouble() + speed * std::cos(heading)),
                              static_cast<float>(here.y.toDouble() + speed * std::sin(heading))});
-                found = !segmentCrossesSolid(map, dbl(here), dbl(target), 0.0) && !pointInSolid(map, dbl(target), 0.0) &&
-                        Fixed{} < target.x && Fixed{} < target.y;
+                found = !segmentCrossesSolid(map, dbl(here), dbl(target), 0.0) &&
+                        !pointInSolid(map, dbl(target), 0.0) && Fixed{} < target.x && Fixed{} < target.y;
             }
             if (!found) break;
             const std::uint64_t overflowsBefore = rope.stats().bendOverflows;

@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "umirope_tools/check.hpp"
 #include "umirope_game/game.hpp"
+#include "umirope_tools/check.hpp"
 
 using namespace umirope;
 using namespace umirope::game;
@@ -22,11 +22,10 @@ const std::string kSource = UMIROPE_SOURCE_DIR;
 
 // A small valid Tiled map; tests break one thing at a time.
 std::string tiled(const std::string& tileLayer, const std::string& objectLayer = "", const std::string& extra = "") {
-    const std::string objects = objectLayer.empty()
-                                    ? R"({"type": "objectgroup", "name": "objects", "objects": [
+    const std::string objects = objectLayer.empty() ? R"({"type": "objectgroup", "name": "objects", "objects": [
           {"id": 1, "type": "start", "x": 12, "y": 24, "point": true},
           {"id": 2, "type": "goal", "x": 24, "y": 8, "width": 8, "height": 16}]})"
-                                    : objectLayer;
+                                                    : objectLayer;
     return R"({"width": 5, "height": 4, "tilewidth": 8, "tileheight": 8, "orientation": "orthogonal", )" + extra +
            R"("layers": [)" + tileLayer + ", " + objects + "]}";
 }
@@ -87,8 +86,9 @@ TEST(TiledLevel, ReadsBase64DataAndIgnoresFlipFlags) {
         b64 += i + 1 < bytes.size() ? t[(n >> 6) & 63] : '=';
         b64 += i + 2 < bytes.size() ? t[n & 63] : '=';
     }
-    const std::string layer = R"({"type": "tilelayer", "name": "solid", "width": 5, "height": 4, "encoding": "base64", "data": ")" +
-                              b64 + "\"}";
+    const std::string layer =
+        R"({"type": "tilelayer", "name": "solid", "width": 5, "height": 4, "encoding": "base64", "data": ")" + b64 +
+        "\"}";
     auto r = parseTiledLevel(tiled(layer), "b64.tmj");
     ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_TRUE(r.value().map.solid(0, 0));
@@ -108,15 +108,20 @@ TEST(TiledLevel, ErrorsNameTheFileAndWhatIsWrong) {
         {noLayer, "missing layer"},
         {tiled(R"({"type": "tilelayer", "width": 5, "height": 4, "data": [1,1,1]})"), "data has 3 tiles, expected 20"},
         {tiled(R"({"type": "tilelayer", "width": 6, "height": 4, "data": []})"), "is 6x4 tiles but the map is 5x4"},
-        {tiled(R"({"type": "tilelayer", "width": 5, "height": 4, "data": [1,1,1,1,1, 1,0,"x",0,1, 1,0,0,0,1, 1,1,1,1,1]})"),
+        {tiled(
+             R"({"type": "tilelayer", "width": 5, "height": 4, "data": [1,1,1,1,1, 1,0,"x",0,1, 1,0,0,0,1, 1,1,1,1,1]})"),
          "data[7] must be a tile id"},
-        {tiled(R"({"type": "tilelayer", "width": 5, "height": 4, "data": [1,1,1,1,1, 1,0,-3,0,1, 1,0,0,0,1, 1,1,1,1,1]})"),
+        {tiled(
+             R"({"type": "tilelayer", "width": 5, "height": 4, "data": [1,1,1,1,1, 1,0,-3,0,1, 1,0,0,0,1, 1,1,1,1,1]})"),
          "data[7] must be a tile id"},
         {tiled(R"({"type": "tilelayer", "width": "five", "height": 4, "data": []})"), "\"width\" must be a number"},
         {tiled(R"({"type": "tilelayer", "width": 5, "height": 4, "data": {}})"), "\"data\" must be an array"},
-        {tiled(R"({"type": "tilelayer", "width": 5, "height": 4, "encoding": "base64", "compression": "zlib", "data": "AAAA"})"),
+        {tiled(
+             R"({"type": "tilelayer", "width": 5, "height": 4, "encoding": "base64", "compression": "zlib", "data": "AAAA"})"),
          "compression \"zlib\" is not supported"},
-        {tiled(kTiles, R"({"type": "objectgroup", "objects": [{"id": 2, "type": "goal", "x": 24, "y": 8, "width": 8, "height": 16}]})"),
+        {tiled(
+             kTiles,
+             R"({"type": "objectgroup", "objects": [{"id": 2, "type": "goal", "x": 24, "y": 8, "width": 8, "height": 16}]})"),
          "no player start"},
         {tiled(kTiles, R"({"type": "objectgroup", "objects": [{"id": 1, "type": "start", "x": "12", "y": 24}]})"),
          "\"x\" must be a number"},
@@ -132,7 +137,8 @@ TEST(TiledLevel, ErrorsNameTheFileAndWhatIsWrong) {
         {R"({"width": 5, "height": 4, "tilewidth": 1e60, "tileheight": 8, "layers": []})",
          "\"tilewidth\" = 1e+60 is out of range"},
         {R"({"width": -1e300, "height": 4, "tilewidth": 8, "tileheight": 8, "layers": []})", "is out of range"},
-        {R"({"width": 1e9, "height": 4, "tilewidth": 8, "tileheight": 8, "layers": []})", "\"width\" = 1000000000 is out of range"},
+        {R"({"width": 1e9, "height": 4, "tilewidth": 8, "tileheight": 8, "layers": []})",
+         "\"width\" = 1000000000 is out of range"},
         {tiled(kTiles, R"({"type": "objectgroup", "objects": [{"id": 1, "type": "start", "x": 1e300, "y": 24}]})"),
          "\"x\" = 1e+300 is out of range"},
         {tiled(kTiles, R"({"type": "objectgroup", "objects": [{"id": 1, "type": "start", "x": 12, "y": 24},
@@ -149,7 +155,8 @@ TEST(TiledLevel, ErrorsNameTheFileAndWhatIsWrong) {
 
 TEST(TiledLevel, NeverCrashesOnTruncatedOrMangledInput) {
     const std::string good = tiled(kTiles);
-    for (std::size_t cut = 0; cut < good.size(); cut += 7) EXPECT_FALSE(parseTiledLevel(good.substr(0, cut), "cut.tmj").ok());
+    for (std::size_t cut = 0; cut < good.size(); cut += 7)
+        EXPECT_FALSE(parseTiledLevel(good.substr(0, cut), "cut.tmj").ok());
     for (std::size_t i = 0; i < good.size(); i += 5) {
         std::string m = good;
         m[i] = m[i] == '1' ? '"' : '1';
@@ -301,7 +308,8 @@ TEST(ShippedLevels, Level1IsFinishedByTheRecordedInputs) {
     EXPECT_TRUE(g.goalReached());
     EXPECT_EQ(g.stats().falls, 0u);
     EXPECT_GE(g.stats().hooks, 1u);
-    std::printf("[ level1 ] goal reached at frame %lld of %llu\n", g.goalFrame(), static_cast<unsigned long long>(g.frame()));
+    std::printf("[ level1 ] goal reached at frame %lld of %llu\n", g.goalFrame(),
+                static_cast<unsigned long long>(g.frame()));
 }
 
 TEST(ShippedLevels, Levels2And3AreFinishedByTheirRecordedInputs) {
@@ -367,8 +375,8 @@ TEST(GameKeys, OneTableForTheReplayLettersTheWindowAndTheReadme) {
     ss << in.rdbuf();
     const std::string readme = ss.str();
     for (const auto& b : kButtons) {
-        const std::string row = "| " + std::string(b.keyLabel) + " | `" + std::string(1, b.letter) + "` | " +
-                                std::string(b.what) + " |";
+        const std::string row =
+            "| " + std::string(b.keyLabel) + " | `" + std::string(1, b.letter) + "` | " + std::string(b.what) + " |";
         EXPECT_NE(readme.find(row), std::string::npos) << "README.md lacks the row " << row;
     }
 }

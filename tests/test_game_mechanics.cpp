@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "umirope_tools/check.hpp"
 #include "umirope_game/game.hpp"
+#include "umirope_tools/check.hpp"
 
 using namespace umirope;
 using namespace umirope::game;
@@ -39,7 +39,8 @@ void checkFrame(const Game& g) {
     const float ts = static_cast<float>(m.tileSize());
     for (int y = static_cast<int>(std::floor(b.y / ts)); y <= static_cast<int>(std::ceil(b.bottom() / ts)) - 1; ++y)
         for (int x = static_cast<int>(std::floor(b.x / ts)); x <= static_cast<int>(std::ceil(b.right() / ts)) - 1; ++x)
-            ASSERT_FALSE(m.solid(x, y)) << "frame " << g.frame() << ": the player's box overlaps solid tile " << x << "," << y;
+            ASSERT_FALSE(m.solid(x, y)) << "frame " << g.frame() << ": the player's box overlaps solid tile " << x
+                                        << "," << y;
     if (const Rope* r = g.rope()) {
         const auto violations = checkRope(m, *r);
         ASSERT_TRUE(violations.empty()) << "frame " << g.frame() << ": " << violations.front().what;
@@ -121,7 +122,8 @@ TEST(GameLure, CastThatMeetsNothingComesBackAtMaximumLength) {
     play(g, {{1, "UC"}, {60, "."}}, [&](const Game& s) {
         s.linePoints(line);
         float len = 0.0f;
-        for (std::size_t i = 1; i < line.size(); ++i) len += std::sqrt(dot(line[i] - line[i - 1], line[i] - line[i - 1]));
+        for (std::size_t i = 1; i < line.size(); ++i)
+            len += std::sqrt(dot(line[i] - line[i - 1], line[i] - line[i - 1]));
         longest = std::max(longest, len);
         if (turnedAt < 0 && s.lure().state == LureState::Returning) turnedAt = static_cast<int>(s.frame());
         if (turnedAt >= 0 && backAt < 0 && s.lure().state == LureState::Idle) backAt = static_cast<int>(s.frame());
@@ -224,7 +226,8 @@ TEST(GameRope, ReelingInLiftsThePlayer) {
     EXPECT_FALSE(g.player().grounded);
     EXPECT_LT(highest, feet - 40.0f); // lifted by more than 40 px
     EXPECT_GE(g.playerBox().y, 8.0f); // and never into the ceiling
-    std::printf("[ reel ] feet rose from y = %.1f to y = %.1f px\n", static_cast<double>(feet), static_cast<double>(highest));
+    std::printf("[ reel ] feet rose from y = %.1f to y = %.1f px\n", static_cast<double>(feet),
+                static_cast<double>(highest));
 }
 
 TEST(GameRope, StretchedReleaseFlingsFartherThanASlackRelease) {

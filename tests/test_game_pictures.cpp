@@ -58,8 +58,9 @@ game::Game playHere(int n, long long frames) {
     EXPECT_TRUE(replay.ok());
     game::Game g = game::Game::create(std::move(level).value()).value();
     for (long long f = 0; f < frames; ++f)
-        g.step(f < static_cast<long long>(replay.value().frames.size()) ? replay.value().frames[static_cast<std::size_t>(f)]
-                                                                          : game::Input{});
+        g.step(f < static_cast<long long>(replay.value().frames.size())
+                   ? replay.value().frames[static_cast<std::size_t>(f)]
+                   : game::Input{});
     return g;
 }
 
@@ -83,9 +84,10 @@ TEST(GamePicture, ShippedWrapReplaysShowTheLineWhereTheSimulationHasIt) {
         SCOPED_TRACE("level " + std::to_string(shot.level) + " frame " + std::to_string(shot.frame));
         const std::string png = umirope::testing::tempFilePath("umirope_game_picture_", ".png");
         const std::string name = "levels/level" + std::to_string(shot.level);
-        const auto r = umirope::testing::runUmirope("play " + name + ".tmj --replay " + name + ".wrap.replay --frames " +
-                                                        std::to_string(shot.frame) + " --scale 2 --png '" + png + "' --json",
-                                                    kSource);
+        const auto r =
+            umirope::testing::runUmirope("play " + name + ".tmj --replay " + name + ".wrap.replay --frames " +
+                                             std::to_string(shot.frame) + " --scale 2 --png '" + png + "' --json",
+                                         kSource);
         ASSERT_EQ(r.code, 0) << r.err;
         const nlohmann::json j = nlohmann::json::parse(r.out);
         const Image img = loadPng(png);
@@ -110,7 +112,8 @@ TEST(GamePicture, ShippedWrapReplaysShowTheLineWhereTheSimulationHasIt) {
         }
 
         auto pixel = [&](float x, float y, int dx, int dy) {
-            return img.at((static_cast<int>(std::floor(x)) + dx) * k + k / 2, (static_cast<int>(std::floor(y)) + dy) * k + k / 2);
+            return img.at((static_cast<int>(std::floor(x)) + dx) * k + k / 2,
+                          (static_cast<int>(std::floor(y)) + dy) * k + k / 2);
         };
         // Along the line, away from the lure (its sprite) and the player (hers).
         int samples = 0, hits = 0;
@@ -137,7 +140,8 @@ TEST(GamePicture, ShippedWrapReplaysShowTheLineWhereTheSimulationHasIt) {
                 ++linePixels;
                 const Vec2<float> p{(static_cast<float>(x) + 0.5f) / k, (static_cast<float>(y) + 0.5f) / k};
                 float best = 1e9f;
-                for (std::size_t i = 0; i + 1 < line.size(); ++i) best = std::fmin(best, segmentDistance(p, line[i], line[i + 1]));
+                for (std::size_t i = 0; i + 1 < line.size(); ++i)
+                    best = std::fmin(best, segmentDistance(p, line[i], line[i + 1]));
                 if (best > 1.5f) ++stray;
             }
         EXPECT_GT(linePixels, 0);
@@ -148,8 +152,8 @@ TEST(GamePicture, ShippedWrapReplaysShowTheLineWhereTheSimulationHasIt) {
 TEST(GamePicture, GifHoldsTheFramesFromTo) {
     const std::string gif = umirope::testing::tempFilePath("umirope_game_gif_", ".gif");
     const auto r = umirope::testing::runUmirope(
-        "play levels/level1.tmj --replay levels/level1.wrap.replay --from 10 --to 50 --gif-step 4 --scale 1 --gif '" + gif +
-            "'",
+        "play levels/level1.tmj --replay levels/level1.wrap.replay --from 10 --to 50 --gif-step 4 --scale 1 --gif '" +
+            gif + "'",
         kSource);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("wrote    " + gif + " (480x240, 11 frames)\n"), std::string::npos) << r.out; // 10, 14, ..., 50
@@ -165,9 +169,11 @@ TEST(GamePicture, WholeNumberScalesArePixelCrisp) {
     const std::string one = umirope::testing::tempFilePath("umirope_crisp_", ".png");
     const std::string three = umirope::testing::tempFilePath("umirope_crisp_", ".png");
     for (const auto& [path, scale] : {std::pair{one, 1}, std::pair{three, 3}}) {
-        const auto r = umirope::testing::runUmirope("play levels/level2.tmj --replay levels/level2.wrap.replay --frames 388 "
-                                                    "--scale " + std::to_string(scale) + " --png '" + path + "'",
-                                                    kSource);
+        const auto r =
+            umirope::testing::runUmirope("play levels/level2.tmj --replay levels/level2.wrap.replay --frames 388 "
+                                         "--scale " +
+                                             std::to_string(scale) + " --png '" + path + "'",
+                                         kSource);
         ASSERT_EQ(r.code, 0) << r.err;
     }
     const Image a = loadPng(one), b = loadPng(three);
@@ -233,11 +239,11 @@ TEST(GameLook, TilesAreDrawnFromTheTileset) {
 TEST(GameLook, TheSeaFillsThePitsFromOneTileBelowTheFloor) {
     game::Game g1 = freshLevel("level1.tmj");
     ASSERT_TRUE(seaLevel(g1.map()).has_value());
-    EXPECT_EQ(*seaLevel(g1.map()), 168); // the floor's top is y = 160
-    EXPECT_TRUE(inSea(g1.map(), {13 * 8 + 4, 200}));   // the small gap
-    EXPECT_TRUE(inSea(g1.map(), {200, 230}));          // the big gap
-    EXPECT_FALSE(inSea(g1.map(), {13 * 8 + 4, 150}));  // above the surface
-    EXPECT_FALSE(inSea(g1.map(), {40, 200}));          // inside the floor
+    EXPECT_EQ(*seaLevel(g1.map()), 168);              // the floor's top is y = 160
+    EXPECT_TRUE(inSea(g1.map(), {13 * 8 + 4, 200}));  // the small gap
+    EXPECT_TRUE(inSea(g1.map(), {200, 230}));         // the big gap
+    EXPECT_FALSE(inSea(g1.map(), {13 * 8 + 4, 150})); // above the surface
+    EXPECT_FALSE(inSea(g1.map(), {40, 200}));         // inside the floor
     EXPECT_FALSE(seaLevel(freshLevel("level3.tmj").map()).has_value()) << "level 3 has no pit";
     const Vec2<int> size = levelPixels(g1.level());
     Canvas canvas(size.x, size.y);
@@ -292,9 +298,10 @@ TEST(GameLook, TheDoorThePlayerAndTheLureAreDrawnWhereTheyAre) {
 TEST(RenderScene, SceneThreeDrawsTheGame) {
     const std::string png = umirope::testing::tempFilePath("umirope_render3_", ".png");
     const std::string json = umirope::testing::tempFilePath("umirope_render3_", ".json");
-    const auto r = umirope::testing::runUmirope("render 3 --frames 80 --scale 1 --input apps/demo/scripts/game_cast.txt --png '" +
-                                                    png + "' --json '" + json + "'",
-                                                kSource);
+    const auto r =
+        umirope::testing::runUmirope("render 3 --frames 80 --scale 1 --input apps/demo/scripts/game_cast.txt --png '" +
+                                         png + "' --json '" + json + "'",
+                                     kSource);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("scene 3 (game): 80 frames\n"), std::string::npos) << r.out;
     const nlohmann::json j = nlohmann::json::parse(umirope::testing::slurpFile(json));
@@ -308,15 +315,18 @@ TEST(RenderScene, SceneThreeDrawsTheGame) {
     EXPECT_EQ(pts[1][0].get<float>(), 128.0f); // the block's lower-left corner, world px
     EXPECT_EQ(pts[1][1].get<float>(), 96.0f);
     // The line on the screen, through the view the scene used.
-    const Vec2<float> off{j["ropes"][0]["view"]["offset"][0].get<float>(), j["ropes"][0]["view"]["offset"][1].get<float>()};
+    const Vec2<float> off{j["ropes"][0]["view"]["offset"][0].get<float>(),
+                          j["ropes"][0]["view"]["offset"][1].get<float>()};
     ASSERT_EQ(img.width, kScreenWidth);
     int hits = 0;
     for (int i = 0; i < 2; ++i) {
-        const Vec2<float> a{pts[i][0].get<float>(), pts[i][1].get<float>()}, b{pts[i + 1][0].get<float>(), pts[i + 1][1].get<float>()};
+        const Vec2<float> a{pts[i][0].get<float>(), pts[i][1].get<float>()},
+            b{pts[i + 1][0].get<float>(), pts[i + 1][1].get<float>()};
         const Vec2<float> m = (a + b) * 0.5f + off;
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx)
-                hits += sameRgb(img.at(static_cast<int>(m.x) + dx, static_cast<int>(m.y) + dy), gameLook::kLine) ? 1 : 0;
+                hits +=
+                    sameRgb(img.at(static_cast<int>(m.x) + dx, static_cast<int>(m.y) + dy), gameLook::kLine) ? 1 : 0;
     }
     EXPECT_GE(hits, 2) << "fishing line at the middle of both segments";
     // Tiles from the tileset, not a note: count rock pixels.
@@ -334,5 +344,6 @@ TEST(RenderScene, SceneThreeRefusesALevelThatDoesNotLoad) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
     const auto other = umirope::testing::runUmirope("render 2 --level '" + kSource + "/levels/level1.tmj'");
     EXPECT_EQ(other.code, 2);
-    EXPECT_NE(other.err.find("render --level: must be given with scene 3 (the game) only"), std::string::npos) << other.err;
+    EXPECT_NE(other.err.find("render --level: must be given with scene 3 (the game) only"), std::string::npos)
+        << other.err;
 }

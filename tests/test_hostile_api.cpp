@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
-#include "umirope_tools/cave.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
+#include "umirope_tools/cave.hpp"
 
 namespace umirope {
 namespace {
@@ -77,8 +77,18 @@ public:
         return {value(-16.0f, w + 16.0f, hostile), value(-16.0f, h + 16.0f, hostile)};
     }
     int integer() {
-        static const int kValues[] = {0, -1, 1, 8, 4096, 4097, 65536, 65537, 1 << 20, -(1 << 30),
-                                      std::numeric_limits<int>::max(), std::numeric_limits<int>::min()};
+        static const int kValues[] = {0,
+                                      -1,
+                                      1,
+                                      8,
+                                      4096,
+                                      4097,
+                                      65536,
+                                      65537,
+                                      1 << 20,
+                                      -(1 << 30),
+                                      std::numeric_limits<int>::max(),
+                                      std::numeric_limits<int>::min()};
         if (chance(0.5)) return static_cast<int>(rng_.uniform(-4, 300));
         return kValues[rng_.below(sizeof kValues / sizeof kValues[0])];
     }
@@ -134,9 +144,9 @@ struct RopeState {
 struct Tally {
     std::uint64_t calls = 0;
     std::uint64_t refused = 0;
-    std::uint64_t nonFinite = 0;       // a call let a non-finite value into the state
+    std::uint64_t nonFinite = 0;        // a call let a non-finite value into the state
     std::uint64_t changedOnRefusal = 0; // a refused call changed the state
-    std::uint64_t silentError = 0;     // an error value without a message
+    std::uint64_t silentError = 0;      // an error value without a message
     std::uint64_t ropesMade = 0;
     std::uint64_t steps = 0;
     std::uint64_t snapshotLoads = 0;   // loadSnapshot of a rewritten, resealed snapshot
@@ -199,7 +209,8 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
         for (int vy = 0; vy <= map.height(); ++vy)
             for (int vx = 0; vx <= map.width(); ++vx)
                 if (map.isConvexCorner(vx, vy))
-                    corners.push_back({static_cast<float>(vx * map.tileSize()), static_cast<float>(vy * map.tileSize())});
+                    corners.push_back(
+                        {static_cast<float>(vx * map.tileSize()), static_cast<float>(vy * map.tileSize())});
 
         const std::uint64_t budget = std::min<std::uint64_t>(calls - done, 2000 + h.rng().below(4000));
         for (std::uint64_t k = 0; k < budget; ++k, ++done) {
@@ -270,9 +281,11 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
                 std::vector<std::uint8_t> bytes = saveSnapshot(world);
                 const std::size_t header = 25, payload = bytes.size() - header - 8;
                 const std::size_t at = header + h.rng().below(payload - 3);
-                const std::uint32_t bits = h.chance(0.7) ? scalarBits(h.nasty()) : static_cast<std::uint32_t>(h.rng().next());
+                const std::uint32_t bits =
+                    h.chance(0.7) ? scalarBits(h.nasty()) : static_cast<std::uint32_t>(h.rng().next());
                 for (std::size_t i = 0; i < 4; ++i) bytes[at + i] = static_cast<std::uint8_t>(bits >> (8 * i));
-                auto loaded = loadSnapshot<float, Store>(detail::sealSnapshot<float, Store>(bytes.data() + header, payload));
+                auto loaded =
+                    loadSnapshot<float, Store>(detail::sealSnapshot<float, Store>(bytes.data() + header, payload));
                 ++t.snapshotLoads;
                 if (!loaded) {
                     ++t.refused;
@@ -321,10 +334,12 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
             case 11: {
                 what = "driveEnd";
                 const Vec2<float> p = rope.end(end).position;
-                const Vec2<float> target = h.chance(0.5) ? Vec2<float>{p.x + h.value(-60, 60, 0.3), p.y + h.value(-60, 60, 0.3)}
-                                                         : h.point(map, 0.3);
+                const Vec2<float> target = h.chance(0.5)
+                                               ? Vec2<float>{p.x + h.value(-60, 60, 0.3), p.y + h.value(-60, 60, 0.3)}
+                                               : h.point(map, 0.3);
                 auto r = rope.driveEnd(end, target, &map);
-                if (!r) st = r.error();
+                if (!r)
+                    st = r.error();
                 else if (!finite(r.value())) {
                     ++t.nonFinite;
                     t.problem("driveEnd returned a non-finite position");
@@ -465,8 +480,9 @@ TEST(HostileApi, RandomCallsNeverLetNonFiniteInAndRefusalsChangeNothing) {
                     "%llu non-finite, %llu changed on refusal, %llu errors without a message\n",
                     static_cast<unsigned long long>(t->calls), static_cast<unsigned long long>(t->refused),
                     static_cast<unsigned long long>(t->ropesMade), static_cast<unsigned long long>(t->steps),
-                    static_cast<unsigned long long>(t->snapshotLoads), static_cast<unsigned long long>(t->snapshotsLoaded),
-                    static_cast<unsigned long long>(t->nonFinite), static_cast<unsigned long long>(t->changedOnRefusal),
+                    static_cast<unsigned long long>(t->snapshotLoads),
+                    static_cast<unsigned long long>(t->snapshotsLoaded), static_cast<unsigned long long>(t->nonFinite),
+                    static_cast<unsigned long long>(t->changedOnRefusal),
                     static_cast<unsigned long long>(t->silentError));
         EXPECT_EQ(t->nonFinite, 0u) << t->first;
         EXPECT_EQ(t->changedOnRefusal, 0u) << t->first;

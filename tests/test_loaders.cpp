@@ -11,11 +11,11 @@
 #include <string>
 
 #include "umirope/bend_ring.hpp"
-#include "umirope_tools/hash.hpp"
 #include "umirope/path.hpp"
 #include "umirope/read_file.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/tilemap.hpp"
+#include "umirope_tools/hash.hpp"
 #if __has_include("umirope_game/level.hpp")
 #include "umirope_game/input.hpp"
 #include "umirope_game/level.hpp"
@@ -135,7 +135,8 @@ bool readSnapshotLike(const std::vector<std::uint8_t>& body, bool sealed) {
     // A snapshot of the current version saves back to its own bytes; an older one (the version
     // 1 seeds) saves as the current version, which then round-trips.
     const std::vector<std::uint8_t> saved = saveSnapshot(world);
-    const bool current = bytes.size() >= 12 && bytes[8] == (kSnapshotVersion & 0xffu) && bytes[9] == 0 && bytes[10] == 0 && bytes[11] == 0;
+    const bool current = bytes.size() >= 12 && bytes[8] == (kSnapshotVersion & 0xffu) && bytes[9] == 0 &&
+                         bytes[10] == 0 && bytes[11] == 0;
     if (current && saved != bytes) return false;
     if (!current) {
         auto again = loadSnapshot<T, B>(saved);

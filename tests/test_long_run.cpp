@@ -12,10 +12,10 @@
 #include <deque>
 #include <memory>
 
+#include "umirope/world.hpp"
 #include "umirope_tools/cave.hpp"
 #include "umirope_tools/check.hpp"
 #include "umirope_tools/stress.hpp"
-#include "umirope/world.hpp"
 
 // The rope and world templates, to instantiate them with a counting bend store.
 #include "umirope/detail/rope_impl.hpp"
@@ -47,7 +47,9 @@ struct CountingAllocator {
         std::allocator<V>{}.deallocate(p, n);
     }
     template <class U>
-    bool operator==(const CountingAllocator<U>&) const { return true; }
+    bool operator==(const CountingAllocator<U>&) const {
+        return true;
+    }
 };
 
 using CountedBends = std::deque<Bend<float>, CountingAllocator<Bend<float>>>;
@@ -106,7 +108,8 @@ TEST(LongRun, BusyRopesDoNotGrowMemory) {
             rd.endA = freePoint();
             rd.endB = freePoint();
             const float len = length(rd.endB - rd.endA, Metric::Magnitude);
-            if (len < 8.0f || len > 120.0f || segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
+            if (len < 8.0f || len > 120.0f ||
+                segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
                 continue;
             rd.length = len;
             rd.lockedA = true;
@@ -133,16 +136,22 @@ TEST(LongRun, BusyRopesDoNotGrowMemory) {
                     rope.solve(ctx);
                 } else {
                     // Swinging and reeling in and out.
-                    ASSERT_TRUE(rope.setLength(20.0f + 60.0f * (1.0f + std::sin(0.01f * static_cast<float>(f) + float(i)))).ok());
+                    ASSERT_TRUE(
+                        rope.setLength(20.0f + 60.0f * (1.0f + std::sin(0.01f * static_cast<float>(f) + float(i))))
+                            .ok());
                     rope.step(ctx);
                 }
                 broken += checkRope(map, rope).size();
                 const std::size_t n = rope.bends().size();
-                if (f < kFrames / 2) bendsFirst = std::max(bendsFirst, n);
-                else bendsSecond = std::max(bendsSecond, n);
+                if (f < kFrames / 2)
+                    bendsFirst = std::max(bendsFirst, n);
+                else
+                    bendsSecond = std::max(bendsSecond, n);
             }
-            if (f < kFrames / 2) peakFirst = std::max(peakFirst, gHeap.liveBytes);
-            else peakSecond = std::max(peakSecond, gHeap.liveBytes);
+            if (f < kFrames / 2)
+                peakFirst = std::max(peakFirst, gHeap.liveBytes);
+            else
+                peakSecond = std::max(peakSecond, gHeap.liveBytes);
         }
         for (const auto& r : world.ropes()) wraps += r.stats().wraps;
     }

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include <umirope_tools/check.hpp>
 #include <umirope/umirope.hpp>
+#include <umirope_tools/check.hpp>
 
 using namespace umirope;
 

@@ -11,9 +11,9 @@ using namespace umirope;
 
 TEST(ReciprocalTable, HasTheDocumentedSizeAndEntries) {
     EXPECT_EQ(kReciprocalTable.size(), 513u);
-    EXPECT_EQ(reciprocalEntry(512), 65536u);  // 1/1
-    EXPECT_EQ(reciprocalEntry(1024), 32768u); // 1/2
-    EXPECT_EQ(reciprocalEntry(768), 43691u);  // 2/3 rounded
+    EXPECT_EQ(reciprocalEntry(512), 65536u);                                      // 1/1
+    EXPECT_EQ(reciprocalEntry(1024), 32768u);                                     // 1/2
+    EXPECT_EQ(reciprocalEntry(768), 43691u);                                      // 2/3 rounded
     for (int i = 513; i <= 1024; ++i) EXPECT_LT(reciprocalEntry(i), 65536u) << i; // 16-bit words
 }
 

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "umirope_tools/experiment.hpp"
 #include "umirope_render/canvas.hpp"
 #include "umirope_render/compare_view.hpp"
 #include "umirope_render/png.hpp"
 #include "umirope_render/scene.hpp"
+#include "umirope_tools/experiment.hpp"
 
 using namespace umirope;
 using namespace umirope::render;
@@ -36,9 +36,7 @@ int countColor(const Canvas& c, Color col) {
 
 std::string tempPath(const std::string& name) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    return (std::filesystem::temp_directory_path() /
-            ("umirope-" + std::string(info->name()) + "-" + name))
-        .string();
+    return (std::filesystem::temp_directory_path() / ("umirope-" + std::string(info->name()) + "-" + name)).string();
 }
 
 } // namespace
@@ -60,8 +58,7 @@ TEST(Canvas, HorizontalLineCoversExactlyItsPixels) {
     Canvas c(20, 12);
     c.line({2.5f, 5.5f}, {10.5f, 5.5f}, kRed);
     for (int x = 0; x < 20; ++x)
-        for (int y = 0; y < 12; ++y)
-            EXPECT_EQ(c.pixel(x, y) == kRed, y == 5 && x >= 2 && x <= 10) << x << "," << y;
+        for (int y = 0; y < 12; ++y) EXPECT_EQ(c.pixel(x, y) == kRed, y == 5 && x >= 2 && x <= 10) << x << "," << y;
 }
 
 TEST(Canvas, DiagonalLineHasOnePixelPerColumnWithNoGaps) {
@@ -118,7 +115,7 @@ TEST(Canvas, RectanglesAndPrimitivesClipToTheCanvasAndTheClipRectangle) {
     c.fillRect(-5, -5, 8, 8, kRed); // covers 0..2 × 0..2
     EXPECT_EQ(countColor(c, kRed), 9);
     c.line({-1000.0f, -3000.0f}, {1.0e9f, 5.0e8f}, kRed, 3.0f); // far outside: no crash
-    c.fillCircle({NAN, 3.0f}, 4.0f, kRed);                    // not finite: nothing
+    c.fillCircle({NAN, 3.0f}, 4.0f, kRed);                      // not finite: nothing
     c.clear(kClear);
     c.setClip(2, 3, 4, 2);
     c.clear(kRed);
@@ -241,17 +238,17 @@ TEST(SceneDraw, RopeShowsItsEndsBendsAndDimmerInnerPart) {
     Canvas c(100, 60);
     const RopeStyle style;
     drawRope(c, rope.value(), View{}, style);
-    EXPECT_EQ(c.pixel(10, 40), style.lockedEnd);   // locked end A: a square, its corner filled too
+    EXPECT_EQ(c.pixel(10, 40), style.lockedEnd); // locked end A: a square, its corner filled too
     EXPECT_EQ(c.pixel(12, 42), style.lockedEnd);
-    EXPECT_EQ(c.pixel(80, 30), style.freeEnd);     // free end B: a disc
-    EXPECT_NE(c.pixel(82, 32), style.freeEnd);     // ... without the square's corners
-    EXPECT_EQ(c.pixel(10, 10), style.bend);        // every bend a dot
+    EXPECT_EQ(c.pixel(80, 30), style.freeEnd); // free end B: a disc
+    EXPECT_NE(c.pixel(82, 32), style.freeEnd); // ... without the square's corners
+    EXPECT_EQ(c.pixel(10, 10), style.bend);    // every bend a dot
     EXPECT_EQ(c.pixel(50, 10), style.bend);
-    EXPECT_EQ(c.pixel(10, 25), style.rope);        // A's segment is awake
-    EXPECT_EQ(c.pixel(30, 10), style.asleep);      // the inner part is drawn dimmer
+    EXPECT_EQ(c.pixel(10, 25), style.rope);   // A's segment is awake
+    EXPECT_EQ(c.pixel(30, 10), style.asleep); // the inner part is drawn dimmer
     EXPECT_EQ(c.pixel(50, 20), style.asleep);
-    EXPECT_EQ(c.pixel(65, 30), style.rope);        // B's segment is awake
-    EXPECT_EQ(c.pixel(30, 30), kClear);            // nothing elsewhere
+    EXPECT_EQ(c.pixel(65, 30), style.rope); // B's segment is awake
+    EXPECT_EQ(c.pixel(30, 30), kClear);     // nothing elsewhere
 }
 
 TEST(SceneDraw, TileMapFillsItsSolidTilesThroughTheView) {
@@ -260,9 +257,9 @@ TEST(SceneDraw, TileMapFillsItsSolidTilesThroughTheView) {
     Canvas c(60, 40);
     drawTileMap(c, map.value(), View{{4.0f, 2.0f}, 2.0f}, kRed);
     EXPECT_EQ(countColor(c, kRed), 2 * 16 * 16);
-    EXPECT_EQ(c.pixel(4, 2), kRed);    // tile (0, 0) at 4 + 0..15, 2 + 0..15
+    EXPECT_EQ(c.pixel(4, 2), kRed); // tile (0, 0) at 4 + 0..15, 2 + 0..15
     EXPECT_EQ(c.pixel(19, 17), kRed);
-    EXPECT_EQ(c.pixel(20, 18), kRed);  // tile (1, 1) starts at 4 + 16, 2 + 16
+    EXPECT_EQ(c.pixel(20, 18), kRed); // tile (1, 1) starts at 4 + 16, 2 + 16
     EXPECT_EQ(c.pixel(35, 33), kRed);
     EXPECT_NE(c.pixel(20, 17), kRed);
     EXPECT_NE(c.pixel(36, 33), kRed);
@@ -297,7 +294,8 @@ TEST(CompareView, GridDrawsEachRopeWhereTheSimulationHasIt) {
     EXPECT_EQ(cells.size(), ex.variantCount()); // each variant has its own cell
     // The picture written by `umirope compare --png` decodes to the same size.
     const std::string path = tempPath("grid.png");
-    const std::string cmd = std::string(UMIROPE_BIN_DIR) + "/umirope compare --frames 120 --png " + path + " > /dev/null";
+    const std::string cmd =
+        std::string(UMIROPE_BIN_DIR) + "/umirope compare --frames 120 --png " + path + " > /dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     int w = 0, h = 0, n = 0;
     unsigned char* px = stbi_load(path.c_str(), &w, &h, &n, 4);
@@ -308,7 +306,8 @@ TEST(CompareView, GridDrawsEachRopeWhereTheSimulationHasIt) {
     int differ = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            const unsigned char* p = px + (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4;
+            const unsigned char* p =
+                px + (static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)) * 4;
             differ += Color{p[0], p[1], p[2], p[3]} == c.pixel(x, y) ? 0 : 1;
         }
     EXPECT_EQ(differ, 0);

@@ -79,8 +79,8 @@ Decoded decodeGif(const std::vector<std::uint8_t>& bytes) {
     Decoded d;
     int* delays = nullptr;
     int comp = 0;
-    stbi_uc* px = stbi_load_gif_from_memory(bytes.data(), static_cast<int>(bytes.size()), &delays, &d.width,
-                                            &d.height, &d.frames, &comp, 4);
+    stbi_uc* px = stbi_load_gif_from_memory(bytes.data(), static_cast<int>(bytes.size()), &delays, &d.width, &d.height,
+                                            &d.frames, &comp, 4);
     if (!px) {
         ADD_FAILURE() << "stb_image could not read the GIF: " << stbi_failure_reason();
         return d;
@@ -128,9 +128,9 @@ TEST(GifEncoder, FramesDecodeBackWithTheirCountSizeAndPixels) {
     const int frames = 12;
     for (int f = 0; f < frames; ++f) {
         for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) set(x, y, {20, 24, 40}); // the background
+            for (int x = 0; x < w; ++x) set(x, y, {20, 24, 40});       // the background
         for (int y = 5; y < 9; ++y) set(3 + 3 * f, y, {250, 200, 60}); // a bar that walks right
-        set(0, 29, {255, 0, 0});                                         // a cube colour, exact
+        set(0, 29, {255, 0, 0});                                       // a cube colour, exact
         gif.addFrame(frame.data(), w * 4, 3);
     }
     EXPECT_EQ(gif.frameCount(), frames);

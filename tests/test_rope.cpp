@@ -68,7 +68,9 @@ double polylineLength(Vec2<float> a, const std::vector<Vec2<float>>& bends, Vec2
 struct D2 {
     double x, y;
 };
-D2 moved(Vec2<float> from, Vec2<float> to) { return {static_cast<double>(to.x) - from.x, static_cast<double>(to.y) - from.y}; }
+D2 moved(Vec2<float> from, Vec2<float> to) {
+    return {static_cast<double>(to.x) - from.x, static_cast<double>(to.y) - from.y};
+}
 double norm(D2 d) { return std::sqrt(d.x * d.x + d.y * d.y); }
 // Cosine of the angle between displacement d and the direction from p to q.
 double cosTo(D2 d, Vec2<float> p, Vec2<float> q) {
@@ -118,7 +120,8 @@ RopeDef<float> pendulum(float length, float theta0) {
 double pendulumEnergy(const Rope& r, float g) {
     const Particle<float>& b = r.endB();
     const Vec2<float> v = b.velocity();
-    return -static_cast<double>(g) * b.position.y + 0.5 * (static_cast<double>(v.x) * v.x + static_cast<double>(v.y) * v.y);
+    return -static_cast<double>(g) * b.position.y +
+           0.5 * (static_cast<double>(v.x) * v.x + static_cast<double>(v.y) * v.y);
 }
 
 } // namespace
@@ -135,7 +138,8 @@ TEST(Rope, RigidSolveWithLockedEndRestoresSetLength) {
             const double a = deg * kPi / 180.0;
             RopeDef<float> d;
             d.endA = {200.0f, 150.0f};
-            d.endB = {200.0f + actual * static_cast<float>(std::cos(a)), 150.0f + actual * static_cast<float>(std::sin(a))};
+            d.endB = {200.0f + actual * static_cast<float>(std::cos(a)),
+                      150.0f + actual * static_cast<float>(std::sin(a))};
             d.length = setLength;
             d.lockedA = true;
             Rope r = makeRope(d);
@@ -264,7 +268,7 @@ TEST(Rope, CorrectionIsSharedInProportionToInverseMass) {
     RopeDef<float> d;
     d.endA = {0.0f, 0.0f};
     d.endB = {0.0f, 140.0f};
-    d.length = 100.0f; // 40 px too long
+    d.length = 100.0f;     // 40 px too long
     d.inverseMassA = 3.0f; // A is three times lighter: it takes 3/4 of the correction
     d.inverseMassB = 1.0f;
     Rope r = makeRope(d);
@@ -654,12 +658,30 @@ struct CountingBends {
     void push_front(const Bend<float>& b) { items.push_front(b); }
     void pop_back() { items.pop_back(); }
     void pop_front() { items.pop_front(); }
-    Bend<float>& front() { ++accesses; return items.front(); }
-    const Bend<float>& front() const { ++accesses; return items.front(); }
-    Bend<float>& back() { ++accesses; return items.back(); }
-    const Bend<float>& back() const { ++accesses; return items.back(); }
-    Bend<float>& operator[](std::size_t i) { ++accesses; return items[i]; }
-    const Bend<float>& operator[](std::size_t i) const { ++accesses; return items[i]; }
+    Bend<float>& front() {
+        ++accesses;
+        return items.front();
+    }
+    const Bend<float>& front() const {
+        ++accesses;
+        return items.front();
+    }
+    Bend<float>& back() {
+        ++accesses;
+        return items.back();
+    }
+    const Bend<float>& back() const {
+        ++accesses;
+        return items.back();
+    }
+    Bend<float>& operator[](std::size_t i) {
+        ++accesses;
+        return items[i];
+    }
+    const Bend<float>& operator[](std::size_t i) const {
+        ++accesses;
+        return items[i];
+    }
 };
 
 using CountingRope = BasicRope<float, CountingBends>;

@@ -16,8 +16,8 @@ namespace {
 void stressSeeds(int first, int last, const char* speedMax) {
     std::string broken;
     for (int seed = first; seed <= last; ++seed) {
-        const CliRun r = runUmirope("stress --seed " + std::to_string(seed) + " --ropes 200 --frames 2000 --speed-max " +
-                                    speedMax);
+        const CliRun r =
+            runUmirope("stress --seed " + std::to_string(seed) + " --ropes 200 --frames 2000 --speed-max " + speedMax);
         if (r.code == 0) continue;
         broken += "seed " + std::to_string(seed) + " (exit " + std::to_string(r.code) + "):\n" + r.out.substr(0, 600) +
                   r.err.substr(0, 300) + "\n";

@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "umirope_tools/check.hpp"
 #include "umirope/rope.hpp"
+#include "umirope_tools/check.hpp"
 #include "wrap_harness.hpp"
 
 using namespace umirope;
@@ -254,8 +254,9 @@ TEST(Wrap, TracedRoundTripsEndStraightAndRetraceTheirBends) {
     };
     for (const Case c : {Case{"box_loop", "4,4", "3"}, Case{"zigzag", "12,4", "6"}}) {
         const std::string dir = std::string(UMIROPE_SOURCE_DIR) + "/tests/data/cases/";
-        const std::string cmd = std::string(UMIROPE_BIN_DIR) + "/umirope trace --map " + dir + c.name + ".txt --anchor " +
-                                c.anchor + " --path-file " + dir + c.name + ".path --speed " + c.speed;
+        const std::string cmd = std::string(UMIROPE_BIN_DIR) + "/umirope trace --map " + dir + c.name +
+                                ".txt --anchor " + c.anchor + " --path-file " + dir + c.name + ".path --speed " +
+                                c.speed;
         std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
         ASSERT_TRUE(pipe);
         std::vector<std::string> lines;
@@ -282,11 +283,15 @@ TEST(Wrap, TraceRefusesBadInputWithExitCode2) {
         return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     };
     EXPECT_EQ(run(bin + " --map /nonexistent.txt --anchor 4,4 --path-file " + dir + "box_loop.path --speed 3"), 2);
-    EXPECT_EQ(run(bin + " --map " + dir + "box_loop.txt --anchor 44,36 --path-file " + dir + "box_loop.path --speed 3"), 2)
+    EXPECT_EQ(run(bin + " --map " + dir + "box_loop.txt --anchor 44,36 --path-file " + dir + "box_loop.path --speed 3"),
+              2)
         << "anchor inside a solid tile";
     EXPECT_EQ(run(bin + " --map " + dir + "box_loop.txt --anchor 4,4 --path-file /nonexistent.path --speed 3"), 2);
-    EXPECT_EQ(run(bin + " --map " + dir + "box_loop.txt --anchor 4,x --path-file " + dir + "box_loop.path --speed 3"), 2);
-    EXPECT_EQ(run(bin + " --map " + dir + "box_loop.txt --anchor 4,4 --path-file " + dir + "box_loop.path --speed 0"), 2);
-    EXPECT_EQ(run(bin + " --map " + dir + "box_loop.txt --anchor 100,40 --path-file " + dir + "box_loop.path --speed 3"), 2)
+    EXPECT_EQ(run(bin + " --map " + dir + "box_loop.txt --anchor 4,x --path-file " + dir + "box_loop.path --speed 3"),
+              2);
+    EXPECT_EQ(run(bin + " --map " + dir + "box_loop.txt --anchor 4,4 --path-file " + dir + "box_loop.path --speed 0"),
+              2);
+    EXPECT_EQ(
+        run(bin + " --map " + dir + "box_loop.txt --anchor 100,40 --path-file " + dir + "box_loop.path --speed 3"), 2)
         << "the starting rope passes through the box";
 }

@@ -115,8 +115,8 @@ TEST(WrapExact, AnchorExactlyOnACornerLineKeepsBothCorners) {
 TEST(WrapExact, EndSlidingUpAFaceThroughAPinchWrapsItFromTheOtherSide) {
     const TileMap map = reproMap("pinch_slide.txt");
     ASSERT_TRUE(map.solid(5, 3) && map.solid(4, 4) && !map.solid(4, 3) && !map.solid(5, 4)); // the pinch
-    Rope rope = ropeThrough(map, {-0.844697058f, 33.7962723f}, {{40, 56}, {48, 56}, {48, 48}, {40, 32}},
-                            {39.9999924f, 32.0f});
+    Rope rope =
+        ropeThrough(map, {-0.844697058f, 33.7962723f}, {{40, 56}, {48, 56}, {48, 48}, {40, 32}}, {39.9999924f, 32.0f});
     ASSERT_EQ(exactProblem(map, rope, "start"), "");
     ASSERT_TRUE(rope.driveEnd(RopeEnd::B, {0x1.4029a6p+5f, 0x1.ffeb2cp+4f}, &map).ok()); // (40.0203362, 31.994915)
     EXPECT_EQ(exactProblem(map, rope, "after the slide through the pinch"), "");
@@ -163,8 +163,8 @@ TEST(WrapExact, CornerOnTheEndsPathAfterAnEarlierWrapIsWrapped) {
 // from trace's resampling, not from driveEnd.)
 TEST(WrapExact, TraceAcceptsAPathTouchingACorner) {
     for (const char* speed : {"0.01", "7"}) {
-        const CliRun r = runUmirope("trace --map '" + kRepro + "tangent_corner.txt' --anchor 2,2 --path-file '" + kRepro +
-                                    "tangent_corner.path' --speed " + speed);
+        const CliRun r = runUmirope("trace --map '" + kRepro + "tangent_corner.txt' --anchor 2,2 --path-file '" +
+                                    kRepro + "tangent_corner.path' --speed " + speed);
         EXPECT_EQ(r.code, 0) << "speed " << speed << ": " << r.err;
         EXPECT_TRUE(r.err.find("blocked") == std::string::npos) << r.err;
         // In process: the rope stays exact; driveEnd may stop B only where a rounded leg cuts in.
@@ -180,8 +180,8 @@ TEST(WrapExact, TraceAcceptsAPathTouchingACorner) {
 
 TEST(WrapExact, TraceAcceptsAPathThroughAPinch) {
     for (const char* speed : {"0.3", "0.7", "3", "7"}) {
-        const CliRun r = runUmirope("trace --map '" + kRepro + "pinch_diagonal.txt' --anchor 2,2 --path-file '" + kRepro +
-                                    "pinch_diagonal.path' --speed " + speed);
+        const CliRun r = runUmirope("trace --map '" + kRepro + "pinch_diagonal.txt' --anchor 2,2 --path-file '" +
+                                    kRepro + "pinch_diagonal.path' --speed " + speed);
         EXPECT_EQ(r.code, 0) << "speed " << speed << ": " << r.err;
         EXPECT_TRUE(r.err.find("blocked") == std::string::npos) << r.err;
         // In process: the rope stays exact; driveEnd may stop B only where a rounded leg cuts in.

@@ -21,13 +21,13 @@ using namespace umirope::testing;
 namespace {
 
 struct HardCase {
-    int focus = -1;           ///< target kind to favour (see hardTarget), -1 none
-    bool bothEnds = false;    ///< drive end A too
-    bool pinchy = false;      ///< many pinch points, fewer plain tiles
-    bool cornerLine = false;  ///< anchor a few ulps off the line through two convex corners
-    bool dynamic = false;     ///< between drives: free ends, reel, step() with gravity
-    int motions = 10;         ///< drives per rope
-    int maxSteps = 48;        ///< steps per drive (a slow drive stops short of its target)
+    int focus = -1;          ///< target kind to favour (see hardTarget), -1 none
+    bool bothEnds = false;   ///< drive end A too
+    bool pinchy = false;     ///< many pinch points, fewer plain tiles
+    bool cornerLine = false; ///< anchor a few ulps off the line through two convex corners
+    bool dynamic = false;    ///< between drives: free ends, reel, step() with gravity
+    int motions = 10;        ///< drives per rope
+    int maxSteps = 48;       ///< steps per drive (a slow drive stops short of its target)
 };
 
 // UMIROPE_EXACT_VERBOSE=1 prints every motion (with --gtest_filter and one seed, to see a failure).
@@ -88,8 +88,8 @@ std::string runHardCase(std::uint64_t seed, const HardCase& hc) {
         const Vec2<float> target = hardTarget(rng, map, corners, at, pivot, hc.focus);
         const float speed = hardSpeed(rng);
         if (verbose())
-            std::fprintf(stderr, "motion %d: %s to (%.9g, %.9g) at %g px/frame from %s\n", m, end == RopeEnd::A ? "A" : "B",
-                         target.x, target.y, speed, exact::ropeText(rope).c_str());
+            std::fprintf(stderr, "motion %d: %s to (%.9g, %.9g) at %g px/frame from %s\n", m,
+                         end == RopeEnd::A ? "A" : "B", target.x, target.y, speed, exact::ropeText(rope).c_str());
         p = driveChecked(rope, map, end, fromF<T>(target), speed, hc.maxSteps);
         if (!p.empty())
             return where + "motion " + std::to_string(m) + " at " + std::to_string(speed) + " px/frame: " + p;
@@ -101,8 +101,10 @@ std::string runHardCase(std::uint64_t seed, const HardCase& hc) {
             (void)rope.setLength(fromF<T>(std::max(1.0f, now * static_cast<float>(rng.uniform(0.7, 1.05)))));
             (void)rope.reel(fromF<T>(static_cast<float>(rng.uniform(-4.0, 8.0))), fromF<T>(1.0f));
             for (int f = 0; f < 8; ++f) {
-                if (rng.below(2)) rope.step(ctx);
-                else rope.solve(ctx);
+                if (rng.below(2))
+                    rope.step(ctx);
+                else
+                    rope.solve(ctx);
                 if (verbose()) std::fprintf(stderr, "  frame %d: %s\n", f, exact::ropeText(rope).c_str());
                 p = exactProblem(map, rope, "dynamic frame " + std::to_string(f));
                 if (!p.empty()) return where + "after motion " + std::to_string(m) + ": " + p;
@@ -244,7 +246,8 @@ TEST(WrapExactProperty, PathDrivenForwardThenBackReturnsTheSameBends) {
             if (problem.empty() && (!moved || !(moved.value() == path[i])))
                 problem = "blocked going back to point " + std::to_string(i);
             if (problem.empty() && bendsNow() != going[i])
-                problem = "at point " + std::to_string(i) + " going: " + text(going[i]) + "coming back: " + text(bendsNow());
+                problem =
+                    "at point " + std::to_string(i) + " going: " + text(going[i]) + "coming back: " + text(bendsNow());
         }
         if (!problem.empty() && ++broken <= 3)
             shown += "seed " + std::to_string(seed) + " anchor (" + std::to_string(anchor.x) + ", " +

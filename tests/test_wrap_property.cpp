@@ -13,8 +13,8 @@ using namespace umirope::testing;
 namespace {
 
 struct Walk {
-    std::vector<Vec2<float>> positions;            // end B after each frame
-    std::vector<std::vector<Vec2<float>>> bends;   // the bends after each frame
+    std::vector<Vec2<float>> positions;          // end B after each frame
+    std::vector<std::vector<Vec2<float>>> bends; // the bends after each frame
 };
 
 // Drives end B (A locked) on a random walk whose every frame is an unobstructed straight move,
@@ -68,7 +68,8 @@ void randomWalkRetrace(std::uint64_t seed, int frames, std::int64_t& checkedFram
         ASSERT_EQ(moved.value(), target) << "an unobstructed move was blocked, seed " << seed << " frame " << f;
         const std::string v = violations(map, rope);
         if (!v.empty()) {
-            std::fprintf(stderr, "moved from (%.9g, %.9g) to (%.9g, %.9g)\nbefore:", here.x, here.y, target.x, target.y);
+            std::fprintf(stderr, "moved from (%.9g, %.9g) to (%.9g, %.9g)\nbefore:", here.x, here.y, target.x,
+                         target.y);
             for (auto p : walk.bends.back()) std::fprintf(stderr, " (%.9g, %.9g)", p.x, p.y);
             std::fprintf(stderr, "\n");
             dumpRope(map, rope);
@@ -84,8 +85,8 @@ void randomWalkRetrace(std::uint64_t seed, int frames, std::int64_t& checkedFram
         ASSERT_TRUE(moved.ok());
         const std::string v = violations(map, rope);
         ASSERT_EQ(v, "") << "retrace, seed " << seed << " step " << k;
-        ASSERT_EQ(bendPoints(rope), walk.bends[k - 1]) << "retrace differs, seed " << seed << " at frame " << k - 1
-                                                       << " of " << walk.positions.size() - 1;
+        ASSERT_EQ(bendPoints(rope), walk.bends[k - 1])
+            << "retrace differs, seed " << seed << " at frame " << k - 1 << " of " << walk.positions.size() - 1;
         ++checkedFrames;
     }
     EXPECT_TRUE(rope.bends().empty());

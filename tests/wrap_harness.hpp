@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "umirope/rope.hpp"
 #include "umirope_tools/cave.hpp"
 #include "umirope_tools/check.hpp"
-#include "umirope/rope.hpp"
 
 namespace umirope::testing {
 
@@ -62,8 +62,10 @@ void dumpRope(const TileMap& map, const R& rope) {
     std::fprintf(stderr, "\n");
     float minx = 1e9f, miny = 1e9f, maxx = -1e9f, maxy = -1e9f;
     for (auto p : pts) {
-        minx = std::min(minx, p.x); miny = std::min(miny, p.y);
-        maxx = std::max(maxx, p.x); maxy = std::max(maxy, p.y);
+        minx = std::min(minx, p.x);
+        miny = std::min(miny, p.y);
+        maxx = std::max(maxx, p.x);
+        maxy = std::max(maxy, p.y);
     }
     const int ts = map.tileSize();
     for (int y = static_cast<int>(miny) / ts - 1; y <= static_cast<int>(maxy) / ts + 1; ++y) {

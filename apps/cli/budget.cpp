@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "command.hpp"
-#include "umirope_tools/counted.hpp"
-#include "umirope/limits.hpp"
 #include "umirope/fixed.hpp"
+#include "umirope/limits.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
+#include "umirope_tools/counted.hpp"
 
 namespace umirope::cli {
 namespace {
@@ -54,8 +54,7 @@ Averages average(const OpCounts& c, double n) {
 
 double cycles(const Averages& a, const CycleCosts& k) {
     return a.add * k.add + a.mul * k.mul + a.div * k.div + a.divPow2 * k.divPow2 + a.sqrt * k.sqrt +
-           a.lookup * k.lookup +
-           a.wideAdd * k.wideAdd + a.wideMul * k.wideMul + a.wideDiv * k.wideDiv;
+           a.lookup * k.lookup + a.wideAdd * k.wideAdd + a.wideMul * k.wideMul + a.wideDiv * k.wideDiv;
 }
 
 struct Config {
@@ -143,9 +142,10 @@ Measured measure(const Config& c, const TileMap& map) {
         const OpCounts start = opCounts();
         for (int i = 1; i <= steps; ++i) {
             const double a = i * (3.14159265358979323846 / 180.0);
-            (void)rope.driveEnd(RopeEnd::B, at(100.0f + 24.0f * static_cast<float>(std::cos(a)),
-                                               136.0f + 24.0f * static_cast<float>(std::sin(a))),
-                                &map);
+            (void)rope.driveEnd(
+                RopeEnd::B,
+                at(100.0f + 24.0f * static_cast<float>(std::cos(a)), 136.0f + 24.0f * static_cast<float>(std::sin(a))),
+                &map);
         }
         out.perWrapTest = average(opCounts() - start, steps);
         out.wraps = rope.stats().wraps;
@@ -184,15 +184,18 @@ Measured measure(const Config& c, const TileMap& map) {
 
 std::string fmt(double v) {
     char buf[32];
-    if (v == std::floor(v)) std::snprintf(buf, sizeof buf, "%.0f", v);
-    else std::snprintf(buf, sizeof buf, "%.2f", v);
+    if (v == std::floor(v))
+        std::snprintf(buf, sizeof buf, "%.0f", v);
+    else
+        std::snprintf(buf, sizeof buf, "%.2f", v);
     return buf;
 }
 
 std::string jsonOps(const Averages& a) {
-    return "{\"mul\":" + fmt(a.mul) + ",\"div\":" + fmt(a.div) + ",\"div_pow2\":" + fmt(a.divPow2) + ",\"sqrt\":" + fmt(a.sqrt) + ",\"lookup\":" +
-           fmt(a.lookup) + ",\"add\":" + fmt(a.add) + ",\"wide_add\":" + fmt(a.wideAdd) + ",\"wide_mul\":" +
-           fmt(a.wideMul) + ",\"wide_div\":" + fmt(a.wideDiv) + "}";
+    return "{\"mul\":" + fmt(a.mul) + ",\"div\":" + fmt(a.div) + ",\"div_pow2\":" + fmt(a.divPow2) +
+           ",\"sqrt\":" + fmt(a.sqrt) + ",\"lookup\":" + fmt(a.lookup) + ",\"add\":" + fmt(a.add) +
+           ",\"wide_add\":" + fmt(a.wideAdd) + ",\"wide_mul\":" + fmt(a.wideMul) + ",\"wide_div\":" + fmt(a.wideDiv) +
+           "}";
 }
 
 std::string textOps(const Averages& a) {
@@ -204,7 +207,8 @@ std::string textOps(const Averages& a) {
 
 std::string textWide(const Averages& a) {
     char buf[120];
-    std::snprintf(buf, sizeof buf, "%6s %6s %5s", fmt(a.wideAdd).c_str(), fmt(a.wideMul).c_str(), fmt(a.wideDiv).c_str());
+    std::snprintf(buf, sizeof buf, "%6s %6s %5s", fmt(a.wideAdd).c_str(), fmt(a.wideMul).c_str(),
+                  fmt(a.wideDiv).c_str());
     return buf;
 }
 
@@ -230,7 +234,8 @@ int runBudget(bool json) {
                  (r.config.fixed ? "fixed" : "float") + "\",\"divide\":\"" + std::string(divideName(r.config.divide)) +
                  "\",\"ends\":\"" + (r.config.locked ? "locked" : "free") + "\",\"per_end\":" + jsonOps(r.perEnd) +
                  ",\"per_solve\":" + jsonOps(r.perSolve) + ",\"per_wrap_test\":" + jsonOps(r.perWrapTest) +
-                 ",\"per_frame\":" + jsonOps(r.perFrame) + ",\"wraps\":" + std::to_string(r.wraps) + ",\"fixed_overflows\":" + std::to_string(r.overflows) +
+                 ",\"per_frame\":" + jsonOps(r.perFrame) + ",\"wraps\":" + std::to_string(r.wraps) +
+                 ",\"fixed_overflows\":" + std::to_string(r.overflows) +
                  ",\"snes_cycles\":" + fmt(std::round(r.snesCycles)) +
                  ",\"frame_share\":" + fmt(std::round(r.snesCycles / kCyclesPerFrame * 10000.0) / 10000.0) + "}";
         }
@@ -269,7 +274,8 @@ int runBudget(bool json) {
 const Registrar reg{"budget", "the SNES budget: counted operations per solve, end and wrap test, and cycles a frame",
                     [](CLI::App& sub) -> Runner {
                         auto json = std::make_shared<bool>(false);
-                        sub.add_flag("--json", *json, "print one JSON object instead of the table (schema: docs/cli.md)");
+                        sub.add_flag("--json", *json,
+                                     "print one JSON object instead of the table (schema: docs/cli.md)");
                         return [json] { return runBudget(*json); };
                     }};
 

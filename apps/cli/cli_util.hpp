@@ -110,9 +110,12 @@ inline std::string helpLine(std::string help, std::string_view range, std::strin
 
 template <class T>
 std::string valueText(const T& v) {
-    if constexpr (std::is_same_v<T, std::string>) return v;
-    else if constexpr (std::is_integral_v<T>) return std::to_string(v);
-    else return limitText(static_cast<double>(v));
+    if constexpr (std::is_same_v<T, std::string>)
+        return v;
+    else if constexpr (std::is_integral_v<T>)
+        return std::to_string(v);
+    else
+        return limitText(static_cast<double>(v));
 }
 
 } // namespace detail

@@ -11,10 +11,10 @@
 
 #include "cli_util.hpp"
 #include "command.hpp"
-#include "umirope_tools/experiment.hpp"
 #include "umirope_render/canvas.hpp"
 #include "umirope_render/compare_view.hpp"
 #include "umirope_render/png.hpp"
+#include "umirope_tools/experiment.hpp"
 
 namespace umirope::cli {
 
@@ -94,8 +94,10 @@ void printTable(const CompareExperiment& ex, long long frames) {
                 "max_stretch", "rest_frame", "end_a", "end_b");
     for (const VariantStats& st : ex.stats()) {
         char rest[32];
-        if (st.restFrame) std::snprintf(rest, sizeof rest, "%llu", static_cast<unsigned long long>(*st.restFrame));
-        else std::snprintf(rest, sizeof rest, "-");
+        if (st.restFrame)
+            std::snprintf(rest, sizeof rest, "%llu", static_cast<unsigned long long>(*st.restFrame));
+        else
+            std::snprintf(rest, sizeof rest, "-");
         char a[48], b[48];
         std::snprintf(a, sizeof a, "(%.2f, %.2f)", static_cast<double>(st.endA.x), static_cast<double>(st.endA.y));
         std::snprintf(b, sizeof b, "(%.2f, %.2f)", static_cast<double>(st.endB.x), static_cast<double>(st.endB.y));
@@ -113,16 +115,18 @@ int run(const CompareOptions& o) {
     CompareDef def;
     def.stiffness = o.bouncy ? kBouncyStiffness : static_cast<float>(o.stiffness);
     def.allMetrics = o.allMetrics;
-    auto made = withTicker("compare", std::to_string(o.frames) + " frames of " + (def.allMetrics ? "6" : "4") + " ropes",
-                           [&] { return runCompare(def, static_cast<int>(o.frames)); });
+    auto made =
+        withTicker("compare", std::to_string(o.frames) + " frames of " + (def.allMetrics ? "6" : "4") + " ropes",
+                   [&] { return runCompare(def, static_cast<int>(o.frames)); });
     if (!made) return fail("compare: " + made.error().message);
     const CompareExperiment& ex = made.value();
 
     if (!o.png.empty()) {
         const Vec2<int> size = render::compareGridSize(ex, o.scale);
         render::Canvas canvas(size.x, size.y);
-        if (!canvas.valid()) return fail("compare: cannot allocate a " + std::to_string(size.x) + "x" +
-                                         std::to_string(size.y) + " px picture");
+        if (!canvas.valid())
+            return fail("compare: cannot allocate a " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                        " px picture");
         render::drawCompareGrid(canvas, ex, o.scale);
         if (auto err = render::writePng(canvas.surface(), o.png); !err) return fail("compare: " + err.error().message);
     }

@@ -55,10 +55,14 @@ double px(float v) { return std::round(static_cast<double>(v) * 1000.0) / 1000.0
 
 const char* lureName(game::LureState s) {
     switch (s) {
-    case game::LureState::Idle: return "idle";
-    case game::LureState::Flying: return "flying";
-    case game::LureState::Returning: return "returning";
-    case game::LureState::Hooked: return "hooked";
+    case game::LureState::Idle:
+        return "idle";
+    case game::LureState::Flying:
+        return "flying";
+    case game::LureState::Returning:
+        return "returning";
+    case game::LureState::Hooked:
+        return "hooked";
     }
     return "?";
 }
@@ -142,7 +146,8 @@ nlohmann::ordered_json resultJson(const PlayOptions& o, const game::Game& g, con
     const auto& lure = g.lure();
     Json lj;
     lj["state"] = lureName(lure.state);
-    lj["position"] = lure.state == game::LureState::Idle ? Json(nullptr) : Json({px(lure.position.x), px(lure.position.y)});
+    lj["position"] =
+        lure.state == game::LureState::Idle ? Json(nullptr) : Json({px(lure.position.x), px(lure.position.y)});
     lj["on"] = lure.state != game::LureState::Hooked ? Json(nullptr) : Json(lure.platform >= 0 ? "platform" : "tile");
     j["lure"] = std::move(lj);
     if (const Rope* r = g.rope()) {
@@ -185,19 +190,23 @@ void printText(const PlayOptions& o, const game::Game& g, const LineTally& line)
     std::printf("lure     %s", lureName(lure.state));
     if (lure.state != game::LureState::Idle)
         std::printf(" at %s,%s px%s", fmt(lure.position.x).c_str(), fmt(lure.position.y).c_str(),
-                    lure.state == game::LureState::Hooked ? (lure.platform >= 0 ? " on a platform" : " on a tile") : "");
+                    lure.state == game::LureState::Hooked ? (lure.platform >= 0 ? " on a platform" : " on a tile")
+                                                          : "");
     std::printf("\n");
     if (const Rope* r = g.rope())
         std::printf("rope     length %s rest %s stretch %s px, bends %zu\n", fmt(r->currentLength()).c_str(),
                     fmt(g.restLength()).c_str(), fmt(g.stretch()).c_str(), r->bends().size());
     else
         std::printf("rope     none\n");
-    std::printf("line     %llu wraps, %llu unwraps, at most %zu bends", static_cast<unsigned long long>(line.totalWraps()),
+    std::printf("line     %llu wraps, %llu unwraps, at most %zu bends",
+                static_cast<unsigned long long>(line.totalWraps()),
                 static_cast<unsigned long long>(line.totalUnwraps()), line.maxBends);
     if (line.maxBendsFrame >= 0) std::printf(" (first on frame %lld)", line.maxBendsFrame);
     std::printf("\n");
-    if (g.goalReached()) std::printf("goal     reached at frame %lld\n", g.goalFrame());
-    else std::printf("goal     not reached\n");
+    if (g.goalReached())
+        std::printf("goal     reached at frame %lld\n", g.goalFrame());
+    else
+        std::printf("goal     not reached\n");
     const auto& st = g.stats();
     std::printf("stats    casts %llu hooks %llu misses %llu releases %llu snaps %llu falls %llu\n",
                 static_cast<unsigned long long>(st.casts), static_cast<unsigned long long>(st.hooks),
@@ -229,7 +238,8 @@ int runPlay(const PlayOptions& o) {
         if (!r) return fail(r.error().message);
         replay = std::move(r).value();
     }
-    const long long frames = o.frames >= 0 ? o.frames : (o.replay.empty() ? 600 : static_cast<long long>(replay.frames.size()));
+    const long long frames =
+        o.frames >= 0 ? o.frames : (o.replay.empty() ? 600 : static_cast<long long>(replay.frames.size()));
     const long long to = o.to >= 0 ? o.to : frames;
     if (to > frames)
         return fail(optionError("play", "--to", "a frame of the run, from 0 to " + std::to_string(frames),
@@ -260,8 +270,7 @@ int runPlay(const PlayOptions& o) {
         render::drawGamePicture(*canvas, g);
         const render::Canvas big = render::scaledUp(*canvas, o.scale);
         const SDL_Surface* s = big.surface();
-        gif->addFrame(static_cast<const std::uint8_t*>(s->pixels), s->pitch,
-                      delayFor(gif->frameCount(), o.gifStep));
+        gif->addFrame(static_cast<const std::uint8_t*>(s->pixels), s->pitch, delayFor(gif->frameCount(), o.gifStep));
     };
     auto wanted = [&](long long f) { return gif && f >= o.from && f <= to && (f - o.from) % o.gifStep == 0; };
 
@@ -272,14 +281,17 @@ int runPlay(const PlayOptions& o) {
     Progress progress("play", static_cast<std::uint64_t>(frames), "frames");
     if (wanted(0)) record();
     for (long long f = 0; f < frames; ++f) {
-        const game::Input in = f < static_cast<long long>(replay.frames.size()) ? replay.frames[static_cast<std::size_t>(f)]
-                                                                               : game::Input{};
+        const game::Input in = f < static_cast<long long>(replay.frames.size())
+                                   ? replay.frames[static_cast<std::size_t>(f)]
+                                   : game::Input{};
         g.step(in);
         line.see(g);
         played.frames.push_back(in);
         if (o.trace > 0 && g.frame() % static_cast<unsigned long long>(o.trace) == 0) {
-            if (o.json) trace.push_back(stateJson(g));
-            else std::printf("%s\n", stateLine(g).c_str());
+            if (o.json)
+                trace.push_back(stateJson(g));
+            else
+                std::printf("%s\n", stateLine(g).c_str());
         }
         if (wanted(f + 1)) record();
         progress.update(static_cast<std::uint64_t>(f + 1));
@@ -299,11 +311,12 @@ int runPlay(const PlayOptions& o) {
     if (gif) {
         if (gif->frameCount() == 0) record(); // --stop-at-goal ended the run before --from
         if (auto err = gif->writeFile(o.gif); !err) return fail("play: " + err.error().message);
-        wrote += "wrote    " + o.gif + " (" + std::to_string(gif->width()) + "x" + std::to_string(gif->height()) + ", " +
-                 std::to_string(gif->frameCount()) + " frames)\n";
+        wrote += "wrote    " + o.gif + " (" + std::to_string(gif->width()) + "x" + std::to_string(gif->height()) +
+                 ", " + std::to_string(gif->frameCount()) + " frames)\n";
     }
 
-    if (o.json) std::printf("%s\n", resultJson(o, g, line, trace).dump().c_str());
+    if (o.json)
+        std::printf("%s\n", resultJson(o, g, line, trace).dump().c_str());
     else {
         printText(o, g, line);
         std::fputs(wrote.c_str(), stdout);
@@ -312,31 +325,26 @@ int runPlay(const PlayOptions& o) {
     return 0;
 }
 
-const Registrar reg{"play", "play a level headless from recorded inputs and print the final state",
-                    [](CLI::App& sub) -> Runner {
-                        auto o = std::make_shared<PlayOptions>();
-                        sub.add_option("level", o->level, "level file: Tiled .tmj or ASCII .txt")->required();
-                        addText(sub, "--replay", o->replay, "input file to replay (umirope-replay 1 format)",
-                                "none: no buttons held");
-                        addWhole(sub, "--frames", o->frames, "frames to run", 0LL, kMaxFrames,
-                                 "the replay's length, or 600");
-                        addChoice(sub, "--preset", o->preset, "the gameplay constants", {"umihara", "floaty"});
-                        addText(sub, "--record", o->record, "write the inputs that were played to this file");
-                        addWhole(sub, "--trace", o->trace, "print the state every N frames, 0 for never", 0LL,
-                                 kMaxFrames);
-                        sub.add_flag("--require-goal", o->requireGoal, "exit with 1 unless the goal is reached");
-                        sub.add_flag("--stop-at-goal", o->stopAtGoal, "stop on the frame the goal is reached");
-                        sub.add_flag("--json", o->json,
-                                     "print one JSON object instead of the text (schema: docs/cli.md)");
-                        addText(sub, "--png", o->png, "draw the last frame (the whole level) to this PNG file");
-                        addText(sub, "--gif", o->gif, "draw the run (frames --from to --to) as an animated GIF");
-                        addWhole(sub, "--from", o->from, "first frame of the GIF (0: before the first step)", 0LL,
-                                 kMaxFrames);
-                        addWhole(sub, "--to", o->to, "last frame of the GIF", 0LL, kMaxFrames, "the last frame");
-                        addWhole(sub, "--scale", o->scale, "picture px per level px", 1, 8);
-                        addWhole(sub, "--gif-step", o->gifStep, "record every Nth frame in the GIF", 1, 60);
-                        return [o] { return runPlay(*o); };
-                    }};
+const Registrar reg{
+    "play", "play a level headless from recorded inputs and print the final state", [](CLI::App& sub) -> Runner {
+        auto o = std::make_shared<PlayOptions>();
+        sub.add_option("level", o->level, "level file: Tiled .tmj or ASCII .txt")->required();
+        addText(sub, "--replay", o->replay, "input file to replay (umirope-replay 1 format)", "none: no buttons held");
+        addWhole(sub, "--frames", o->frames, "frames to run", 0LL, kMaxFrames, "the replay's length, or 600");
+        addChoice(sub, "--preset", o->preset, "the gameplay constants", {"umihara", "floaty"});
+        addText(sub, "--record", o->record, "write the inputs that were played to this file");
+        addWhole(sub, "--trace", o->trace, "print the state every N frames, 0 for never", 0LL, kMaxFrames);
+        sub.add_flag("--require-goal", o->requireGoal, "exit with 1 unless the goal is reached");
+        sub.add_flag("--stop-at-goal", o->stopAtGoal, "stop on the frame the goal is reached");
+        sub.add_flag("--json", o->json, "print one JSON object instead of the text (schema: docs/cli.md)");
+        addText(sub, "--png", o->png, "draw the last frame (the whole level) to this PNG file");
+        addText(sub, "--gif", o->gif, "draw the run (frames --from to --to) as an animated GIF");
+        addWhole(sub, "--from", o->from, "first frame of the GIF (0: before the first step)", 0LL, kMaxFrames);
+        addWhole(sub, "--to", o->to, "last frame of the GIF", 0LL, kMaxFrames, "the last frame");
+        addWhole(sub, "--scale", o->scale, "picture px per level px", 1, 8);
+        addWhole(sub, "--gif-step", o->gifStep, "record every Nth frame in the GIF", 1, 60);
+        return [o] { return runPlay(*o); };
+    }};
 
 } // namespace
 } // namespace umirope::cli

@@ -10,8 +10,8 @@
 #include "command.hpp"
 #include "umirope_game/game.hpp"
 #include "umirope_game/level.hpp"
-#include "umirope_render/game_view.hpp"
 #include "umirope_render/canvas.hpp"
+#include "umirope_render/game_view.hpp"
 #include "umirope_render/gif.hpp"
 #include "umirope_render/png.hpp"
 #include "umirope_render/scenes.hpp"
@@ -65,9 +65,9 @@ int run(const RenderOptions& o) {
     if (!canvas.valid()) return fail(std::string("render: cannot make a canvas: ") + SDL_GetError());
     std::unique_ptr<render::GifEncoder> gif;
     if (!o.gif.empty()) {
-        auto made = render::GifEncoder::create(render::kScreenWidth * o.scale, render::kScreenHeight * o.scale,
-                                               render::standardPalette(*number == 3 ? render::gamePalette()
-                                                                                    : render::scenePalette()));
+        auto made = render::GifEncoder::create(
+            render::kScreenWidth * o.scale, render::kScreenHeight * o.scale,
+            render::standardPalette(*number == 3 ? render::gamePalette() : render::scenePalette()));
         if (!made) return fail("render: " + made.error().message);
         gif = std::make_unique<render::GifEncoder>(std::move(made).value());
     }
@@ -117,26 +117,23 @@ int run(const RenderOptions& o) {
     return 0;
 }
 
-const Registrar reg{"render", "run a demo scene headless and write PNG / animated GIF pictures",
-                    [](CLI::App& sub) -> Runner {
-                        auto o = std::make_shared<RenderOptions>();
-                        sub.add_option("scene", o->scene, "1 compare, 2 wrap, 3 game, 4 three (number or name)")
-                            ->required();
-                        addWhole(sub, "--frames", o->frames, "frames to run at 60 Hz", 0, 1000000);
-                        addText(sub, "--png", o->png, "write the last frame to this PNG file");
-                        addText(sub, "--gif", o->gif, "write the run as an animated GIF");
-                        addWhole(sub, "--scale", o->scale, "whole-pixel scale of the 256x224 screen", 1, 8);
-                        addText(sub, "--input", o->input,
-                                "scripted events, one a line: 'FRAME key NAME' (press), 'FRAME keyup NAME' "
-                                "(release a held key), 'FRAME mousedown|mouseup|mousemove X Y' (screen px)")
-                            ->check(CLI::ExistingFile);
-                        addWhole(sub, "--gif-step", o->gifStep, "record every Nth frame in the GIF", 1, 60);
-                        addText(sub, "--json", o->json,
-                                "write the ropes' polylines as JSON: world px and the view to the screen");
-                        addText(sub, "--level", o->level, "scene 3's level (Tiled .tmj or ASCII .txt)",
-                                render::defaultLevelPath());
-                        return [o] { return run(*o); };
-                    }};
+const Registrar reg{
+    "render", "run a demo scene headless and write PNG / animated GIF pictures", [](CLI::App& sub) -> Runner {
+        auto o = std::make_shared<RenderOptions>();
+        sub.add_option("scene", o->scene, "1 compare, 2 wrap, 3 game, 4 three (number or name)")->required();
+        addWhole(sub, "--frames", o->frames, "frames to run at 60 Hz", 0, 1000000);
+        addText(sub, "--png", o->png, "write the last frame to this PNG file");
+        addText(sub, "--gif", o->gif, "write the run as an animated GIF");
+        addWhole(sub, "--scale", o->scale, "whole-pixel scale of the 256x224 screen", 1, 8);
+        addText(sub, "--input", o->input,
+                "scripted events, one a line: 'FRAME key NAME' (press), 'FRAME keyup NAME' "
+                "(release a held key), 'FRAME mousedown|mouseup|mousemove X Y' (screen px)")
+            ->check(CLI::ExistingFile);
+        addWhole(sub, "--gif-step", o->gifStep, "record every Nth frame in the GIF", 1, 60);
+        addText(sub, "--json", o->json, "write the ropes' polylines as JSON: world px and the view to the screen");
+        addText(sub, "--level", o->level, "scene 3's level (Tiled .tmj or ASCII .txt)", render::defaultLevelPath());
+        return [o] { return run(*o); };
+    }};
 
 } // namespace
 

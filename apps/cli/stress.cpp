@@ -48,8 +48,9 @@ int runStressCommand(const StressOptions& o) {
                     static_cast<unsigned long long>(d.seed), d.ropes, caves, d.frames, double(d.speedMax));
         std::fflush(stdout);
     }
-    const std::string work = std::to_string(static_cast<unsigned long long>(d.ropes) * static_cast<unsigned>(d.frames)) +
-                             " rope-frames to check";
+    const std::string work =
+        std::to_string(static_cast<unsigned long long>(d.ropes) * static_cast<unsigned>(d.frames)) +
+        " rope-frames to check";
     auto r = withTicker("stress", work, [&] { return runStress(d); });
     if (!r) return fail(r.error().message);
     const StressReport& s = r.value();
@@ -78,7 +79,8 @@ const Registrar reg{
         addWhole(sub, "--seed", d.seed, "random seed", std::uint64_t{0}, std::numeric_limits<std::uint64_t>::max());
         addWhole(sub, "--ropes", d.ropes, "number of ropes", 1, 1000000);
         addWhole(sub, "--frames", d.frames, "frames per rope (60 a second)", 0, 100000000);
-        addNumber(sub, "--speed-max", d.speedMax, "fastest drive or throw", NumberRange{0.0, 100000.0, true, "px/frame"});
+        addNumber(sub, "--speed-max", d.speedMax, "fastest drive or throw",
+                  NumberRange{0.0, 100000.0, true, "px/frame"});
         sub.add_flag("--json", o->json, "print one JSON object instead of the text (schema: docs/cli.md)");
         return [o] { return runStressCommand(*o); };
     }};

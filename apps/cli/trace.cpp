@@ -9,8 +9,8 @@
 #include "umirope/path.hpp"
 #include "umirope/raycast.hpp"
 #include "umirope/rope.hpp"
-#include "umirope/world.hpp"
 #include "umirope/tilemap.hpp"
+#include "umirope/world.hpp"
 
 namespace umirope::cli {
 namespace {
@@ -64,8 +64,10 @@ int runTrace(const TraceOptions& o) {
     const TileMap& m = map.value();
     // The anchor must be a point of the map: elsewhere the rope's length is not a px count the
     // float can hold (1e30 squared is inf), and no tile is there to wrap.
-    const float mapW = static_cast<float>(m.width() * m.tileSize()), mapH = static_cast<float>(m.height() * m.tileSize());
-    const std::string anchorRange = "X,Y in px inside the map (X from 0 to " + num(mapW) + ", Y from 0 to " + num(mapH) + ")";
+    const float mapW = static_cast<float>(m.width() * m.tileSize()),
+                mapH = static_cast<float>(m.height() * m.tileSize());
+    const std::string anchorRange =
+        "X,Y in px inside the map (X from 0 to " + num(mapW) + ", Y from 0 to " + num(mapH) + ")";
     const auto anchor = parsePair(o.anchor);
     if (!anchor || anchor->x < 0.0f || anchor->y < 0.0f || anchor->x > mapW || anchor->y > mapH)
         return fail(optionError("trace", "--anchor", anchorRange, o.anchor));
@@ -120,10 +122,10 @@ int runTrace(const TraceOptions& o) {
             if (!moved.value().reached) {
                 const Vec2<float> at = moved.value().at;
                 const MapHit hit = firstSolidHit(m, at, target);
-                return fail(o.pathFile + ": end B stopped at (" + num(at.x) + " " + num(at.y) +
-                            ") short of (" + num(target.x) + " " + num(target.y) + ") at frame " +
-                            std::to_string(f) + ", against solid tile (" + std::to_string(hit.tileX) + ", " +
-                            std::to_string(hit.tileY) + ")");
+                return fail(o.pathFile + ": end B stopped at (" + num(at.x) + " " + num(at.y) + ") short of (" +
+                            num(target.x) + " " + num(target.y) + ") at frame " + std::to_string(f) +
+                            ", against solid tile (" + std::to_string(hit.tileX) + ", " + std::to_string(hit.tileY) +
+                            ")");
             }
         }
         const float len = world.rope(id).currentLength();

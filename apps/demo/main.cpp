@@ -36,31 +36,32 @@ std::string defaultLevel() {
 
 struct Options {
     int scene = 1;
-    int frames = -1;         // -1: interactive
-    std::string input;       // script file
-    std::string screenshot;  // PNG of the last frame (and .json beside it)
-    int scale = 3;           // initial window scale
-    std::string level;       // the game scene's level
+    int frames = -1;        // -1: interactive
+    std::string input;      // script file
+    std::string screenshot; // PNG of the last frame (and .json beside it)
+    int scale = 3;          // initial window scale
+    std::string level;      // the game scene's level
 };
 
 int usage(const char* why) {
     if (why) std::fprintf(stderr, "umirope-demo: %s\n", why);
-    std::fprintf(stderr,
-                 "usage: umirope-demo [--scene N] [--scale K] [--level FILE] [--frames N --input FILE] [--screenshot FILE]\n"
-                 "  --scene N        start on scene N: 1 compare, 2 wrap, 3 game, 4 three ropes (default 1)\n"
-                 "  --scale K        initial window size: K x (256x224), a whole number from 1 to 8 (default 3)\n"
-                 "  --level FILE     the game scene's level, Tiled .tmj or ASCII .txt (default %s)\n"
-                 "  --frames N       run N frames of a scripted session and exit (no clock), 0 to 10000000\n"
-                 "                   (default: play until the window is closed)\n"
-                 "  --input FILE     the script, one event a line (default none):\n"
-                 "                     FRAME key NAME        press key NAME (r, 1, f1, left, j, ...)\n"
-                 "                     FRAME keyup NAME      release it (the game's buttons are held until then)\n"
-                 "                     FRAME mousedown X Y   (also mouseup, mousemove) at screen px X, Y\n"
-                 "  --screenshot F   save the last frame shown to F (PNG) and its ropes to F.json, in world px\n"
-                 "                   with the view that maps them to the screen (default none)\n"
-                 "keys: 1-4 scenes, F1 help, ESC quit, and each scene's own (F1 lists them; the game's are the\n"
-                 "README's key table)\n",
-                 defaultLevel().c_str());
+    std::fprintf(
+        stderr,
+        "usage: umirope-demo [--scene N] [--scale K] [--level FILE] [--frames N --input FILE] [--screenshot FILE]\n"
+        "  --scene N        start on scene N: 1 compare, 2 wrap, 3 game, 4 three ropes (default 1)\n"
+        "  --scale K        initial window size: K x (256x224), a whole number from 1 to 8 (default 3)\n"
+        "  --level FILE     the game scene's level, Tiled .tmj or ASCII .txt (default %s)\n"
+        "  --frames N       run N frames of a scripted session and exit (no clock), 0 to 10000000\n"
+        "                   (default: play until the window is closed)\n"
+        "  --input FILE     the script, one event a line (default none):\n"
+        "                     FRAME key NAME        press key NAME (r, 1, f1, left, j, ...)\n"
+        "                     FRAME keyup NAME      release it (the game's buttons are held until then)\n"
+        "                     FRAME mousedown X Y   (also mouseup, mousemove) at screen px X, Y\n"
+        "  --screenshot F   save the last frame shown to F (PNG) and its ropes to F.json, in world px\n"
+        "                   with the view that maps them to the screen (default none)\n"
+        "keys: 1-4 scenes, F1 help, ESC quit, and each scene's own (F1 lists them; the game's are the\n"
+        "README's key table)\n",
+        defaultLevel().c_str());
     return 2;
 }
 
@@ -211,10 +212,11 @@ public:
         if (!ok) return false;
         const Viewport v = viewport();
         char head[160];
-        std::snprintf(head, sizeof head,
-                      "{\"window\": {\"width\": %d, \"height\": %d}, \"viewport\": {\"x\": %d, \"y\": %d, \"scale\": %d}, "
-                      "\"trace\": ",
-                      w, h, v.x, v.y, v.scale);
+        std::snprintf(
+            head, sizeof head,
+            "{\"window\": {\"width\": %d, \"height\": %d}, \"viewport\": {\"x\": %d, \"y\": %d, \"scale\": %d}, "
+            "\"trace\": ",
+            w, h, v.x, v.y, v.scale);
         const std::string json = std::string(head) + traceJson(scene) + "}\n";
         const std::string jsonPath = path + ".json";
         std::FILE* f = std::fopen(jsonPath.c_str(), "wb");
@@ -269,7 +271,8 @@ bool pump(const Window& window, Session& session, bool scripted) {
             se.at = window.toScreen(e.motion.x, e.motion.y);
             session.handle(se);
             break;
-        default: break;
+        default:
+            break;
         }
     }
     return open;

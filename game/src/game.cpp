@@ -122,7 +122,8 @@ Result<Game> Game::create(Level level, const Preset& preset) {
         !positive(preset.returnSpeed) || !positive(preset.maxLine) || !positive(preset.minLine) ||
         !(preset.minLine <= preset.maxLine) || !std::isfinite(preset.reelSpeed) || !std::isfinite(preset.ropeSpring) ||
         !std::isfinite(preset.ropeDamping) || !positive(preset.ropeBreakStretch) || preset.airFrictionPeriod < 1)
-        return Error{"preset: speeds, line lengths and the break stretch must be finite and above 0 (minLine <= maxLine)"};
+        return Error{
+            "preset: speeds, line lengths and the break stretch must be finite and above 0 (minLine <= maxLine)"};
     Game g(std::move(level), preset);
     g.player_.position = {g.level_.start.x - preset.playerSize.x * 0.5f, g.level_.start.y - preset.playerSize.y};
     if (boxOverlapsSolid(g.level_.map, g.playerBox()))
@@ -140,9 +141,7 @@ Result<Game> Game::create(Level level, const Preset& preset) {
     return g;
 }
 
-float Game::restLength() const {
-    return rope_ && lure_.state == LureState::Hooked ? rope()->length() : 0.0f;
-}
+float Game::restLength() const { return rope_ && lure_.state == LureState::Hooked ? rope()->length() : 0.0f; }
 
 float Game::stretch() const {
     if (!rope_ || lure_.state != LureState::Hooked) return 0.0f;
@@ -151,8 +150,10 @@ float Game::stretch() const {
 
 void Game::linePoints(std::vector<Vec2<float>>& out) const {
     out.clear();
-    if (rope_) rope()->points(out);
-    else if (lure_.state == LureState::Returning) out = returning_;
+    if (rope_)
+        rope()->points(out);
+    else if (lure_.state == LureState::Returning)
+        out = returning_;
 }
 
 bool Game::sweep(Vec2<float>& pos, float d, bool xAxis, int* hitPlatform) const {
@@ -242,7 +243,8 @@ void Game::movePlatforms() {
             if (p.def.loop) {
                 p.target = (p.target + 1) % n;
             } else {
-                if ((p.direction > 0 && p.target + 1 >= n) || (p.direction < 0 && p.target == 0)) p.direction = -p.direction;
+                if ((p.direction > 0 && p.target + 1 >= n) || (p.direction < 0 && p.target == 0))
+                    p.direction = -p.direction;
                 p.target = p.direction > 0 ? p.target + 1 : p.target - 1;
             }
         }
@@ -296,7 +298,8 @@ void Game::applyControls(Input in, bool jumpPressed) {
         }
         const bool walking = dir != 0 && std::fabs(pl.velocity.x) <= k.walkSpeed;
         if (!walking) {
-            const float f = (dir == 0 && in.has(kDown) && lure_.state != LureState::Hooked) ? k.crouchFriction : k.groundFriction;
+            const float f =
+                (dir == 0 && in.has(kDown) && lure_.state != LureState::Hooked) ? k.crouchFriction : k.groundFriction;
             pl.velocity.x = toward(pl.velocity.x, 0.0f, f);
         }
         if (jumpPressed) {
@@ -478,8 +481,10 @@ void Game::step(Input in) {
         dropLine();
     }
     if (rope_ && lure_.state == LureState::Hooked) {
-        if (in.has(kUp)) (void)world_.reel(*rope_, preset_.reelSpeed, preset_.minLine);
-        else if (in.has(kDown)) (void)world_.setLength(*rope_, std::min(preset_.maxLine, rope()->length() + preset_.reelSpeed));
+        if (in.has(kUp))
+            (void)world_.reel(*rope_, preset_.reelSpeed, preset_.minLine);
+        else if (in.has(kDown))
+            (void)world_.setLength(*rope_, std::min(preset_.maxLine, rope()->length() + preset_.reelSpeed));
     }
     applyControls(in, jumpPressed);
     applyRopeTension();

@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <cstdint>
 #include <limits>
 #include <map>
 #include <set>
@@ -82,8 +82,7 @@ Result<double> number(const json& obj, const char* key, const std::string& where
         if (fallback) return *fallback;
         return Error{where + ": missing \"" + key + "\""};
     }
-    if (!it->is_number())
-        return Error{where + ": \"" + key + "\" must be a number, got " + typeName(*it)};
+    if (!it->is_number()) return Error{where + ": \"" + key + "\" must be a number, got " + typeName(*it)};
     const double v = it->get<double>();
     if (!std::isfinite(v)) return Error{where + ": \"" + key + "\" is not finite"};
     if (std::fabs(v) > kMaxLevelNumber)
@@ -127,14 +126,16 @@ Result<double> numberProperty(const json& obj, const std::string& name, double f
     const double d = v->get<double>();
     if (!std::isfinite(d)) return Error{where + ": property \"" + name + "\" is not finite"};
     if (std::fabs(d) > kMaxLevelNumber)
-        return Error{where + ": property \"" + name + "\" = " + shownNumber(d) + " is out of range (at most 16777216 in size)"};
+        return Error{where + ": property \"" + name + "\" = " + shownNumber(d) +
+                     " is out of range (at most 16777216 in size)"};
     return d;
 }
 
 Result<bool> boolProperty(const json& obj, const std::string& name, bool fallback, const std::string& where) {
     const json* v = property(obj, name);
     if (!v) return fallback;
-    if (!v->is_boolean()) return Error{where + ": property \"" + name + "\" must be true or false, got " + typeName(*v)};
+    if (!v->is_boolean())
+        return Error{where + ": property \"" + name + "\" must be true or false, got " + typeName(*v)};
     return v->get<bool>();
 }
 
@@ -211,8 +212,8 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
     auto th = integer(root, "tileheight", src, 1, TileMap::kMaxTileSize);
     if (!th) return th.error();
     if (tw.value() != th.value())
-        return Error{src + ": tiles must be square, got " + std::to_string(tw.value()) + "x" + std::to_string(th.value()) +
-                     " px"};
+        return Error{src + ": tiles must be square, got " + std::to_string(tw.value()) + "x" +
+                     std::to_string(th.value()) + " px"};
     auto made = TileMap::create(width.value(), height.value(), tw.value());
     if (!made) return Error{src + ": " + made.error().message};
     TileMap map = std::move(made).value();
@@ -274,7 +275,8 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
         if (!lh) return lh.error();
         if (lw.value() != width.value() || lh.value() != height.value())
             return Error{where + " is " + std::to_string(lw.value()) + "x" + std::to_string(lh.value()) +
-                         " tiles but the map is " + std::to_string(width.value()) + "x" + std::to_string(height.value())};
+                         " tiles but the map is " + std::to_string(width.value()) + "x" +
+                         std::to_string(height.value())};
         const std::size_t expected = static_cast<std::size_t>(width.value()) * static_cast<std::size_t>(height.value());
         std::vector<std::uint32_t> gids;
         gids.reserve(expected);
@@ -284,7 +286,8 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
             for (std::size_t i = 0; i < data->size(); ++i) {
                 const json& v = (*data)[i];
                 if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
-                    return Error{where + ": data[" + std::to_string(i) + "] must be a tile id (whole number >= 0), got " +
+                    return Error{where + ": data[" + std::to_string(i) +
+                                 "] must be a tile id (whole number >= 0), got " +
                                  (v.is_number() ? v.dump() : typeName(v))};
                 const auto g = v.get<unsigned long long>();
                 if (g > 0xFFFFFFFFull) return Error{where + ": data[" + std::to_string(i) + "] is over 32 bits"};
@@ -295,10 +298,12 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
             if (enc != "base64") return Error{where + ": string data needs \"encoding\": \"base64\""};
             const std::string comp = stringMember(*tileLayer, "compression");
             if (!comp.empty())
-                return Error{where + ": compression \"" + comp + "\" is not supported; save with CSV or uncompressed base64"};
+                return Error{where + ": compression \"" + comp +
+                             "\" is not supported; save with CSV or uncompressed base64"};
             auto bytes = base64(data->get<std::string>(), where);
             if (!bytes) return bytes.error();
-            if (bytes.value().size() % 4 != 0) return Error{where + ": base64 data is not a whole number of 32-bit ids"};
+            if (bytes.value().size() % 4 != 0)
+                return Error{where + ": base64 data is not a whole number of 32-bit ids"};
             for (std::size_t i = 0; i + 3 < bytes.value().size(); i += 4) {
                 const auto& b = bytes.value();
                 gids.push_back(std::uint32_t{b[i]} | (std::uint32_t{b[i + 1]} << 8) | (std::uint32_t{b[i + 2]} << 16) |
@@ -308,16 +313,19 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
             return Error{where + ": \"data\" must be an array or a base64 string, got " + typeName(*data)};
         }
         if (gids.size() != expected)
-            return Error{where + ": data has " + std::to_string(gids.size()) + " tiles, expected " + std::to_string(expected) +
-                         " (" + std::to_string(width.value()) + "x" + std::to_string(height.value()) + ")"};
+            return Error{where + ": data has " + std::to_string(gids.size()) + " tiles, expected " +
+                         std::to_string(expected) + " (" + std::to_string(width.value()) + "x" +
+                         std::to_string(height.value()) + ")"};
         for (std::size_t i = 0; i < gids.size(); ++i) {
             const std::uint32_t gid = gids[i] & 0x0FFFFFFFu; // drop Tiled's flip and rotation flags
             if (gid == 0) continue;
             const bool solid = anySolidProperty ? solidIds.count(gid) != 0 : true;
             const Vec2<int> cell{static_cast<int>(i % static_cast<std::size_t>(width.value())),
                                  static_cast<int>(i / static_cast<std::size_t>(width.value()))};
-            if (solid) map.setSolid(cell.x, cell.y, true);
-            else decorations.push_back(cell);
+            if (solid)
+                map.setSolid(cell.x, cell.y, true);
+            else
+                decorations.push_back(cell);
         }
     }
     (void)tileLayers;
@@ -330,14 +338,16 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
         haveObjectLayer = true;
         auto objs = l->find("objects");
         if (objs == l->end()) continue;
-        if (!objs->is_array()) return Error{src + ": object layer \"" + stringMember(*l, "name") + "\": \"objects\" must be an array"};
+        if (!objs->is_array())
+            return Error{src + ": object layer \"" + stringMember(*l, "name") + "\": \"objects\" must be an array"};
         for (const auto& o : *objs) {
             if (!o.is_object()) return Error{src + ": every object must be a JSON object"};
             objects.push_back(&o);
         }
     }
     if (!haveObjectLayer)
-        return Error{src + ": missing layer: no object layer (\"type\": \"objectgroup\") with the player start and the goal"};
+        return Error{src +
+                     ": missing layer: no object layer (\"type\": \"objectgroup\") with the player start and the goal"};
     std::map<long long, const json*> byId;
     for (const json* o : objects) {
         auto id = o->find("id");
@@ -391,7 +401,8 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
                 p.path.push_back({fx, fy}); // a platform that stays put
             } else {
                 if (!path->is_number_integer())
-                    return Error{where + ": property \"path\" must be the id of a polyline object, got " + typeName(*path)};
+                    return Error{where + ": property \"path\" must be the id of a polyline object, got " +
+                                 typeName(*path)};
                 auto target = byId.find(path->get<long long>());
                 if (target == byId.end())
                     return Error{where + ": property \"path\" names object " + path->dump() + ", which does not exist"};
@@ -501,7 +512,8 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
         if (word == "tile") {
             long long t = 0;
             if (!(in >> t) || t < 1 || t > TileMap::kMaxTileSize)
-                return Error{where + ": @tile needs a tile size in px from 1 to " + std::to_string(TileMap::kMaxTileSize)};
+                return Error{where + ": @tile needs a tile size in px from 1 to " +
+                             std::to_string(TileMap::kMaxTileSize)};
             tileSize = static_cast<int>(t);
         } else if (word == "path") {
             PathSpec ps{-1, {}, 0.5f, false, ln};
@@ -524,11 +536,13 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
                     const auto comma = tok.find(',');
                     char* e1 = nullptr;
                     char* e2 = nullptr;
-                    if (comma == std::string::npos) return Error{where + ": expected a waypoint x,y in tiles, got \"" + tok + "\""};
+                    if (comma == std::string::npos)
+                        return Error{where + ": expected a waypoint x,y in tiles, got \"" + tok + "\""};
                     const std::string xs = tok.substr(0, comma), ys = tok.substr(comma + 1);
                     const float x = std::strtof(xs.c_str(), &e1);
                     const float y = std::strtof(ys.c_str(), &e2);
-                    if (xs.empty() || ys.empty() || *e1 != '\0' || *e2 != '\0' || !std::isfinite(x) || !std::isfinite(y))
+                    if (xs.empty() || ys.empty() || *e1 != '\0' || *e2 != '\0' || !std::isfinite(x) ||
+                        !std::isfinite(y))
                         return Error{where + ": waypoint \"" + tok + "\" is not two numbers x,y"};
                     ps.points.push_back({x, y});
                 }
@@ -542,7 +556,8 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
 
     std::size_t width = 0;
     for (const auto& r : rows) width = std::max(width, r.cells.size());
-    if (width > static_cast<std::size_t>(TileMap::kMaxSide) || rows.size() > static_cast<std::size_t>(TileMap::kMaxSide))
+    if (width > static_cast<std::size_t>(TileMap::kMaxSide) ||
+        rows.size() > static_cast<std::size_t>(TileMap::kMaxSide))
         return Error{src + ": map too large"};
     auto made = TileMap::create(static_cast<int>(width), static_cast<int>(rows.size()), tileSize);
     if (!made) return Error{src + ": " + made.error().message};
@@ -561,12 +576,15 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
             const float fx = static_cast<float>(x) * ts, fy = static_cast<float>(y) * ts;
             const std::string where = src + ":" + std::to_string(rows[y].line) + ":" + std::to_string(x + 1);
             switch (c) {
-            case '#': map.setSolid(static_cast<int>(x), static_cast<int>(y), true); break;
+            case '#':
+                map.setSolid(static_cast<int>(x), static_cast<int>(y), true);
+                break;
             case '~': // decoration: drawn by a renderer, never solid
                 decorations.push_back({static_cast<int>(x), static_cast<int>(y)});
                 break;
             case '.':
-            case ' ': break;
+            case ' ':
+                break;
             case 'S':
                 if (haveStart) return Error{where + ": a second player start 'S' (there must be exactly one)"};
                 haveStart = true;
@@ -598,8 +616,8 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
                 break;
             }
             default: {
-                const std::string shown = (c >= 32 && c < 127) ? std::string(1, c)
-                                                                : "byte " + std::to_string(static_cast<unsigned char>(c));
+                const std::string shown =
+                    (c >= 32 && c < 127) ? std::string(1, c) : "byte " + std::to_string(static_cast<unsigned char>(c));
                 return Error{where + ": expected one of # . ~ S G P Y or a space, got '" + shown + "'"};
             }
             }

@@ -3,9 +3,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "umirope_game/input.hpp"
 #include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
+#include "umirope_game/input.hpp"
 
 namespace umirope::game {
 
@@ -30,7 +30,8 @@ Result<Input> inputFromKeys(std::string_view keys) {
                 found = true;
             }
         if (!found) {
-            const std::string shown = (c >= 32 && c < 127) ? std::string(1, c) : "byte " + std::to_string(static_cast<unsigned char>(c));
+            const std::string shown =
+                (c >= 32 && c < 127) ? std::string(1, c) : "byte " + std::to_string(static_cast<unsigned char>(c));
             return Error{"unknown key '" + shown + "' (expected letters from LRUDJCX, or '.')"};
         }
     }
@@ -73,7 +74,8 @@ Result<Replay> parseReplay(std::string_view text, std::string_view sourceName) {
                 count = std::strtoll(first.c_str(), &endp, 10);
                 if (*endp != '\0' || count < 1 || count > kMaxFrames)
                     return Error{where + ": frame count \"" + first + "\" must be a whole number from 1 to 10000000"};
-                if (!(in >> keys)) return Error{where + ": expected keys after the frame count (e.g. \"30 R\", \"4 .\")"};
+                if (!(in >> keys))
+                    return Error{where + ": expected keys after the frame count (e.g. \"30 R\", \"4 .\")"};
             }
             std::string extra;
             if (in >> extra) return Error{where + ": unexpected \"" + extra + "\" after the keys"};

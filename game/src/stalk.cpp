@@ -7,8 +7,7 @@ namespace umirope::game {
 Stalk::Stalk(const StalkDef& def) : def_(def) {
     const auto n = static_cast<std::size_t>(def.segments) + 1;
     rest_.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-        rest_[i] = {def.base.x, def.base.y - static_cast<float>(i) * def.segmentLength};
+    for (std::size_t i = 0; i < n; ++i) rest_[i] = {def.base.x, def.base.y - static_cast<float>(i) * def.segmentLength};
     points_ = rest_;
     previous_ = rest_;
 }
@@ -48,8 +47,10 @@ void Stalk::step(const Rect& body, const std::vector<Vec2<float>>& rope) {
     for (std::size_t i = 1; i < n; ++i) {
         const Vec2<float> d = points_[i] - points_[i - 1];
         const float len = std::sqrt(dot(d, d));
-        if (len > 1.0e-6f) points_[i] = points_[i - 1] + d * (def_.segmentLength / len);
-        else points_[i] = points_[i - 1] + Vec2<float>{0.0f, -def_.segmentLength};
+        if (len > 1.0e-6f)
+            points_[i] = points_[i - 1] + d * (def_.segmentLength / len);
+        else
+            points_[i] = points_[i - 1] + Vec2<float>{0.0f, -def_.segmentLength};
     }
 }
 

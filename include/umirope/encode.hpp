@@ -22,9 +22,13 @@ inline std::uint32_t scalarBits(Fixed v) { return static_cast<std::uint32_t>(v.r
 template <class T>
 T scalarFromBits(std::uint32_t bits);
 template <>
-inline float scalarFromBits<float>(std::uint32_t bits) { return std::bit_cast<float>(bits); }
+inline float scalarFromBits<float>(std::uint32_t bits) {
+    return std::bit_cast<float>(bits);
+}
 template <>
-inline Fixed scalarFromBits<Fixed>(std::uint32_t bits) { return Fixed::fromRaw(static_cast<Fixed::Raw>(bits)); }
+inline Fixed scalarFromBits<Fixed>(std::uint32_t bits) {
+    return Fixed::fromRaw(static_cast<Fixed::Raw>(bits));
+}
 
 /// Writes integers, scalars (their exact bits) and vectors as little-endian bytes into
 /// Self::byte. The state hash and the snapshot writer share it, so both see the same bytes.

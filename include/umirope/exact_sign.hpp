@@ -44,8 +44,8 @@ inline int exactSignFloat(float a, float b, float c, float d, float e, float f, 
     if (det > bound) return 1;
     if (det < -bound) return -1;
     // A product of two floats is exact in double; the expanded sum has eight such terms.
-    const double t[8] = {double{a} * c, -(double{a} * d), -(double{b} * c), double{b} * d,
-                         -(double{e} * g), double{e} * h, double{f} * g, -(double{f} * h)};
+    const double t[8] = {double{a} * c,    -(double{a} * d), -(double{b} * c), double{b} * d,
+                         -(double{e} * g), double{e} * h,    double{f} * g,    -(double{f} * h)};
     return exactSignOfSum(t, 8);
 }
 

@@ -8,8 +8,8 @@
 ///   resolution 1/65536 px = 1.53e-5 px; range [−32768, 32768 − 1/65536] px.
 /// The saturated extremes Fixed::lowest() and Fixed::highest() stand for "overflowed": every
 /// operation whose exact result does not fit is clamped to them and counted in
-/// fixedOverflowCount() (except ScalarTraits<Fixed>::divide, see there) (sticky until resetFixedOverflowCount()), and ScalarTraits<Fixed>::isFinite
-/// calls them non-finite, so the rope's API edge refuses them like float infinities.
+/// fixedOverflowCount() (except ScalarTraits<Fixed>::divide, see there) (sticky until resetFixedOverflowCount()), and
+/// ScalarTraits<Fixed>::isFinite calls them non-finite, so the rope's API edge refuses them like float infinities.
 /// Rounding: + − are exact; × rounds to nearest (halves up); ÷ rounds toward −∞ (so cell indices
 /// computed as floor(x / tile) are exact); sqrt rounds down. Nothing here is undefined behaviour:
 /// products use 64-bit (and 128-bit for predicates) intermediates, and the only shifts of negative
@@ -88,7 +88,7 @@ struct FixedWide {
 class Fixed {
 public:
     using Raw = std::int32_t;
-    static constexpr int kFractionBits = 16;          ///< bits after the binary point
+    static constexpr int kFractionBits = 16;                ///< bits after the binary point
     static constexpr Raw kOneRaw = Raw{1} << kFractionBits; ///< raw value of 1 px
     static constexpr Raw kMaxRaw = std::numeric_limits<Raw>::max();
     static constexpr Raw kMinRaw = std::numeric_limits<Raw>::min();

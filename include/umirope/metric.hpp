@@ -27,9 +27,12 @@ inline constexpr float kOctagonalMaxError = 0.0240f;     ///< bound checked by a
 /// Lower-case name, as used by the CLI and JSON ("magnitude", "manhattan", "octagonal").
 constexpr std::string_view metricName(Metric m) {
     switch (m) {
-    case Metric::Magnitude: return "magnitude";
-    case Metric::Manhattan: return "manhattan";
-    case Metric::Octagonal: return "octagonal";
+    case Metric::Magnitude:
+        return "magnitude";
+    case Metric::Manhattan:
+        return "manhattan";
+    case Metric::Octagonal:
+        return "octagonal";
     }
     return "unknown";
 }
@@ -48,8 +51,10 @@ T length(Vec2<T> v, Metric m) {
     const T ax = absOf(v.x);
     const T ay = absOf(v.y);
     switch (m) {
-    case Metric::Magnitude: return ScalarTraits<T>::sqrt(v.x * v.x + v.y * v.y);
-    case Metric::Manhattan: return ax + ay;
+    case Metric::Magnitude:
+        return ScalarTraits<T>::sqrt(v.x * v.x + v.y * v.y);
+    case Metric::Manhattan:
+        return ax + ay;
     case Metric::Octagonal: {
         const T hi = maxOf(ax, ay);
         const T lo = minOf(ax, ay);

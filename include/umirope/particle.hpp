@@ -9,9 +9,9 @@ namespace umirope {
 /// A Verlet point. Its velocity is implicit: position − previous, px/frame.
 template <class T>
 struct Particle {
-    Vec2<T> position{}; ///< px, now
-    Vec2<T> previous{}; ///< px, one frame ago
-    T inverseMass{1};   ///< 1/mass; shares the rope's correction between two free ends
+    Vec2<T> position{};  ///< px, now
+    Vec2<T> previous{};  ///< px, one frame ago
+    T inverseMass{1};    ///< 1/mass; shares the rope's correction between two free ends
     bool locked = false; ///< a locked particle never moves: not by step(), not by the rope
 
     /// Velocity carried into the next frame, px/frame.

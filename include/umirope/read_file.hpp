@@ -17,7 +17,6 @@ inline constexpr std::size_t kMaxInputFileBytes = std::size_t{1} << 28;
 /// costs at most maxBytes of memory). `what` names the kind of file in the errors:
 /// "<path>: cannot open <what> file", "<path>: is a directory, not a <what> file",
 /// "<path>: <what> file is over 256 MiB", "<path>: read error".
-Result<std::string> readWholeFile(const std::string& path, const char* what,
-                                  std::size_t maxBytes = kMaxInputFileBytes);
+Result<std::string> readWholeFile(const std::string& path, const char* what, std::size_t maxBytes = kMaxInputFileBytes);
 
 } // namespace umirope

@@ -35,7 +35,7 @@ enum class RopeEnd : std::uint8_t { A, B };
 /// A point where the rope bends, px, and the way it turns there.
 template <class T>
 struct Bend {
-    Vec2<T> point{};     ///< px; on a tile corner when made by wrapping
+    Vec2<T> point{};      ///< px; on a tile corner when made by wrapping
     std::int8_t side = 0; ///< sign of cross(in, out) walking from A to B: +1 or −1; 0 only for a
                           ///< pulley given in RopeDef in line with its neighbours (no map)
 };
@@ -43,37 +43,37 @@ struct Bend {
 /// Everything needed to make a rope. Plain data with defaults; validated by BasicRope::create.
 template <class T>
 struct RopeDef {
-    Vec2<T> endA{};                ///< px, start of end A
-    Vec2<T> endB{};                ///< px, start of end B
-    Vec2<T> velocityA{};           ///< px/frame, initial velocity of end A
-    Vec2<T> velocityB{};           ///< px/frame, initial velocity of end B
-    std::vector<Vec2<T>> bends;    ///< px, initial bends from A to B (pulleys when no map)
-    T length = ScalarTraits<T>::fromInt(0);    ///< px, set length; must be > 0
-    T stiffness = ScalarTraits<T>::fromInt(1); ///< share of the length error fixed each frame, in
-                                               ///< [0, 1]: 1 the seed's rigid, 0.2 its bouncy
-    Metric metric = Metric::Magnitude;         ///< how lengths and directions are measured
-    RopeMode mode = RopeMode::Rod;             ///< rod (push and pull) or rope (pull only)
-    bool lockedA = false;                      ///< a locked end never moves unless driven
-    bool lockedB = false;                      ///< a locked end never moves unless driven
+    Vec2<T> endA{};                               ///< px, start of end A
+    Vec2<T> endB{};                               ///< px, start of end B
+    Vec2<T> velocityA{};                          ///< px/frame, initial velocity of end A
+    Vec2<T> velocityB{};                          ///< px/frame, initial velocity of end B
+    std::vector<Vec2<T>> bends;                   ///< px, initial bends from A to B (pulleys when no map)
+    T length = ScalarTraits<T>::fromInt(0);       ///< px, set length; must be > 0
+    T stiffness = ScalarTraits<T>::fromInt(1);    ///< share of the length error fixed each frame, in
+                                                  ///< [0, 1]: 1 the seed's rigid, 0.2 its bouncy
+    Metric metric = Metric::Magnitude;            ///< how lengths and directions are measured
+    RopeMode mode = RopeMode::Rod;                ///< rod (push and pull) or rope (pull only)
+    bool lockedA = false;                         ///< a locked end never moves unless driven
+    bool lockedB = false;                         ///< a locked end never moves unless driven
     T inverseMassA = ScalarTraits<T>::fromInt(1); ///< 1/mass of end A, > 0; shares corrections
     T inverseMassB = ScalarTraits<T>::fromInt(1); ///< 1/mass of end B, > 0
     T friction = ScalarTraits<T>::fromInt(1);     ///< velocity kept per frame, in [0, 1]
-    Divide divide = Divide::Exact; ///< how solve() normalises: a true division, or the reciprocal
-                                   ///< table (then a free end costs 5 multiplications, no division)
+    Divide divide = Divide::Exact;                ///< how solve() normalises: a true division, or the reciprocal
+                                                  ///< table (then a free end costs 5 multiplications, no division)
 };
 
 /// What a step needs from the world around the rope.
 template <class T>
 struct StepContext {
-    Vec2<T> gravity{};           ///< px/frame², added to each free end every frame
+    Vec2<T> gravity{};            ///< px/frame², added to each free end every frame
     const TileMap* map = nullptr; ///< scenery to collide with and wrap around; null: none
 };
 
 /// Counts of what the geometry did, for HUDs, tests and benchmarks.
 struct RopeStats {
-    std::uint64_t wraps = 0;      ///< bends pushed by wrapping
-    std::uint64_t unwraps = 0;    ///< bends popped by straightening
-    std::uint64_t endBlocks = 0;  ///< times an end was stopped by a tile face
+    std::uint64_t wraps = 0;         ///< bends pushed by wrapping
+    std::uint64_t unwraps = 0;       ///< bends popped by straightening
+    std::uint64_t endBlocks = 0;     ///< times an end was stopped by a tile face
     std::uint64_t bendOverflows = 0; ///< wraps refused because the bend store was full: the end
                                      ///< was held back where it was, its velocity dropped
 };

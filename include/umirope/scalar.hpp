@@ -48,9 +48,21 @@ struct ScalarTraits<float> {
 };
 
 /// |v| for any scalar.
-template <class T> constexpr T absOf(T v) { return v < T{} ? -v : v; }
-template <class T> constexpr T minOf(T a, T b) { return b < a ? b : a; }
-template <class T> constexpr T maxOf(T a, T b) { return a < b ? b : a; }
-template <class T> constexpr T scalar(float v) { return ScalarTraits<T>::fromFloat(v); }
+template <class T>
+constexpr T absOf(T v) {
+    return v < T{} ? -v : v;
+}
+template <class T>
+constexpr T minOf(T a, T b) {
+    return b < a ? b : a;
+}
+template <class T>
+constexpr T maxOf(T a, T b) {
+    return a < b ? b : a;
+}
+template <class T>
+constexpr T scalar(float v) {
+    return ScalarTraits<T>::fromFloat(v);
+}
 
 } // namespace umirope

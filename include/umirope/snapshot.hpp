@@ -87,9 +87,13 @@ std::uint64_t snapshotChecksum(const std::uint8_t* p, std::size_t n);
 template <class T>
 constexpr std::uint8_t snapshotScalarTag();
 template <>
-constexpr std::uint8_t snapshotScalarTag<float>() { return 0; }
+constexpr std::uint8_t snapshotScalarTag<float>() {
+    return 0;
+}
 template <>
-constexpr std::uint8_t snapshotScalarTag<Fixed>() { return 1; }
+constexpr std::uint8_t snapshotScalarTag<Fixed>() {
+    return 1;
+}
 
 template <class B>
 struct StoreCapacity {
@@ -273,7 +277,10 @@ struct WorldSnapshotAccess {
             return Error{"snapshot version " + std::to_string(version) + " is not supported (this build reads " +
                          std::to_string(kOldestSnapshotVersion) + " to " + std::to_string(kSnapshotVersion) + ")"};
         if (scalar != detail::snapshotScalarTag<T>())
-            return Error{std::string("snapshot holds ") + (scalar == 0 ? "float" : scalar == 1 ? "fixed" : "unknown") +
+            return Error{std::string("snapshot holds ") +
+                         (scalar == 0   ? "float"
+                          : scalar == 1 ? "fixed"
+                                        : "unknown") +
                          " scalars; it cannot load into a " + S::name + " world"};
         if (capacity != detail::StoreCapacity<B>::value)
             return Error{"snapshot's bend store holds " + std::to_string(capacity) +
@@ -295,14 +302,16 @@ struct WorldSnapshotAccess {
         world.gravity_ = in.vec<T>();
         if (!S::isFinite(world.gravity_.x) || !S::isFinite(world.gravity_.y))
             return Error{"snapshot gravity is not finite"};
-        if (!(std::abs(S::toFloat(world.gravity_.x)) <= kMaxGravity) || !(std::abs(S::toFloat(world.gravity_.y)) <= kMaxGravity))
+        if (!(std::abs(S::toFloat(world.gravity_.x)) <= kMaxGravity) ||
+            !(std::abs(S::toFloat(world.gravity_.y)) <= kMaxGravity))
             return Error{"snapshot gravity is over 4096 px/frame²"};
         const std::uint8_t hasMap = in.u8();
         if (hasMap > 1) return Error{"snapshot map flag is " + std::to_string(hasMap) + ", expected 0 or 1"};
         if (hasMap) {
             const std::uint32_t w = in.u32(), hgt = in.u32(), ts = in.u32();
             if (!in.ok) return Error{"snapshot map header is truncated"};
-            if (w > TileMap::kMaxSide || hgt > TileMap::kMaxSide || ts > TileMap::kMaxTileSize) return Error{"snapshot map size is out of range"};
+            if (w > TileMap::kMaxSide || hgt > TileMap::kMaxSide || ts > TileMap::kMaxTileSize)
+                return Error{"snapshot map size is out of range"};
             auto m = TileMap::create(static_cast<int>(w), static_cast<int>(hgt), static_cast<int>(ts));
             if (!m) return Error{"snapshot map: " + m.error().message};
             if (std::uint64_t{w} * hgt > in.size - in.at) return Error{"snapshot map tiles are truncated"};
@@ -327,9 +336,12 @@ struct WorldSnapshotAccess {
                 generation = in.u32();
                 const std::uint8_t flag = in.u8();
                 if (!in.ok) return Error{"snapshot slot " + std::to_string(i) + " is truncated"};
-                if (flag > 1) return Error{"snapshot slot " + std::to_string(i) + " live flag is " + std::to_string(flag) + ", expected 0 or 1"};
+                if (flag > 1)
+                    return Error{"snapshot slot " + std::to_string(i) + " live flag is " + std::to_string(flag) +
+                                 ", expected 0 or 1"};
                 live = flag == 1;
-                if (live && generation == 0) return Error{"snapshot slot " + std::to_string(i) + " holds a rope of generation 0"};
+                if (live && generation == 0)
+                    return Error{"snapshot slot " + std::to_string(i) + " holds a rope of generation 0"};
             }
             auto& slot = world.slots_.emplace_back();
             slot.generation = generation;

@@ -32,8 +32,7 @@ public:
     /// Parses the ASCII format: '#' solid, '.' or ' ' empty, lines starting with ';' are
     /// comments; rows may differ in length (short rows are padded with empty tiles). sourceName
     /// names the input in error messages ("cave.txt:4: ...").
-    static Result<TileMap> fromAscii(std::string_view text, int tileSize = 8,
-                                     std::string_view sourceName = "<map>");
+    static Result<TileMap> fromAscii(std::string_view text, int tileSize = 8, std::string_view sourceName = "<map>");
 
     /// Reads and parses an ASCII map file.
     static Result<TileMap> loadAscii(const std::string& path, int tileSize = 8);
@@ -48,8 +47,8 @@ public:
     /// True when tile (cx, cy) is solid; false outside the map.
     bool solid(int cx, int cy) const {
         if (cx < 0 || cy < 0 || cx >= width_ || cy >= height_) return false;
-        return tiles_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) +
-                      static_cast<std::size_t>(cx)] != 0;
+        return tiles_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)] !=
+               0;
     }
 
     /// Sets tile (cx, cy); ignored outside the map.
@@ -67,15 +66,15 @@ public:
     bool isConvexCorner(int vx, int vy) const {
         if (vx < 0 || vy < 0 || vx > width_ || vy > height_) return false;
         return (columnBits_[static_cast<std::size_t>(vx) * colWords_ + static_cast<std::size_t>(vy >> 6)] >>
-                (vy & 63)) & 1u;
+                (vy & 63)) &
+               1u;
     }
 
     /// Calls f(vx, vy) for every convex corner on vertex column vx with vy in [vy0, vy1], in
     /// increasing vy. Costs a word per 64 vertices, so scanning open space is nearly free.
     template <class F>
     void forEachConvexCornerInColumn(int vx, int vy0, int vy1, F&& f) const {
-        scanBits(columnBits_.data() + static_cast<std::size_t>(vx) * colWords_, vy0, vy1,
-                 [&](int vy) { f(vx, vy); });
+        scanBits(columnBits_.data() + static_cast<std::size_t>(vx) * colWords_, vy0, vy1, [&](int vy) { f(vx, vy); });
     }
     /// Calls f(vx, vy) for every convex corner on vertex row vy with vx in [vx0, vx1].
     template <class F>

@@ -13,7 +13,7 @@
 
 namespace umirope::render {
 
-extern const unsigned char kTilesPng[];  // levels/tiles.png, compiled in (embed_file.cmake)
+extern const unsigned char kTilesPng[]; // levels/tiles.png, compiled in (embed_file.cmake)
 extern const std::size_t kTilesPng_size;
 
 namespace {
@@ -114,8 +114,9 @@ void drawTiles(Canvas& canvas, const game::Level& level, Vec2<int> o) {
     for (const Vec2<int> d : level.decorations)
         for (int y = 0; y < ts; y += kTileArtSize)
             for (int x = 0; x < ts; x += kTileArtSize)
-                canvas.drawImage(art, static_cast<int>(TileArt::Weeds) * kTileArtSize, 0, std::min(kTileArtSize, ts - x),
-                                 std::min(kTileArtSize, ts - y), o.x + d.x * ts + x, o.y + d.y * ts + y);
+                canvas.drawImage(art, static_cast<int>(TileArt::Weeds) * kTileArtSize, 0,
+                                 std::min(kTileArtSize, ts - x), std::min(kTileArtSize, ts - y), o.x + d.x * ts + x,
+                                 o.y + d.y * ts + y);
 }
 
 // A door in its frame, with two sunken panels and a knob, filling the goal's box.
@@ -209,7 +210,8 @@ Vec2<int> followCamera(const game::Game& g, int screenWidth, int screenHeight) {
     const Vec2<float> c = g.playerAnchor();
     auto axis = [](float centre, int level, int screen) {
         if (level <= screen) return (screen - level) / 2;
-        const float x = std::clamp(centre - static_cast<float>(screen) * 0.5f, 0.0f, static_cast<float>(level - screen));
+        const float x =
+            std::clamp(centre - static_cast<float>(screen) * 0.5f, 0.0f, static_cast<float>(level - screen));
         return -static_cast<int>(std::floor(x));
     };
     return {axis(c.x, size.x, screenWidth), axis(c.y, size.y, screenHeight)};
@@ -225,8 +227,9 @@ void drawGame(Canvas& canvas, const game::Game& g, Vec2<int> o) {
         const auto& pts = s.points();
         const Vec2<float> of{static_cast<float>(o.x), static_cast<float>(o.y)};
         for (std::size_t i = 0; i + 1 < pts.size(); ++i) canvas.line(pts[i] + of, pts[i + 1] + of, gameLook::kStalk);
-        if (!pts.empty()) canvas.setPixel(o.x + static_cast<int>(std::floor(pts.back().x)),
-                                          o.y + static_cast<int>(std::floor(pts.back().y)), gameLook::kStalkTip);
+        if (!pts.empty())
+            canvas.setPixel(o.x + static_cast<int>(std::floor(pts.back().x)),
+                            o.y + static_cast<int>(std::floor(pts.back().y)), gameLook::kStalkTip);
     }
     for (const auto& p : g.platforms()) drawPlatform(canvas, p.box(), o);
 
@@ -239,7 +242,8 @@ void drawGame(Canvas& canvas, const game::Game& g, Vec2<int> o) {
     const auto& lure = g.lure();
     if (lure.state != game::LureState::Idle) {
         const Image& img = lureSprite();
-        canvas.drawImage(img, 0, 0, img.width, img.height, o.x + static_cast<int>(std::floor(lure.position.x)) - kLureTip.x,
+        canvas.drawImage(img, 0, 0, img.width, img.height,
+                         o.x + static_cast<int>(std::floor(lure.position.x)) - kLureTip.x,
                          o.y + static_cast<int>(std::floor(lure.position.y)) - kLureTip.y);
     }
     // The sprite stands on the box's bottom centre, facing the way the player faces.
@@ -264,9 +268,10 @@ std::vector<Rgb> gamePalette() {
         if (c.a < 128 || !seen.insert({c.r, c.g, c.b}).second) return;
         out.push_back({c.r, c.g, c.b});
     };
-    for (Color c : {gameLook::kSky, gameLook::kLine, gameLook::kWater, gameLook::kWaterDeep, gameLook::kFoam,
-                    gameLook::kDoorFrame, gameLook::kDoor, gameLook::kDoorPanel, gameLook::kDoorKnob, gameLook::kPlatform,
-                    gameLook::kPlatformEdge, gameLook::kPlatformTop, gameLook::kStalk, gameLook::kStalkTip})
+    for (Color c :
+         {gameLook::kSky, gameLook::kLine, gameLook::kWater, gameLook::kWaterDeep, gameLook::kFoam,
+          gameLook::kDoorFrame, gameLook::kDoor, gameLook::kDoorPanel, gameLook::kDoorKnob, gameLook::kPlatform,
+          gameLook::kPlatformEdge, gameLook::kPlatformTop, gameLook::kStalk, gameLook::kStalkTip})
         add(c);
     for (const Image* img : {&tileset(), &playerSprite(), &lureSprite()})
         for (int y = 0; y < img->height; ++y)

@@ -79,8 +79,10 @@ public:
         std::uint8_t bit = 0;
         for (const auto& b : game::kButtons)
             if (e.key == b.key) bit = b.button;
-        if (down) held_.bits = static_cast<std::uint8_t>(held_.bits | bit);
-        else held_.bits = static_cast<std::uint8_t>(held_.bits & ~bit);
+        if (down)
+            held_.bits = static_cast<std::uint8_t>(held_.bits | bit);
+        else
+            held_.bits = static_cast<std::uint8_t>(held_.bits & ~bit);
     }
 
     void step() override {
@@ -100,9 +102,15 @@ public:
         drawTitle(canvas, *this);
         std::string hud;
         switch (game_->lure().state) {
-        case game::LureState::Idle: hud = "lure in hand"; break;
-        case game::LureState::Flying: hud = "lure flying"; break;
-        case game::LureState::Returning: hud = "lure coming back"; break;
+        case game::LureState::Idle:
+            hud = "lure in hand";
+            break;
+        case game::LureState::Flying:
+            hud = "lure flying";
+            break;
+        case game::LureState::Returning:
+            hud = "lure coming back";
+            break;
         case game::LureState::Hooked: {
             char buf[96];
             std::snprintf(buf, sizeof buf, "hooked  rest %.0f px  stretch %.1f  bends %zu",

@@ -140,8 +140,10 @@ void Canvas::line(Vec2<float> a, Vec2<float> b, Color c, float thickness) {
             j0 = j1 = floorToPixel(centre);
         }
         for (int j = j0; j <= j1; ++j) {
-            if (steep) setPixel(j, i, c);
-            else setPixel(i, j, c);
+            if (steep)
+                setPixel(j, i, c);
+            else
+                setPixel(i, j, c);
         }
     }
     if (thick) {
@@ -211,7 +213,8 @@ void Canvas::drawImage(const Image& image, int sx, int sy, int w, int h, int x, 
 
 Color Image::at(int x, int y) const {
     if (x < 0 || y < 0 || x >= width || y >= height) return {0, 0, 0, 0};
-    const std::uint8_t* p = &rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4];
+    const std::uint8_t* p =
+        &rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4];
     return {p[0], p[1], p[2], p[3]};
 }
 
@@ -222,7 +225,8 @@ Result<Image> decodeImage(const std::uint8_t* bytes, std::size_t size) {
                       ? stbi_load_from_memory(bytes, static_cast<int>(size), &img.width, &img.height, &comp, 4)
                       : nullptr;
     if (!px)
-        return Error{std::string("cannot decode the image: ") + (stbi_failure_reason() ? stbi_failure_reason() : "no data")};
+        return Error{std::string("cannot decode the image: ") +
+                     (stbi_failure_reason() ? stbi_failure_reason() : "no data")};
     img.rgba.assign(px, px + static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height) * 4);
     stbi_image_free(px);
     return img;

@@ -14,12 +14,12 @@ namespace {
 
 // Layout at scale 1, px.
 constexpr int kMargin = 8;
-constexpr int kTitle = 14;       // title line
-constexpr int kHeader = 12;      // column headers
-constexpr int kRowLabel = 74;    // row labels on the left
-constexpr int kGap = 8;          // between cells
+constexpr int kTitle = 14;                            // title line
+constexpr int kHeader = 12;                           // column headers
+constexpr int kRowLabel = 74;                         // row labels on the left
+constexpr int kGap = 8;                               // between cells
 constexpr int kNumbers = 3 * Canvas::kLineHeight + 4; // the numbers under each scene
-constexpr int kLegend = 14;      // the key at the bottom
+constexpr int kLegend = 14;                           // the key at the bottom
 
 constexpr Color kBackground{18, 20, 26};
 constexpr Color kSceneBox{32, 36, 46};
@@ -103,8 +103,10 @@ void drawCompareGrid(Canvas& canvas, const CompareExperiment& ex, int scale) {
 
     const float stiffness = ex.def().stiffness;
     std::string head = "umirope compare   stiffness " + fmt("%.2f", stiffness);
-    if (stiffness == 1.0f) head += " (rigid)";
-    else if (stiffness == 0.2f) head += " (bouncy)";
+    if (stiffness == 1.0f)
+        head += " (rigid)";
+    else if (stiffness == 0.2f)
+        head += " (bouncy)";
     head += fmt("   frame %.0f", static_cast<double>(ex.frame())) +
             fmt("   set length %.1f px   gravity %.4f px/frame^2", scene.length(), scene.gravity.y);
     canvas.text(kMargin * k, kMargin * k, head, kInk, k);

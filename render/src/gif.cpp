@@ -131,8 +131,8 @@ Result<GifEncoder> GifEncoder::create(int width, int height, std::vector<Rgb> pa
         out.push_back(c.b);
     }
     // NETSCAPE2.0 application extension: loop forever.
-    const std::uint8_t loop[] = {0x21, 0xff, 0x0b, 'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0',
-                                 0x03, 0x01, 0x00, 0x00, 0x00};
+    const std::uint8_t loop[] = {0x21, 0xff, 0x0b, 'N', 'E',  'T',  'S',  'C',  'A', 'P',
+                                 'E',  '2',  '.',  '0', 0x03, 0x01, 0x00, 0x00, 0x00};
     out.insert(out.end(), loop, loop + sizeof loop);
     return g;
 }
@@ -163,8 +163,7 @@ void GifEncoder::addFrame(const std::uint8_t* rgba, int pitch, int delayCentisec
     std::vector<std::uint8_t> indices(w * h);
     for (std::size_t y = 0; y < h; ++y) {
         const std::uint8_t* row = rgba + y * static_cast<std::size_t>(pitch);
-        for (std::size_t x = 0; x < w; ++x)
-            indices[y * w + x] = indexOf(row[4 * x], row[4 * x + 1], row[4 * x + 2]);
+        for (std::size_t x = 0; x < w; ++x) indices[y * w + x] = indexOf(row[4 * x], row[4 * x + 1], row[4 * x + 2]);
     }
     // The rectangle that differs from the previous frame (the whole picture for the first).
     std::size_t x0 = 0, y0 = 0, x1 = w, y1 = h;

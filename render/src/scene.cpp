@@ -37,8 +37,8 @@ void drawEnd(Canvas& canvas, Vec2<float> at, bool locked, const RopeStyle& style
 
 } // namespace
 
-void drawRopePolyline(Canvas& canvas, std::span<const Vec2<float>> points, bool lockedA, bool lockedB,
-                      const View& view, const RopeStyle& style) {
+void drawRopePolyline(Canvas& canvas, std::span<const Vec2<float>> points, bool lockedA, bool lockedB, const View& view,
+                      const RopeStyle& style) {
     const std::size_t n = points.size();
     if (n < 2) return;
     const float thickness = style.thickness * view.scale;

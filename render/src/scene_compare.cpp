@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "scenes_internal.hpp"
-#include "umirope_tools/experiment.hpp"
 #include "umirope_render/scene.hpp"
+#include "umirope_tools/experiment.hpp"
 
 namespace umirope::render::detail {
 
@@ -13,9 +13,12 @@ namespace {
 
 std::string metricLabel(Metric m) {
     switch (m) {
-    case Metric::Magnitude: return "Magnitude";
-    case Metric::Manhattan: return "Manhattan";
-    case Metric::Octagonal: return "Octagonal";
+    case Metric::Magnitude:
+        return "Magnitude";
+    case Metric::Manhattan:
+        return "Manhattan";
+    case Metric::Octagonal:
+        return "Octagonal";
     }
     return "?";
 }
@@ -24,7 +27,9 @@ class CompareScene final : public Scene {
 public:
     CompareScene() { rebuild(); }
     int number() const override { return 1; }
-    std::string_view title() const override { return def_.stiffness < 1.0f ? "seed experiment: bouncy" : "seed experiment: rigid"; }
+    std::string_view title() const override {
+        return def_.stiffness < 1.0f ? "seed experiment: bouncy" : "seed experiment: rigid";
+    }
     std::string_view keyHelp() const override {
         return "R     reset\n"
                "B     rigid / bouncy (20%)\n"
@@ -68,15 +73,16 @@ public:
             const VariantStats& s = experiment_->stats(i);
             const int tx = c.x + 2;
             int ty = c.y + c.h - 3 * Canvas::kLineHeight - 1;
-            const std::string name = metricLabel(s.metric) + (cols > 2 ? "" : " ") +
-                                     (cols > 2 ? (s.ends == CompareEnds::Free ? " F" : " L")
-                                               : std::string(compareEndsName(s.ends)));
+            const std::string name =
+                metricLabel(s.metric) + (cols > 2 ? "" : " ") +
+                (cols > 2 ? (s.ends == CompareEnds::Free ? " F" : " L") : std::string(compareEndsName(s.ends)));
             canvas.text(tx, ty, name, theme::kText);
             ty += Canvas::kLineHeight;
             const float stretch = s.trueLength / s.setLength - 1.0f;
-            canvas.text(tx, ty, format("L%.1f %+.1f%%", static_cast<double>(s.trueLength),
-                                       static_cast<double>(stretch * 100.0f)),
-                        std::fabs(stretch) > 0.02f ? theme::kWarn : theme::kDimText);
+            canvas.text(
+                tx, ty,
+                format("L%.1f %+.1f%%", static_cast<double>(s.trueLength), static_cast<double>(stretch * 100.0f)),
+                std::fabs(stretch) > 0.02f ? theme::kWarn : theme::kDimText);
             ty += Canvas::kLineHeight;
             const std::string rest = s.restFrame ? format("rest@%llu", static_cast<unsigned long long>(*s.restFrame))
                                                  : format("E%.4f", static_cast<double>(s.kineticEnergy));

@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "scenes_internal.hpp"
-#include "umirope_tools/chain.hpp"
 #include "umirope/rope.hpp"
-#include "umirope_tools/spring.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/world.hpp"
 #include "umirope_render/scene.hpp"
+#include "umirope_tools/chain.hpp"
+#include "umirope_tools/spring.hpp"
 
 namespace umirope::render::detail {
 
@@ -21,38 +21,37 @@ namespace {
 // One panel: 10 × 24 tiles of 8 px. A ceiling with the hook and a one-tile peg to its lower
 // left: the swing passes under the peg, the stiff rope wraps round its corner and winds on,
 // the chain drapes over it, the spring passes through it.
-constexpr const char* kPanel =
-    "##########\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..#.......\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "..........\n"
-    "##########\n";
+constexpr const char* kPanel = "##########\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..#.......\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "..........\n"
+                               "##########\n";
 
-constexpr Vec2<float> kHook{40.0f, 8.0f};      // px, under the ceiling
-constexpr Vec2<float> kStartB{76.0f, 45.5f};   // px, out to the right: 52 px from the hook
-constexpr float kFriction = 0.998f;            // velocity kept per frame (all three)
+constexpr Vec2<float> kHook{40.0f, 8.0f};    // px, under the ceiling
+constexpr Vec2<float> kStartB{76.0f, 45.5f}; // px, out to the right: 52 px from the hook
+constexpr float kFriction = 0.998f;          // velocity kept per frame (all three)
 constexpr Vec2<float> kGravity{0.0f, kUmiharaGravity};
-constexpr int kPanelWidth = 85;                // px on screen
-constexpr int kPanelTop = 20;                  // px
+constexpr int kPanelWidth = 85; // px on screen
+constexpr int kPanelTop = 20;   // px
 
 float dist(Vec2<float> a, Vec2<float> b) {
     const Vec2<float> d = b - a;

@@ -14,40 +14,39 @@ namespace umirope::render::detail {
 namespace {
 
 // 32 × 28 tiles of 8 px: the whole 256 × 224 screen (the top row sits under the title strip).
-constexpr const char* kCave =
-    "################################\n"
-    "################################\n"
-    "##.........####.........########\n"
-    "#...........##...........#######\n"
-    "#.............................##\n"
-    "#.....................#........#\n"
-    "#....###..............##.......#\n"
-    "#....###.......................#\n"
-    "#..............................#\n"
-    "#..........#.........###.......#\n"
-    "#..........##........###.......#\n"
-    "#..............................#\n"
-    "#...##.........................#\n"
-    "#...##..............#..........#\n"
-    "#..................###.........#\n"
-    "#.........#.........#.......####\n"
-    "#.........#....................#\n"
-    "#.........#....................#\n"
-    "#..............####............#\n"
-    "#..............####.....#......#\n"
-    "#.......................#......#\n"
-    "#...###................###.....#\n"
-    "#..............................#\n"
-    "#..............................#\n"
-    "##.........##........#........##\n"
-    "###......######.....###......###\n"
-    "################################\n"
-    "################################\n";
+constexpr const char* kCave = "################################\n"
+                              "################################\n"
+                              "##.........####.........########\n"
+                              "#...........##...........#######\n"
+                              "#.............................##\n"
+                              "#.....................#........#\n"
+                              "#....###..............##.......#\n"
+                              "#....###.......................#\n"
+                              "#..............................#\n"
+                              "#..........#.........###.......#\n"
+                              "#..........##........###.......#\n"
+                              "#..............................#\n"
+                              "#...##.........................#\n"
+                              "#...##..............#..........#\n"
+                              "#..................###.........#\n"
+                              "#.........#.........#.......####\n"
+                              "#.........#....................#\n"
+                              "#.........#....................#\n"
+                              "#..............####............#\n"
+                              "#..............####.....#......#\n"
+                              "#.......................#......#\n"
+                              "#...###................###.....#\n"
+                              "#..............................#\n"
+                              "#..............................#\n"
+                              "##.........##........#........##\n"
+                              "###......######.....###......###\n"
+                              "################################\n"
+                              "################################\n";
 
-constexpr Vec2<float> kHook{100.0f, 32.0f};  // px, on the underside of a ceiling tile
-constexpr float kStartLength = 64.0f;          // px
-constexpr float kReelStep = 4.0f;              // px per key press
-constexpr float kMinLength = 8.0f;             // px
+constexpr Vec2<float> kHook{100.0f, 32.0f}; // px, on the underside of a ceiling tile
+constexpr float kStartLength = 64.0f;       // px
+constexpr float kReelStep = 4.0f;           // px per key press
+constexpr float kMinLength = 8.0f;          // px
 
 class WrapScene final : public Scene {
 public:
@@ -85,8 +84,11 @@ public:
             mouse_ = e.at;
             (void)world_->setLocked(rope_, RopeEnd::B, true);
             break;
-        case SceneEvent::Type::KeyUp: break;
-        case SceneEvent::Type::MouseMove: mouse_ = e.at; break;
+        case SceneEvent::Type::KeyUp:
+            break;
+        case SceneEvent::Type::MouseMove:
+            mouse_ = e.at;
+            break;
         case SceneEvent::Type::MouseUp:
             mouse_ = e.at;
             if (dragging_) {
@@ -117,13 +119,12 @@ public:
         drawRope(canvas, rope(), View{});
         if (dragging_) canvas.fillCircle(mouse_, 1.5f, theme::kDimText);
         drawTitle(canvas, *this);
-        const std::string hud =
-            format("bends %zu  length %.1f px (set %.1f)", rope().bends().size(),
-                   static_cast<double>(rope().trueLength()), static_cast<double>(rope().length()));
+        const std::string hud = format("bends %zu  length %.1f px (set %.1f)", rope().bends().size(),
+                                       static_cast<double>(rope().trueLength()), static_cast<double>(rope().length()));
         drawLabel(canvas, 2, kScreenHeight - 11, hud, theme::kText, theme::kLabelBox);
-        const std::string counts = format("wraps %llu unwraps %llu",
-                                          static_cast<unsigned long long>(rope().stats().wraps),
-                                          static_cast<unsigned long long>(rope().stats().unwraps));
+        const std::string counts =
+            format("wraps %llu unwraps %llu", static_cast<unsigned long long>(rope().stats().wraps),
+                   static_cast<unsigned long long>(rope().stats().unwraps));
         canvas.text(kScreenWidth - Canvas::textWidth(counts) - 3, 11, counts, theme::kDimText);
     }
 

@@ -58,8 +58,8 @@ Result<std::vector<ScriptEvent>> parseScript(std::string_view text, std::string_
         if (fr.ec != std::errc{} || fr.ptr != w[0].data() + w[0].size() || frame < 0)
             return Error{where + "expected a frame number (0 or more) first, got '" + std::string(w[0]) + "'"};
         if (frame < lastFrame)
-            return Error{where + "frame " + std::to_string(frame) + " comes before frame " +
-                         std::to_string(lastFrame) + " of an earlier line; list events in frame order"};
+            return Error{where + "frame " + std::to_string(frame) + " comes before frame " + std::to_string(lastFrame) +
+                         " of an earlier line; list events in frame order"};
         lastFrame = frame;
         if (w.size() < 2)
             return Error{where + "expected 'key', 'keyup', 'mousedown', 'mouseup' or 'mousemove' after the frame"};
@@ -107,11 +107,16 @@ void setSceneMaker(int n, SceneMaker maker) {
 std::unique_ptr<Scene> makeScene(int n) {
     if (n >= 1 && n <= 4 && gMakers[n]) return gMakers[n]();
     switch (n) {
-    case 1: return detail::makeCompareScene();
-    case 2: return detail::makeWrapScene();
-    case 3: return detail::makeGameScene();
-    case 4: return detail::makeThreeRopesScene();
-    default: return nullptr;
+    case 1:
+        return detail::makeCompareScene();
+    case 2:
+        return detail::makeWrapScene();
+    case 3:
+        return detail::makeGameScene();
+    case 4:
+        return detail::makeThreeRopesScene();
+    default:
+        return nullptr;
     }
 }
 
@@ -184,7 +189,8 @@ Canvas scaledUp(const Canvas& canvas, int k) {
     SDL_Surface* dst = out.surface();
     if (!src || !dst) return out;
     for (int y = 0; y < out.height(); ++y) {
-        const auto* srow = static_cast<const std::uint8_t*>(src->pixels) + static_cast<std::ptrdiff_t>(y / k) * src->pitch;
+        const auto* srow =
+            static_cast<const std::uint8_t*>(src->pixels) + static_cast<std::ptrdiff_t>(y / k) * src->pitch;
         auto* drow = static_cast<std::uint8_t*>(dst->pixels) + static_cast<std::ptrdiff_t>(y) * dst->pitch;
         for (int x = 0; x < out.width(); ++x) std::memcpy(drow + 4 * x, srow + 4 * (x / k), 4);
     }
@@ -192,8 +198,8 @@ Canvas scaledUp(const Canvas& canvas, int k) {
 }
 
 std::string traceJson(const Scene& scene) {
-    std::string out = "{\"frame\": " + std::to_string(scene.frame()) + ", \"scene\": " +
-                      std::to_string(scene.number()) + ", \"ropes\": [";
+    std::string out = "{\"frame\": " + std::to_string(scene.frame()) +
+                      ", \"scene\": " + std::to_string(scene.number()) + ", \"ropes\": [";
     const auto traces = scene.ropeTraces();
     for (std::size_t i = 0; i < traces.size(); ++i) {
         if (i) out += ", ";
@@ -204,8 +210,9 @@ std::string traceJson(const Scene& scene) {
                                   static_cast<double>(traces[i].points[j].y));
         }
         const View& v = traces[i].view;
-        out += detail::format("], \"view\": {\"offset\": [%.3f, %.3f], \"scale\": %.3f}}", static_cast<double>(v.offset.x),
-                              static_cast<double>(v.offset.y), static_cast<double>(v.scale));
+        out +=
+            detail::format("], \"view\": {\"offset\": [%.3f, %.3f], \"scale\": %.3f}}", static_cast<double>(v.offset.x),
+                           static_cast<double>(v.offset.y), static_cast<double>(v.scale));
     }
     out += "]}";
     return out;

@@ -34,9 +34,9 @@ namespace umirope::game {
 
 /// The player's body.
 struct Player {
-    Vec2<float> position{}; ///< px, top-left corner of the box
-    Vec2<float> velocity{}; ///< px/frame
-    bool grounded = false;  ///< standing on a tile or a platform after the last frame
+    Vec2<float> position{};  ///< px, top-left corner of the box
+    Vec2<float> velocity{};  ///< px/frame
+    bool grounded = false;   ///< standing on a tile or a platform after the last frame
     int groundPlatform = -1; ///< index of the platform stood on, or −1
     int facing = 1;          ///< +1 right, −1 left: the neutral cast goes up and this way
 };
@@ -91,7 +91,9 @@ public:
 
     const Player& player() const { return player_; }
     /// The player's box now, px.
-    Rect playerBox() const { return {player_.position.x, player_.position.y, preset_.playerSize.x, preset_.playerSize.y}; }
+    Rect playerBox() const {
+        return {player_.position.x, player_.position.y, preset_.playerSize.x, preset_.playerSize.y};
+    }
     /// Where the line is tied to the player (the box's centre), px.
     Vec2<float> playerAnchor() const {
         return {player_.position.x + preset_.playerSize.x * 0.5f, player_.position.y + preset_.playerSize.y * 0.5f};

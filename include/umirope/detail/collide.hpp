@@ -27,7 +27,9 @@ T tileCoord(std::int64_t cell, int tileSize) {
 /// True for a scalar whose division rounds, as ScalarTraits<T>::roundingDivide says (float and
 /// counted float); false when the traits do not say (Fixed's division rounds down, exactly).
 template <class T>
-struct RoundingDivide : std::bool_constant<requires { requires ScalarTraits<T>::roundingDivide; }> {};
+    struct RoundingDivide : std::bool_constant < requires {
+    requires ScalarTraits<T>::roundingDivide;
+} > {};
 
 /// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly. A float
 /// quotient can round onto the next integer (any tile size: even v / 8 underflows for a
@@ -37,8 +39,10 @@ std::int64_t cellOf(T v, int tileSize) {
     std::int64_t c = ScalarTraits<T>::floorToInt(ScalarTraits<T>::divide(v, ScalarTraits<T>::fromInt(tileSize)));
     constexpr std::int64_t kFar = std::int64_t{1} << 30; // beyond every map: no grid line to compare
     if (!RoundingDivide<T>::value || c <= -kFar || c >= kFar) return c;
-    if (v < tileCoord<T>(c, tileSize)) --c;
-    else if (!(v < tileCoord<T>(c + 1, tileSize))) ++c;
+    if (v < tileCoord<T>(c, tileSize))
+        --c;
+    else if (!(v < tileCoord<T>(c + 1, tileSize)))
+        ++c;
     return c;
 }
 
@@ -73,10 +77,10 @@ int compareOf(T a, T b) {
 template <class T>
 struct Entry {
     bool hit = false;
-    bool faceX = false;     ///< entered through a face of constant x (both: through a vertex)
-    bool faceY = false;     ///< entered through a face of constant y
-    Vec2<T> stop{};         ///< the last free point before the entry, px: on the entered face
-    bool exactStop = false; ///< stop lies exactly on the motion (else it is rounded onto the face)
+    bool faceX = false;      ///< entered through a face of constant x (both: through a vertex)
+    bool faceY = false;      ///< entered through a face of constant y
+    Vec2<T> stop{};          ///< the last free point before the entry, px: on the entered face
+    bool exactStop = false;  ///< stop lies exactly on the motion (else it is rounded onto the face)
     bool haveVertex = false; ///< the motion passed exactly through a grid vertex before the entry
     Vec2<T> vertex{};        ///< the last such vertex, px: a free point exactly on the motion
     std::int64_t cx = 0;     ///< the solid tile entered (for a crack: the one below or right of it)

@@ -17,8 +17,6 @@
 
 namespace umirope {
 
-
-
 template <class T, class B>
 Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
     using S = ScalarTraits<T>;
@@ -46,8 +44,7 @@ Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
         return x > -limit && x < limit && y > -limit && y < limit;
     };
     if (!inRange(def.endA) || !inRange(def.endB)) return Error{"rope end is over 16777216 px from the origin"};
-    if (!inRange(def.velocityA) || !inRange(def.velocityB))
-        return Error{"rope end velocity is over 16777216 px/frame"};
+    if (!inRange(def.velocityA) || !inRange(def.velocityB)) return Error{"rope end velocity is over 16777216 px/frame"};
     for (const auto& p : def.bends)
         if (!inRange(p)) return Error{"rope bend is over 16777216 px from the origin"};
     if (!(S::toFloat(def.length) <= limit)) return Error{"rope length is over 16777216 px"};
@@ -176,8 +173,10 @@ bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
     }
     if (bends_.size() > 0) inner_ = inner_ + umirope::length(corner - neighbour(e), metric_);
     const Bend<T> bend{corner, static_cast<std::int8_t>(e == RopeEnd::B ? side : -side)};
-    if (e == RopeEnd::B) bends_.push_back(bend);
-    else bends_.push_front(bend);
+    if (e == RopeEnd::B)
+        bends_.push_back(bend);
+    else
+        bends_.push_front(bend);
     ++stats_.wraps;
     return true;
 }
@@ -190,8 +189,10 @@ void BasicRope<T, B>::popBend(RopeEnd e) {
         const Vec2<T> q = e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point;
         inner_ = inner_ - umirope::length(l - q, metric_);
     }
-    if (e == RopeEnd::B) bends_.pop_back();
-    else bends_.pop_front();
+    if (e == RopeEnd::B)
+        bends_.pop_back();
+    else
+        bends_.pop_front();
     if (bends_.size() <= 1 || inner_ < ScalarTraits<T>::fromInt(0)) inner_ = ScalarTraits<T>::fromInt(0);
     ++stats_.unwraps;
 }
@@ -299,12 +300,12 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     const Vec2<T> dirB = b_.locked ? Vec2<T>{} : normalizedByLength(neighbour(RopeEnd::B) - b_.position, lenB, divide_);
     // With the table the mass shares come from create(), so a free end needs no division.
     const bool table = divide_ == Divide::Table;
-    const T shareA = a_.locked ? zero
-                               : (b_.locked ? correction
-                                            : (table ? correction * massShareA_ : S::divide(correction * wa, wsum)));
-    const T shareB = b_.locked ? zero
-                               : (a_.locked ? correction
-                                            : (table ? correction * massShareB_ : S::divide(correction * wb, wsum)));
+    const T shareA =
+        a_.locked ? zero
+                  : (b_.locked ? correction : (table ? correction * massShareA_ : S::divide(correction * wa, wsum)));
+    const T shareB =
+        b_.locked ? zero
+                  : (a_.locked ? correction : (table ? correction * massShareB_ : S::divide(correction * wb, wsum)));
     // An end pulled toward its neighbour stops on it rather than passing through the bend:
     // the rest of the correction is left for the next frame (so a fast reel-in never swings an
     // end through its corner).

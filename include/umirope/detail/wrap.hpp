@@ -96,8 +96,9 @@ void forEachCornerNear(const TileMap& map, Vec2<T> p, Vec2<T> a, Vec2<T> b, F&& 
     const double ax = S::toFloat(a.x), ay = S::toFloat(a.y);
     const double bx = S::toFloat(b.x), by = S::toFloat(b.y);
     const double ts = map.tileSize();
-    const double pad = 1.0e-6 * (1.0 + std::max({std::fabs(px), std::fabs(py), std::fabs(ax), std::fabs(ay),
-                                                  std::fabs(bx), std::fabs(by)}));
+    const double pad =
+        1.0e-6 *
+        (1.0 + std::max({std::fabs(px), std::fabs(py), std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by)}));
     const double minx = std::min({px, ax, bx}), maxx = std::max({px, ax, bx});
     const double miny = std::min({py, ay, by}), maxy = std::max({py, ay, by});
     const bool byColumn = (maxx - minx) <= (maxy - miny);
@@ -106,8 +107,10 @@ void forEachCornerNear(const TileMap& map, Vec2<T> p, Vec2<T> a, Vec2<T> b, F&& 
     const double v[3] = {byColumn ? py : px, byColumn ? ay : ax, byColumn ? by : bx};
     const std::int64_t uMax = byColumn ? map.width() : map.height();
     const std::int64_t vMax = byColumn ? map.height() : map.width();
-    const std::int64_t u0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil((std::min({u[0], u[1], u[2]}) - pad) / ts)));
-    const std::int64_t u1 = std::min<std::int64_t>(uMax, static_cast<std::int64_t>(std::floor((std::max({u[0], u[1], u[2]}) + pad) / ts)));
+    const std::int64_t u0 =
+        std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil((std::min({u[0], u[1], u[2]}) - pad) / ts)));
+    const std::int64_t u1 =
+        std::min<std::int64_t>(uMax, static_cast<std::int64_t>(std::floor((std::max({u[0], u[1], u[2]}) + pad) / ts)));
     for (std::int64_t lu = u0; lu <= u1; ++lu) {
         const double at = static_cast<double>(lu) * ts;
         double lo = 1e300, hi = -1e300;

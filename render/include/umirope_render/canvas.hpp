@@ -26,9 +26,9 @@ namespace umirope::render {
 
 /// An 8-bit-per-channel colour; a = 255 is opaque.
 struct Color {
-    std::uint8_t r = 0; ///< red, 0..255
-    std::uint8_t g = 0; ///< green, 0..255
-    std::uint8_t b = 0; ///< blue, 0..255
+    std::uint8_t r = 0;   ///< red, 0..255
+    std::uint8_t g = 0;   ///< green, 0..255
+    std::uint8_t b = 0;   ///< blue, 0..255
     std::uint8_t a = 255; ///< alpha, 0..255 (stored, not blended)
     friend constexpr bool operator==(Color, Color) = default;
 };
@@ -60,8 +60,7 @@ struct Image {
 /// A picture drawn as text: one string a row, one character a pixel; '.' and ' ' are transparent
 /// and every other character is looked up in key ({character, colour} pairs). Characters
 /// missing from key are drawn magenta, so that they show.
-Image imageFromArt(std::initializer_list<std::string_view> rows,
-                   std::initializer_list<std::pair<char, Color>> key);
+Image imageFromArt(std::initializer_list<std::string_view> rows, std::initializer_list<std::pair<char, Color>> key);
 
 /// An RGBA32 software surface and the primitives we draw with. Move-only; owns its surface.
 class Canvas {

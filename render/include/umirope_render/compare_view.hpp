@@ -4,9 +4,9 @@
 /// by metric and rows Free / Locked, each with its rope, pulleys, ends, labels and live numbers.
 /// Drawn by `umirope compare --png` and by the demo window's first scene.
 
-#include "umirope_tools/experiment.hpp"
 #include "umirope/vec2.hpp"
 #include "umirope_render/canvas.hpp"
+#include "umirope_tools/experiment.hpp"
 
 namespace umirope::render {
 

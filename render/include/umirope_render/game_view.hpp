@@ -27,20 +27,20 @@ namespace umirope::render {
 
 /// The game's colours (the tiles' own come from the tileset).
 namespace gameLook {
-inline constexpr Color kSky{24, 30, 52};          ///< open space
-inline constexpr Color kLine{236, 232, 206};      ///< the fishing line (drawn nowhere else)
-inline constexpr Color kWater{34, 92, 164};       ///< the sea
-inline constexpr Color kWaterDeep{26, 70, 132};   ///< the sea, stripes further down
-inline constexpr Color kFoam{150, 206, 240};      ///< the sea's surface
-inline constexpr Color kDoorFrame{120, 78, 40};   ///< the goal door's frame
-inline constexpr Color kDoor{196, 64, 52};        ///< the door's leaf
-inline constexpr Color kDoorPanel{150, 44, 40};   ///< the leaf's sunken panels
-inline constexpr Color kDoorKnob{250, 214, 90};   ///< the knob and the sign's letters
-inline constexpr Color kPlatform{176, 128, 72};   ///< a moving platform's planks
-inline constexpr Color kPlatformEdge{112, 76, 40}; ///< the platform's underside and seams
+inline constexpr Color kSky{24, 30, 52};            ///< open space
+inline constexpr Color kLine{236, 232, 206};        ///< the fishing line (drawn nowhere else)
+inline constexpr Color kWater{34, 92, 164};         ///< the sea
+inline constexpr Color kWaterDeep{26, 70, 132};     ///< the sea, stripes further down
+inline constexpr Color kFoam{150, 206, 240};        ///< the sea's surface
+inline constexpr Color kDoorFrame{120, 78, 40};     ///< the goal door's frame
+inline constexpr Color kDoor{196, 64, 52};          ///< the door's leaf
+inline constexpr Color kDoorPanel{150, 44, 40};     ///< the leaf's sunken panels
+inline constexpr Color kDoorKnob{250, 214, 90};     ///< the knob and the sign's letters
+inline constexpr Color kPlatform{176, 128, 72};     ///< a moving platform's planks
+inline constexpr Color kPlatformEdge{112, 76, 40};  ///< the platform's underside and seams
 inline constexpr Color kPlatformTop{222, 178, 116}; ///< the platform's lit top
-inline constexpr Color kStalk{96, 176, 88};       ///< a stalk
-inline constexpr Color kStalkTip{236, 214, 96};   ///< a stalk's bud
+inline constexpr Color kStalk{96, 176, 88};         ///< a stalk
+inline constexpr Color kStalkTip{236, 214, 96};     ///< a stalk's bud
 } // namespace gameLook
 
 // -------------------------------------------------------------------------------------------

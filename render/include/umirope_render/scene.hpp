@@ -14,15 +14,15 @@ namespace umirope::render {
 
 /// Colours and sizes of a drawn rope. Sizes are canvas px at View scale 1 (scaled with it).
 struct RopeStyle {
-    Color rope{240, 200, 80};      ///< the segments touching an end (awake)
-    Color asleep{130, 108, 50};    ///< the inner segments between the first and the last bend
-    Color bend{235, 235, 235};     ///< dot at every bend
-    Color freeEnd{90, 200, 255};   ///< disc at a free end
-    Color lockedEnd{240, 80, 80};  ///< square at a locked end
-    Color outline{15, 15, 20};     ///< outline of the ends, so they stand out on the rope
-    float thickness = 1.5f;        ///< px, rope width
-    float bendRadius = 2.0f;       ///< px, radius of a bend's dot
-    float endRadius = 3.0f;        ///< px, radius of a free end's disc, half side of a locked end
+    Color rope{240, 200, 80};     ///< the segments touching an end (awake)
+    Color asleep{130, 108, 50};   ///< the inner segments between the first and the last bend
+    Color bend{235, 235, 235};    ///< dot at every bend
+    Color freeEnd{90, 200, 255};  ///< disc at a free end
+    Color lockedEnd{240, 80, 80}; ///< square at a locked end
+    Color outline{15, 15, 20};    ///< outline of the ends, so they stand out on the rope
+    float thickness = 1.5f;       ///< px, rope width
+    float bendRadius = 2.0f;      ///< px, radius of a bend's dot
+    float endRadius = 3.0f;       ///< px, radius of a free end's disc, half side of a locked end
 };
 
 /// Fills every solid tile of map with solid, placed by view.
@@ -30,8 +30,8 @@ void drawTileMap(Canvas& canvas, const TileMap& map, const View& view, Color sol
 
 /// Draws a rope given as its polyline A → bends → B (scene px): the segments, a dot per bend,
 /// and each end (locked: a square; free: a disc). Fewer than 2 points draws nothing.
-void drawRopePolyline(Canvas& canvas, std::span<const Vec2<float>> points, bool lockedA, bool lockedB,
-                      const View& view, const RopeStyle& style = {});
+void drawRopePolyline(Canvas& canvas, std::span<const Vec2<float>> points, bool lockedA, bool lockedB, const View& view,
+                      const RopeStyle& style = {});
 
 /// Draws rope as drawRopePolyline does with its current points and locks.
 void drawRope(Canvas& canvas, const Rope& rope, const View& view, const RopeStyle& style = {});

@@ -31,13 +31,13 @@ inline constexpr int kScreenHeight = 224;
 
 /// The scenes' colours.
 namespace theme {
-inline constexpr Color kBackground{18, 22, 36};   ///< open space
-inline constexpr Color kTile{70, 86, 120};        ///< solid tiles
-inline constexpr Color kPanel{28, 34, 52};        ///< the box of a grid cell or panel
-inline constexpr Color kText{230, 230, 235};      ///< labels
-inline constexpr Color kDimText{150, 160, 180};   ///< secondary numbers
-inline constexpr Color kLabelBox{10, 12, 20};     ///< behind labels
-inline constexpr Color kWarn{255, 120, 90};       ///< numbers that are off
+inline constexpr Color kBackground{18, 22, 36}; ///< open space
+inline constexpr Color kTile{70, 86, 120};      ///< solid tiles
+inline constexpr Color kPanel{28, 34, 52};      ///< the box of a grid cell or panel
+inline constexpr Color kText{230, 230, 235};    ///< labels
+inline constexpr Color kDimText{150, 160, 180}; ///< secondary numbers
+inline constexpr Color kLabelBox{10, 12, 20};   ///< behind labels
+inline constexpr Color kWarn{255, 120, 90};     ///< numbers that are off
 } // namespace theme
 
 /// An input event in the scenes' terms (not SDL's), so scripts and the window feed the same.
@@ -50,9 +50,9 @@ struct SceneEvent {
         MouseMove, ///< the pointer moved to `at`
     };
     Type type = Type::Key;
-    std::string key;   ///< for Key: "a".."z", "0".."9", "f1", "escape", "space", "up", "down",
-                       ///< "left", "right"
-    Vec2<float> at{};  ///< for mouse events: logical screen px (0..256, 0..224)
+    std::string key;  ///< for Key: "a".."z", "0".."9", "f1", "escape", "space", "up", "down",
+                      ///< "left", "right"
+    Vec2<float> at{}; ///< for mouse events: logical screen px (0..256, 0..224)
 };
 
 /// An event of a scripted session: delivered just before frame `frame` is stepped (frame 0 is
