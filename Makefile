@@ -14,7 +14,17 @@ FUZZ_SECONDS ?= 60
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 ASAN_BUILD   ?= build-asan
 
-.PHONY: demo test build deps bench clean fuzz fuzz-deps sanitize pictures ci
+# The web page (web/): emscripten builds it into $(WEB_BUILD)/site; web-test drives Debian's
+# headless Chromium over it with chromedriver. Emscripten's JS optimiser needs the `acorn` module,
+# which Debian installs for its own Node.js under /usr/share/nodejs; a Node.js from elsewhere
+# (nodesource, nvm) does not look there, so every emscripten step is given this NODE_PATH.
+WEB_BUILD    ?= build-web
+WEB_PORT     ?= 8000
+WEB_PACKAGES := emscripten cmake make nlohmann-json3-dev python3 chromium chromium-driver
+WEB_ENV      := NODE_PATH=/usr/share/nodejs$${NODE_PATH:+:$$NODE_PATH}
+WEB_CMAKE_FLAGS ?= $(filter -DUMIROPE_WERROR=%,$(CMAKE_FLAGS))
+
+.PHONY: demo test build deps bench clean fuzz fuzz-deps sanitize pictures ci web web-deps web-serve web-test
 
 deps:
 	@missing=""; for p in $(PACKAGES); do \
@@ -67,14 +77,34 @@ sanitize: deps
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS)
 
+# The demo and the game as a web page: static files in $(WEB_BUILD)/site/ (web/README.md).
+web-deps:
+	@$(MAKE) --no-print-directory deps PACKAGES="$(WEB_PACKAGES)"
+
+web: web-deps
+	$(WEB_ENV) emcmake cmake -S web -B $(WEB_BUILD) -DCMAKE_BUILD_TYPE=Release $(WEB_CMAKE_FLAGS)
+	$(WEB_ENV) cmake --build $(WEB_BUILD) -j $(JOBS)
+	@echo "web: the site is in $(WEB_BUILD)/site/ (make web-serve serves it on http://127.0.0.1:$(WEB_PORT)/)"
+
+web-serve: web
+	python3 web/serve.py $(WEB_BUILD)/site --port $(WEB_PORT)
+
+# Builds the site and the native command (the one target, in $(BUILD)), then checks every page in
+# headless Chromium against it: web/test/web_test.py says what. Screenshots in $(WEB_BUILD)/shots/.
+web-test: web deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS) --target umirope_cli
+	python3 web/test/web_test.py --site $(WEB_BUILD)/site --shots $(WEB_BUILD)/shots --umirope $(BUILD)/bin/umirope
+
 # What CI runs (.ci/run): the README's test command, then the sanitizer job, then every fuzzer
-# for 60 s. About 12 minutes on a 2-core machine.
+# for 60 s, then the web page in headless Chromium. About 14 minutes on a 2-core machine.
 ci:
 	@start=$$(date +%s); \
 	$(MAKE) --no-print-directory test && t1=$$(date +%s) && \
 	$(MAKE) --no-print-directory sanitize && t2=$$(date +%s) && \
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=60 && t3=$$(date +%s) && \
-	echo "ci: test $$((t1 - start)) s, sanitize $$((t2 - t1)) s, fuzz $$((t3 - t2)) s, total $$((t3 - start)) s"
+	$(MAKE) --no-print-directory web-test && t4=$$(date +%s) && \
+	echo "ci: test $$((t1 - start)) s, sanitize $$((t2 - t1)) s, fuzz $$((t3 - t2)) s, web $$((t4 - t3)) s, total $$((t4 - start)) s"
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(WEB_BUILD) out
