@@ -3,7 +3,7 @@
 BUILD    ?= build
 JOBS     ?= $(shell nproc 2>/dev/null || echo 2)
 PACKAGES := cmake g++ make libgtest-dev libbenchmark-dev libsdl2-dev libstb-dev \
-            nlohmann-json3-dev libcli11-dev libbox2d-dev xvfb xauth clang
+            nlohmann-json3-dev libcli11-dev libbox2d-dev xvfb xauth clang libgmp-dev
 CMAKE_FLAGS ?=
 ifeq ($(CI),true)
 CMAKE_FLAGS += -DUMIROPE_WERROR=ON
@@ -14,17 +14,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 ASAN_BUILD   ?= build-asan
 
-# The web page (web/): emscripten builds it into $(WEB_BUILD)/site; web-test drives Debian's
-# headless Chromium over it with chromedriver. Emscripten's JS optimiser needs the `acorn` module,
-# which Debian installs for its own Node.js under /usr/share/nodejs; a Node.js from elsewhere
-# (nodesource, nvm) does not look there, so every emscripten step is given this NODE_PATH.
-WEB_BUILD    ?= build-web
-WEB_PORT     ?= 8000
-WEB_PACKAGES := emscripten cmake make nlohmann-json3-dev python3 chromium chromium-driver
-WEB_ENV      := NODE_PATH=/usr/share/nodejs$${NODE_PATH:+:$$NODE_PATH}
-WEB_CMAKE_FLAGS ?= $(filter -DUMIROPE_WERROR=%,$(CMAKE_FLAGS))
-
-.PHONY: demo test build deps bench clean fuzz fuzz-deps sanitize pictures ci web web-deps web-serve web-test
+.PHONY: demo test test-slow build deps bench clean fuzz fuzz-deps sanitize pictures ci
 
 deps:
 	@missing=""; for p in $(PACKAGES); do \
@@ -52,8 +42,13 @@ demo: build
 pictures: build
 	tools/pictures docs $(BUILD)/bin
 
+# The default suite leaves out the tests labelled `slow` (the long stress and property sweeps);
+# `make test-slow` runs those alone.
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE slow
+
+test-slow: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -L slow
 
 bench: build
 	$(BUILD)/bin/umirope-bench
@@ -75,9 +70,19 @@ sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DUMIROPE_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target umirope-tests umirope_cli umirope-demo
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) -LE slow
 
-# The demo and the game as a web page: static files in $(WEB_BUILD)/site/ (web/README.md).
+# The demo and the game as a web page (web/README.md): emscripten builds it into
+# $(WEB_BUILD)/site/, plain files any web server can serve; web-test drives Debian's
+# headless Chromium over it with chromedriver. Emscripten's JS optimiser needs the `acorn` module,
+# which Debian installs for its own Node.js under /usr/share/nodejs; a Node.js from elsewhere
+# (nodesource, nvm) does not look there, so every emscripten step is given this NODE_PATH.
+WEB_BUILD    ?= build-web
+WEB_PORT     ?= 8000
+WEB_PACKAGES := emscripten cmake make nlohmann-json3-dev python3 chromium chromium-driver
+WEB_ENV      := NODE_PATH=/usr/share/nodejs$${NODE_PATH:+:$$NODE_PATH}
+WEB_CMAKE_FLAGS ?= $(filter -DUMIROPE_WERROR=%,$(CMAKE_FLAGS))
+.PHONY: web web-deps web-serve web-test
 web-deps:
 	@$(MAKE) --no-print-directory deps PACKAGES="$(WEB_PACKAGES)"
 
@@ -97,7 +102,7 @@ web-test: web deps
 	python3 web/test/web_test.py --site $(WEB_BUILD)/site --shots $(WEB_BUILD)/shots --umirope $(BUILD)/bin/umirope
 
 # What CI runs (.ci/run): the README's test command, then the sanitizer job, then every fuzzer
-# for 60 s, then the web page in headless Chromium. About 14 minutes on a 2-core machine.
+# for 60 s, then the web page in headless Chromium. About 15 minutes on a 2-core machine.
 ci:
 	@start=$$(date +%s); \
 	$(MAKE) --no-print-directory test && t1=$$(date +%s) && \
