@@ -63,7 +63,9 @@ target_include_directories(umirope_web_render BEFORE
 target_link_libraries(umirope_web_render PUBLIC umirope::umirope umirope::game PRIVATE umirope_web_warnings)
 
 # The module the page loads: build-web/site/umirope.js and umirope.wasm.
-add_executable(umirope_web src/umirope_web.cpp src/play_text.cpp)
+add_executable(umirope_web src/umirope_web.cpp src/play_text.cpp src/touch_buttons.cpp)
+# The desktop demo's level (apps/demo/CMakeLists.txt: levels/level1.txt), where the page starts.
+target_compile_definitions(umirope_web PRIVATE UMIROPE_WEB_DEFAULT_LEVEL="level1.txt")
 target_link_libraries(umirope_web PRIVATE umirope_web_render umirope_web_warnings)
 set_target_properties(umirope_web PROPERTIES OUTPUT_NAME umirope SUFFIX .js
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/site)

@@ -10,21 +10,6 @@
 
 (() => {
   const SCENE_NAMES = { compare: 1, wrap: 2, game: 3, three: 4 };
-  const DEFAULT_LEVEL = 'level1.txt'; // the desktop demo's (apps/demo/CMakeLists.txt)
-
-  // The on-screen buttons of each scene: the desktop keys they press. `hold` keys stay down
-  // while touched (the game reads held buttons); `repeat` keys repeat while touched, as a held
-  // key repeats on the desktop.
-  const TOUCH = {
-    1: [{ label: 'R reset', key: 'r' }, { label: 'B bouncy', key: 'b' }, { label: 'M octagonal', key: 'm' }],
-    2: [{ label: '\u25B2 reel in', key: 'up', repeat: true }, { label: '\u25BC reel out', key: 'down', repeat: true },
-        { label: 'R reset', key: 'r' }],
-    3: [{ label: '\u25C0', key: 'left', hold: true }, { label: '\u25B2', key: 'up', hold: true },
-        { label: '\u25BC', key: 'down', hold: true }, { label: '\u25B6', key: 'right', hold: true },
-        { label: 'jump', key: 'z', hold: true }, { label: 'cast', key: 'x', hold: true },
-        { label: 'let go', key: 'c', hold: true }, { label: 'R restart', key: 'r' }],
-    4: [{ label: 'R swing again', key: 'r' }],
-  };
 
   const params = new URLSearchParams(location.search);
   const canvas = document.getElementById('screen');
@@ -67,8 +52,8 @@
       levelSelect.append(option);
     }
     const wanted = params.get('level');
-    const level = (wanted && UmiropeSite.findLevel(index, wanted)) || UmiropeSite.findLevel(index, DEFAULT_LEVEL) ||
-                  index.levels[0];
+    const level = (wanted && UmiropeSite.findLevel(index, wanted)) ||
+                  UmiropeSite.findLevel(index, api.defaultLevel()) || index.levels[0];
     if (wanted && !UmiropeSite.findLevel(index, wanted)) fail(`level=${wanted}: no such level in levels/`);
     if (level) {
       levelSelect.value = level;
@@ -109,7 +94,7 @@
       document.getElementById('level-select').hidden = scene !== 3;
       status.textContent = `${scene} ${api.title()}: F1 for the keys` +
                            (scene === 2 ? ', drag to move end B' : '');
-      touch.replaceChildren(...(TOUCH[scene] || []).map(touchButton));
+      touch.replaceChildren(...api.buttons().map(touchButton));
     }
 
     function press(name, down) {
@@ -117,6 +102,8 @@
       refresh();
     }
 
+    // An on-screen button (umi_buttons): it presses its key while touched; `hold` keys stay down
+    // until let go (the game reads held buttons), `repeat` keys repeat as a held key does.
     function touchButton(spec) {
       const b = document.createElement('button');
       b.type = 'button';

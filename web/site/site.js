@@ -30,6 +30,8 @@ const UmiropeSite = (() => {
       title: f('umi_title', 'string', []),
       keyHelp: f('umi_key_help', 'string', []),
       trace: f('umi_trace', 'string', []),
+      buttons: () => JSON.parse(module.ccall('umi_buttons', 'string', [], [])),
+      defaultLevel: f('umi_default_level', 'string', []),
       useLevel: f('umi_use_level', null, ['string']),
       play: f('umi_play', 'string', ['string', 'string', 'number', 'number']),
     };

@@ -13,6 +13,7 @@
 
 #include "game_scene.hpp"
 #include "play_text.hpp"
+#include "touch_buttons.hpp"
 #include "umirope_render/canvas.hpp"
 #include "umirope_render/scenes.hpp"
 
@@ -111,6 +112,10 @@ EMSCRIPTEN_KEEPALIVE const char* umi_title() { return keep(gApp ? std::string(gA
 EMSCRIPTEN_KEEPALIVE const char* umi_key_help() {
     return keep(gApp ? std::string(gApp->session.scene().keyHelp()) : "");
 }
+/// The on-screen buttons of the scene shown, as JSON: [{"label", "key", "hold", "repeat"}, ...].
+EMSCRIPTEN_KEEPALIVE const char* umi_buttons() { return keep(web::touchButtonsJson(gApp ? umi_scene() : 0)); }
+/// The file in levels/ that the desktop demo's game starts on.
+EMSCRIPTEN_KEEPALIVE const char* umi_default_level() { return UMIROPE_WEB_DEFAULT_LEVEL; }
 /// Where the scene's ropes are, as JSON (render::traceJson): for tests and the curious.
 EMSCRIPTEN_KEEPALIVE const char* umi_trace() { return keep(gApp ? traceJson(gApp->session.scene()) : "{}"); }
 

@@ -431,10 +431,10 @@ class Run:
         browser.js("const s = document.getElementById('level'); s.value = arguments[0];"
                    "s.dispatchEvent(new Event('change'));", "level2.tmj")
         self.shoot(browser, "live_game_level2")
-        cast = browser.js("return [...document.querySelectorAll('#touch button')].find(b => b.dataset.key === 'x') ? "
-                          "(() => { const r = [...document.querySelectorAll('#touch button')].find(b => b.dataset.key"
-                          " === 'x').getBoundingClientRect(); return [r.left + r.width / 2, r.top + r.height / 2]; })()"
-                          " : null;")
+        cast = browser.js("const b = [...document.querySelectorAll('#touch button')]"
+                          "  .find(b => / cast/i.test(b.textContent));"
+                          "if (!b) return null; const r = b.getBoundingClientRect();"
+                          "return [r.left + r.width / 2, r.top + r.height / 2];")
         if self.check(cast is not None, "the game has an on-screen cast button"):
             browser.actions(pointer([{"type": "pointerMove", "duration": 0, "x": int(cast[0]), "y": int(cast[1])},
                                      {"type": "pointerDown", "button": 0}, {"type": "pause", "duration": 150},
