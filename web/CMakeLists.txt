@@ -4,7 +4,7 @@
 # replays. See web/README.md.
 #
 # The libraries come from the top-level project as a subproject (umirope::umirope with its
-# -ffp-contract=off, umirope::game); render/'s drawing and apps/demo's game scene are compiled
+# -ffp-contract=off, umirope::game); render/'s drawing and the game's (render/game) are compiled
 # here, against web/sdl_shim/SDL.h instead of SDL2 (render/'s canvas keeps its pixels in an
 # SDL_Surface, and nothing else of SDL is drawn on).
 cmake_minimum_required(VERSION 3.25)
@@ -54,18 +54,33 @@ if(UMIROPE_WERROR)
 endif()
 
 # render/: every drawing file but png.cpp (stb_image_write and SDL's format conversion: the
-# page shows pixels, it writes no files).
-file(GLOB UMIROPE_WEB_RENDER_SOURCES CONFIGURE_DEPENDS ${UMIROPE_ROOT}/render/src/*.cpp)
+# page shows pixels, it writes no files), and render/game, the game drawn (scene 3, as natively
+# in umirope_render_game), with levels/tiles.png compiled in as render/CMakeLists.txt does.
+file(GLOB UMIROPE_WEB_RENDER_SOURCES CONFIGURE_DEPENDS ${UMIROPE_ROOT}/render/src/*.cpp ${UMIROPE_ROOT}/render/game/*.cpp)
 list(FILTER UMIROPE_WEB_RENDER_SOURCES EXCLUDE REGEX "/png\\.cpp$")
-add_library(umirope_web_render STATIC ${UMIROPE_WEB_RENDER_SOURCES} ${UMIROPE_ROOT}/apps/demo/game_scene.cpp)
+set(UMIROPE_WEB_TILES_CPP ${CMAKE_CURRENT_BINARY_DIR}/tiles_png.cpp)
+add_custom_command(OUTPUT ${UMIROPE_WEB_TILES_CPP}
+  COMMAND ${CMAKE_COMMAND} -DIN=${UMIROPE_ROOT}/levels/tiles.png -DOUT=${UMIROPE_WEB_TILES_CPP}
+          -DNAME=kTilesPng -P ${UMIROPE_ROOT}/render/embed_file.cmake
+  DEPENDS ${UMIROPE_ROOT}/levels/tiles.png ${UMIROPE_ROOT}/render/embed_file.cmake
+  COMMENT "Compiling in levels/tiles.png"
+  VERBATIM)
+# stb_image decodes the tileset (render/src/canvas.cpp includes <stb/stb_image.h>); natively
+# Debian's libstb.a holds its code, here src/stb_image.cpp compiles it. Only /usr/include/stb is
+# linked into the staged include directory (not /usr/include: see nlohmann-json above).
+find_path(UMIROPE_WEB_STB_PARENT stb/stb_image.h PATHS /usr/include /usr/local/include
+  NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+file(CREATE_LINK ${UMIROPE_WEB_STB_PARENT}/stb ${UMIROPE_WEB_NLOHMANN_INCLUDE}/stb SYMBOLIC)
+add_library(umirope_web_render STATIC ${UMIROPE_WEB_RENDER_SOURCES} ${UMIROPE_WEB_TILES_CPP} src/stb_image.cpp)
 target_include_directories(umirope_web_render BEFORE
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sdl_shim ${UMIROPE_ROOT}/render/include ${UMIROPE_ROOT}/apps/demo)
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sdl_shim ${UMIROPE_ROOT}/render/include
+  PRIVATE ${UMIROPE_WEB_NLOHMANN_INCLUDE})
+target_compile_definitions(umirope_web_render PRIVATE UMIROPE_LEVELS_DIR="/levels")
 target_link_libraries(umirope_web_render PUBLIC umirope::umirope umirope::game PRIVATE umirope_web_warnings)
+set_source_files_properties(src/stb_image.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
 # The module the page loads: build-web/site/umirope.js and umirope.wasm.
 add_executable(umirope_web src/umirope_web.cpp src/play_text.cpp src/touch_buttons.cpp)
-# The desktop demo's level (apps/demo/CMakeLists.txt: levels/level1.txt), where the page starts.
-target_compile_definitions(umirope_web PRIVATE UMIROPE_WEB_DEFAULT_LEVEL="level1.txt")
 target_link_libraries(umirope_web PRIVATE umirope_web_render umirope_web_warnings)
 set_target_properties(umirope_web PROPERTIES OUTPUT_NAME umirope SUFFIX .js
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/site)

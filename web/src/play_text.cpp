@@ -49,7 +49,24 @@ std::string stateLine(const game::Game& g) {
     return s;
 }
 
-std::string summaryText(const game::Game& g) {
+void LineTally::see(const game::Game& g) {
+    if (g.stats().casts != casts) { // a new cast is a new rope
+        wraps += castWraps;
+        unwraps += castUnwraps;
+        castWraps = castUnwraps = 0;
+        casts = g.stats().casts;
+    }
+    if (const Rope* r = g.rope()) {
+        castWraps = r->stats().wraps;
+        castUnwraps = r->stats().unwraps;
+        if (r->bends().size() > maxBends) {
+            maxBends = r->bends().size();
+            maxBendsFrame = static_cast<long long>(g.frame());
+        }
+    }
+}
+
+std::string summaryText(const game::Game& g, const LineTally& line) {
     const auto& p = g.player();
     const auto box = g.playerBox();
     std::string out;
@@ -67,6 +84,10 @@ std::string summaryText(const game::Game& g) {
                fmt(g.stretch()) + " px, bends " + std::to_string(r->bends().size()) + "\n";
     else
         out += "rope     none\n";
+    out += format("line     %llu wraps, %llu unwraps, at most %zu bends", static_cast<unsigned long long>(line.totalWraps()),
+                  static_cast<unsigned long long>(line.totalUnwraps()), line.maxBends);
+    if (line.maxBendsFrame >= 0) out += format(" (first on frame %lld)", line.maxBendsFrame);
+    out += "\n";
     if (g.goalReached()) out += format("goal     reached at frame %lld\n", g.goalFrame());
     else out += "goal     not reached\n";
     const auto& st = g.stats();
@@ -94,14 +115,16 @@ Result<PlayText> play(const std::string& levelPath, const std::string& replayPat
     if (!made) return made.error();
     game::Game g = std::move(made).value();
     PlayText out;
+    LineTally line;
     for (long long f = 0; f < n; ++f) {
         const game::Input in =
             f < static_cast<long long>(replay.frames.size()) ? replay.frames[static_cast<std::size_t>(f)] : game::Input{};
         g.step(in);
+        line.see(g);
         if (traceEvery > 0 && g.frame() % static_cast<unsigned long long>(traceEvery) == 0)
             out.trace += stateLine(g) + "\n";
     }
-    out.summary = summaryText(g);
+    out.summary = summaryText(g, line);
     return out;
 }
 

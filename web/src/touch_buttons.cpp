@@ -1,5 +1,9 @@
 #include "touch_buttons.hpp"
 
+#include <algorithm>
+
+#include "umirope_game/input.hpp"
+
 namespace umirope::web {
 
 namespace {
@@ -14,6 +18,18 @@ std::string quoted(std::string_view s) {
     return out + "\"";
 }
 
+// An arrow for the arrow keys; else the key and what it does, up to the first comma, semicolon,
+// " the " or " of ": "C cast" (cast the lure), "X let go" (let go of the line).
+std::string buttonLabel(const game::ButtonInfo& b) {
+    if (b.key == "left") return "\u25C0";
+    if (b.key == "right") return "\u25B6";
+    if (b.key == "up") return "\u25B2";
+    if (b.key == "down") return "\u25BC";
+    std::size_t cut = b.what.find_first_of(",;");
+    for (std::string_view stop : {" the ", " of "}) cut = std::min(cut, b.what.find(stop));
+    return std::string(b.keyLabel) + " " + std::string(b.what.substr(0, cut));
+}
+
 } // namespace
 
 std::vector<TouchButton> touchButtons(int scene) {
@@ -22,10 +38,12 @@ std::vector<TouchButton> touchButtons(int scene) {
         return {{"R reset", "r"}, {"B rigid / bouncy", "b"}, {"M octagonal", "m"}};
     case 2: // render/src/scene_wrap.cpp (dragging is the pointer on the screen itself)
         return {{"\u25B2 reel in", "up", false, true}, {"\u25BC reel out", "down", false, true}, {"R reset", "r"}};
-    case 3: // apps/demo/game_scene.cpp
-        return {{"\u25C0", "left", true},  {"\u25B2", "up", true},       {"\u25BC", "down", true},
-                {"\u25B6", "right", true}, {"Z jump", "z", true},        {"X cast", "x", true},
-                {"C let go", "c", true},   {"R restart", "r", false}};
+    case 3: { // render/game/scene_game.cpp: the keys of game::kButtons, then R to restart
+        std::vector<TouchButton> out;
+        for (const game::ButtonInfo& b : game::kButtons) out.push_back({buttonLabel(b), std::string(b.key), true});
+        out.push_back({"R restart", "r"});
+        return out;
+    }
     case 4: // render/src/scene_three.cpp
         return {{"R swing again", "r"}};
     default: return {};

@@ -1,5 +1,5 @@
-// The C API that the page (web/site/umirope.js) calls: the demo's scenes (render/'s Session,
-// with apps/demo's playable game as scene 3) stepped and drawn into render/'s RGBA canvas, and
+// The C API that the page (web/site/page.js, play.js) calls: the demo's scenes (render/'s
+// Session, with render/game's playable game as scene 3) stepped and drawn into render/'s RGBA canvas, and
 // `umirope play` for play.html. Strings cross as UTF-8 C strings; a returned string stays valid
 // until the next call that returns one.
 //
@@ -11,10 +11,10 @@
 #include <memory>
 #include <string>
 
-#include "game_scene.hpp"
 #include "play_text.hpp"
 #include "touch_buttons.hpp"
 #include "umirope_render/canvas.hpp"
+#include "umirope_render/game_view.hpp"
 #include "umirope_render/scenes.hpp"
 
 #include <SDL.h> // web/sdl_shim: the canvas's pixels
@@ -115,7 +115,10 @@ EMSCRIPTEN_KEEPALIVE const char* umi_key_help() {
 /// The on-screen buttons of the scene shown, as JSON: [{"label", "key", "hold", "repeat"}, ...].
 EMSCRIPTEN_KEEPALIVE const char* umi_buttons() { return keep(web::touchButtonsJson(gApp ? umi_scene() : 0)); }
 /// The file in levels/ that the desktop demo's game starts on.
-EMSCRIPTEN_KEEPALIVE const char* umi_default_level() { return UMIROPE_WEB_DEFAULT_LEVEL; }
+EMSCRIPTEN_KEEPALIVE const char* umi_default_level() {
+    const std::string path = defaultLevelPath();
+    return keep(path.substr(path.find_last_of('/') + 1));
+}
 /// Where the scene's ropes are, as JSON (render::traceJson): for tests and the curious.
 EMSCRIPTEN_KEEPALIVE const char* umi_trace() { return keep(gApp ? traceJson(gApp->session.scene()) : "{}"); }
 
@@ -123,7 +126,7 @@ EMSCRIPTEN_KEEPALIVE const char* umi_trace() { return keep(gApp ? traceJson(gApp
 /// the shipped levels under /levels). When scene 3 is shown it restarts on the new level.
 EMSCRIPTEN_KEEPALIVE void umi_use_level(const char* path) {
     if (!path) return;
-    demo::useGameScene(path);
+    useGameScene(path);
     if (gApp && gApp->session.scene().number() == 3) umi_key("3", 1);
 }
 
