@@ -212,6 +212,9 @@ class Browser:
         self._s("POST", "/actions", {"actions": list(sources)})
         self._s("DELETE", "/actions")
 
+    def resize(self, width, height):
+        self._s("POST", "/window/rect", {"width": width, "height": height})
+
     def element(self, css):
         found = self._s("POST", "/element", {"using": "css selector", "value": css})
         return next(iter(found.values()))
@@ -369,6 +372,22 @@ class Run:
                    "a malformed level is refused with the native message", web)
         self.console_clean(browser, "malformed level")
 
+    def phone(self, browser):
+        """A phone-sized window (portrait): the screen still scaled by a whole number, and every
+        on-screen button of the game inside the window."""
+        browser.resize(400, 800)
+        try:
+            self.open_page(browser, "index.html?scene=game", "phone_game")
+            fit = browser.js("const c = document.getElementById('screen').getBoundingClientRect();"
+                             "const b = [...document.querySelectorAll('#touch button')].map(e => e.getBoundingClientRect());"
+                             "return {k: window.umirope.scale, w: c.width * devicePixelRatio, n: b.length,"
+                             " inside: b.every(r => r.left >= 0 && r.right <= innerWidth && r.bottom <= innerHeight)};")
+            self.check(fit["w"] == SCREEN_W * fit["k"] and fit["n"] > 0 and fit["inside"],
+                       "on a phone-sized window the screen and the buttons fit",
+                       f"x{fit['k']}, {fit['n']} buttons {'all' if fit['inside'] else 'not all'} inside 400 x 800")
+        finally:
+            browser.resize(900, 800)
+
     def interact(self, browser):
         """The live page, driven with the keyboard and the pointer as a person would."""
         browser.go(f"{self.url}/index.html?scene=1")
@@ -485,6 +504,9 @@ class Run:
                 self.same_play(browser, level, replay)
             self.open_page(browser, "play.html", "play_index")
             self.broken_level(browser)
+            self.phone(browser)
+        except (RuntimeError, KeyError, TypeError, ValueError) as e:  # a page that broke the driving
+            self.check(False, "the pages could be driven to the end", str(e))
         finally:
             browser.close()
             server.shutdown()
