@@ -97,24 +97,30 @@
       touch.replaceChildren(...api.buttons().map(touchButton));
     }
 
+    // Keys held down now (a key up is sent for each when the page loses the focus, as the
+    // desktop window gets one from SDL: a game left with Right held would walk on).
+    const held = new Set();
     function press(name, down) {
+      if (down) held.add(name);
+      else held.delete(name);
       api.key(name, down ? 1 : 0);
       refresh();
     }
+    window.addEventListener('blur', () => { for (const name of [...held]) press(name, false); });
 
-    // An on-screen button (umi_buttons): it presses its key while touched; `hold` keys stay down
-    // until let go (the game reads held buttons), `repeat` keys repeat as a held key does.
+    // An on-screen button (umi_buttons): its key is down while it is touched (the game reads held
+    // keys); `repeat` keys are pressed again every 100 ms, as a held key repeats.
     function touchButton(spec) {
       const b = document.createElement('button');
       b.type = 'button';
       b.textContent = spec.label;
       b.dataset.key = spec.key;
       let timer = null;
-      let held = false;
+      let touched = false;
       const down = (e) => {
         e.preventDefault();
-        if (held) return;
-        held = true;
+        if (touched) return;
+        touched = true;
         b.setPointerCapture?.(e.pointerId);
         b.classList.add('held');
         press(spec.key, true);
@@ -122,8 +128,8 @@
       };
       const up = (e) => {
         e.preventDefault();
-        if (!held) return;
-        held = false;
+        if (!touched) return;
+        touched = false;
         b.classList.remove('held');
         clearInterval(timer);
         press(spec.key, false);

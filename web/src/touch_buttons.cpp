@@ -21,11 +21,10 @@ std::vector<TouchButton> touchButtons(int scene) {
     case 1: // render/src/scene_compare.cpp
         return {{"R reset", "r"}, {"B rigid / bouncy", "b"}, {"M octagonal", "m"}};
     case 2: // render/src/scene_wrap.cpp (dragging is the pointer on the screen itself)
-        return {{"\u25B2 reel in", "up", false, true}, {"\u25BC reel out", "down", false, true}, {"R reset", "r"}};
+        return {{"\u25B2 reel in", "up", true}, {"\u25BC reel out", "down", true}, {"R reset", "r"}};
     case 3: // apps/demo/game_scene.cpp
-        return {{"\u25C0", "left", true},  {"\u25B2", "up", true},       {"\u25BC", "down", true},
-                {"\u25B6", "right", true}, {"Z jump", "z", true},        {"X cast", "x", true},
-                {"C let go", "c", true},   {"R restart", "r", false}};
+        return {{"\u25C0", "left"},   {"\u25B2", "up"},     {"\u25BC", "down"},     {"\u25B6", "right"},
+                {"Z jump", "z"},     {"X cast", "x"},     {"C let go", "c"},   {"R restart", "r"}};
     case 4: // render/src/scene_three.cpp
         return {{"R swing again", "r"}};
     default: return {};
@@ -37,7 +36,7 @@ std::string touchButtonsJson(int scene) {
     for (const TouchButton& b : touchButtons(scene)) {
         if (out.size() > 1) out += ", ";
         out += "{\"label\": " + quoted(b.label) + ", \"key\": " + quoted(b.key) +
-               ", \"hold\": " + (b.hold ? "true" : "false") + ", \"repeat\": " + (b.repeat ? "true" : "false") + "}";
+               ", \"repeat\": " + (b.repeat ? "true" : "false") + "}";
     }
     return out + "]";
 }

@@ -112,7 +112,7 @@ EMSCRIPTEN_KEEPALIVE const char* umi_title() { return keep(gApp ? std::string(gA
 EMSCRIPTEN_KEEPALIVE const char* umi_key_help() {
     return keep(gApp ? std::string(gApp->session.scene().keyHelp()) : "");
 }
-/// The on-screen buttons of the scene shown, as JSON: [{"label", "key", "hold", "repeat"}, ...].
+/// The on-screen buttons of the scene shown, as JSON: [{"label", "key", "repeat"}, ...].
 EMSCRIPTEN_KEEPALIVE const char* umi_buttons() { return keep(web::touchButtonsJson(gApp ? umi_scene() : 0)); }
 /// The file in levels/ that the desktop demo's game starts on.
 EMSCRIPTEN_KEEPALIVE const char* umi_default_level() { return UMIROPE_WEB_DEFAULT_LEVEL; }
