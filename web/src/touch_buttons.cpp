@@ -37,10 +37,10 @@ std::vector<TouchButton> touchButtons(int scene) {
     case 1: // render/src/scene_compare.cpp
         return {{"R reset", "r"}, {"B rigid / bouncy", "b"}, {"M octagonal", "m"}};
     case 2: // render/src/scene_wrap.cpp (dragging is the pointer on the screen itself)
-        return {{"\u25B2 reel in", "up", false, true}, {"\u25BC reel out", "down", false, true}, {"R reset", "r"}};
+        return {{"\u25B2 reel in", "up", true}, {"\u25BC reel out", "down", true}, {"R reset", "r"}};
     case 3: { // render/game/scene_game.cpp: the keys of game::kButtons, then R to restart
         std::vector<TouchButton> out;
-        for (const game::ButtonInfo& b : game::kButtons) out.push_back({buttonLabel(b), std::string(b.key), true});
+        for (const game::ButtonInfo& b : game::kButtons) out.push_back({buttonLabel(b), std::string(b.key)});
         out.push_back({"R restart", "r"});
         return out;
     }
@@ -55,7 +55,7 @@ std::string touchButtonsJson(int scene) {
     for (const TouchButton& b : touchButtons(scene)) {
         if (out.size() > 1) out += ", ";
         out += "{\"label\": " + quoted(b.label) + ", \"key\": " + quoted(b.key) +
-               ", \"hold\": " + (b.hold ? "true" : "false") + ", \"repeat\": " + (b.repeat ? "true" : "false") + "}";
+               ", \"repeat\": " + (b.repeat ? "true" : "false") + "}";
     }
     return out + "]";
 }
