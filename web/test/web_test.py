@@ -13,7 +13,7 @@ What it checks (each check prints one line; any failure makes the exit status 1)
   * every page (each scene, the game on every shipped level, the key help, play.html): no
     console message of level SEVERE (errors, uncaught exceptions, failed fetches), and a
     screenshot in --shots that is not blank (the demo's screen shows at least 8 colours).
-  * the same pixels: scenes 1, 2 (with apps/demo/scripts/wrap_drag.txt) and 4 after a fixed number
+  * the same pixels: scenes 1, 2 (with apps/demo/scripts/wrap_drag.txt), 3 and 4 after a fixed number
     of frames are, pixel for pixel, what `umirope render N --frames F --scale 1 --png` draws.
   * the same game: for every shipped level and every shipped replay of its name
     (tests/data/level1.replay and levels/level1.*.replay for levels/level1.tmj and level1.txt),
@@ -489,6 +489,7 @@ class Run:
             # Every scene, still after a fixed number of frames (the README's pictures' frames).
             self.same_pixels(browser, 1, 240)
             self.same_pixels(browser, 2, 150, script="wrap_drag")
+            self.same_pixels(browser, 3, 90)  # the game on the default level (levels/level1.tmj)
             self.same_pixels(browser, 4, 40)
             self.open_page(browser, "index.html?scene=2&frames=60&help=1", "scene2_help")
             # The game on every shipped level.
