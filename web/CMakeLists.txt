@@ -22,12 +22,14 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 get_filename_component(UMIROPE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
-# nlohmann-json, header-only, from Debian, without /usr/include (web/cmake/nlohmann_jsonConfig.cmake).
+# Debian's header-only libraries go on the include path one directory each, linked into
+# build-web/stage/include: /usr/include itself would hide the sysroot's C headers (stdio.h,
+# math.h) behind glibc's. nlohmann-json is found through web/cmake/nlohmann_jsonConfig.cmake.
+set(UMIROPE_WEB_STAGE_INCLUDE ${CMAKE_BINARY_DIR}/stage/include)
+file(MAKE_DIRECTORY ${UMIROPE_WEB_STAGE_INCLUDE})
 find_path(UMIROPE_WEB_NLOHMANN_PARENT nlohmann/json.hpp PATHS /usr/include /usr/local/include
   NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
-set(UMIROPE_WEB_NLOHMANN_INCLUDE ${CMAKE_BINARY_DIR}/stage/include)
-file(MAKE_DIRECTORY ${UMIROPE_WEB_NLOHMANN_INCLUDE})
-file(CREATE_LINK ${UMIROPE_WEB_NLOHMANN_PARENT}/nlohmann ${UMIROPE_WEB_NLOHMANN_INCLUDE}/nlohmann SYMBOLIC)
+file(CREATE_LINK ${UMIROPE_WEB_NLOHMANN_PARENT}/nlohmann ${UMIROPE_WEB_STAGE_INCLUDE}/nlohmann SYMBOLIC)
 set(nlohmann_json_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # libc++ 13 (emscripten 3.1.6) has no std::bit_cast and no std::from_chars for floating point;

@@ -79,7 +79,8 @@
       canvas.style.height = `${(H * k) / dpr}px`;
       page.scale = k;
     }
-    window.addEventListener('resize', fit);
+    // The stage changes size with the window and with the rows of buttons above and below it.
+    new ResizeObserver(fit).observe(document.getElementById('stage'));
     fit();
 
     // What shows beside the canvas follows the scene: the tabs, the level select, the buttons.
