@@ -22,12 +22,14 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 get_filename_component(UMIROPE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
-# nlohmann-json, header-only, from Debian, without /usr/include (web/cmake/nlohmann_jsonConfig.cmake).
+# Debian's header-only libraries (nlohmann-json; stb, below) go on the include path one directory each, linked into
+# build-web/stage/include: /usr/include itself would hide the sysroot's C headers (stdio.h,
+# math.h) behind glibc's. nlohmann-json is found through web/cmake/nlohmann_jsonConfig.cmake.
+set(UMIROPE_WEB_STAGE_INCLUDE ${CMAKE_BINARY_DIR}/stage/include)
+file(MAKE_DIRECTORY ${UMIROPE_WEB_STAGE_INCLUDE})
 find_path(UMIROPE_WEB_NLOHMANN_PARENT nlohmann/json.hpp PATHS /usr/include /usr/local/include
   NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
-set(UMIROPE_WEB_NLOHMANN_INCLUDE ${CMAKE_BINARY_DIR}/stage/include)
-file(MAKE_DIRECTORY ${UMIROPE_WEB_NLOHMANN_INCLUDE})
-file(CREATE_LINK ${UMIROPE_WEB_NLOHMANN_PARENT}/nlohmann ${UMIROPE_WEB_NLOHMANN_INCLUDE}/nlohmann SYMBOLIC)
+file(CREATE_LINK ${UMIROPE_WEB_NLOHMANN_PARENT}/nlohmann ${UMIROPE_WEB_STAGE_INCLUDE}/nlohmann SYMBOLIC)
 set(nlohmann_json_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # libc++ 13 (emscripten 3.1.6) has no std::bit_cast and no std::from_chars for floating point;
@@ -66,15 +68,15 @@ add_custom_command(OUTPUT ${UMIROPE_WEB_TILES_CPP}
   COMMENT "Compiling in levels/tiles.png"
   VERBATIM)
 # stb_image decodes the tileset (render/src/canvas.cpp includes <stb/stb_image.h>); natively
-# Debian's libstb.a holds its code, here src/stb_image.cpp compiles it. Only /usr/include/stb is
-# linked into the staged include directory (not /usr/include: see nlohmann-json above).
+# Debian's libstb.a holds its code, here src/stb_image.cpp compiles it. /usr/include/stb is
+# linked into the staging directory (see nlohmann-json above).
 find_path(UMIROPE_WEB_STB_PARENT stb/stb_image.h PATHS /usr/include /usr/local/include
   NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
-file(CREATE_LINK ${UMIROPE_WEB_STB_PARENT}/stb ${UMIROPE_WEB_NLOHMANN_INCLUDE}/stb SYMBOLIC)
+file(CREATE_LINK ${UMIROPE_WEB_STB_PARENT}/stb ${UMIROPE_WEB_STAGE_INCLUDE}/stb SYMBOLIC)
 add_library(umirope_web_render STATIC ${UMIROPE_WEB_RENDER_SOURCES} ${UMIROPE_WEB_TILES_CPP} src/stb_image.cpp)
 target_include_directories(umirope_web_render BEFORE
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sdl_shim ${UMIROPE_ROOT}/render/include
-  PRIVATE ${UMIROPE_WEB_NLOHMANN_INCLUDE})
+  PRIVATE ${UMIROPE_WEB_STAGE_INCLUDE})
 target_compile_definitions(umirope_web_render PRIVATE UMIROPE_LEVELS_DIR="/levels")
 target_link_libraries(umirope_web_render PUBLIC umirope::umirope umirope::game PRIVATE umirope_web_warnings)
 set_source_files_properties(src/stb_image.cpp PROPERTIES COMPILE_OPTIONS "-w")
