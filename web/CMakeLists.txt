@@ -22,9 +22,10 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 get_filename_component(UMIROPE_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
-# Debian's header-only libraries (nlohmann-json; stb, below) go on the include path one directory each, linked into
-# build-web/stage/include: /usr/include itself would hide the sysroot's C headers (stdio.h,
-# math.h) behind glibc's. nlohmann-json is found through web/cmake/nlohmann_jsonConfig.cmake.
+# Debian's header-only libraries (nlohmann-json; stb, below) go on the include path one
+# directory each, linked into build-web/stage/include: /usr/include itself would hide the
+# sysroot's C headers (stdio.h, math.h) behind glibc's. nlohmann-json is found through
+# web/cmake/nlohmann_jsonConfig.cmake.
 set(UMIROPE_WEB_STAGE_INCLUDE ${CMAKE_BINARY_DIR}/stage/include)
 file(MAKE_DIRECTORY ${UMIROPE_WEB_STAGE_INCLUDE})
 find_path(UMIROPE_WEB_NLOHMANN_PARENT nlohmann/json.hpp PATHS /usr/include /usr/local/include
