@@ -59,7 +59,8 @@ endif()
 # render/: every drawing file but png.cpp (stb_image_write and SDL's format conversion: the
 # page shows pixels, it writes no files), and render/game, the game drawn (scene 3, as natively
 # in umirope_render_game), with levels/tiles.png compiled in as render/CMakeLists.txt does.
-file(GLOB UMIROPE_WEB_RENDER_SOURCES CONFIGURE_DEPENDS ${UMIROPE_ROOT}/render/src/*.cpp ${UMIROPE_ROOT}/render/game/*.cpp)
+file(GLOB UMIROPE_WEB_RENDER_SOURCES CONFIGURE_DEPENDS
+  ${UMIROPE_ROOT}/render/src/*.cpp ${UMIROPE_ROOT}/render/game/*.cpp)
 list(FILTER UMIROPE_WEB_RENDER_SOURCES EXCLUDE REGEX "/png\\.cpp$")
 set(UMIROPE_WEB_TILES_CPP ${CMAKE_CURRENT_BINARY_DIR}/tiles_png.cpp)
 add_custom_command(OUTPUT ${UMIROPE_WEB_TILES_CPP}

@@ -28,8 +28,8 @@ template <class F>
 std::from_chars_result fromCharsFloat(const char* first, const char* last, F& value) {
     const char* p = first;
     if (p != last && *p == '-') ++p;
-    if (p == last || !(std::isdigit(static_cast<unsigned char>(*p)) || *p == '.' || std::isalpha(static_cast<unsigned char>(*p))))
-        return {first, std::errc::invalid_argument};
+    const auto starts = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '.'; };
+    if (p == last || !starts(*p)) return {first, std::errc::invalid_argument};
     // The characters a decimal number, "inf" or "nan(...)" can have; strtod needs them
     // terminated. "0x" stops after the 0, as from_chars reads no hex in chars_format::general.
     std::string text;

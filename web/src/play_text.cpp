@@ -84,8 +84,9 @@ std::string summaryText(const game::Game& g, const LineTally& line) {
                fmt(g.stretch()) + " px, bends " + std::to_string(r->bends().size()) + "\n";
     else
         out += "rope     none\n";
-    out += format("line     %llu wraps, %llu unwraps, at most %zu bends", static_cast<unsigned long long>(line.totalWraps()),
-                  static_cast<unsigned long long>(line.totalUnwraps()), line.maxBends);
+    out += format("line     %llu wraps, %llu unwraps, at most %zu bends",
+                  static_cast<unsigned long long>(line.totalWraps()), static_cast<unsigned long long>(line.totalUnwraps()),
+                  line.maxBends);
     if (line.maxBendsFrame >= 0) out += format(" (first on frame %lld)", line.maxBendsFrame);
     out += "\n";
     if (g.goalReached()) out += format("goal     reached at frame %lld\n", g.goalFrame());
@@ -110,15 +111,15 @@ Result<PlayText> play(const std::string& levelPath, const std::string& replayPat
     }
     if (frames > kMaxFrames) return Error{"frames: must be from 0 to 10000000"};
     if (traceEvery < 0) return Error{"trace: must be 0 (off) or a number of frames"};
-    const long long n = frames >= 0 ? frames : (replayPath.empty() ? 600 : static_cast<long long>(replay.frames.size()));
+    const long long replayLength = static_cast<long long>(replay.frames.size());
+    const long long n = frames >= 0 ? frames : (replayPath.empty() ? 600 : replayLength);
     auto made = game::Game::create(std::move(level).value());
     if (!made) return made.error();
     game::Game g = std::move(made).value();
     PlayText out;
     LineTally line;
     for (long long f = 0; f < n; ++f) {
-        const game::Input in =
-            f < static_cast<long long>(replay.frames.size()) ? replay.frames[static_cast<std::size_t>(f)] : game::Input{};
+        const game::Input in = f < replayLength ? replay.frames[static_cast<std::size_t>(f)] : game::Input{};
         g.step(in);
         line.see(g);
         if (traceEvery > 0 && g.frame() % static_cast<unsigned long long>(traceEvery) == 0)

@@ -1,15 +1,16 @@
 // The C API that the page (web/site/page.js, play.js) calls: the demo's scenes (render/'s
-// Session, with render/game's playable game as scene 3) stepped and drawn into render/'s RGBA canvas, and
-// `umirope play` for play.html. Strings cross as UTF-8 C strings; a returned string stays valid
-// until the next call that returns one.
+// Session, with render/game's playable game as scene 3) stepped and drawn into render/'s RGBA
+// canvas, and `umirope play` for play.html. Strings cross as UTF-8 C strings; a returned string
+// stays valid until the next call that returns one.
 //
-// Sections: the session (umi_start, umi_key, umi_pointer, umi_step, umi_run, umi_draw, queries) · levels
-// (umi_use_level) · replays (umi_play).
+// Sections: the session (umi_start, umi_key, umi_pointer, umi_step, umi_run, umi_draw, queries) ·
+// levels (umi_use_level) · replays (umi_play).
 #include <emscripten/emscripten.h>
 
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "play_text.hpp"
 #include "touch_buttons.hpp"
@@ -64,7 +65,9 @@ EMSCRIPTEN_KEEPALIVE void umi_key(const char* name, int down) {
 EMSCRIPTEN_KEEPALIVE void umi_pointer(int kind, float x, float y) {
     if (!gApp) return;
     SceneEvent e;
-    e.type = kind == 0 ? SceneEvent::Type::MouseDown : kind == 1 ? SceneEvent::Type::MouseUp : SceneEvent::Type::MouseMove;
+    e.type = kind == 0   ? SceneEvent::Type::MouseDown
+             : kind == 1 ? SceneEvent::Type::MouseUp
+                         : SceneEvent::Type::MouseMove;
     e.at = {x, y};
     gApp->session.handle(e);
 }
@@ -82,9 +85,10 @@ EMSCRIPTEN_KEEPALIVE const char* umi_run(const char* script, int frames) {
     if (!gApp) return keep("umi_start has not been called");
     auto events = parseScript(script ? script : "", "script");
     if (!events) return keep(events.error().message);
+    const std::vector<ScriptEvent>& run = events.value();
     std::size_t next = 0;
     for (int f = 0; f < frames; ++f) {
-        while (next < events.value().size() && events.value()[next].frame <= f) gApp->session.handle(events.value()[next++].event);
+        while (next < run.size() && run[next].frame <= f) gApp->session.handle(run[next++].event);
         gApp->session.step();
     }
     return keep("");
