@@ -14,7 +14,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 ASAN_BUILD   ?= build-asan
 
-.PHONY: demo test test-slow build deps bench clean fuzz fuzz-deps sanitize pictures ci
+.PHONY: demo test test-slow build deps bench clean fuzz fuzz-deps sanitize pictures ci format format-check
 
 deps:
 	@missing=""; for p in $(PACKAGES); do \
@@ -101,10 +101,26 @@ web-test: web deps
 	cmake --build $(BUILD) -j $(JOBS) --target umirope_cli
 	python3 web/test/web_test.py --site $(WEB_BUILD)/site --shots $(WEB_BUILD)/shots --umirope $(BUILD)/bin/umirope
 
+# The committed .clang-format. format-check fails (and lists the files) when a C++ file under
+# FORMAT_DIRS is not formatted; `make format` rewrites them in place.
+FORMAT_DIRS ?= include src game render apps tests bench fuzz web
+FORMAT_FILES = $(shell git ls-files $(FORMAT_DIRS) | grep -E '\.(cpp|hpp|h)$$')
+format-check:
+	@command -v clang-format >/dev/null || $(MAKE) --no-print-directory deps PACKAGES=clang-format
+	@bad=""; for f in $(FORMAT_FILES); do \
+	  clang-format --dry-run --Werror "$$f" >/dev/null 2>&1 || bad="$$bad $$f"; \
+	done; \
+	if [ -n "$$bad" ]; then echo "not formatted (make format):$$bad" | fold -s -w 100; exit 1; fi; \
+	echo "format-check: $(words $(FORMAT_FILES)) files formatted"
+
+format:
+	clang-format -i $(FORMAT_FILES)
+
 # What CI runs (.ci/run): the README's test command, then the sanitizer job, then every fuzzer
 # for 60 s, then the web page in headless Chromium. About 15 minutes on a 2-core machine.
 ci:
 	@start=$$(date +%s); \
+	$(MAKE) --no-print-directory format-check && \
 	$(MAKE) --no-print-directory test && t1=$$(date +%s) && \
 	$(MAKE) --no-print-directory sanitize && t2=$$(date +%s) && \
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=60 && t3=$$(date +%s) && \

@@ -16,7 +16,8 @@
 #include <ctime>
 #include <vector>
 
-#include "umirope/check.hpp"
+#include "umirope_tools/check.hpp"
+#include "umirope/limits.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 
@@ -26,7 +27,7 @@ namespace bench {
 // Units
 inline constexpr int kTile = 8;                          // px per tile side
 inline constexpr float kPxPerMeter = 8.0f;               // Box2D: 1 m = one tile
-inline constexpr float kGravity = 18.0f / 64.0f;          // px/frame², y down
+inline constexpr float kGravity = umirope::kUmiharaGravity; // px/frame², y down
 inline constexpr float kHz = 60.0f;                      // frames per second
 inline constexpr float kDt = 1.0f / kHz;                 // s per frame
 inline constexpr float kGravityMeters = kGravity * kHz * kHz / kPxPerMeter; // m/s², y down
@@ -223,7 +224,7 @@ inline std::vector<umirope::Vec2<float>> placeCaveHooks(const umirope::TileMap& 
 }
 
 // ---------------------------------------------------------------------------------------------
-// Accuracy over a run, measured by the library's independent checker (umirope/check.hpp), which
+// Accuracy over a run, measured by the library's independent checker (umirope_tools/check.hpp), which
 // shares no code with the wrapping.
 struct Accuracy {
     double maxStretch = -1.0;        // largest (true length / set length − 1) over ropes and frames

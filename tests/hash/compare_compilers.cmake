@@ -5,14 +5,14 @@ find_program(GXX NAMES g++ REQUIRED)
 find_program(CLANGXX NAMES clang++ clang++-14 REQUIRED)
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(SOURCES ${SOURCE_DIR}/tests/hash/fixed_hash.cpp ${SOURCE_DIR}/src/fixed.cpp ${SOURCE_DIR}/src/tilemap.cpp
-    ${SOURCE_DIR}/src/read_file.cpp)
+    ${SOURCE_DIR}/src/read_file.cpp ${SOURCE_DIR}/src/world_id.cpp)
 set(first "")
 foreach(cxx ${GXX} ${CLANGXX})
   get_filename_component(name ${cxx} NAME)
   foreach(opt -O0 -O2)
     set(exe ${WORK_DIR}/fixed_hash_${name}${opt})
     execute_process(COMMAND ${cxx} -std=c++20 ${opt} -ffp-contract=off -Wall -Wextra -Wpedantic
-                            -I${SOURCE_DIR}/include -I${SOURCE_DIR}/src -I${SOURCE_DIR}/tests ${SOURCES} -o ${exe}
+                            -I${SOURCE_DIR}/include -I${SOURCE_DIR}/toolkit/include -I${SOURCE_DIR}/tests ${SOURCES} -o ${exe}
                     RESULT_VARIABLE rc ERROR_VARIABLE err)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "${name} ${opt} failed to build fixed_hash:\n${err}")

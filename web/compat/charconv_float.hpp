@@ -46,8 +46,10 @@ std::from_chars_result fromCharsFloat(const char* first, const char* last, F& va
     char* end = nullptr;
     errno = 0;
     F v{};
-    if constexpr (sizeof(F) == sizeof(float)) v = std::strtof(text.c_str(), &end);
-    else v = static_cast<F>(std::strtod(text.c_str(), &end));
+    if constexpr (sizeof(F) == sizeof(float))
+        v = std::strtof(text.c_str(), &end);
+    else
+        v = static_cast<F>(std::strtod(text.c_str(), &end));
     const std::size_t used = static_cast<std::size_t>(end - text.c_str());
     if (used == 0) return {first, std::errc::invalid_argument};
     if (errno == ERANGE) return {first + used, std::errc::result_out_of_range};

@@ -22,16 +22,15 @@ struct SDL_PixelFormat {
 struct SDL_Surface {
     Uint32 flags = 0;
     SDL_PixelFormat* format = nullptr;
-    int w = 0;        ///< px
-    int h = 0;        ///< px
-    int pitch = 0;    ///< bytes per row (w × 4)
+    int w = 0;     ///< px
+    int h = 0;     ///< px
+    int pitch = 0; ///< bytes per row (w × 4)
     void* pixels = nullptr;
 };
 
 /// Only depth 32 and SDL_PIXELFORMAT_RGBA32 are made; anything else gives null, as SDL does for
 /// a format it cannot make.
-inline SDL_Surface* SDL_CreateRGBSurfaceWithFormat(Uint32 /*flags*/, int width, int height, int depth,
-                                                   Uint32 format) {
+inline SDL_Surface* SDL_CreateRGBSurfaceWithFormat(Uint32 /*flags*/, int width, int height, int depth, Uint32 format) {
     if (depth != 32 || format != SDL_PIXELFORMAT_RGBA32 || width <= 0 || height <= 0) return nullptr;
     static SDL_PixelFormat rgba32{};
     const std::size_t bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4u;

@@ -21,10 +21,14 @@ std::string fmt(float v) {
 
 const char* lureName(game::LureState s) {
     switch (s) {
-    case game::LureState::Idle: return "idle";
-    case game::LureState::Flying: return "flying";
-    case game::LureState::Returning: return "returning";
-    case game::LureState::Hooked: return "hooked";
+    case game::LureState::Idle:
+        return "idle";
+    case game::LureState::Flying:
+        return "flying";
+    case game::LureState::Returning:
+        return "returning";
+    case game::LureState::Hooked:
+        return "hooked";
     }
     return "?";
 }
@@ -85,12 +89,14 @@ std::string summaryText(const game::Game& g, const LineTally& line) {
     else
         out += "rope     none\n";
     out += format("line     %llu wraps, %llu unwraps, at most %zu bends",
-                  static_cast<unsigned long long>(line.totalWraps()), static_cast<unsigned long long>(line.totalUnwraps()),
-                  line.maxBends);
+                  static_cast<unsigned long long>(line.totalWraps()),
+                  static_cast<unsigned long long>(line.totalUnwraps()), line.maxBends);
     if (line.maxBendsFrame >= 0) out += format(" (first on frame %lld)", line.maxBendsFrame);
     out += "\n";
-    if (g.goalReached()) out += format("goal     reached at frame %lld\n", g.goalFrame());
-    else out += "goal     not reached\n";
+    if (g.goalReached())
+        out += format("goal     reached at frame %lld\n", g.goalFrame());
+    else
+        out += "goal     not reached\n";
     const auto& st = g.stats();
     out += format("stats    casts %llu hooks %llu misses %llu releases %llu snaps %llu falls %llu\n",
                   static_cast<unsigned long long>(st.casts), static_cast<unsigned long long>(st.hooks),

@@ -20,10 +20,10 @@ std::string stateLine(const game::Game& g);
 /// What the line did over a run, as `umirope play` counts it: its wraps and unwraps summed over
 /// every cast, and the most bends it had at once. see() it after every frame.
 struct LineTally {
-    std::uint64_t wraps = 0;      ///< wraps of the ropes of earlier casts
-    std::uint64_t unwraps = 0;    ///< unwraps of the ropes of earlier casts
-    std::size_t maxBends = 0;     ///< the most bends at once
-    long long maxBendsFrame = -1; ///< the first frame (counted from 1) with maxBends bends, or -1
+    std::uint64_t wraps = 0;       ///< wraps of the ropes of earlier casts
+    std::uint64_t unwraps = 0;     ///< unwraps of the ropes of earlier casts
+    std::size_t maxBends = 0;      ///< the most bends at once
+    long long maxBendsFrame = -1;  ///< the first frame (counted from 1) with maxBends bends, or -1
     std::uint64_t castWraps = 0;   ///< wraps of the current cast's rope, as last seen
     std::uint64_t castUnwraps = 0; ///< unwraps of the current cast's rope, as last seen
     std::uint64_t casts = 0;       ///< casts seen so far

@@ -46,7 +46,8 @@ std::vector<TouchButton> touchButtons(int scene) {
     }
     case 4: // render/src/scene_three.cpp
         return {{"R swing again", "r"}};
-    default: return {};
+    default:
+        return {};
     }
 }
 

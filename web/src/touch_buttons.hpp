@@ -13,8 +13,8 @@ namespace umirope::web {
 
 /// One on-screen button.
 struct TouchButton {
-    std::string label; ///< what the button shows
-    std::string key;   ///< the key it presses, named as the desktop demo names keys ("left", "r")
+    std::string label;   ///< what the button shows
+    std::string key;     ///< the key it presses, named as the desktop demo names keys ("left", "r")
     bool repeat = false; ///< pressed again every 100 ms while touched (as a held key repeats)
 };
 

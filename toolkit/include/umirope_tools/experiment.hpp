@@ -33,13 +33,13 @@ struct CompareScene {
     Vec2<float> velocityB{-2.0f, 0.5f};      ///< px/frame, initial velocity of end B
     std::vector<Vec2<float>> bends{{90.0f, 110.0f}, {170.0f, 170.0f}, {250.0f, 110.0f}}; ///< px, pulleys A to B
     float friction = 0.98f;                  ///< velocity kept per frame, in [0, 1] (the seed's hack)
-    Vec2<float> gravity{0.0f, 18.0f / 64.0f}; ///< px/frame², y down (Umihara Kawase's 18/64)
+    Vec2<float> gravity{0.0f, kUmiharaGravity}; ///< px/frame², y down (Umihara Kawase's)
     float restThreshold = 1.0e-4f;           ///< px²/frame²: the rope is at rest while the kinetic
                                              ///< energy of its free ends (Σ|velocity|²) stays below
 
     /// The set length every variant gets, px: the Euclidean length of the starting polyline
     /// A → bends → B, so the Magnitude rope starts exactly at its set length.
-    float setLength() const;
+    float length() const;
 };
 
 /// Which end of a variant is locked.
@@ -96,7 +96,7 @@ public:
     const VariantStats& stats(std::size_t i) const { return stats_[i]; }
     const std::vector<VariantStats>& stats() const { return stats_; }
     /// The rope of variant i.
-    const Rope& rope(std::size_t i) const { return world_.rope(RopeId{static_cast<std::uint32_t>(i)}); }
+    const Rope& rope(std::size_t i) const { return world_.rope(ids_[i]); }
     /// Frames stepped so far.
     std::uint64_t frame() const { return world_.frame(); }
     /// Where end e of variant i was after each of the last kTrailFrames frames (oldest first,
@@ -113,6 +113,7 @@ private:
 
     CompareDef def_;
     World world_;
+    std::vector<RopeId> ids_; ///< variant i's rope
     std::vector<Metric> metrics_;
     std::vector<VariantStats> stats_;
     // Per variant and end (index 2·i + end): a ring of the last kTrailFrames positions.
