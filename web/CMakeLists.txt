@@ -56,6 +56,13 @@ if(UMIROPE_WERROR)
   target_compile_options(umirope_web_warnings INTERFACE -Werror)
 endif()
 
+# toolkit/ (umirope_tools): the compare experiment, the chain and spring of the scenes. The top
+# level adds it only with the apps, tests or benchmarks, so it is compiled here.
+file(GLOB UMIROPE_WEB_TOOLS_SOURCES CONFIGURE_DEPENDS ${UMIROPE_ROOT}/toolkit/src/*.cpp)
+add_library(umirope_web_tools STATIC ${UMIROPE_WEB_TOOLS_SOURCES})
+target_include_directories(umirope_web_tools PUBLIC ${UMIROPE_ROOT}/toolkit/include)
+target_link_libraries(umirope_web_tools PUBLIC umirope::umirope PRIVATE umirope_web_warnings)
+
 # render/: every drawing file but png.cpp (stb_image_write and SDL's format conversion: the
 # page shows pixels, it writes no files), and render/game, the game drawn (scene 3, as natively
 # in umirope_render_game), with levels/tiles.png compiled in as render/CMakeLists.txt does.
@@ -80,7 +87,8 @@ target_include_directories(umirope_web_render BEFORE
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sdl_shim ${UMIROPE_ROOT}/render/include
   PRIVATE ${UMIROPE_WEB_STAGE_INCLUDE})
 target_compile_definitions(umirope_web_render PRIVATE UMIROPE_LEVELS_DIR="/levels")
-target_link_libraries(umirope_web_render PUBLIC umirope::umirope umirope::game PRIVATE umirope_web_warnings)
+target_link_libraries(umirope_web_render PUBLIC umirope::umirope umirope::game umirope_web_tools
+  PRIVATE umirope_web_warnings)
 set_source_files_properties(src/stb_image.cpp PROPERTIES COMPILE_OPTIONS "-w")
 
 # The module the page loads: build-web/site/umirope.js and umirope.wasm.
