@@ -290,12 +290,14 @@ struct WorldSnapshotAccess {
         if (rest < 8 || payload != rest - 8)
             return Error{"snapshot is truncated or has trailing bytes: header says " + std::to_string(payload) +
                          " payload bytes, file has " + std::to_string(rest < 8 ? 0 : rest - 8)};
+        // Equal to rest - 8 above, so it fits a size_t (also where size_t has 32 bits).
+        const std::size_t bodyBytes = static_cast<std::size_t>(payload);
         const std::uint8_t* body = data + h.at;
-        detail::SnapshotReader sum{data + h.at + payload, 8};
-        if (sum.u64() != detail::snapshotChecksum(body, payload))
+        detail::SnapshotReader sum{data + h.at + bodyBytes, 8};
+        if (sum.u64() != detail::snapshotChecksum(body, bodyBytes))
             return Error{"snapshot checksum does not match: the file is damaged"};
 
-        detail::SnapshotReader in{body, payload};
+        detail::SnapshotReader in{body, bodyBytes};
         BasicWorld<T, B> world;
         world.tag_ = detail::newWorldTag();
         world.frame_ = in.u64();

@@ -20,8 +20,10 @@ bool segmentMeetsOpenBox(Vec2<double> a, Vec2<double> b, double x0, double y0, d
             continue;
         }
         const double r = q[i] / p[i];
-        if (p[i] < 0.0) t0 = std::max(t0, r);
-        else t1 = std::min(t1, r);
+        if (p[i] < 0.0)
+            t0 = std::max(t0, r);
+        else
+            t1 = std::min(t1, r);
         if (!(t0 < t1)) return false;
     }
     return t0 < t1;
@@ -81,15 +83,17 @@ bool pointInSolid(const TileMap& map, Vec2<double> p, double inset) {
     if (cx < 0 || cy < 0 || cx >= map.width() || cy >= map.height()) return false;
     if (!map.solid(static_cast<int>(cx), static_cast<int>(cy))) return false;
     // On the edge between two solid tiles (the crack) is inside the solid region.
-    if (p.x == cx * t && p.y > cy * t && p.y < (cy + 1) * t && map.solid(static_cast<int>(cx) - 1, static_cast<int>(cy)))
+    if (p.x == cx * t && p.y > cy * t && p.y < (cy + 1) * t &&
+        map.solid(static_cast<int>(cx) - 1, static_cast<int>(cy)))
         return true;
-    if (p.y == cy * t && p.x > cx * t && p.x < (cx + 1) * t && map.solid(static_cast<int>(cx), static_cast<int>(cy) - 1))
+    if (p.y == cy * t && p.x > cx * t && p.x < (cx + 1) * t &&
+        map.solid(static_cast<int>(cx), static_cast<int>(cy) - 1))
         return true;
     return p.x > cx * t + inset && p.x < (cx + 1) * t - inset && p.y > cy * t + inset && p.y < (cy + 1) * t - inset;
 }
 
 std::vector<InvariantViolation> checkRopePolyline(const TileMap& map, const std::vector<Vec2<double>>& pts,
-                                                   CheckTolerance tol) {
+                                                  CheckTolerance tol) {
     std::vector<InvariantViolation> out;
     const double t = map.tileSize();
     for (std::size_t i = 0; i < pts.size(); ++i)

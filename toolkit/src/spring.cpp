@@ -13,9 +13,7 @@ bool finite(Vec2<float> v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
 // kCoordinateLimit (umirope/limits.hpp): the same bound as the stiff rope's.
 
-bool inRange(Vec2<float> v) {
-    return std::fabs(v.x) < kCoordinateLimit && std::fabs(v.y) < kCoordinateLimit;
-}
+bool inRange(Vec2<float> v) { return std::fabs(v.x) < kCoordinateLimit && std::fabs(v.y) < kCoordinateLimit; }
 
 // Moves p to target through map (sliding on faces); returns the velocity to keep, the blocked
 // components removed.

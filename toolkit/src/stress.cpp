@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "umirope/world.hpp"
 #include "umirope_tools/cave.hpp"
 #include "umirope_tools/check.hpp"
-#include "umirope/world.hpp"
 
 namespace umirope {
 
@@ -36,7 +36,8 @@ Vec2<float> freePoint(const TileMap& map, Random& rng) {
 
 Result<StressReport> runStress(const StressDef& def) {
     if (def.ropes <= 0 || def.ropes > 1000000) return Error{"stress: the number of ropes must be in [1, 1000000]"};
-    if (def.frames < 0 || def.frames > 100000000) return Error{"stress: the number of frames must be in [0, 100000000]"};
+    if (def.frames < 0 || def.frames > 100000000)
+        return Error{"stress: the number of frames must be in [0, 100000000]"};
     if (!std::isfinite(def.speedMax) || !(def.speedMax > 0.0f) || def.speedMax > 100000.0f)
         return Error{"stress: --speed-max must be in (0, 100000] px/frame"};
     if (def.ropesPerMap <= 0) return Error{"stress: ropes per map must be above 0"};
@@ -64,9 +65,11 @@ Result<StressReport> runStress(const StressDef& def) {
                 rd.endA = freePoint(map, rng);
                 rd.endB = freePoint(map, rng);
                 const float len = length(rd.endB - rd.endA, Metric::Magnitude);
-                if (len > 4.0f && len < 200.0f && !segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
+                if (len > 4.0f && len < 200.0f &&
+                    !segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
                     break;
-                if (tries > 10000) return Error{"stress: could not place a rope in cave " + std::to_string(report.maps)};
+                if (tries > 10000)
+                    return Error{"stress: could not place a rope in cave " + std::to_string(report.maps)};
             }
             const Kind kind = static_cast<Kind>(rng.below(4));
             rd.length = length(rd.endB - rd.endA, Metric::Magnitude);
@@ -93,7 +96,8 @@ Result<StressReport> runStress(const StressDef& def) {
             for (auto& d : ropes) {
                 Rope& rope = world.rope(d.id);
                 if (d.kind == Kind::Reel) {
-                    const float target = d.baseLength * (1.0f + 0.6f * std::sin(d.phase + 0.02f * static_cast<float>(f)));
+                    const float target =
+                        d.baseLength * (1.0f + 0.6f * std::sin(d.phase + 0.02f * static_cast<float>(f)));
                     (void)world.setLength(d.id, std::max(2.0f, target));
                 }
                 if (d.kind == Kind::Driven) {
@@ -114,21 +118,22 @@ Result<StressReport> runStress(const StressDef& def) {
                 if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) {
                     ++report.violations[0];
                     if (report.firstProblems.size() < 10)
-                        report.firstProblems.push_back("cave " + std::to_string(report.maps) + " frame " + std::to_string(f) +
-                                                       ": non-finite end position");
+                        report.firstProblems.push_back("cave " + std::to_string(report.maps) + " frame " +
+                                                       std::to_string(f) + ": non-finite end position");
                     continue;
                 }
                 if (pointInSolid(map, {a.x, a.y}) || pointInSolid(map, {b.x, b.y})) {
                     ++report.endsInSolid;
                     if (report.firstProblems.size() < 10)
-                        report.firstProblems.push_back("cave " + std::to_string(report.maps) + " frame " + std::to_string(f) +
-                                                       ": an end is inside a solid tile");
+                        report.firstProblems.push_back("cave " + std::to_string(report.maps) + " frame " +
+                                                       std::to_string(f) + ": an end is inside a solid tile");
                 }
                 for (const auto& v : checkRope(map, rope)) {
                     ++report.violations[v.invariant];
                     if (report.firstProblems.size() < 10)
                         report.firstProblems.push_back("cave " + std::to_string(report.maps) + " rope " +
-                                                       std::to_string(d.id.index) + " frame " + std::to_string(f) + ": " + v.what);
+                                                       std::to_string(d.id.index) + " frame " + std::to_string(f) +
+                                                       ": " + v.what);
                 }
             }
         }

@@ -33,12 +33,12 @@ private:
 
 /// Settings for randomCave.
 struct CaveDef {
-    int width = 64;         ///< tiles
-    int height = 48;        ///< tiles
-    int tileSize = 8;       ///< px
-    double density = 0.42;  ///< share of tiles solid before smoothing, in [0, 1]
-    int smoothing = 3;      ///< cellular-automaton passes (0: plain noise)
-    bool border = true;     ///< a solid frame around the map
+    int width = 64;        ///< tiles
+    int height = 48;       ///< tiles
+    int tileSize = 8;      ///< px
+    double density = 0.42; ///< share of tiles solid before smoothing, in [0, 1]
+    int smoothing = 3;     ///< cellular-automaton passes (0: plain noise)
+    bool border = true;    ///< a solid frame around the map
 };
 
 /// A random cave: noise smoothed by a cellular automaton (a tile becomes solid with 5 or more

@@ -28,18 +28,18 @@ namespace umirope {
 
 /// Everything needed to make a chain. Plain data with defaults; validated by Chain::create.
 struct ChainDef {
-    Vec2<float> endA{};         ///< px, where particle 0 starts
-    Vec2<float> endB{};         ///< px, where the last particle starts; the others start evenly
-                                ///< spaced on the straight line from endA to endB
-    Vec2<float> velocityB{};    ///< px/frame, initial velocity of end B; particle i gets
-                                ///< i/segments of it (the chain starts swinging as one piece)
-    float length = 0.0f;        ///< px, rest length of the whole chain; must be > 0
-    int segments = 16;          ///< links, in [1, 4096]; each rests at length / segments px
-    int iterations = 8;         ///< substeps per frame (one link pass each), in [1, 256]
-    float stiffness = 1.0f;     ///< share of a link's length error fixed per pass, in (0, 1]
-    float friction = 1.0f;      ///< velocity kept per frame, in [0, 1]
-    bool lockedA = true;        ///< end A never moves unless driven (the hook)
-    bool lockedB = false;       ///< end B never moves unless driven
+    Vec2<float> endA{};      ///< px, where particle 0 starts
+    Vec2<float> endB{};      ///< px, where the last particle starts; the others start evenly
+                             ///< spaced on the straight line from endA to endB
+    Vec2<float> velocityB{}; ///< px/frame, initial velocity of end B; particle i gets
+                             ///< i/segments of it (the chain starts swinging as one piece)
+    float length = 0.0f;     ///< px, rest length of the whole chain; must be > 0
+    int segments = 16;       ///< links, in [1, 4096]; each rests at length / segments px
+    int iterations = 8;      ///< substeps per frame (one link pass each), in [1, 256]
+    float stiffness = 1.0f;  ///< share of a link's length error fixed per pass, in (0, 1]
+    float friction = 1.0f;   ///< velocity kept per frame, in [0, 1]
+    bool lockedA = true;     ///< end A never moves unless driven (the hook)
+    bool lockedB = false;    ///< end B never moves unless driven
 };
 
 /// Counts of what the chain did, for HUDs and tests.

@@ -43,7 +43,7 @@ bool pointInSolid(const TileMap& map, Vec2<double> p, double inset = 1.0e-3);
 /// that is not finite or is over 2^40 px from the origin is reported as breaking invariant 2
 /// (nothing about that rope can be vouched for), never read as a tile index.
 std::vector<InvariantViolation> checkRopePolyline(const TileMap& map, const std::vector<Vec2<double>>& points,
-                                                   CheckTolerance tol = {});
+                                                  CheckTolerance tol = {});
 
 /// Checks a rope against the invariants.
 template <class T, class B>

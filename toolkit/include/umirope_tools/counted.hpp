@@ -17,25 +17,25 @@ namespace umirope {
 
 /// Operation counts (on this thread).
 struct OpCounts {
-    std::uint64_t add = 0;    ///< scalar additions, subtractions, negations
-    std::uint64_t mul = 0;    ///< scalar multiplications
-    std::uint64_t div = 0;    ///< scalar divisions by anything but a power of two
+    std::uint64_t add = 0;     ///< scalar additions, subtractions, negations
+    std::uint64_t mul = 0;     ///< scalar multiplications
+    std::uint64_t div = 0;     ///< scalar divisions by anything but a power of two
     std::uint64_t divPow2 = 0; ///< divisions by a power of two (a tile size): shifts on a 65816
-    std::uint64_t sqrt = 0;   ///< square roots
-    std::uint64_t lookup = 0; ///< reciprocal-table look-ups
+    std::uint64_t sqrt = 0;    ///< square roots
+    std::uint64_t lookup = 0;  ///< reciprocal-table look-ups
     std::uint64_t wideAdd = 0; ///< additions in the wide predicate type
     std::uint64_t wideMul = 0; ///< multiplications in the wide predicate type (cross products)
     std::uint64_t wideDiv = 0; ///< wide divisions (the event parameter of a wrap, ratio())
 
     friend constexpr OpCounts operator-(OpCounts a, OpCounts b) {
-        return {a.add - b.add,         a.mul - b.mul,         a.div - b.div,         a.divPow2 - b.divPow2,
-                a.sqrt - b.sqrt,       a.lookup - b.lookup,   a.wideAdd - b.wideAdd, a.wideMul - b.wideMul,
-                a.wideDiv - b.wideDiv};
+        return {a.add - b.add,         a.mul - b.mul,         a.div - b.div,
+                a.divPow2 - b.divPow2, a.sqrt - b.sqrt,       a.lookup - b.lookup,
+                a.wideAdd - b.wideAdd, a.wideMul - b.wideMul, a.wideDiv - b.wideDiv};
     }
     friend constexpr OpCounts operator+(OpCounts a, OpCounts b) {
-        return {a.add + b.add,         a.mul + b.mul,         a.div + b.div,         a.divPow2 + b.divPow2,
-                a.sqrt + b.sqrt,       a.lookup + b.lookup,   a.wideAdd + b.wideAdd, a.wideMul + b.wideMul,
-                a.wideDiv + b.wideDiv};
+        return {a.add + b.add,         a.mul + b.mul,         a.div + b.div,
+                a.divPow2 + b.divPow2, a.sqrt + b.sqrt,       a.lookup + b.lookup,
+                a.wideAdd + b.wideAdd, a.wideMul + b.wideMul, a.wideDiv + b.wideDiv};
     }
     friend constexpr bool operator==(const OpCounts&, const OpCounts&) = default;
 };
@@ -153,7 +153,8 @@ struct ScalarTraits<Counted<S>> {
             opCounts().wideMul += 2;
             return Base::exactSign(a.v, b.v, c.v, d.v, e.v, f.v, g.v, h.v);
         } else {
-            const Wide v = (toWide(a) - toWide(b)) * (toWide(c) - toWide(d)) - (toWide(e) - toWide(f)) * (toWide(g) - toWide(h));
+            const Wide v =
+                (toWide(a) - toWide(b)) * (toWide(c) - toWide(d)) - (toWide(e) - toWide(f)) * (toWide(g) - toWide(h));
             return (Wide{} < v) ? 1 : ((v < Wide{}) ? -1 : 0);
         }
     }

@@ -26,16 +26,16 @@ namespace umirope {
 /// The data every variant starts from. The default is a rope over three pulleys in a V whose
 /// inner segments are diagonal (so the metrics disagree), ends starting displaced and moving.
 struct CompareScene {
-    Vec2<float> size{340.0f, 270.0f};        ///< px, the box the scene is drawn in (origin top-left)
-    Vec2<float> endA{50.0f, 180.0f};         ///< px, start of end A
-    Vec2<float> endB{310.0f, 220.0f};        ///< px, start of end B
-    Vec2<float> velocityA{1.5f, -1.0f};      ///< px/frame, initial velocity of end A
-    Vec2<float> velocityB{-2.0f, 0.5f};      ///< px/frame, initial velocity of end B
+    Vec2<float> size{340.0f, 270.0f};   ///< px, the box the scene is drawn in (origin top-left)
+    Vec2<float> endA{50.0f, 180.0f};    ///< px, start of end A
+    Vec2<float> endB{310.0f, 220.0f};   ///< px, start of end B
+    Vec2<float> velocityA{1.5f, -1.0f}; ///< px/frame, initial velocity of end A
+    Vec2<float> velocityB{-2.0f, 0.5f}; ///< px/frame, initial velocity of end B
     std::vector<Vec2<float>> bends{{90.0f, 110.0f}, {170.0f, 170.0f}, {250.0f, 110.0f}}; ///< px, pulleys A to B
-    float friction = 0.98f;                  ///< velocity kept per frame, in [0, 1] (the seed's hack)
+    float friction = 0.98f;                     ///< velocity kept per frame, in [0, 1] (the seed's hack)
     Vec2<float> gravity{0.0f, kUmiharaGravity}; ///< px/frame², y down (Umihara Kawase's)
-    float restThreshold = 1.0e-4f;           ///< px²/frame²: the rope is at rest while the kinetic
-                                             ///< energy of its free ends (Σ|velocity|²) stays below
+    float restThreshold = 1.0e-4f;              ///< px²/frame²: the rope is at rest while the kinetic
+                                                ///< energy of its free ends (Σ|velocity|²) stays below
 
     /// The set length every variant gets, px: the Euclidean length of the starting polyline
     /// A → bends → B, so the Magnitude rope starts exactly at its set length.
@@ -53,24 +53,24 @@ constexpr std::string_view compareEndsName(CompareEnds e) { return e == CompareE
 
 /// What to compare.
 struct CompareDef {
-    CompareScene scene{};     ///< the shared starting data
-    float stiffness = 1.0f;   ///< in [0, 1]: 1 the seed's rigid, 0.2 its bouncy
-    bool allMetrics = false;  ///< false: Magnitude and Manhattan; true: also Octagonal
+    CompareScene scene{};    ///< the shared starting data
+    float stiffness = 1.0f;  ///< in [0, 1]: 1 the seed's rigid, 0.2 its bouncy
+    bool allMetrics = false; ///< false: Magnitude and Manhattan; true: also Octagonal
 };
 
 /// One variant's numbers, updated every frame by CompareExperiment::step().
 struct VariantStats {
-    Metric metric = Metric::Magnitude;  ///< how this rope measures lengths
-    CompareEnds ends = CompareEnds::Free; ///< whether end A is locked
-    float setLength = 0.0f;             ///< px, the length the solver aims at (its own metric)
-    float trueLength = 0.0f;            ///< px, Euclidean length now (at rest: the rest length)
-    float maxStretch = 0.0f;            ///< trueLength/setLength − 1 of largest magnitude seen
-                                        ///< after any frame's solve, sign kept (negative: shorter)
-    float kineticEnergy = 0.0f;         ///< px²/frame², Σ|velocity|² of the free ends now
+    Metric metric = Metric::Magnitude;      ///< how this rope measures lengths
+    CompareEnds ends = CompareEnds::Free;   ///< whether end A is locked
+    float setLength = 0.0f;                 ///< px, the length the solver aims at (its own metric)
+    float trueLength = 0.0f;                ///< px, Euclidean length now (at rest: the rest length)
+    float maxStretch = 0.0f;                ///< trueLength/setLength − 1 of largest magnitude seen
+                                            ///< after any frame's solve, sign kept (negative: shorter)
+    float kineticEnergy = 0.0f;             ///< px²/frame², Σ|velocity|² of the free ends now
     std::optional<std::uint64_t> restFrame; ///< first frame since which kineticEnergy stayed below
                                             ///< the scene's threshold; empty while it is not
-    Vec2<float> endA{};                 ///< px, end A now
-    Vec2<float> endB{};                 ///< px, end B now
+    Vec2<float> endA{};                     ///< px, end A now
+    Vec2<float> endB{};                     ///< px, end B now
 };
 
 /// The experiment: a World with one rope per variant, stepped together at 60 Hz. Variants are

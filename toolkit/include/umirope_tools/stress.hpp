@@ -25,19 +25,17 @@ struct StressDef {
 
 /// What happened.
 struct StressReport {
-    std::uint64_t ropeFrames = 0;  ///< rope-frames checked
-    std::uint64_t wraps = 0;       ///< bends pushed
-    std::uint64_t unwraps = 0;     ///< bends popped
-    std::uint64_t endBlocks = 0;   ///< ends stopped by a tile face
-    std::uint64_t maxBends = 0;    ///< most bends any rope had at once
+    std::uint64_t ropeFrames = 0;               ///< rope-frames checked
+    std::uint64_t wraps = 0;                    ///< bends pushed
+    std::uint64_t unwraps = 0;                  ///< bends popped
+    std::uint64_t endBlocks = 0;                ///< ends stopped by a tile face
+    std::uint64_t maxBends = 0;                 ///< most bends any rope had at once
     std::uint64_t violations[4] = {0, 0, 0, 0}; ///< [1..3]: per invariant; [0]: non-finite state
-    std::uint64_t endsInSolid = 0; ///< frames in which an end was inside a solid tile
-    std::vector<std::string> firstProblems; ///< up to 10, for people
-    int maps = 0;                  ///< caves made
+    std::uint64_t endsInSolid = 0;              ///< frames in which an end was inside a solid tile
+    std::vector<std::string> firstProblems;     ///< up to 10, for people
+    int maps = 0;                               ///< caves made
     /// Total broken checks.
-    std::uint64_t broken() const {
-        return violations[0] + violations[1] + violations[2] + violations[3] + endsInSolid;
-    }
+    std::uint64_t broken() const { return violations[0] + violations[1] + violations[2] + violations[3] + endsInSolid; }
 };
 
 /// Runs the stress test. Refuses out-of-range settings.
