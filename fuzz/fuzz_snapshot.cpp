@@ -27,7 +27,14 @@ void check(const std::vector<std::uint8_t>& bytes) {
         return;
     }
     auto& world = made.value();
-    if (umirope::saveSnapshot(world) != bytes) std::abort(); // loads bit for bit
+    // A file of the current version loads bit for bit; an older one (version 1) saves as the
+    // current version, which must load back to the same bytes again.
+    const std::vector<std::uint8_t> saved = umirope::saveSnapshot(world);
+    std::uint32_t version = 0;
+    for (int i = 0; i < 4; ++i) version |= std::uint32_t{bytes[8 + i]} << (8 * i); // after the magic
+    if (version == umirope::kSnapshotVersion && saved != bytes) std::abort();
+    auto again = umirope::loadSnapshot<T, B>(saved);
+    if (!again || umirope::saveSnapshot(again.value()) != saved) std::abort();
     if (world.ropeCount() > 64) return;                      // keep each run short
     world.step(4);
 }
