@@ -35,7 +35,7 @@ void check(const std::vector<std::uint8_t>& bytes) {
     if (version == umirope::kSnapshotVersion && saved != bytes) std::abort();
     auto again = umirope::loadSnapshot<T, B>(saved);
     if (!again || umirope::saveSnapshot(again.value()) != saved) std::abort();
-    if (world.ropeCount() > 64) return;                      // keep each run short
+    if (world.ropeCount() > 64) return; // keep each run short
     world.step(4);
 }
 
