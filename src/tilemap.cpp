@@ -1,16 +1,24 @@
 #include "umirope/tilemap.hpp"
+
+#include <atomic>
+
 #include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
 
 namespace umirope {
 
 TileMap::TileMap(int width, int height, int tileSize)
-    : width_(width), height_(height), tileSize_(tileSize),
+    : width_(width), height_(height), stamp_(nextStamp()), tileSize_(tileSize),
       tiles_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0),
       colWords_((static_cast<std::size_t>(height) + 1 + 63) / 64),
       rowWords_((static_cast<std::size_t>(width) + 1 + 63) / 64),
       columnBits_((static_cast<std::size_t>(width) + 1) * colWords_, 0),
       rowBits_((static_cast<std::size_t>(height) + 1) * rowWords_, 0) {}
+
+std::uint64_t TileMap::nextStamp() {
+    static std::atomic<std::uint64_t> counter{0};
+    return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
 
 void TileMap::updateCorner(int vx, int vy) {
     if (vx < 0 || vy < 0 || vx > width_ || vy > height_) return;
@@ -102,6 +110,7 @@ void TileMap::setSolid(int cx, int cy, bool isSolid) {
         tiles_[static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx)];
     if ((t != 0) == isSolid) return;
     t = isSolid ? 1 : 0;
+    stamp_ = nextStamp();
     for (int dy = 0; dy <= 1; ++dy)
         for (int dx = 0; dx <= 1; ++dx) updateCorner(cx + dx, cy + dy);
 }

@@ -202,6 +202,8 @@ struct ScalarTraits<Fixed> {
     /// Exact: orient() of Q16.16 positions is computed without rounding.
     using Wide = FixedWide;
     static constexpr const char* name = "fixed";
+    /// The largest whole px a Q16.16 holds, px: grid coordinates up to it are exact.
+    static constexpr float largest = 32767.0f;
     static constexpr Fixed fromFloat(float v) { return Fixed::fromFloat(static_cast<double>(v)); }
     static constexpr Fixed fromInt(int v) { return Fixed{v}; }
     static constexpr float toFloat(Fixed v) { return v.toFloat(); }

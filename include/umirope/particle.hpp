@@ -22,6 +22,8 @@ struct Particle {
     /// a little less); gravity in px/frame². A locked particle stays where it is.
     Vec2<T> predicted(T friction, Vec2<T> gravity) const {
         if (locked) return position;
+        // x·1 == x in every scalar: a frictionless end skips the two multiplications.
+        if (friction == T{1}) return position + velocity() + gravity;
         return position + velocity() * friction + gravity;
     }
 

@@ -14,6 +14,7 @@
 #include <deque>
 #include <vector>
 
+#include "umirope/detail/certificate.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/particle.hpp"
 #include "umirope/reciprocal.hpp"
@@ -60,6 +61,10 @@ struct RopeDef {
     T friction = ScalarTraits<T>::fromInt(1);     ///< velocity kept per frame, in [0, 1]
     Divide divide = Divide::Exact;                ///< how solve() normalises: a true division, or the reciprocal
                                                   ///< table (then a free end costs 5 multiplications, no division)
+    bool certificates = true; ///< skip the exact sweep on moves proven to have no event (docs/wrapping.md,
+                              ///< "Quiet moves"): the rope ends in the same state, bit for bit, only
+                              ///< sooner. Off, every move runs the exact sweep (for comparing the two).
+                              ///< Not saved in snapshots: a loaded rope has them on.
 };
 
 /// What a step needs from the world around the rope.
@@ -133,6 +138,9 @@ public:
     RopeMode mode() const { return mode_; }
     T friction() const { return friction_; }
     const RopeStats& stats() const { return stats_; }
+    /// Moves of the ends that a certificate proved quiet, so the exact sweep was skipped (not
+    /// saved in snapshots; for benchmarks and HUDs).
+    std::uint64_t quietMoves() const { return quietMoves_; }
 
     /// The rope's length now under its own metric, px: what the solver compares with
     /// length(). Costs the same for any number of bends (the inner part is cached).
@@ -159,6 +167,10 @@ private:
     bool pushBend(RopeEnd e, Vec2<T> corner, int side);
     void popBend(RopeEnd e);
     Vec2<T> neighbour(RopeEnd e) const;
+    /// True when end e's certificate proves the move s→t quiet (building it when it can).
+    bool quietMove(RopeEnd e, Vec2<T> s, Vec2<T> t, const TileMap& map);
+    /// Builds end e's cone for its pivot state now; false when it cannot or should not.
+    bool makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s);
     /// The chain of bends as one end sees it, for the wrap (detail/wrap.hpp).
     struct EndChain;
     /// A bend store with at most this much room left is copied before each leg of a motion, so
@@ -178,6 +190,10 @@ private:
     T massShareA_{}; // inverseMassA / (inverseMassA + inverseMassB), set once by create()
     T massShareB_{};
     RopeStats stats_{};
+    bool certify_ = true;
+    std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain
+    std::uint64_t quietMoves_ = 0;
+    detail::EndCertificate<T> certs_[2]{}; // A, B
 
     template <class, class>
     friend struct RopeSnapshotAccess; // snapshot.hpp: saves and restores the private state

@@ -19,6 +19,9 @@ struct ScalarTraits<float> {
     /// The type used for exact-as-possible geometric predicates (cross products of positions).
     using Wide = double;
     static constexpr const char* name = "float";
+    /// The largest magnitude whose whole px a float holds exactly, px (limits.hpp's
+    /// kCoordinateLimit): grid coordinates up to it are exact.
+    static constexpr float largest = 16777216.0f;
     /// Division rounds: a quotient can land on the next integer (detail/collide.hpp's cellOf).
     static constexpr bool roundingDivide = true;
     static constexpr float fromFloat(float v) { return v; }

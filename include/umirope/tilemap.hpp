@@ -51,8 +51,13 @@ public:
                0;
     }
 
-    /// Sets tile (cx, cy); ignored outside the map.
+    /// Sets tile (cx, cy); ignored outside the map. Takes a new stamp() when the tile changes.
     void setSolid(int cx, int cy, bool isSolid);
+
+    /// Names the map's contents: a number no other map or edit in this process has had, taken
+    /// anew by every setSolid that changes a tile (a copy keeps it while it is unchanged). A
+    /// rope's quiet-move certificates (detail/certificate.hpp) hold only for the stamp they saw.
+    std::uint64_t stamp() const { return stamp_; }
 
     /// Which of the four tiles around vertex (vx, vy) are solid: bit 0 up-left (vx−1, vy−1),
     /// bit 1 up-right (vx, vy−1), bit 2 down-left (vx−1, vy), bit 3 down-right (vx, vy).
@@ -103,8 +108,12 @@ private:
         }
     }
 
+    /// A fresh stamp: a process-wide counter, so two maps never share one by chance.
+    static std::uint64_t nextStamp();
+
     int width_ = 0;
     int height_ = 0;
+    std::uint64_t stamp_ = 0;
     int tileSize_ = 8;
     std::vector<std::uint8_t> tiles_;
     // Convex corners of the vertex grid as bits, by column and by row, kept by setSolid, so the

@@ -116,6 +116,7 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     r.metric_ = def.metric;
     r.mode_ = def.mode;
     r.divide_ = def.divide;
+    r.certify_ = def.certificates;
     r.massShareA_ = S::divide(def.inverseMassA, def.inverseMassA + def.inverseMassB);
     r.massShareB_ = S::divide(def.inverseMassB, def.inverseMassA + def.inverseMassB);
 
@@ -171,6 +172,7 @@ bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
         ++stats_.bendOverflows;
         return false;
     }
+    ++chainGen_;
     if (bends_.size() > 0) inner_ = inner_ + umirope::length(corner - neighbour(e), metric_);
     const Bend<T> bend{corner, static_cast<std::int8_t>(e == RopeEnd::B ? side : -side)};
     if (e == RopeEnd::B)
@@ -183,6 +185,7 @@ bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
 
 template <class T, class B>
 void BasicRope<T, B>::popBend(RopeEnd e) {
+    ++chainGen_;
     const std::size_t n = bends_.size();
     if (n >= 2) {
         const Vec2<T> l = e == RopeEnd::B ? bends_[n - 1].point : bends_[0].point;
@@ -215,10 +218,48 @@ struct BasicRope<T, B>::EndChain {
 };
 
 template <class T, class B>
+bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s) {
+    const std::size_t n = bends_.size();
+    const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
+    // With no bend or one, the pivot or the point before it is the other end: a free one moves
+    // every frame, and a cone keyed to it would not last a move.
+    const bool keyed = n <= 1;
+    if (keyed && !other.locked) return false;
+    const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
+    if (!detail::buildCone(c, map, s, neighbour(e), n > 0, q)) return false;
+    c.stamp = map.stamp();
+    c.chain = chainGen_;
+    c.keyedToOther = keyed;
+    c.other = other.position;
+    c.cone = true;
+    return true;
+}
+
+template <class T, class B>
+bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T> t, const TileMap& map) {
+    detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
+    const Vec2<T> other = (e == RopeEnd::A ? b_ : a_).position;
+    if (!c.holdsFor(map.stamp(), chainGen_, other)) {
+        c.cone = c.box = false;
+        if (c.cooldown > 0) {
+            --c.cooldown;
+            return false;
+        }
+        if (!makeCone(e, c, map, s)) {
+            c.cooldown = detail::kCertificateCooldown;
+            return false;
+        }
+    }
+    if (!(c.box && c.inBox(s) && c.inBox(t)) && !detail::buildBox(c, map, s, t)) return false;
+    return detail::quietWithin(c, s, t);
+}
+
+template <class T, class B>
 Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, bool* blocked) {
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> start = end.position;
-    if (!map) {
+    if (!map || (certify_ && quietMove(e, start, target, *map))) {
+        if (map) ++quietMoves_;
         end.position = target;
         if (blocked) blocked[0] = blocked[1] = false;
         return target - start;

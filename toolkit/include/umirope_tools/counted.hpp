@@ -121,6 +121,7 @@ struct ScalarTraits<Counted<S>> {
     using Wide = CountedWide<typename Base::Wide>;
     using C = Counted<S>;
     static constexpr const char* name = "counted";
+    static constexpr float largest = Base::largest;
     /// Division rounds when the base's does (detail/collide.hpp's cellOf).
     static constexpr bool roundingDivide = requires { requires Base::roundingDivide; };
     static C fromFloat(float v) { return C::of(Base::fromFloat(v)); }

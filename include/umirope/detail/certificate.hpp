@@ -1,0 +1,265 @@
+#pragma once
+// Quiet moves: a certificate per rope end that proves, with comparisons only, that a move has no
+// event (no wrap, no unwrap, no face hit), so that the exact sweep and the grid test can be
+// skipped. It only ever answers "nothing happens"; anything it cannot prove runs the exact code.
+//
+// The proof. The end moves from s to t, both in the box S, about the pivot P (the bend next to
+// it, or the other end), with Q the point before P (a bend, or the other end). The exact code
+// (collide.hpp, wrap.hpp) changes nothing when:
+//  1. every tile under S is empty and S has area: the segment s→t lies in S, so it enters no solid
+//     interior and clipMotion returns the whole motion as one free leg;
+//  2. S lies strictly inside an open cone at P (from ray u to ray v, under 180°) and inside a grid
+//     box G that holds P, and no convex corner but P lies in the cone ∩ G: the swept triangle
+//     (P, s, t) lies in the cone ∩ G, so the sweep meets no corner;
+//  3. P is not in S and, with a bend at P, the bend's straight continuation P − Q is not inside
+//     the cone: the segment never reaches its unwrap line, and the end never reaches P (a leg
+//     along the line through P stays on one side of P, since S is convex and misses P).
+// The cone is built with exact predicates (predicates.hpp) and holds for one pivot state: the
+// map's stamp, the rope's chain generation, and, while P or Q is the other end, that end's
+// position. The box is rebuilt, with a few more exact signs, when the end leaves it.
+
+#include <algorithm>
+#include <cstdint>
+#include <cmath>
+#include <cstdlib>
+
+#include "umirope/detail/collide.hpp"
+#include "umirope/detail/predicates.hpp"
+#include "umirope/tilemap.hpp"
+#include "umirope/vec2.hpp"
+
+namespace umirope::detail {
+
+/// What one end knows about its quiet moves. Plain data: copying a rope copies it.
+template <class T>
+struct EndCertificate {
+    bool cone = false;          ///< the cone (conditions 2 and 3) holds for the key below
+    std::uint64_t stamp = 0;    ///< the map's stamp it was built on
+    std::uint64_t chain = 0;    ///< the rope's chain generation it was built for
+    bool keyedToOther = false;  ///< P or Q is the other end: valid only while it stays put
+    Vec2<T> other{};            ///< px, that end's position when built
+    Vec2<T> pivot{};            ///< P, px
+    Dir<T> u{};                 ///< the cone's first ray from P (it turns + toward v)
+    Dir<T> v{};                 ///< its last ray
+    std::int64_t gx0 = 0;       ///< G, vertex indices: [gx0, gx1] × [gy0, gy1]
+    std::int64_t gy0 = 0;
+    std::int64_t gx1 = 0;
+    std::int64_t gy1 = 0;
+    bool box = false;           ///< S holds condition 1 and lies in G
+    bool boxInCone = false;     ///< S also lies strictly inside the cone and misses P
+    bool proven = false;        ///< provenAt lies strictly inside the cone
+    Vec2<T> provenAt{};         ///< px
+    Vec2<T> lo{};               ///< S, px: grid vertices
+    Vec2<T> hi{};
+    std::uint8_t cooldown = 0;  ///< moves to wait before building again after a failed build
+
+    bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
+        return cone && stamp == mapStamp && chain == chainGen && (!keyedToOther || otherEnd == other);
+    }
+    bool inBox(Vec2<T> p) const { return !(p.x < lo.x) && !(hi.x < p.x) && !(p.y < lo.y) && !(hi.y < p.y); }
+};
+
+/// How far around its pivot a cone looks for corners, tiles: G reaches this much past the end's
+/// distance from P (at most kConeReachMax), so a pendulum keeps one cone for its whole swing.
+inline constexpr std::int64_t kConeReachMin = 2;
+inline constexpr std::int64_t kConeReachMax = 64;
+/// How far a box grows past the move it is built for, tiles a side: a box 13 tiles across lasts a
+/// pendulum at 10 px/frame about ten frames, and costs a strip of tile reads per tile grown.
+inline constexpr std::int64_t kBoxGrow = 6;
+/// Moves to skip building after a build fails (near a corner or a wall, where events come).
+inline constexpr std::uint8_t kCertificateCooldown = 4;
+
+// True when grid vertex index i (tiles of ts px) has a coordinate the scalar holds exactly, with
+// room to spare; certificates use no vertex beyond it (so Q16.16 never saturates building one).
+template <class T>
+bool vertexFits(std::int64_t i, int ts) {
+    const double px = static_cast<double>(i) * ts;
+    return px > -0.5 * ScalarTraits<T>::largest && px < 0.5 * ScalarTraits<T>::largest;
+}
+
+template <class T>
+bool boxFits(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int ts) {
+    return vertexFits<T>(x0, ts) && vertexFits<T>(y0, ts) && vertexFits<T>(x1, ts) && vertexFits<T>(y1, ts);
+}
+
+/// True when w lies strictly inside the open cone from u to v (turning +).
+template <class T>
+bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
+    return crossSign(u, w) > 0 && crossSign(w, v) > 0;
+}
+
+// The compass cone around d: the 135° open cone between the compass rays on either side of the
+// 45° sector that holds d. False for a zero d.
+template <class T>
+bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
+    static constexpr int kCompass[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+    auto ray = [](int i) { return axisDir<T>(kCompass[(i + 8) % 8][0], kCompass[(i + 8) % 8][1]); };
+    for (int k = 0; k < 8; ++k) {
+        if (crossSign(ray(k), d) >= 0 && crossSign(d, ray(k + 1)) > 0) {
+            u = ray(k - 1);
+            v = ray(k + 2);
+            return true;
+        }
+    }
+    return false;
+}
+
+/// Builds the cone of an end at s about pivot p (with q the point before a bend at p): the widest
+/// open cone around s − p that no corner within G and no straight continuation p − q enters.
+/// False when none exists (a corner on the end's own ray, or out of range).
+template <class T>
+bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, bool bend, Vec2<T> q) {
+    if (s == p) return false;
+    const Dir<T> d = dirOf(s, p);
+    Dir<T> u, v;
+    if (!compassCone(d, u, v)) return false;
+    // Narrows the cone to exclude direction b; false when b is the end's own direction.
+    auto exclude = [&](Dir<T> b) {
+        if (!insideCone(u, v, b)) return true;
+        const int side = crossSign(d, b);
+        if (side > 0) v = b;
+        if (side < 0) u = b;
+        return side != 0;
+    };
+    if (bend && !exclude(dirOf(p, q))) return false;
+    const int ts = map.tileSize();
+    const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
+    // G holds the circle the end swings on about P, and a little more: corners beyond it are
+    // out of the end's reach for as long as the rope keeps its length.
+    const double dx = double{ScalarTraits<T>::toFloat(s.x)} - ScalarTraits<T>::toFloat(p.x);
+    const double dy = double{ScalarTraits<T>::toFloat(s.y)} - ScalarTraits<T>::toFloat(p.y);
+    const double far = std::sqrt(dx * dx + dy * dy) / ts;
+    const std::int64_t reach =
+        far < static_cast<double>(kConeReachMax) ? static_cast<std::int64_t>(far) + kConeReachMin : kConeReachMax;
+    c.gx0 = pcx - reach;
+    c.gy0 = pcy - reach;
+    c.gx1 = pcx + 1 + reach;
+    c.gy1 = pcy + 1 + reach;
+    if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts)) return false;
+    const std::int64_t x0 = std::max<std::int64_t>(0, c.gx0), x1 = std::min<std::int64_t>(map.width(), c.gx1);
+    const std::int64_t y0 = std::max<std::int64_t>(0, c.gy0), y1 = std::min<std::int64_t>(map.height(), c.gy1);
+    bool ok = true;
+    for (std::int64_t vy = y0; vy <= y1 && ok && x0 <= x1; ++vy) {
+        map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(x0), static_cast<int>(x1),
+                                     [&](int vx, int cy) {
+                                         const Vec2<T> corner{tileCoord<T>(vx, ts), tileCoord<T>(cy, ts)};
+                                         if (ok && !(corner == p)) ok = exclude(dirOf(corner, p));
+                                     });
+    }
+    if (!ok) return false;
+    c.pivot = p;
+    c.u = u;
+    c.v = v;
+    c.proven = false;
+    return true;
+}
+
+// The vertex interval [lo, hi] of the cells holding coordinate x, px: one grid line when x is on
+// it, else the cell around it.
+template <class T>
+void vertexSpan(T x, int ts, std::int64_t& lo, std::int64_t& hi) {
+    lo = cellOf(x, ts);
+    hi = x == tileCoord<T>(lo, ts) ? lo : lo + 1;
+}
+
+// True when the tiles of columns [x0, x1) and rows [y0, y1) are all empty.
+inline bool tilesEmpty(const TileMap& map, std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1) {
+    for (std::int64_t y = y0; y < y1; ++y)
+        for (std::int64_t x = x0; x < x1; ++x)
+            if (solidAt(map, x, y)) return false;
+    return true;
+}
+
+/// A box of empty tiles, in vertex indices [x0, x1] × [y0, y1], that can grow a strip at a time.
+struct GridBox {
+    std::int64_t x0, y0, x1, y1;
+    // Grows side `side` (0 −x, 1 +x, 2 −y, 3 +y) by one strip if its tiles are empty and it stays
+    // within bound: {x0, x1, y0, y1}, vertex indices.
+    bool grow(const TileMap& map, int side, const std::int64_t bound[4]) {
+        GridBox n = *this;
+        if (side == 0) n.x0 = x0 - 1;
+        if (side == 1) n.x1 = x1 + 1;
+        if (side == 2) n.y0 = y0 - 1;
+        if (side == 3) n.y1 = y1 + 1;
+        if (n.x0 < bound[0] || n.x1 > bound[1] || n.y0 < bound[2] || n.y1 > bound[3]) return false;
+        const bool empty = side == 0   ? tilesEmpty(map, n.x0, y0, x0, y1)
+                           : side == 1 ? tilesEmpty(map, x1, y0, n.x1, y1)
+                           : side == 2 ? tilesEmpty(map, x0, n.y0, x1, y0)
+                                       : tilesEmpty(map, x0, y1, x1, n.y1);
+        if (empty) *this = n;
+        return empty;
+    }
+};
+
+// Does box b (vertex indices) satisfy conditions 2 and 3 under c's cone: inside G, strictly inside
+// the cone, and missing P?
+template <class T>
+bool boxFitsCone(const EndCertificate<T>& c, const GridBox& b, int ts) {
+    if (b.x0 < c.gx0 || b.x1 > c.gx1 || b.y0 < c.gy0 || b.y1 > c.gy1) return false;
+    const Vec2<T> lo{tileCoord<T>(b.x0, ts), tileCoord<T>(b.y0, ts)};
+    const Vec2<T> hi{tileCoord<T>(b.x1, ts), tileCoord<T>(b.y1, ts)};
+    const Vec2<T> p = c.pivot;
+    if (!(p.x < lo.x) && !(hi.x < p.x) && !(p.y < lo.y) && !(hi.y < p.y)) return false;
+    for (const Vec2<T> k : {lo, hi, Vec2<T>{lo.x, hi.y}, Vec2<T>{hi.x, lo.y}})
+        if (!insideCone(c.u, c.v, dirOf(k, p))) return false;
+    return true;
+}
+
+// The least box of empty tiles that holds the move from a to b: the cells around both points,
+// with area, inside bound ({x0, x1, y0, y1}, vertex indices). False when there is none.
+template <class T>
+bool leastBox(const TileMap& map, Vec2<T> a, Vec2<T> b, const std::int64_t bound[4], GridBox& box) {
+    const int ts = map.tileSize();
+    std::int64_t lo, hi;
+    vertexSpan(a.x, ts, box.x0, box.x1);
+    vertexSpan(b.x, ts, lo, hi);
+    box.x0 = std::min(box.x0, lo);
+    box.x1 = std::max(box.x1, hi);
+    vertexSpan(a.y, ts, box.y0, box.y1);
+    vertexSpan(b.y, ts, lo, hi);
+    box.y0 = std::min(box.y0, lo);
+    box.y1 = std::max(box.y1, hi);
+    // Testing the bound first also bounds the tiles looked at.
+    if (box.x0 < bound[0] || box.x1 > bound[1] || box.y0 < bound[2] || box.y1 > bound[3]) return false;
+    if (!tilesEmpty(map, box.x0, box.y0, box.x1, box.y1)) return false;
+    // A box on one grid line has no area (a crack could lie along it): give it one strip.
+    if (box.x0 == box.x1 && !box.grow(map, 1, bound) && !box.grow(map, 0, bound)) return false;
+    if (box.y0 == box.y1 && !box.grow(map, 3, bound) && !box.grow(map, 2, bound)) return false;
+    return true;
+}
+
+/// Builds the box for a move from a to b under c's cone (which must hold): the move's least box
+/// of empty tiles, grown while its tiles stay empty and it stays within G, so that later moves
+/// stay inside it. Notes whether it lies strictly inside the cone: then a move within it is
+/// proven quiet by comparisons alone, else by two exact signs per point.
+template <class T>
+bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
+    const int ts = map.tileSize();
+    const std::int64_t bound[4] = {c.gx0, c.gx1, c.gy0, c.gy1};
+    GridBox box{};
+    if (!leastBox(map, a, b, bound, box)) return false;
+    for (std::int64_t i = 0; i < kBoxGrow; ++i) {
+        bool grew = false;
+        for (int side = 0; side < 4; ++side) grew = box.grow(map, side, bound) || grew;
+        if (!grew) break;
+    }
+    c.lo = Vec2<T>{tileCoord<T>(box.x0, ts), tileCoord<T>(box.y0, ts)};
+    c.hi = Vec2<T>{tileCoord<T>(box.x1, ts), tileCoord<T>(box.y1, ts)};
+    c.box = true;
+    c.boxInCone = boxFitsCone(c, box, ts);
+    return true;
+}
+
+/// True when the move a→b, within c's box, is quiet under c's cone. The point last proven inside
+/// the cone is remembered: the next move usually starts there, and needs only its end tested.
+template <class T>
+bool quietWithin(EndCertificate<T>& c, Vec2<T> a, Vec2<T> b) {
+    if (c.boxInCone) return true;
+    if (!(c.proven && c.provenAt == a) && !insideCone(c.u, c.v, dirOf(a, c.pivot))) return false;
+    if (!insideCone(c.u, c.v, dirOf(b, c.pivot))) return false;
+    c.proven = true;
+    c.provenAt = b;
+    return true;
+}
+
+} // namespace umirope::detail
