@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "command.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/limits.hpp"
@@ -191,11 +193,40 @@ std::string fmt(double v) {
     return buf;
 }
 
-std::string jsonOps(const Averages& a) {
-    return "{\"mul\":" + fmt(a.mul) + ",\"div\":" + fmt(a.div) + ",\"div_pow2\":" + fmt(a.divPow2) +
-           ",\"sqrt\":" + fmt(a.sqrt) + ",\"lookup\":" + fmt(a.lookup) + ",\"add\":" + fmt(a.add) +
-           ",\"wide_add\":" + fmt(a.wideAdd) + ",\"wide_mul\":" + fmt(a.wideMul) + ",\"wide_div\":" + fmt(a.wideDiv) +
-           "}";
+// A count for --json: the number the table prints (fmt: to 1/100, or whole), read back, so the
+// two outputs agree; the averages over 600 and 720 frames often end in an exact 5 in the third
+// decimal, which %.2f and std::round settle differently. A count the table prints whole stays
+// an integer ("7", not "7.0").
+nlohmann::ordered_json jsonCount(double v) {
+    const std::string text = fmt(v);
+    if (text.find('.') == std::string::npos) return std::stoll(text);
+    return std::stod(text);
+}
+
+nlohmann::ordered_json jsonOps(const Averages& a) {
+    return {{"mul", jsonCount(a.mul)},          {"div", jsonCount(a.div)},          {"div_pow2", jsonCount(a.divPow2)},
+            {"sqrt", jsonCount(a.sqrt)},        {"lookup", jsonCount(a.lookup)},    {"add", jsonCount(a.add)},
+            {"wide_add", jsonCount(a.wideAdd)}, {"wide_mul", jsonCount(a.wideMul)}, {"wide_div", jsonCount(a.wideDiv)}};
+}
+
+nlohmann::ordered_json budgetJson(const std::vector<Measured>& rows, std::uint64_t overflows) {
+    nlohmann::ordered_json configs = nlohmann::ordered_json::array();
+    for (const Measured& r : rows)
+        configs.push_back({{"metric", metricName(r.config.metric)},
+                           {"scalar", r.config.fixed ? "fixed" : "float"},
+                           {"divide", divideName(r.config.divide)},
+                           {"ends", r.config.locked ? "locked" : "free"},
+                           {"per_end", jsonOps(r.perEnd)},
+                           {"per_solve", jsonOps(r.perSolve)},
+                           {"per_wrap_test", jsonOps(r.perWrapTest)},
+                           {"per_frame", jsonOps(r.perFrame)},
+                           {"wraps", r.wraps},
+                           {"fixed_overflows", r.overflows},
+                           {"snes_cycles", jsonCount(std::round(r.snesCycles))},
+                           {"frame_share", jsonCount(r.snesCycles / kCyclesPerFrame)}});
+    return {{"cycles_per_frame", jsonCount(std::round(kCyclesPerFrame))},
+            {"fixed_overflows", overflows},
+            {"configs", std::move(configs)}};
 }
 
 std::string textOps(const Averages& a) {
@@ -225,22 +256,7 @@ int runBudget(bool json) {
                 }
     const std::uint64_t overflows = fixedOverflowCount();
     if (json) {
-        std::string s = "{\"cycles_per_frame\":" + fmt(std::round(kCyclesPerFrame)) +
-                        ",\"fixed_overflows\":" + std::to_string(overflows) + ",\"configs\":[";
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            const Measured& r = rows[i];
-            if (i) s += ",";
-            s += "{\"metric\":\"" + std::string(metricName(r.config.metric)) + "\",\"scalar\":\"" +
-                 (r.config.fixed ? "fixed" : "float") + "\",\"divide\":\"" + std::string(divideName(r.config.divide)) +
-                 "\",\"ends\":\"" + (r.config.locked ? "locked" : "free") + "\",\"per_end\":" + jsonOps(r.perEnd) +
-                 ",\"per_solve\":" + jsonOps(r.perSolve) + ",\"per_wrap_test\":" + jsonOps(r.perWrapTest) +
-                 ",\"per_frame\":" + jsonOps(r.perFrame) + ",\"wraps\":" + std::to_string(r.wraps) +
-                 ",\"fixed_overflows\":" + std::to_string(r.overflows) +
-                 ",\"snes_cycles\":" + fmt(std::round(r.snesCycles)) +
-                 ",\"frame_share\":" + fmt(std::round(r.snesCycles / kCyclesPerFrame * 10000.0) / 10000.0) + "}";
-        }
-        s += "]}";
-        std::printf("%s\n", s.c_str());
+        std::printf("%s\n", budgetJson(rows, overflows).dump().c_str());
         return 0;
     }
     std::printf("SNES budget of one rope (counted operations; cycle estimates at 3.58 MHz, %.0f cycles a frame)\n",
