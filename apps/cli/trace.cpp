@@ -1,8 +1,12 @@
 // umirope trace: the kinematic trace. End A is locked at the anchor, end B follows a path at a
 // set speed; the rope's length follows the motion (no solve), so only the geometry is shown.
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_util.hpp"
 #include "command.hpp"
@@ -56,6 +60,31 @@ Result<Drive> driveAlongPath(World& world, RopeId id, Vec2<float> target) {
                 }
             }
     return Drive{moved.value(), false};
+}
+
+// A coordinate of a JSON line. trace has always spelled a float as num() does, the shortest text
+// that reads back as the same float ("4", "12.18"), while nlohmann prints a double by Grisu2, a
+// whole one with ".0", and takes no ready-made number text. So the value stored is the double
+// num()'s text spells, as an integer when it is whole: every point of the shipped cases prints as
+// before, byte for byte (test TraceGolden.*). Checked over every float: so does every non-whole
+// float from 256 px on and every one with at most 5 digits; of the others from 0.001 to 256 px,
+// 1 in 676 prints longer (28.304176 as 28.304175999999998), and numbers num() writes with an
+// exponent (1e+05, 1e-04) come out in another notation; each still reads back as the same float.
+// Keeping even those would take our own number formatter and the structure written by hand again.
+nlohmann::ordered_json coordinate(float v) {
+    const std::string text = num(v);
+    double d = 0.0;
+    std::from_chars(text.data(), text.data() + text.size(), d);
+    const bool whole = d == std::floor(d) && std::fabs(d) < 0x1p63;
+    if (whole && !(d == 0.0 && std::signbit(d))) return static_cast<std::int64_t>(d);
+    return d; // -0 stays a double ("-0.0"), keeping its sign
+}
+
+/// One frame's line: {"frame":F,"points":[[x,y],...]}, px.
+std::string frameLine(std::size_t frame, const std::vector<Vec2<float>>& pts) {
+    nlohmann::ordered_json points = nlohmann::ordered_json::array();
+    for (const Vec2<float> p : pts) points.push_back({coordinate(p.x), coordinate(p.y)});
+    return nlohmann::ordered_json{{"frame", frame}, {"points", std::move(points)}}.dump();
 }
 
 int runTrace(const TraceOptions& o) {
@@ -114,7 +143,6 @@ int runTrace(const TraceOptions& o) {
     const RopeId id = made.value();
 
     std::vector<Vec2<float>> pts;
-    std::string line;
     for (std::size_t f = 0; f < frames.value().size(); ++f) {
         for (const auto& target : frames.value()[f]) {
             const auto moved = driveAlongPath(world, id, target);
@@ -131,13 +159,7 @@ int runTrace(const TraceOptions& o) {
         const float len = world.rope(id).currentLength();
         if (len > 0.0f) (void)world.setLength(id, len);
         world.rope(id).points(pts);
-        line = "{\"frame\":" + std::to_string(f) + ",\"points\":[";
-        for (std::size_t i = 0; i < pts.size(); ++i) {
-            if (i) line += ',';
-            line += '[' + num(pts[i].x) + ',' + num(pts[i].y) + ']';
-        }
-        line += "]}";
-        std::puts(line.c_str());
+        std::puts(frameLine(f, pts).c_str());
     }
     return 0;
 }
