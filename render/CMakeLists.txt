@@ -1,6 +1,7 @@
 # umirope_render: drawing shared by the demo window and the headless picture output. Draws onto
 # SDL2 software surfaces (no display needed) and writes PNG with stb_image_write.
 find_package(SDL2 REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED) # the rope traces' JSON (traceJson), header-only
 # Debian's libstb-dev ships the stb implementations compiled into libstb.a (stb_image,
 # stb_image_write, ...), so nobody in this project defines STB_*_IMPLEMENTATION: link this target.
 find_library(UMIROPE_STB_LIBRARY NAMES stb REQUIRED)
@@ -14,7 +15,7 @@ target_include_directories(umirope_render
   PRIVATE ${UMIROPE_STB_INCLUDE_DIR})
 target_link_libraries(umirope_render
   PUBLIC umirope::umirope umirope_tools SDL2::SDL2 ${UMIROPE_STB_LIBRARY} m
-  PRIVATE umirope_warnings)
+  PRIVATE umirope_warnings nlohmann_json::nlohmann_json)
 
 # umirope_render_game: the game (umirope_game) drawn, for the window's scene 3, `umirope render 3`
 # and `umirope play --png/--gif`: the tileset (levels/tiles.png, compiled in), the sea, the goal

@@ -304,7 +304,12 @@ TEST(RenderScene, SceneThreeDrawsTheGame) {
                                      kSource);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("scene 3 (game): 80 frames\n"), std::string::npos) << r.out;
-    const nlohmann::json j = nlohmann::json::parse(umirope::testing::slurpFile(json));
+    const std::string text = umirope::testing::slurpFile(json);
+    const nlohmann::json j = nlohmann::json::parse(text);
+    // One line, as nlohmann writes it: keys in the documented order, numbers to 1/1000 in their
+    // shortest form (docs/cli.md, "Rope traces").
+    EXPECT_EQ(text, nlohmann::ordered_json::parse(text).dump() + "\n");
+    EXPECT_NE(text.find("[[128.0,89.312],[128.0,96.0],"), std::string::npos) << text;
     const Image img = loadPng(png);
     std::remove(png.c_str());
     std::remove(json.c_str());

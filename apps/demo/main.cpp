@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "umirope_render/canvas.hpp"
 #include "umirope_render/png.hpp"
 #include "umirope_render/scenes.hpp"
@@ -211,13 +213,12 @@ public:
         SDL_FreeSurface(shot);
         if (!ok) return false;
         const Viewport v = viewport();
-        char head[160];
-        std::snprintf(
-            head, sizeof head,
-            "{\"window\": {\"width\": %d, \"height\": %d}, \"viewport\": {\"x\": %d, \"y\": %d, \"scale\": %d}, "
-            "\"trace\": ",
-            w, h, v.x, v.y, v.scale);
-        const std::string json = std::string(head) + traceJson(scene) + "}\n";
+        // traceJson gives text (render's headers do not need nlohmann); read back, its numbers
+        // are the same doubles, so they print the same.
+        const nlohmann::ordered_json sidecar{{"window", {{"width", w}, {"height", h}}},
+                                             {"viewport", {{"x", v.x}, {"y", v.y}, {"scale", v.scale}}},
+                                             {"trace", nlohmann::ordered_json::parse(traceJson(scene))}};
+        const std::string json = sidecar.dump() + "\n";
         const std::string jsonPath = path + ".json";
         std::FILE* f = std::fopen(jsonPath.c_str(), "wb");
         if (!f) {

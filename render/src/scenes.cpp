@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
+
+#include <nlohmann/json.hpp>
 
 #include "scenes_internal.hpp"
 #include "umirope_render/scene.hpp"
@@ -197,25 +200,29 @@ Canvas scaledUp(const Canvas& canvas, int k) {
     return out;
 }
 
+namespace {
+
+// A px value or a scale for the JSON, to 1/1000: the double that "%.3f" spells, which is what the
+// sidecar printed before it was written with nlohmann, so every value is as it was; only the
+// spelling is nlohmann's, the shortest ("96.0", "89.312"). (std::round(v * 1000) / 1000 would
+// settle exact ties such as k/16 px the other way: 0.0625 is 0.062 with %.3f, 0.063 rounded.)
+double thousandths(float v) { return std::strtod(detail::format("%.3f", static_cast<double>(v)).c_str(), nullptr); }
+
+nlohmann::ordered_json pointJson(Vec2<float> p) { return {thousandths(p.x), thousandths(p.y)}; }
+
+} // namespace
+
 std::string traceJson(const Scene& scene) {
-    std::string out = "{\"frame\": " + std::to_string(scene.frame()) +
-                      ", \"scene\": " + std::to_string(scene.number()) + ", \"ropes\": [";
-    const auto traces = scene.ropeTraces();
-    for (std::size_t i = 0; i < traces.size(); ++i) {
-        if (i) out += ", ";
-        out += "{\"name\": \"" + traces[i].name + "\", \"points\": [";
-        for (std::size_t j = 0; j < traces[i].points.size(); ++j) {
-            if (j) out += ", ";
-            out += detail::format("[%.3f, %.3f]", static_cast<double>(traces[i].points[j].x),
-                                  static_cast<double>(traces[i].points[j].y));
-        }
-        const View& v = traces[i].view;
-        out +=
-            detail::format("], \"view\": {\"offset\": [%.3f, %.3f], \"scale\": %.3f}}", static_cast<double>(v.offset.x),
-                           static_cast<double>(v.offset.y), static_cast<double>(v.scale));
+    nlohmann::ordered_json ropes = nlohmann::ordered_json::array();
+    for (const RopeTrace& t : scene.ropeTraces()) {
+        nlohmann::ordered_json points = nlohmann::ordered_json::array();
+        for (const Vec2<float> p : t.points) points.push_back(pointJson(p));
+        ropes.push_back({{"name", t.name},
+                         {"points", std::move(points)},
+                         {"view", {{"offset", pointJson(t.view.offset)}, {"scale", thousandths(t.view.scale)}}}});
     }
-    out += "]}";
-    return out;
+    return nlohmann::ordered_json{{"frame", scene.frame()}, {"scene", scene.number()}, {"ropes", std::move(ropes)}}
+        .dump();
 }
 
 void drawTitle(Canvas& canvas, const Scene& scene) {

@@ -158,9 +158,9 @@ std::vector<Rgb> scenePalette();
 /// A copy of canvas with each pixel a k × k block (k >= 1): whole-pixel scaling.
 Canvas scaledUp(const Canvas& canvas, int k);
 
-/// The rope traces as JSON: {"frame": F, "scene": N, "ropes": [{"name": ..., "points":
-/// [[x, y], ...], "view": {"offset": [x, y], "scale": s}}, ...]}. Points are world px (the
-/// simulation's); screen px = view.offset + point × view.scale.
+/// The rope traces as JSON, one line written by nlohmann::json: {"frame": F, "scene": N, "ropes":
+/// [{"name": ..., "points": [[x, y], ...], "view": {"offset": [x, y], "scale": s}}, ...]}. Points
+/// are world px (the simulation's), to 1/1000; screen px = view.offset + point × view.scale.
 std::string traceJson(const Scene& scene);
 
 } // namespace umirope::render
