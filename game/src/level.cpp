@@ -186,11 +186,18 @@ std::string objectKind(const json& o) {
     return k;
 }
 
-} // namespace
+// Tiled, step by step, in the order the checks have always run (so each input keeps its
+// message): the map's header, the tilesets, the tile layer, the objects.
 
-namespace {
-Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName) {
-    const std::string src(sourceName);
+// Which global tile ids are solid, from the tilesets' `solid` properties.
+struct SolidTiles {
+    std::set<std::uint32_t> ids; ///< gids whose tile has `solid` = true
+    bool anyProperty = false;    ///< some tile has the property; if none has, every tile is solid
+    bool solid(std::uint32_t gid) const { return anyProperty ? ids.count(gid) != 0 : true; }
+};
+
+// The parsed JSON of a Tiled map, which must be an object.
+Result<json> parseRoot(std::string_view text, const std::string& src) {
     json root;
     try {
         root = json::parse(text.begin(), text.end());
@@ -198,6 +205,11 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
         return Error{src + ": not valid JSON (" + std::string(e.what()) + ")"};
     }
     if (!root.is_object()) return Error{src + ": a Tiled map must be a JSON object, got " + typeName(root)};
+    return root;
+}
+
+// The empty map the header describes: orthogonal, finite, square tiles.
+Result<TileMap> readMapHeader(const json& root, const std::string& src) {
     const std::string orientation = stringMember(root, "orientation");
     if (!orientation.empty() && orientation != "orthogonal")
         return Error{src + ": orientation \"" + orientation + "\" is not supported (only orthogonal)"};
@@ -216,121 +228,151 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
                      std::to_string(th.value()) + " px"};
     auto made = TileMap::create(width.value(), height.value(), tw.value());
     if (!made) return Error{src + ": " + made.error().message};
-    TileMap map = std::move(made).value();
+    return std::move(made).value();
+}
 
-    std::vector<Vec2<int>> decorations; // non-solid tiles
-
-    // Tilesets: which global tile ids are solid.
-    std::set<std::uint32_t> solidIds;
-    bool anySolidProperty = false;
-    if (auto ts = root.find("tilesets"); ts != root.end()) {
-        if (!ts->is_array()) return Error{src + ": \"tilesets\" must be an array, got " + typeName(*ts)};
-        for (std::size_t i = 0; i < ts->size(); ++i) {
-            const json& set = (*ts)[i];
-            const std::string where = src + ": tileset " + std::to_string(i);
-            if (!set.is_object()) return Error{where + " must be an object"};
-            if (set.contains("source"))
-                return Error{where + " is external (\"" + stringMember(set, "source") +
-                             "\"); embed it (Map > Embed Tilesets) so the map is one file"};
-            auto first = integer(set, "firstgid", where, 1, 0x0FFFFFFF);
-            if (!first) return first.error();
-            auto tiles = set.find("tiles");
-            if (tiles == set.end()) continue;
-            if (!tiles->is_array()) return Error{where + ": \"tiles\" must be an array"};
-            for (const auto& t : *tiles) {
-                if (!t.is_object()) return Error{where + ": every entry of \"tiles\" must be an object"};
-                const json* solid = property(t, "solid");
-                if (!solid) continue;
-                auto id = integer(t, "id", where + " tile", 0, 0x0FFFFFFF);
-                if (!id) return id.error();
-                if (!solid->is_boolean())
-                    return Error{where + " tile " + std::to_string(id.value()) + ": property \"solid\" must be a bool"};
-                anySolidProperty = true;
-                if (solid->get<bool>())
-                    solidIds.insert(static_cast<std::uint32_t>(first.value()) + static_cast<std::uint32_t>(id.value()));
-            }
-        }
+// One embedded tileset's `solid` tiles, added to solid.
+Status readTileset(const json& set, const std::string& where, SolidTiles& solid) {
+    if (!set.is_object()) return Error{where + " must be an object"};
+    if (set.contains("source"))
+        return Error{where + " is external (\"" + stringMember(set, "source") +
+                     "\"); embed it (Map > Embed Tilesets) so the map is one file"};
+    auto first = integer(set, "firstgid", where, 1, 0x0FFFFFFF);
+    if (!first) return first.error();
+    auto tiles = set.find("tiles");
+    if (tiles == set.end()) return {};
+    if (!tiles->is_array()) return Error{where + ": \"tiles\" must be an array"};
+    for (const auto& t : *tiles) {
+        if (!t.is_object()) return Error{where + ": every entry of \"tiles\" must be an object"};
+        const json* flag = property(t, "solid");
+        if (!flag) continue;
+        auto id = integer(t, "id", where + " tile", 0, 0x0FFFFFFF);
+        if (!id) return id.error();
+        if (!flag->is_boolean())
+            return Error{where + " tile " + std::to_string(id.value()) + ": property \"solid\" must be a bool"};
+        solid.anyProperty = true;
+        if (flag->get<bool>())
+            solid.ids.insert(static_cast<std::uint32_t>(first.value()) + static_cast<std::uint32_t>(id.value()));
     }
+    return {};
+}
 
+Result<SolidTiles> readTilesets(const json& root, const std::string& src) {
+    SolidTiles solid;
+    auto ts = root.find("tilesets");
+    if (ts == root.end()) return solid;
+    if (!ts->is_array()) return Error{src + ": \"tilesets\" must be an array, got " + typeName(*ts)};
+    for (std::size_t i = 0; i < ts->size(); ++i)
+        if (Status read = readTileset((*ts)[i], src + ": tileset " + std::to_string(i), solid); !read)
+            return read.error();
+    return solid;
+}
+
+// Every layer in file order, group layers opened.
+Result<std::vector<const json*>> readLayers(const json& root, const std::string& src) {
     auto layersIt = root.find("layers");
     if (layersIt == root.end()) return Error{src + ": missing \"layers\""};
     if (!layersIt->is_array()) return Error{src + ": \"layers\" must be an array, got " + typeName(*layersIt)};
     std::vector<const json*> layers;
     flattenLayers(*layersIt, layers);
+    return layers;
+}
 
+// The layer holding the scenery: the first tile layer, or the one named "solid".
+Result<const json*> findTileLayer(const std::vector<const json*>& layers, const std::string& src) {
     const json* tileLayer = nullptr;
-    int tileLayers = 0;
     for (const json* l : layers)
-        if (stringMember(*l, "type") == "tilelayer") {
-            ++tileLayers;
-            if (!tileLayer || stringMember(*l, "name") == "solid") tileLayer = l;
-        }
+        if (stringMember(*l, "type") == "tilelayer" && (!tileLayer || stringMember(*l, "name") == "solid"))
+            tileLayer = l;
     if (!tileLayer) return Error{src + ": missing layer: no tile layer (\"type\": \"tilelayer\") holds the scenery"};
-    {
-        const std::string where = src + ": tile layer \"" + stringMember(*tileLayer, "name") + "\"";
-        if (tileLayer->contains("chunks")) return Error{where + " uses chunks (an infinite map); not supported"};
-        auto lw = integer(*tileLayer, "width", where, 1, TileMap::kMaxSide);
-        if (!lw) return lw.error();
-        auto lh = integer(*tileLayer, "height", where, 1, TileMap::kMaxSide);
-        if (!lh) return lh.error();
-        if (lw.value() != width.value() || lh.value() != height.value())
-            return Error{where + " is " + std::to_string(lw.value()) + "x" + std::to_string(lh.value()) +
-                         " tiles but the map is " + std::to_string(width.value()) + "x" +
-                         std::to_string(height.value())};
-        const std::size_t expected = static_cast<std::size_t>(width.value()) * static_cast<std::size_t>(height.value());
-        std::vector<std::uint32_t> gids;
-        gids.reserve(expected);
-        auto data = tileLayer->find("data");
-        if (data == tileLayer->end()) return Error{where + ": missing \"data\""};
-        if (data->is_array()) {
-            for (std::size_t i = 0; i < data->size(); ++i) {
-                const json& v = (*data)[i];
-                if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
-                    return Error{where + ": data[" + std::to_string(i) +
-                                 "] must be a tile id (whole number >= 0), got " +
-                                 (v.is_number() ? v.dump() : typeName(v))};
-                const auto g = v.get<unsigned long long>();
-                if (g > 0xFFFFFFFFull) return Error{where + ": data[" + std::to_string(i) + "] is over 32 bits"};
-                gids.push_back(static_cast<std::uint32_t>(g));
-            }
-        } else if (data->is_string()) {
-            const std::string enc = stringMember(*tileLayer, "encoding");
-            if (enc != "base64") return Error{where + ": string data needs \"encoding\": \"base64\""};
-            const std::string comp = stringMember(*tileLayer, "compression");
-            if (!comp.empty())
-                return Error{where + ": compression \"" + comp +
-                             "\" is not supported; save with CSV or uncompressed base64"};
-            auto bytes = base64(data->get<std::string>(), where);
-            if (!bytes) return bytes.error();
-            if (bytes.value().size() % 4 != 0)
-                return Error{where + ": base64 data is not a whole number of 32-bit ids"};
-            for (std::size_t i = 0; i + 3 < bytes.value().size(); i += 4) {
-                const auto& b = bytes.value();
-                gids.push_back(std::uint32_t{b[i]} | (std::uint32_t{b[i + 1]} << 8) | (std::uint32_t{b[i + 2]} << 16) |
-                               (std::uint32_t{b[i + 3]} << 24));
-            }
-        } else {
-            return Error{where + ": \"data\" must be an array or a base64 string, got " + typeName(*data)};
-        }
-        if (gids.size() != expected)
-            return Error{where + ": data has " + std::to_string(gids.size()) + " tiles, expected " +
-                         std::to_string(expected) + " (" + std::to_string(width.value()) + "x" +
-                         std::to_string(height.value()) + ")"};
-        for (std::size_t i = 0; i < gids.size(); ++i) {
-            const std::uint32_t gid = gids[i] & 0x0FFFFFFFu; // drop Tiled's flip and rotation flags
-            if (gid == 0) continue;
-            const bool solid = anySolidProperty ? solidIds.count(gid) != 0 : true;
-            const Vec2<int> cell{static_cast<int>(i % static_cast<std::size_t>(width.value())),
-                                 static_cast<int>(i / static_cast<std::size_t>(width.value()))};
-            if (solid)
-                map.setSolid(cell.x, cell.y, true);
-            else
-                decorations.push_back(cell);
-        }
-    }
-    (void)tileLayers;
+    return tileLayer;
+}
 
-    // Objects.
+// The tile ids of CSV data: an array of whole numbers of at most 32 bits.
+Result<std::vector<std::uint32_t>> gidsFromArray(const json& data, const std::string& where) {
+    std::vector<std::uint32_t> gids;
+    gids.reserve(data.size());
+    for (std::size_t i = 0; i < data.size(); ++i) {
+        const json& v = data[i];
+        if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
+            return Error{where + ": data[" + std::to_string(i) + "] must be a tile id (whole number >= 0), got " +
+                         (v.is_number() ? v.dump() : typeName(v))};
+        const auto g = v.get<unsigned long long>();
+        if (g > 0xFFFFFFFFull) return Error{where + ": data[" + std::to_string(i) + "] is over 32 bits"};
+        gids.push_back(static_cast<std::uint32_t>(g));
+    }
+    return gids;
+}
+
+// The tile ids of uncompressed base64 data: little-endian 32-bit words.
+Result<std::vector<std::uint32_t>> gidsFromBase64(const json& layer, const json& data, const std::string& where) {
+    const std::string enc = stringMember(layer, "encoding");
+    if (enc != "base64") return Error{where + ": string data needs \"encoding\": \"base64\""};
+    const std::string comp = stringMember(layer, "compression");
+    if (!comp.empty())
+        return Error{where + ": compression \"" + comp + "\" is not supported; save with CSV or uncompressed base64"};
+    auto bytes = base64(data.get<std::string>(), where);
+    if (!bytes) return bytes.error();
+    const auto& b = bytes.value();
+    if (b.size() % 4 != 0) return Error{where + ": base64 data is not a whole number of 32-bit ids"};
+    std::vector<std::uint32_t> gids;
+    gids.reserve(b.size() / 4);
+    for (std::size_t i = 0; i + 3 < b.size(); i += 4)
+        gids.push_back(std::uint32_t{b[i]} | (std::uint32_t{b[i + 1]} << 8) | (std::uint32_t{b[i + 2]} << 16) |
+                       (std::uint32_t{b[i + 3]} << 24));
+    return gids;
+}
+
+// The tile layer's data, CSV or base64.
+Result<std::vector<std::uint32_t>> readTileData(const json& layer, const std::string& where) {
+    auto data = layer.find("data");
+    if (data == layer.end()) return Error{where + ": missing \"data\""};
+    if (data->is_array()) return gidsFromArray(*data, where);
+    if (data->is_string()) return gidsFromBase64(layer, *data, where);
+    return Error{where + ": \"data\" must be an array or a base64 string, got " + typeName(*data)};
+}
+
+// The tile layer's ids, one per cell of the map, row by row.
+Result<std::vector<std::uint32_t>> readTileIds(const json& layer, const TileMap& map, const std::string& where) {
+    if (layer.contains("chunks")) return Error{where + " uses chunks (an infinite map); not supported"};
+    auto lw = integer(layer, "width", where, 1, TileMap::kMaxSide);
+    if (!lw) return lw.error();
+    auto lh = integer(layer, "height", where, 1, TileMap::kMaxSide);
+    if (!lh) return lh.error();
+    const std::string mapSize = std::to_string(map.width()) + "x" + std::to_string(map.height());
+    if (lw.value() != map.width() || lh.value() != map.height())
+        return Error{where + " is " + std::to_string(lw.value()) + "x" + std::to_string(lh.value()) +
+                     " tiles but the map is " + mapSize};
+    auto gids = readTileData(layer, where);
+    if (!gids) return gids;
+    const std::size_t expected = static_cast<std::size_t>(map.width()) * static_cast<std::size_t>(map.height());
+    if (gids.value().size() != expected)
+        return Error{where + ": data has " + std::to_string(gids.value().size()) + " tiles, expected " +
+                     std::to_string(expected) + " (" + mapSize + ")"};
+    return gids;
+}
+
+// Puts the tile layer into map: solid tiles set, the others listed as decorations.
+Status readTileLayer(const json& layer, const SolidTiles& solid, const std::string& src, TileMap& map,
+                     std::vector<Vec2<int>>& decorations) {
+    const std::string where = src + ": tile layer \"" + stringMember(layer, "name") + "\"";
+    auto gids = readTileIds(layer, map, where);
+    if (!gids) return gids.error();
+    const auto width = static_cast<std::size_t>(map.width());
+    for (std::size_t i = 0; i < gids.value().size(); ++i) {
+        const std::uint32_t gid = gids.value()[i] & 0x0FFFFFFFu; // drop Tiled's flip and rotation flags
+        if (gid == 0) continue;
+        const Vec2<int> cell{static_cast<int>(i % width), static_cast<int>(i / width)};
+        if (solid.solid(gid))
+            map.setSolid(cell.x, cell.y, true);
+        else
+            decorations.push_back(cell);
+    }
+    return {};
+}
+
+// Every object of every object layer, in file order; there must be an object layer.
+Result<std::vector<const json*>> collectObjects(const std::vector<const json*>& layers, const std::string& src) {
     std::vector<const json*> objects;
     bool haveObjectLayer = false;
     for (const json* l : layers) {
@@ -348,115 +390,193 @@ Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName)
     if (!haveObjectLayer)
         return Error{src +
                      ": missing layer: no object layer (\"type\": \"objectgroup\") with the player start and the goal"};
-    std::map<long long, const json*> byId;
-    for (const json* o : objects) {
-        auto id = o->find("id");
-        if (id != o->end() && id->is_number_integer()) byId[id->get<long long>()] = o;
-    }
+    return objects;
+}
 
-    bool haveStart = false, haveGoal = false;
+using ObjectsById = std::map<long long, const json*>;
+
+// An object's box in px; a point has no size.
+struct ObjectBox {
+    float x = 0.0f, y = 0.0f, w = 0.0f, h = 0.0f;
+};
+
+Result<ObjectBox> readBox(const json& o, const std::string& where) {
+    const double zero = 0.0;
+    auto x = number(o, "x", where);
+    if (!x) return x.error();
+    auto y = number(o, "y", where);
+    if (!y) return y.error();
+    auto w = number(o, "width", where, &zero);
+    if (!w) return w.error();
+    auto h = number(o, "height", where, &zero);
+    if (!h) return h.error();
+    const ObjectBox box{static_cast<float>(x.value()), static_cast<float>(y.value()), static_cast<float>(w.value()),
+                        static_cast<float>(h.value())};
+    if (box.w < 0.0f || box.h < 0.0f) return Error{where + ": negative width or height"};
+    return box;
+}
+
+// The waypoints of a platform drawn at `at` whose property `path` names a polyline object: the
+// box's top-left starts where it was drawn, and each point moves it by the point's offset from
+// the polyline's first point.
+Result<std::vector<Vec2<float>>> readPlatformPath(const json& path, Vec2<float> at, const ObjectsById& byId,
+                                                  const std::string& src, const std::string& where) {
+    if (!path.is_number_integer())
+        return Error{where + ": property \"path\" must be the id of a polyline object, got " + typeName(path)};
+    auto target = byId.find(path.get<long long>());
+    if (target == byId.end())
+        return Error{where + ": property \"path\" names object " + path.dump() + ", which does not exist"};
+    const json& po = *target->second;
+    const std::string pwhere = src + ": path object " + path.dump();
+    auto line = po.find("polyline");
+    if (line == po.end()) line = po.find("polygon");
+    if (line == po.end() || !line->is_array() || line->empty())
+        return Error{pwhere + ": must be a polyline with at least one point"};
+    auto px = number(po, "x", pwhere);
+    if (!px) return px.error();
+    auto py = number(po, "y", pwhere);
+    if (!py) return py.error();
+    const json& first = (*line)[0];
+    if (!first.is_object()) return Error{pwhere + ": polyline points must be objects {x, y}"};
+    auto fx0 = number(first, "x", pwhere + " point 0");
+    if (!fx0) return fx0.error();
+    auto fy0 = number(first, "y", pwhere + " point 0");
+    if (!fy0) return fy0.error();
+    std::vector<Vec2<float>> waypoints;
+    for (std::size_t i = 0; i < line->size(); ++i) {
+        const json& pt = (*line)[i];
+        const std::string ptw = pwhere + " point " + std::to_string(i);
+        if (!pt.is_object()) return Error{ptw + ": must be an object {x, y}"};
+        auto qx = number(pt, "x", ptw);
+        if (!qx) return qx.error();
+        auto qy = number(pt, "y", ptw);
+        if (!qy) return qy.error();
+        waypoints.push_back(
+            {at.x + static_cast<float>(qx.value() - fx0.value()), at.y + static_cast<float>(qy.value() - fy0.value())});
+    }
+    return waypoints;
+}
+
+Result<PlatformDef> readPlatform(const json& o, const ObjectBox& box, const ObjectsById& byId, const std::string& src,
+                                 const std::string& where) {
+    if (!(box.w > 0.0f && box.h > 0.0f)) return Error{where + ": a platform must be a box with a size"};
+    PlatformDef p;
+    p.size = {box.w, box.h};
+    auto speed = numberProperty(o, "speed", 0.5, where);
+    if (!speed) return speed.error();
+    p.speed = static_cast<float>(speed.value());
+    auto loop = boolProperty(o, "loop", false, where);
+    if (!loop) return loop.error();
+    p.loop = loop.value();
+    const json* path = property(o, "path");
+    if (!path) {
+        p.path.push_back({box.x, box.y}); // a platform that stays put
+        return p;
+    }
+    auto waypoints = readPlatformPath(*path, {box.x, box.y}, byId, src, where);
+    if (!waypoints) return waypoints.error();
+    p.path = std::move(waypoints).value();
+    return p;
+}
+
+Result<StalkDef> readStalk(const json& o, const ObjectBox& box, const std::string& where) {
+    StalkDef s;
+    s.base = {box.x + box.w * 0.5f, box.y + box.h};
+    auto seg = numberProperty(o, "segments", 4, where);
+    if (!seg) return seg.error();
+    if (seg.value() != std::floor(seg.value()) || seg.value() < 1 || seg.value() > 32)
+        return Error{where + ": property \"segments\" must be a whole number from 1 to 32"};
+    s.segments = static_cast<int>(seg.value());
+    auto len = numberProperty(o, "segmentLength", 4.0, where);
+    if (!len) return len.error();
+    s.segmentLength = static_cast<float>(len.value());
+    auto k = numberProperty(o, "stiffness", 0.08, where);
+    if (!k) return k.error();
+    s.stiffness = static_cast<float>(k.value());
+    return s;
+}
+
+// What the objects place: exactly one start and one goal, any platforms and stalks.
+struct PlacedObjects {
+    bool haveStart = false;
+    bool haveGoal = false;
     Vec2<float> start{};
     Rect goal{};
     std::vector<PlatformDef> platforms;
     std::vector<StalkDef> stalks;
-    const double zero = 0.0;
-    for (const json* op : objects) {
-        const json& o = *op;
-        const std::string kind = objectKind(o);
-        const std::string where = src + ": object " + (o.contains("id") ? o["id"].dump() : std::string("?")) +
-                                  (kind.empty() ? std::string() : " (" + kind + ")");
-        if (kind != "start" && kind != "goal" && kind != "platform" && kind != "stalk") continue; // paths, notes
-        auto x = number(o, "x", where);
-        if (!x) return x.error();
-        auto y = number(o, "y", where);
-        if (!y) return y.error();
-        auto w = number(o, "width", where, &zero);
-        if (!w) return w.error();
-        auto h = number(o, "height", where, &zero);
-        if (!h) return h.error();
-        const float fx = static_cast<float>(x.value()), fy = static_cast<float>(y.value());
-        const float fw = static_cast<float>(w.value()), fh = static_cast<float>(h.value());
-        if (fw < 0.0f || fh < 0.0f) return Error{where + ": negative width or height"};
-        if (kind == "start") {
-            if (haveStart) return Error{where + ": a second player start (there must be exactly one)"};
-            haveStart = true;
-            start = {fx + fw * 0.5f, fy + fh};
-        } else if (kind == "goal") {
-            if (haveGoal) return Error{where + ": a second goal (there must be exactly one)"};
-            if (!(fw > 0.0f && fh > 0.0f)) return Error{where + ": the goal must be a box with a size, not a point"};
-            haveGoal = true;
-            goal = {fx, fy, fw, fh};
-        } else if (kind == "platform") {
-            if (!(fw > 0.0f && fh > 0.0f)) return Error{where + ": a platform must be a box with a size"};
-            PlatformDef p;
-            p.size = {fw, fh};
-            auto speed = numberProperty(o, "speed", 0.5, where);
-            if (!speed) return speed.error();
-            p.speed = static_cast<float>(speed.value());
-            auto loop = boolProperty(o, "loop", false, where);
-            if (!loop) return loop.error();
-            p.loop = loop.value();
-            const json* path = property(o, "path");
-            if (!path) {
-                p.path.push_back({fx, fy}); // a platform that stays put
-            } else {
-                if (!path->is_number_integer())
-                    return Error{where + ": property \"path\" must be the id of a polyline object, got " +
-                                 typeName(*path)};
-                auto target = byId.find(path->get<long long>());
-                if (target == byId.end())
-                    return Error{where + ": property \"path\" names object " + path->dump() + ", which does not exist"};
-                const json& po = *target->second;
-                const std::string pwhere = src + ": path object " + path->dump();
-                auto line = po.find("polyline");
-                if (line == po.end()) line = po.find("polygon");
-                if (line == po.end() || !line->is_array() || line->empty())
-                    return Error{pwhere + ": must be a polyline with at least one point"};
-                auto px = number(po, "x", pwhere);
-                if (!px) return px.error();
-                auto py = number(po, "y", pwhere);
-                if (!py) return py.error();
-                // The box's top-left starts where it was drawn; each path point moves it by the
-                // point's offset from the polyline's first point.
-                const json& first = (*line)[0];
-                if (!first.is_object()) return Error{pwhere + ": polyline points must be objects {x, y}"};
-                auto fx0 = number(first, "x", pwhere + " point 0");
-                if (!fx0) return fx0.error();
-                auto fy0 = number(first, "y", pwhere + " point 0");
-                if (!fy0) return fy0.error();
-                for (std::size_t i = 0; i < line->size(); ++i) {
-                    const json& pt = (*line)[i];
-                    const std::string ptw = pwhere + " point " + std::to_string(i);
-                    if (!pt.is_object()) return Error{ptw + ": must be an object {x, y}"};
-                    auto qx = number(pt, "x", ptw);
-                    if (!qx) return qx.error();
-                    auto qy = number(pt, "y", ptw);
-                    if (!qy) return qy.error();
-                    p.path.push_back({fx + static_cast<float>(qx.value() - fx0.value()),
-                                      fy + static_cast<float>(qy.value() - fy0.value())});
-                }
-            }
-            platforms.push_back(std::move(p));
-        } else if (kind == "stalk") {
-            StalkDef s;
-            s.base = {fx + fw * 0.5f, fy + fh};
-            auto seg = numberProperty(o, "segments", 4, where);
-            if (!seg) return seg.error();
-            if (seg.value() != std::floor(seg.value()) || seg.value() < 1 || seg.value() > 32)
-                return Error{where + ": property \"segments\" must be a whole number from 1 to 32"};
-            s.segments = static_cast<int>(seg.value());
-            auto len = numberProperty(o, "segmentLength", 4.0, where);
-            if (!len) return len.error();
-            s.segmentLength = static_cast<float>(len.value());
-            auto k = numberProperty(o, "stiffness", 0.08, where);
-            if (!k) return k.error();
-            s.stiffness = static_cast<float>(k.value());
-            stalks.push_back(s);
-        }
+};
+
+// Places one object; objects of other kinds (paths, notes) are skipped.
+Status placeObject(const json& o, const ObjectsById& byId, const std::string& src, PlacedObjects& placed) {
+    const std::string kind = objectKind(o);
+    const std::string where = src + ": object " + (o.contains("id") ? o["id"].dump() : std::string("?")) +
+                              (kind.empty() ? std::string() : " (" + kind + ")");
+    if (kind != "start" && kind != "goal" && kind != "platform" && kind != "stalk") return {};
+    auto box = readBox(o, where);
+    if (!box) return box.error();
+    const ObjectBox& b = box.value();
+    if (kind == "start") {
+        if (placed.haveStart) return Error{where + ": a second player start (there must be exactly one)"};
+        placed.haveStart = true;
+        placed.start = {b.x + b.w * 0.5f, b.y + b.h};
+    } else if (kind == "goal") {
+        if (placed.haveGoal) return Error{where + ": a second goal (there must be exactly one)"};
+        if (!(b.w > 0.0f && b.h > 0.0f)) return Error{where + ": the goal must be a box with a size, not a point"};
+        placed.haveGoal = true;
+        placed.goal = {b.x, b.y, b.w, b.h};
+    } else if (kind == "platform") {
+        auto p = readPlatform(o, b, byId, src, where);
+        if (!p) return p.error();
+        placed.platforms.push_back(std::move(p).value());
+    } else {
+        auto s = readStalk(o, b, where);
+        if (!s) return s.error();
+        placed.stalks.push_back(s.value());
     }
-    if (!haveStart) return Error{src + ": no player start: add an object of type \"start\" to an object layer"};
-    if (!haveGoal) return Error{src + ": no goal: add a box object of type \"goal\" to an object layer"};
-    Level level{src, std::move(map), start, goal, std::move(platforms), std::move(stalks), std::move(decorations)};
+    return {};
+}
+
+Result<PlacedObjects> readObjects(const std::vector<const json*>& layers, const std::string& src) {
+    auto objects = collectObjects(layers, src);
+    if (!objects) return objects.error();
+    ObjectsById byId;
+    for (const json* o : objects.value()) {
+        auto id = o->find("id");
+        if (id != o->end() && id->is_number_integer()) byId[id->get<long long>()] = o;
+    }
+    PlacedObjects placed;
+    for (const json* o : objects.value())
+        if (Status put = placeObject(*o, byId, src, placed); !put) return put.error();
+    if (!placed.haveStart) return Error{src + ": no player start: add an object of type \"start\" to an object layer"};
+    if (!placed.haveGoal) return Error{src + ": no goal: add a box object of type \"goal\" to an object layer"};
+    return placed;
+}
+
+Result<Level> parseTiledImpl(std::string_view text, std::string_view sourceName) {
+    const std::string src(sourceName);
+    auto root = parseRoot(text, src);
+    if (!root) return root.error();
+    auto map = readMapHeader(root.value(), src);
+    if (!map) return map.error();
+    auto solid = readTilesets(root.value(), src);
+    if (!solid) return solid.error();
+    auto layers = readLayers(root.value(), src);
+    if (!layers) return layers.error();
+    auto tileLayer = findTileLayer(layers.value(), src);
+    if (!tileLayer) return tileLayer.error();
+    std::vector<Vec2<int>> decorations; // non-solid tiles
+    if (Status read = readTileLayer(*tileLayer.value(), solid.value(), src, map.value(), decorations); !read)
+        return read.error();
+    auto placed = readObjects(layers.value(), src);
+    if (!placed) return placed.error();
+    PlacedObjects& o = placed.value();
+    Level level{src,
+                std::move(map).value(),
+                o.start,
+                o.goal,
+                std::move(o.platforms),
+                std::move(o.stalks),
+                std::move(decorations)};
     if (Status checked = validateLevel(level); !checked) return checked.error();
     return level;
 }
@@ -472,38 +592,96 @@ Result<Level> parseTiledLevel(std::string_view text, std::string_view sourceName
     }
 }
 
-Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName) {
-    const std::string src(sourceName);
-    struct Row {
-        std::string cells;
-        int line;
-    };
-    std::vector<Row> rows;
-    std::vector<std::pair<std::string, int>> directives;
+namespace {
+
+// --- ASCII ---------------------------------------------------------------------------------
+
+struct AsciiLine {
+    std::string text;
+    int line = 0; ///< from 1, for messages
+};
+
+// The text's map rows and '@' directives; ';' comments, the empty line after a final newline
+// and the blank rows at the end are dropped.
+struct AsciiLines {
+    std::vector<AsciiLine> rows;
+    std::vector<AsciiLine> directives;
+};
+
+AsciiLines splitAsciiLines(std::string_view text) {
+    AsciiLines out;
     LineReader lines(text);
     while (const auto next = lines.next()) {
-        const std::string line(next->text);
-        const int lineNo = next->number;
-        const bool last = next->last;
-        if (!line.empty() && line[0] == ';') {
-        } else if (!line.empty() && line[0] == '@') {
-            directives.emplace_back(line, lineNo);
-        } else if (!(last && line.empty())) {
-            rows.push_back({line, lineNo});
+        std::string line(next->text);
+        if (!line.empty() && line[0] == ';') continue;
+        if (!line.empty() && line[0] == '@')
+            out.directives.push_back({std::move(line), next->number});
+        else if (!(next->last && line.empty()))
+            out.rows.push_back({std::move(line), next->number});
+    }
+    while (!out.rows.empty() && out.rows.back().text.find_first_not_of(' ') == std::string::npos) out.rows.pop_back();
+    return out;
+}
+
+// `@path N x,y x,y ... [speed S] [loop]`: platform N's waypoints, in tiles.
+struct PathSpec {
+    int platform = -1;
+    std::vector<Vec2<float>> points; ///< tiles
+    float speed = 0.5f;              ///< px/frame
+    bool loop = false;
+    int line = 0;
+};
+
+// What the directives set: the tile size and the platforms' paths.
+struct AsciiDirectives {
+    int tileSize = 8; ///< px
+    std::vector<PathSpec> paths;
+};
+
+Result<Vec2<float>> readWaypoint(const std::string& tok, const std::string& where) {
+    const auto comma = tok.find(',');
+    if (comma == std::string::npos) return Error{where + ": expected a waypoint x,y in tiles, got \"" + tok + "\""};
+    const std::string xs = tok.substr(0, comma), ys = tok.substr(comma + 1);
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const float x = std::strtof(xs.c_str(), &e1);
+    const float y = std::strtof(ys.c_str(), &e2);
+    if (xs.empty() || ys.empty() || *e1 != '\0' || *e2 != '\0' || !std::isfinite(x) || !std::isfinite(y))
+        return Error{where + ": waypoint \"" + tok + "\" is not two numbers x,y"};
+    return Vec2<float>{x, y};
+}
+
+// The words after `@path`.
+Result<PathSpec> readPathDirective(std::istringstream& in, const std::string& where, int line) {
+    PathSpec ps;
+    ps.line = line;
+    long long n = -1;
+    if (!(in >> n) || n < 0 || n > 100000) return Error{where + ": @path needs a platform number first"};
+    ps.platform = static_cast<int>(n);
+    std::string tok;
+    while (in >> tok) {
+        if (tok == "loop") {
+            ps.loop = true;
+        } else if (tok == "speed") {
+            std::string v;
+            if (!(in >> v)) return Error{where + ": speed needs a value in px/frame"};
+            char* endp = nullptr;
+            const float speed = std::strtof(v.c_str(), &endp);
+            if (endp == v.c_str() || *endp != '\0' || !std::isfinite(speed))
+                return Error{where + ": speed \"" + v + "\" is not a number"};
+            ps.speed = speed;
+        } else {
+            auto point = readWaypoint(tok, where);
+            if (!point) return point.error();
+            ps.points.push_back(point.value());
         }
     }
-    while (!rows.empty() && rows.back().cells.find_first_not_of(' ') == std::string::npos) rows.pop_back();
-    if (rows.empty()) return Error{src + ": no map rows"};
+    if (ps.points.empty()) return Error{where + ": @path needs at least one waypoint x,y"};
+    return ps;
+}
 
-    int tileSize = 8;
-    struct PathSpec {
-        int platform;
-        std::vector<Vec2<float>> points;
-        float speed;
-        bool loop;
-        int line;
-    };
-    std::vector<PathSpec> paths;
+Result<AsciiDirectives> readDirectives(const std::vector<AsciiLine>& directives, const std::string& src) {
+    AsciiDirectives out;
     for (const auto& [d, ln] : directives) {
         const std::string where = src + ":" + std::to_string(ln);
         std::istringstream in(d.substr(1));
@@ -514,115 +692,89 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
             if (!(in >> t) || t < 1 || t > TileMap::kMaxTileSize)
                 return Error{where + ": @tile needs a tile size in px from 1 to " +
                              std::to_string(TileMap::kMaxTileSize)};
-            tileSize = static_cast<int>(t);
+            out.tileSize = static_cast<int>(t);
         } else if (word == "path") {
-            PathSpec ps{-1, {}, 0.5f, false, ln};
-            long long n = -1;
-            if (!(in >> n) || n < 0 || n > 100000) return Error{where + ": @path needs a platform number first"};
-            ps.platform = static_cast<int>(n);
-            std::string tok;
-            while (in >> tok) {
-                if (tok == "loop") {
-                    ps.loop = true;
-                } else if (tok == "speed") {
-                    std::string v;
-                    if (!(in >> v)) return Error{where + ": speed needs a value in px/frame"};
-                    char* endp = nullptr;
-                    const float s = std::strtof(v.c_str(), &endp);
-                    if (endp == v.c_str() || *endp != '\0' || !std::isfinite(s))
-                        return Error{where + ": speed \"" + v + "\" is not a number"};
-                    ps.speed = s;
-                } else {
-                    const auto comma = tok.find(',');
-                    char* e1 = nullptr;
-                    char* e2 = nullptr;
-                    if (comma == std::string::npos)
-                        return Error{where + ": expected a waypoint x,y in tiles, got \"" + tok + "\""};
-                    const std::string xs = tok.substr(0, comma), ys = tok.substr(comma + 1);
-                    const float x = std::strtof(xs.c_str(), &e1);
-                    const float y = std::strtof(ys.c_str(), &e2);
-                    if (xs.empty() || ys.empty() || *e1 != '\0' || *e2 != '\0' || !std::isfinite(x) ||
-                        !std::isfinite(y))
-                        return Error{where + ": waypoint \"" + tok + "\" is not two numbers x,y"};
-                    ps.points.push_back({x, y});
-                }
-            }
-            if (ps.points.empty()) return Error{where + ": @path needs at least one waypoint x,y"};
-            paths.push_back(std::move(ps));
+            auto ps = readPathDirective(in, where, ln);
+            if (!ps) return ps.error();
+            out.paths.push_back(std::move(ps).value());
         } else {
             return Error{where + ": unknown directive \"@" + word + "\" (expected @path or @tile)"};
         }
     }
+    return out;
+}
 
-    std::size_t width = 0;
-    for (const auto& r : rows) width = std::max(width, r.cells.size());
-    if (width > static_cast<std::size_t>(TileMap::kMaxSide) ||
-        rows.size() > static_cast<std::size_t>(TileMap::kMaxSide))
-        return Error{src + ": map too large"};
-    auto made = TileMap::create(static_cast<int>(width), static_cast<int>(rows.size()), tileSize);
-    if (!made) return Error{src + ": " + made.error().message};
-    TileMap map = std::move(made).value();
-    const float ts = static_cast<float>(tileSize);
-    bool haveStart = false, haveGoal = false;
+// What the map's cells place, as they are read row by row.
+struct AsciiPlaced {
+    bool haveStart = false;
+    bool haveGoal = false;
     Vec2<float> start{};
-    float gx0 = 0, gy0 = 0, gx1 = 0, gy1 = 0;
+    float gx0 = 0, gy0 = 0, gx1 = 0, gy1 = 0; ///< px, the bounding box of the G cells
     std::vector<PlatformDef> platforms;
     std::vector<StalkDef> stalks;
     std::vector<Vec2<int>> decorations;
-    for (std::size_t y = 0; y < rows.size(); ++y) {
-        const std::string& r = rows[y].cells;
-        for (std::size_t x = 0; x < r.size(); ++x) {
-            const char c = r[x];
-            const float fx = static_cast<float>(x) * ts, fy = static_cast<float>(y) * ts;
-            const std::string where = src + ":" + std::to_string(rows[y].line) + ":" + std::to_string(x + 1);
-            switch (c) {
-            case '#':
-                map.setSolid(static_cast<int>(x), static_cast<int>(y), true);
-                break;
-            case '~': // decoration: drawn by a renderer, never solid
-                decorations.push_back({static_cast<int>(x), static_cast<int>(y)});
-                break;
-            case '.':
-            case ' ':
-                break;
-            case 'S':
-                if (haveStart) return Error{where + ": a second player start 'S' (there must be exactly one)"};
-                haveStart = true;
-                start = {fx + ts * 0.5f, fy + ts};
-                break;
-            case 'G':
-                if (!haveGoal) {
-                    gx0 = fx, gy0 = fy, gx1 = fx + ts, gy1 = fy + ts;
-                } else {
-                    gx0 = std::min(gx0, fx), gy0 = std::min(gy0, fy);
-                    gx1 = std::max(gx1, fx + ts), gy1 = std::max(gy1, fy + ts);
-                }
-                haveGoal = true;
-                break;
-            case 'P':
-                if (x == 0 || r[x - 1] != 'P') {
-                    std::size_t run = x;
-                    while (run < r.size() && r[run] == 'P') ++run;
-                    PlatformDef p;
-                    p.size = {static_cast<float>(run - x) * ts, ts};
-                    p.path.push_back({fx, fy});
-                    platforms.push_back(std::move(p));
-                }
-                break;
-            case 'Y': {
-                StalkDef s;
-                s.base = {fx + ts * 0.5f, fy + ts};
-                stalks.push_back(s);
-                break;
-            }
-            default: {
-                const std::string shown =
-                    (c >= 32 && c < 127) ? std::string(1, c) : "byte " + std::to_string(static_cast<unsigned char>(c));
-                return Error{where + ": expected one of # . ~ S G P Y or a space, got '" + shown + "'"};
-            }
-            }
+};
+
+// Reads the cell at column x of row y (its text `row`) into map and placed.
+Status placeCell(const AsciiLine& row, std::size_t x, std::size_t y, const std::string& src, TileMap& map,
+                 AsciiPlaced& placed) {
+    const std::string& r = row.text;
+    const char c = r[x];
+    const float ts = static_cast<float>(map.tileSize());
+    const float fx = static_cast<float>(x) * ts, fy = static_cast<float>(y) * ts;
+    auto where = [&] { return src + ":" + std::to_string(row.line) + ":" + std::to_string(x + 1); };
+    switch (c) {
+    case '#':
+        map.setSolid(static_cast<int>(x), static_cast<int>(y), true);
+        break;
+    case '~': // decoration: drawn by a renderer, never solid
+        placed.decorations.push_back({static_cast<int>(x), static_cast<int>(y)});
+        break;
+    case '.':
+    case ' ':
+        break;
+    case 'S':
+        if (placed.haveStart) return Error{where() + ": a second player start 'S' (there must be exactly one)"};
+        placed.haveStart = true;
+        placed.start = {fx + ts * 0.5f, fy + ts};
+        break;
+    case 'G':
+        if (!placed.haveGoal) {
+            placed.gx0 = fx, placed.gy0 = fy, placed.gx1 = fx + ts, placed.gy1 = fy + ts;
+        } else {
+            placed.gx0 = std::min(placed.gx0, fx), placed.gy0 = std::min(placed.gy0, fy);
+            placed.gx1 = std::max(placed.gx1, fx + ts), placed.gy1 = std::max(placed.gy1, fy + ts);
         }
+        placed.haveGoal = true;
+        break;
+    case 'P':
+        if (x == 0 || r[x - 1] != 'P') { // the first cell of a run: the run is one platform
+            std::size_t run = x;
+            while (run < r.size() && r[run] == 'P') ++run;
+            PlatformDef p;
+            p.size = {static_cast<float>(run - x) * ts, ts};
+            p.path.push_back({fx, fy});
+            placed.platforms.push_back(std::move(p));
+        }
+        break;
+    case 'Y': {
+        StalkDef s;
+        s.base = {fx + ts * 0.5f, fy + ts};
+        placed.stalks.push_back(s);
+        break;
     }
+    default: {
+        const std::string shown =
+            (c >= 32 && c < 127) ? std::string(1, c) : "byte " + std::to_string(static_cast<unsigned char>(c));
+        return Error{where() + ": expected one of # . ~ S G P Y or a space, got '" + shown + "'"};
+    }
+    }
+    return {};
+}
+
+// Gives the platforms named by @path their waypoints (tiles to px), speed and loop.
+Status applyPaths(const std::vector<PathSpec>& paths, float ts, const std::string& src,
+                  std::vector<PlatformDef>& platforms) {
     for (const auto& ps : paths) {
         const std::string where = src + ":" + std::to_string(ps.line);
         if (ps.platform >= static_cast<int>(platforms.size()))
@@ -634,15 +786,47 @@ Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName
         p.speed = ps.speed;
         p.loop = ps.loop;
     }
-    if (!haveStart) return Error{src + ": no player start: put an 'S' in the map"};
-    if (!haveGoal) return Error{src + ": no goal: put a 'G' in the map"};
+    return {};
+}
+
+// The empty map the rows need: as wide as the longest row.
+Result<TileMap> asciiMap(const std::vector<AsciiLine>& rows, int tileSize, const std::string& src) {
+    std::size_t width = 0;
+    for (const auto& r : rows) width = std::max(width, r.text.size());
+    if (width > static_cast<std::size_t>(TileMap::kMaxSide) ||
+        rows.size() > static_cast<std::size_t>(TileMap::kMaxSide))
+        return Error{src + ": map too large"};
+    auto made = TileMap::create(static_cast<int>(width), static_cast<int>(rows.size()), tileSize);
+    if (!made) return Error{src + ": " + made.error().message};
+    return std::move(made).value();
+}
+
+} // namespace
+
+Result<Level> parseAsciiLevel(std::string_view text, std::string_view sourceName) {
+    const std::string src(sourceName);
+    const AsciiLines lines = splitAsciiLines(text);
+    if (lines.rows.empty()) return Error{src + ": no map rows"};
+    auto directives = readDirectives(lines.directives, src);
+    if (!directives) return directives.error();
+    auto map = asciiMap(lines.rows, directives.value().tileSize, src);
+    if (!map) return map.error();
+    AsciiPlaced placed;
+    for (std::size_t y = 0; y < lines.rows.size(); ++y)
+        for (std::size_t x = 0; x < lines.rows[y].text.size(); ++x)
+            if (Status put = placeCell(lines.rows[y], x, y, src, map.value(), placed); !put) return put.error();
+    const float ts = static_cast<float>(directives.value().tileSize);
+    if (Status applied = applyPaths(directives.value().paths, ts, src, placed.platforms); !applied)
+        return applied.error();
+    if (!placed.haveStart) return Error{src + ": no player start: put an 'S' in the map"};
+    if (!placed.haveGoal) return Error{src + ": no goal: put a 'G' in the map"};
     Level level{src,
-                std::move(map),
-                start,
-                Rect{gx0, gy0, gx1 - gx0, gy1 - gy0},
-                std::move(platforms),
-                std::move(stalks),
-                std::move(decorations)};
+                std::move(map).value(),
+                placed.start,
+                Rect{placed.gx0, placed.gy0, placed.gx1 - placed.gx0, placed.gy1 - placed.gy0},
+                std::move(placed.platforms),
+                std::move(placed.stalks),
+                std::move(placed.decorations)};
     if (Status checked = validateLevel(level); !checked) return checked.error();
     return level;
 }
