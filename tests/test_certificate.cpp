@@ -1,0 +1,1204 @@
+// Quiet-move certificates (include/umirope/detail/certificate.hpp) against the exact sweep: the
+// same ropes, run with RopeDef::certificates on and off, must be in the same state, bit for bit,
+// after every frame and every operation. The judge is the whole state (World: saveSnapshot bytes;
+// a rope on a map the test owns: both ends' position, previous and lock, the bends and their
+// sides, the lengths and the stats), compared as raw bits, never with a tolerance. The
+// certificate-on runs of the hard cases are also judged after every operation by the exact
+// reference checker (exact_check.hpp, GMP), and the shared scene must answer most moves by
+// certificate, so that a certificate that silently stops working fails a test too.
+//
+// Each failure names its seed (or scene), the first frame or operation where on and off differ,
+// and both states. UMIROPE_CERT_SEED=n runs only seed n of a sweep. The default run stays small;
+// the suite CertificateSlow (ctest label `slow`) sweeps many more seeds and frames.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "../bench/scene.hpp"
+#include "exact_harness.hpp"
+#include "umirope/bend_ring.hpp"
+#include "umirope/snapshot.hpp"
+#include "umirope/world.hpp"
+#include "umirope_tools/cave.hpp"
+
+using namespace umirope;
+using namespace umirope::testing;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// The state, as bits
+
+std::uint64_t bitsOf(float v) { return std::bit_cast<std::uint32_t>(v); }
+std::uint64_t bitsOf(Fixed v) { return static_cast<std::uint32_t>(v.raw()); }
+
+std::string num(float v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g (%a)", static_cast<double>(v), static_cast<double>(v));
+    return buf;
+}
+std::string num(Fixed v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.9g (raw %d)", static_cast<double>(v.raw()) / 65536.0, v.raw());
+    return buf;
+}
+template <class T>
+std::string vecText(Vec2<T> v) {
+    return "(" + num(v.x) + ", " + num(v.y) + ")";
+}
+
+/// Everything a rope's motion depends on, as raw bits (the certificate flag and quietMoves()
+/// aside: those are what differs on purpose).
+template <class T, class B>
+std::vector<std::uint64_t> ropeState(const BasicRope<T, B>& r) {
+    std::vector<std::uint64_t> s;
+    for (const Particle<T>* p : {&r.endA(), &r.endB()}) {
+        s.push_back(bitsOf(p->position.x));
+        s.push_back(bitsOf(p->position.y));
+        s.push_back(bitsOf(p->previous.x));
+        s.push_back(bitsOf(p->previous.y));
+        s.push_back(p->locked ? 1 : 0);
+    }
+    s.push_back(bitsOf(r.length()));
+    s.push_back(bitsOf(r.innerLength()));
+    s.push_back(bitsOf(r.stiffness()));
+    s.push_back(r.stats().wraps);
+    s.push_back(r.stats().unwraps);
+    s.push_back(r.stats().endBlocks);
+    s.push_back(r.stats().bendOverflows);
+    s.push_back(r.bends().size());
+    for (std::size_t i = 0; i < r.bends().size(); ++i) {
+        s.push_back(bitsOf(r.bends()[i].point.x));
+        s.push_back(bitsOf(r.bends()[i].point.y));
+        s.push_back(static_cast<std::uint64_t>(r.bends()[i].side + 1));
+    }
+    return s;
+}
+
+template <class T, class B>
+std::string stateText(const BasicRope<T, B>& r) {
+    // Appended piece by piece (GCC 12 warns, wrongly, on some chains of operator+).
+    std::string out;
+    for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
+        out.append(e == RopeEnd::A ? "A " : "; B ");
+        out.append(vecText(r.end(e).position));
+        out.append(" prev ");
+        out.append(vecText(r.end(e).previous));
+        if (r.end(e).locked) out.append(" locked");
+    }
+    out.append("; bends");
+    for (std::size_t i = 0; i < r.bends().size(); ++i) {
+        out.append(" ");
+        out.append(vecText(r.bends()[i].point));
+        out.append(r.bends()[i].side > 0 ? "+" : "-");
+    }
+    for (const auto& [name, n] : {std::pair<const char*, std::uint64_t>{"; wraps ", r.stats().wraps},
+                                  {" unwraps ", r.stats().unwraps},
+                                  {" blocks ", r.stats().endBlocks},
+                                  {" overflows ", r.stats().bendOverflows},
+                                  {"; quiet moves ", r.quietMoves()}}) {
+        out.append(name);
+        out.append(std::to_string(n));
+    }
+    return out;
+}
+
+/// "" when the two ropes are in the same state, bit for bit; else both states.
+template <class T, class B>
+std::string ropeDiff(const BasicRope<T, B>& on, const BasicRope<T, B>& off) {
+    if (ropeState(on) == ropeState(off)) return "";
+    return "\n  on:  " + stateText(on) + "\n  off: " + stateText(off);
+}
+
+/// The end's neighbouring point (its pivot) and the point before it, px.
+template <class T, class B>
+void pivotOf(const BasicRope<T, B>& r, RopeEnd e, Vec2<T>& pivot, Vec2<T>& before, bool& bend) {
+    std::vector<Vec2<T>> pts;
+    r.points(pts);
+    const std::size_t n = pts.size();
+    bend = n > 2;
+    if (e == RopeEnd::A) {
+        pivot = pts[1];
+        before = n > 2 ? pts[2] : pts[1];
+    } else {
+        pivot = pts[n - 2];
+        before = n > 2 ? pts[n - 3] : pts[n - 2];
+    }
+}
+
+template <class T>
+Vec2<float> toFv(Vec2<T> v) {
+    return {toF(v.x), toF(v.y)};
+}
+
+/// Quiet moves made by the certificate-on ropes of the sweep running now: a sweep whose
+/// certificates never answered would test nothing, so each sweep checks that this grew.
+std::uint64_t& quietTally() {
+    static std::uint64_t n = 0;
+    return n;
+}
+
+/// UMIROPE_CERT_VERBOSE=1 prints every operation of a rope twin (with UMIROPE_CERT_SEED).
+bool verbose() {
+    static const bool on = std::getenv("UMIROPE_CERT_VERBOSE") != nullptr;
+    return on;
+}
+
+/// Seed override for one rerun: UMIROPE_CERT_SEED=n.
+bool onlySeed(std::uint64_t& first, int& count) {
+    const char* one = std::getenv("UMIROPE_CERT_SEED");
+    if (!one) return true;
+    const std::uint64_t seed = std::strtoull(one, nullptr, 10);
+    if (seed < first || seed >= first + static_cast<std::uint64_t>(count)) return false;
+    first = seed;
+    count = 1;
+    return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Worlds in lockstep: two worlds built alike, one with certificates on and one off
+
+/// "" when the worlds' snapshots are the same bytes; else the first rope that differs.
+template <class W>
+std::string worldDiff(const W& on, const W& off) {
+    if (saveSnapshot(on) == saveSnapshot(off)) return "";
+    auto a = on.ropes().begin();
+    auto b = off.ropes().begin();
+    std::size_t i = 0;
+    for (; a != on.ropes().end() && b != off.ropes().end(); ++a, ++b, ++i) {
+        const std::string d = ropeDiff(*a, *b);
+        if (!d.empty()) return "rope " + std::to_string(i) + d;
+    }
+    return "snapshots differ, but no rope does (frame " + std::to_string(on.frame()) + " vs " +
+           std::to_string(off.frame()) + ")";
+}
+
+template <class W>
+struct WorldTwin {
+    using T = typename W::RopeType::Scalar;
+    std::optional<W> on, off, copy;
+    std::vector<RopeId> idsOn, idsOff;
+
+    WorldTwin(const WorldDef<T>& wd, const TileMap& map) {
+        on.emplace(W::create(wd, map).value());
+        off.emplace(W::create(wd, map).value());
+    }
+    WorldTwin(const WorldTwin&) = delete;
+    WorldTwin& operator=(const WorldTwin&) = delete;
+    ~WorldTwin() {
+        for (const auto& r : on->ropes()) quietTally() += r.quietMoves();
+    }
+    /// Adds the rope to both; false (nothing added) when create() refuses it.
+    bool add(RopeDef<T> def) {
+        def.certificates = true;
+        auto a = on->createRope(def);
+        if (!a) return false;
+        def.certificates = false;
+        auto b = off->createRope(def);
+        EXPECT_TRUE(b) << "the certificate-off twin was refused: " << b.error().message;
+        if (!b) return false;
+        idsOn.push_back(a.value());
+        idsOff.push_back(b.value());
+        return true;
+    }
+    std::size_t size() const { return idsOn.size(); }
+    typename W::RopeType& ropeOn(std::size_t i) { return on->rope(idsOn[i]); }
+    /// Applies op(world, id) to both worlds; both must give the same success.
+    template <class Op>
+    void both(std::size_t i, Op op) {
+        const bool a = static_cast<bool>(op(*on, idsOn[i]));
+        const bool b = static_cast<bool>(op(*off, idsOff[i]));
+        EXPECT_EQ(a, b) << "an operation succeeded in one twin only";
+        if (copy) (void)op(*copy, idsOn[i]); // a world's copy keeps its tag: the same ids name its ropes
+    }
+    void step() {
+        on->step();
+        off->step();
+        if (copy) copy->step();
+    }
+    /// Copies the certificate-on world now (certificates and all); it goes on like the original.
+    void copyNow() { copy.emplace(*on); }
+    std::string diff() const {
+        std::string d = worldDiff(*on, *off);
+        if (d.empty() && copy) {
+            d = worldDiff(*copy, *off);
+            if (!d.empty()) d = "(the world copied mid-run) " + d;
+        }
+        return d;
+    }
+    std::uint64_t quietOff() const {
+        std::uint64_t q = 0;
+        for (const auto& r : off->ropes()) q += r.quietMoves();
+        return q;
+    }
+};
+
+/// The exact checker on every rope of the world; "" when all hold.
+template <class W>
+std::string exactWorld(const W& w) {
+    std::size_t i = 0;
+    for (const auto& r : w.ropes()) {
+        const auto v = exact::checkRope(*w.map(), r);
+        if (!v.empty()) return "rope " + std::to_string(i) + ": " + exact::describe(v) + " rope " + exact::ropeText(r);
+        ++i;
+    }
+    return "";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The shared scene (bench/scene.hpp): a hook under a one-tile ceiling, a 2x5 column, a 160 px
+// rope released horizontally, end A locked
+
+template <class T>
+RopeDef<T> sharedRope(Vec2<float> hook, Metric metric, Divide divide) {
+    using S = ScalarTraits<T>;
+    RopeDef<T> def;
+    def.endA = {S::fromFloat(hook.x), S::fromFloat(hook.y)};
+    def.endB = {S::fromFloat(hook.x + bench::kRopeLength), S::fromFloat(hook.y)};
+    def.length = S::fromFloat(bench::kRopeLength);
+    def.stiffness = S::fromInt(1);
+    def.metric = metric;
+    def.divide = divide;
+    def.lockedA = true;
+    return def;
+}
+
+struct SharedResult {
+    std::string problem;              ///< "" when on and off agreed every frame
+    std::vector<std::uint64_t> quiet; ///< quietMoves() of each certificate-on rope at the end
+    std::uint64_t events = 0;         ///< wraps + unwraps over all ropes (the scene must wrap)
+    std::uint64_t framesCompared = 0;
+};
+
+template <class T, class B>
+SharedResult runShared(int ropes, int frames, Metric metric, Divide divide, bool exactEveryFrame) {
+    using W = BasicWorld<T, B>;
+    const bench::SharedLayout layout = bench::makeSharedLayout(ropes, bench::kRetroMaxCells);
+    WorldDef<T> wd;
+    wd.gravity = {ScalarTraits<T>::fromInt(0), ScalarTraits<T>::fromFloat(bench::kGravity)};
+    WorldTwin<W> twin(wd, layout.map);
+    SharedResult out;
+    for (const auto& h : layout.hooks)
+        if (!twin.add(sharedRope<T>(h, metric, divide))) {
+            out.problem = "the shared scene's rope was refused";
+            return out;
+        }
+    for (int f = 0; f < frames && out.problem.empty(); ++f) {
+        twin.step();
+        ++out.framesCompared;
+        const std::string d = twin.diff();
+        if (!d.empty()) out.problem = "frame " + std::to_string(f) + ": on and off differ: " + d;
+        if (out.problem.empty() && exactEveryFrame) {
+            const std::string x = exactWorld(*twin.on);
+            if (!x.empty()) out.problem = "frame " + std::to_string(f) + ": exact checker (certificates on): " + x;
+        }
+        if (out.problem.empty() && twin.quietOff() != 0) out.problem = "a certificate-off rope counted quiet moves";
+    }
+    for (const auto& r : twin.on->ropes()) {
+        out.quiet.push_back(r.quietMoves());
+        out.events += r.stats().wraps + r.stats().unwraps;
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Random caves: many ropes, random locks, metrics, modes, speeds and far drives
+
+struct CaveCase {
+    int ropes = 8;
+    int frames = 120;
+    bool exact = false; ///< run the exact checker on the certificate-on world every frame
+    bool copyWorld = true;
+};
+
+template <class T>
+bool isFixed() {
+    return std::is_same_v<T, Fixed>;
+}
+
+/// A random free point of the map, px (float coordinates the scalar T holds exactly).
+template <class T>
+bool freeSpot(Random& rng, const TileMap& map, Vec2<float>& out) {
+    const float ts = static_cast<float>(map.tileSize());
+    for (int tries = 0; tries < 100; ++tries) {
+        Vec2<float> p{static_cast<float>(rng.uniform(0.0, map.width() * ts)),
+                      static_cast<float>(rng.uniform(0.0, map.height() * ts))};
+        // A third of the points on a grid line or vertex (resting on faces, in corners).
+        const int snap = static_cast<int>(rng.below(6));
+        if (snap == 0 || snap == 2) p.x = std::round(p.x / ts) * ts;
+        if (snap == 1 || snap == 2) p.y = std::round(p.y / ts) * ts;
+        p = toFv(fromF<T>(p));
+        if (freePoint(map, p)) {
+            out = p;
+            return true;
+        }
+    }
+    return false;
+}
+
+template <class T, class B>
+std::string runCave(std::uint64_t seed, const CaveCase& cc) {
+    using W = BasicWorld<T, B>;
+    using S = ScalarTraits<T>;
+    Random rng(seed);
+    CaveDef cd;
+    static constexpr int kTileSizes[] = {8, 8, 8, 16, 5, 3, 1};
+    cd.tileSize = kTileSizes[rng.below(7)];
+    cd.width = 16 + static_cast<int>(rng.below(40));
+    cd.height = 12 + static_cast<int>(rng.below(30));
+    cd.density = rng.uniform(0.30, 0.50);
+    cd.smoothing = static_cast<int>(rng.below(5));
+    cd.border = rng.below(4) != 0;
+    auto made = randomCave(seed, cd);
+    if (!made) return "randomCave refused: " + made.error().message;
+    const TileMap map = std::move(made).value();
+    const auto corners = convexCorners(map);
+    const float ts = static_cast<float>(map.tileSize());
+    const float span = ts * static_cast<float>(std::max(map.width(), map.height()));
+    WorldDef<T> wd;
+    switch (rng.below(5)) {
+    case 0:
+        wd.gravity = {S::fromInt(0), S::fromInt(0)};
+        break;
+    case 1:
+        wd.gravity = {fromF<T>(static_cast<float>(rng.uniform(-2.0, 2.0))),
+                      fromF<T>(static_cast<float>(rng.uniform(-2.0, 2.0)))};
+        break;
+    default:
+        break; // Umihara's 18/64 px/frame² down
+    }
+    WorldTwin<W> twin(wd, map);
+    static constexpr Metric kMetrics[] = {Metric::Magnitude, Metric::Manhattan, Metric::Octagonal};
+    for (int r = 0, tries = 0; r < cc.ropes && tries < 50 * cc.ropes; ++tries) {
+        Vec2<float> a{}, b{};
+        if (!freeSpot<T>(rng, map, a)) break;
+        const double ang = rng.uniform(0.0, 6.283185307179586);
+        const float len = static_cast<float>(rng.uniform(2.0, 25.0)) * ts;
+        b = toFv(fromF<T>(
+            Vec2<float>{a.x + len * static_cast<float>(std::cos(ang)), a.y + len * static_cast<float>(std::sin(ang))}));
+        if (a == b || !freePoint(map, b) || !freeSegment(map, a, b)) continue;
+        RopeDef<T> def;
+        def.endA = fromF<T>(a);
+        def.endB = fromF<T>(b);
+        const float dist = std::hypot(b.x - a.x, b.y - a.y);
+        def.length = fromF<T>(std::max(1.0f, dist * static_cast<float>(rng.uniform(0.6, 1.2))));
+        def.metric = kMetrics[rng.below(3)];
+        def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+        def.divide = rng.below(3) == 0 ? Divide::Table : Divide::Exact;
+        if (rng.below(3) == 0) def.stiffness = fromF<T>(static_cast<float>(rng.uniform(0.1, 1.0)));
+        if (rng.below(3) == 0) def.friction = fromF<T>(static_cast<float>(rng.uniform(0.9, 1.0)));
+        if (rng.below(4) == 0) def.inverseMassA = fromF<T>(static_cast<float>(rng.uniform(0.25, 4.0)));
+        switch (rng.below(6)) {
+        case 0:
+            break; // both ends free
+        case 1:
+            def.lockedB = true;
+            break;
+        case 5:
+            def.lockedA = def.lockedB = true;
+            break;
+        default:
+            def.lockedA = true;
+            break;
+        }
+        const float speed = hardSpeed(rng) * (rng.below(2) ? 0.0001f : 1.0f);
+        def.velocityB = fromF<T>(Vec2<float>{speed * static_cast<float>(rng.uniform(-1.0, 1.0)),
+                                             speed * static_cast<float>(rng.uniform(-1.0, 1.0))});
+        if (isFixed<T>() && std::fabs(speed) > 2000.0f) def.velocityB = {};
+        if (twin.add(def)) ++r;
+    }
+    if (twin.size() == 0) return "";
+    // Fixed holds 32767 px: its ends are kept within a few thousand px of the map.
+    const float farLimit = isFixed<T>() ? 6000.0f : 4.0e6f;
+    const float maxSpeed = isFixed<T>() ? 2000.0f : 100000.0f;
+    std::string where = "seed " + std::to_string(seed) + " (" + std::to_string(map.width()) + "x" +
+                        std::to_string(map.height()) + " tiles of " + std::to_string(map.tileSize()) + " px, " +
+                        std::to_string(twin.size()) + " ropes)";
+    for (int f = 0; f < cc.frames; ++f) {
+        for (std::size_t i = 0; i < twin.size(); ++i) {
+            const auto& rope = twin.ropeOn(i);
+            const RopeEnd e = rng.below(2) ? RopeEnd::A : RopeEnd::B;
+            const Vec2<float> at = toFv(rope.end(e).position);
+            if (std::fabs(at.x) > farLimit || std::fabs(at.y) > farLimit) {
+                Vec2<float> home{};
+                if (freeSpot<T>(rng, map, home))
+                    twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(home)); });
+                continue;
+            }
+            if (rng.below(12) != 0) continue;
+            Vec2<T> pivot{}, before{};
+            bool bend = false;
+            pivotOf(rope, e, pivot, before, bend);
+            switch (rng.below(7)) {
+            case 0: { // a speed from 0.01 to 100000 px/frame
+                const float sp = std::min(hardSpeed(rng), maxSpeed);
+                const double ang = rng.uniform(0.0, 6.283185307179586);
+                const Vec2<T> v = fromF<T>(
+                    Vec2<float>{sp * static_cast<float>(std::cos(ang)), sp * static_cast<float>(std::sin(ang))});
+                twin.both(i, [&](W& w, RopeId id) { return w.setVelocity(id, e, v); });
+                break;
+            }
+            case 1: { // a drive to a far target, on or off the map
+                const float k = isFixed<T>() ? 3.0f : (rng.below(4) == 0 ? 1000.0f : 4.0f);
+                const Vec2<float> t{static_cast<float>(rng.uniform(-k * span, (k + 1) * span)),
+                                    static_cast<float>(rng.uniform(-k * span, (k + 1) * span))};
+                twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
+                break;
+            }
+            case 2: { // a drive to a hard place: a vertex, a line through corners, the bend...
+                const Vec2<float> t = hardTarget(rng, map, corners, at, toFv(pivot));
+                twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
+                break;
+            }
+            case 3: { // lock or free an end
+                const bool lock = rng.below(2) == 0;
+                twin.both(i, [&](W& w, RopeId id) { return w.setLocked(id, e, lock); });
+                break;
+            }
+            case 4: { // reel in or out
+                const T d = fromF<T>(static_cast<float>(rng.uniform(-8.0, 8.0)));
+                twin.both(i, [&](W& w, RopeId id) { return w.reel(id, d, fromF<T>(1.0f)); });
+                break;
+            }
+            case 5: { // onto the unwrap line or the pivot's ray, a few ulps off
+                if (!bend) break;
+                const Vec2<float> p = toFv(pivot), q = toFv(before);
+                const float u = static_cast<float>(rng.uniform(0.05, 2.0));
+                const Vec2<float> t = maybeNudge(rng, Vec2<float>{p.x + (p.x - q.x) * u, p.y + (p.y - q.y) * u});
+                twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
+                break;
+            }
+            default: { // exactly onto the pivot, or through it
+                const Vec2<float> p = toFv(pivot);
+                const float u = rng.below(2) ? 1.0f : static_cast<float>(rng.uniform(1.0, 3.0));
+                const Vec2<float> t{at.x + (p.x - at.x) * u, at.y + (p.y - at.y) * u};
+                twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
+                break;
+            }
+            }
+        }
+        const std::string afterOps = twin.diff();
+        if (!afterOps.empty()) return where + ", frame " + std::to_string(f) + ", after the operations: " + afterOps;
+        twin.step();
+        const std::string d = twin.diff();
+        if (!d.empty()) return where + ", frame " + std::to_string(f) + ": on and off differ: " + d;
+        if (twin.quietOff() != 0) return where + ": a certificate-off rope counted quiet moves";
+        if (cc.exact) {
+            const std::string x = exactWorld(*twin.on);
+            if (!x.empty()) {
+                const std::string y = exactWorld(*twin.off);
+                return where + ", frame " + std::to_string(f) + ": exact checker (certificates on): " + x +
+                       (y.empty() ? " [certificates off: no violation]" : " [certificates off too]");
+            }
+        }
+        if (cc.copyWorld && f == cc.frames / 3) twin.copyNow();
+    }
+    return "";
+}
+
+template <class T, class B>
+void caveSweep(std::uint64_t first, int count, const CaveCase& cc) {
+    if (!onlySeed(first, count)) return;
+    quietTally() = 0;
+    int broken = 0;
+    std::string shown;
+    for (int i = 0; i < count; ++i) {
+        const std::string p = runCave<T, B>(first + static_cast<std::uint64_t>(i), cc);
+        if (p.empty()) continue;
+        if (++broken <= 3) shown += p + "\n\n";
+    }
+    EXPECT_GT(quietTally(), 0u) << "no certificate answered a move: the sweep tested nothing";
+    EXPECT_EQ(broken, 0) << broken << " of " << count << " caves diverged; the first:\n" << shown;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ropes on a map the test owns (so that it can edit the map): a certificate-on rope, its
+// certificate-off twin, and optionally a copy of the first made mid-run
+
+template <class T, class B = std::deque<Bend<T>>>
+struct RopeTwin {
+    using Rope = BasicRope<T, B>;
+    TileMap* map = nullptr;
+    std::optional<Rope> on, off, copy, assigned;
+    bool exact = true;   ///< run the exact checker on the certificate-on rope after each operation
+    std::string problem; ///< the first problem, with the operation that showed it
+    std::string where;   ///< the scene, for messages
+    int ops = 0;
+
+    RopeTwin() = default;
+    RopeTwin(const RopeTwin&) = delete;
+    RopeTwin& operator=(const RopeTwin&) = delete;
+    ~RopeTwin() {
+        if (on) quietTally() += on->quietMoves();
+    }
+
+    bool make(const RopeDef<T>& def0) {
+        RopeDef<T> def = def0;
+        def.certificates = true;
+        auto a = Rope::create(def, map);
+        if (!a) return false;
+        def.certificates = false;
+        auto b = Rope::create(def, map);
+        if (!b) {
+            problem = "the certificate-off twin was refused: " + b.error().message;
+            return false;
+        }
+        on.emplace(std::move(a).value());
+        off.emplace(std::move(b).value());
+        return true;
+    }
+    /// Copy-constructs the certificate-on rope now, and copy-assigns it over a rope that had a
+    /// history (and certificates) of its own; both must go on like the original.
+    void copyNow() {
+        copy.emplace(*on);
+        assigned.emplace(*off);
+        for (int i = 0; i < 3; ++i) assigned->step(StepContext<T>{{fromF<T>(0.5f), fromF<T>(0.25f)}, map});
+        *assigned = *on;
+    }
+    template <class Op>
+    void apply(const std::string& what, Op op) {
+        if (!problem.empty()) return;
+        ++ops;
+        op(*on);
+        op(*off);
+        if (copy) op(*copy);
+        if (assigned) op(*assigned);
+        check(what);
+    }
+    void check(const std::string& what) {
+        if (!problem.empty()) return;
+        if (verbose()) std::fprintf(stderr, "%d %s: %s\n", ops, what.c_str(), stateText(*on).c_str());
+        std::string d = ropeDiff(*on, *off);
+        if (d.empty() && copy) {
+            d = ropeDiff(*copy, *off);
+            if (!d.empty()) d = " (the rope copied mid-run)" + d;
+        }
+        if (d.empty() && assigned) {
+            d = ropeDiff(*assigned, *off);
+            if (!d.empty()) d = " (the rope copy-assigned mid-run)" + d;
+        }
+        if (!d.empty()) {
+            problem = where + ", operation " + std::to_string(ops) + " (" + what + "): on and off differ:" + d;
+            return;
+        }
+        if (off->quietMoves() != 0) {
+            problem = where + ": a certificate-off rope counted quiet moves";
+            return;
+        }
+        if (exact) {
+            const auto v = exact::checkRope(*map, *on);
+            if (!v.empty())
+                problem = where + ", operation " + std::to_string(ops) + " (" + what +
+                          "): exact checker (certificates on): " + exact::describe(v) + " rope " +
+                          exact::ropeText(*on) +
+                          (exact::checkRope(*map, *off).empty() ? "" : " [certificates off too]");
+        }
+    }
+    void step(Vec2<T> g, const std::string& what = "step") {
+        apply(what, [&](Rope& r) { r.step(StepContext<T>{g, map}); });
+    }
+    void drive(RopeEnd e, Vec2<T> t, const std::string& what) {
+        apply(what, [&](Rope& r) { (void)r.driveEnd(e, t, map); });
+    }
+    /// Drives end e toward target in steps of at most speed px, the last one onto it exactly.
+    void driveStepped(RopeEnd e, Vec2<T> target, float speed, int maxSteps, const std::string& what) {
+        for (int i = 0; i < maxSteps && problem.empty(); ++i) {
+            const Vec2<T> at = on->end(e).position;
+            const float dx = toF(target.x) - toF(at.x), dy = toF(target.y) - toF(at.y);
+            const float len = std::sqrt(dx * dx + dy * dy);
+            const Vec2<T> next =
+                len <= speed ? target
+                             : Vec2<T>{at.x + fromF<T>(dx * (speed / len)), at.y + fromF<T>(dy * (speed / len))};
+            drive(e, next, what + " to " + vecText(next));
+            if (next == target || on->end(e).position == at) return;
+        }
+    }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Adversarial motions on hard maps
+
+struct HardScene {
+    bool pinchy = false;
+    int motions = 24;
+    int focus = -1; ///< the kind of motion to favour (see runHard), -1 none
+};
+
+template <class T, class B>
+std::string runHard(std::uint64_t seed, const HardScene& hs) {
+    Random rng(seed);
+    TileMap map = hardMap(rng, 12, 12, hs.pinchy ? 0.10 : 0.22, hs.pinchy ? 10 : 1);
+    const auto corners = convexCorners(map);
+    if (corners.size() < 2) return "";
+    const float ts = static_cast<float>(map.tileSize());
+    Vec2<float> a{}, b{};
+    bool placed = false;
+    for (int tries = 0; tries < 200 && !placed; ++tries) {
+        a = hardTarget(rng, map, corners, Vec2<float>{48, 48}, Vec2<float>{48, 48});
+        b = hardTarget(rng, map, corners, a, a);
+        a = toFv(fromF<T>(a));
+        b = toFv(fromF<T>(b));
+        placed = !(a == b) && freePoint(map, a) && freePoint(map, b) && freeSegment(map, a, b);
+    }
+    if (!placed) return "";
+    RopeTwin<T, B> tw;
+    tw.map = &map;
+    tw.where = "seed " + std::to_string(seed) + " map\n" + map.toAscii();
+    RopeDef<T> def;
+    def.endA = fromF<T>(a);
+    def.endB = fromF<T>(b);
+    def.length = fromF<T>(std::hypot(b.x - a.x, b.y - a.y) * static_cast<float>(rng.uniform(0.8, 1.1)) + 0.5f);
+    def.lockedA = rng.below(3) != 0;
+    def.lockedB = rng.below(4) == 0;
+    def.metric = rng.below(2) ? Metric::Magnitude : Metric::Manhattan;
+    def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+    if (!tw.make(def)) return tw.problem.empty() ? "" : tw.where + ": " + tw.problem;
+    const Vec2<T> gravity{fromF<T>(0.0f), fromF<T>(kUmiharaGravity)};
+    const int copyAt = static_cast<int>(rng.below(static_cast<std::uint64_t>(hs.motions)));
+    for (int m = 0; m < hs.motions && tw.problem.empty(); ++m) {
+        if (m == copyAt) tw.copyNow();
+        const RopeEnd e = rng.below(3) == 0 ? RopeEnd::A : RopeEnd::B;
+        const Vec2<float> at = toFv(tw.on->end(e).position);
+        Vec2<T> pivotT{}, beforeT{};
+        bool bend = false;
+        pivotOf(*tw.on, e, pivotT, beforeT, bend);
+        const Vec2<float> p = toFv(pivotT), q = toFv(beforeT);
+        const float speed = hardSpeed(rng);
+        const int kind = hs.focus >= 0 && rng.below(2) == 0 ? hs.focus : static_cast<int>(rng.below(8));
+        const std::string mname = "motion " + std::to_string(m) + " kind " + std::to_string(kind) + " at " +
+                                  std::to_string(speed) + " px/frame";
+        switch (kind) {
+        case 0: // the harness's hard places: vertices, grid lines, diagonals, corner lines...
+        case 1: {
+            const Vec2<float> t = hardTarget(rng, map, corners, at, p);
+            tw.driveStepped(e, fromF<T>(t), speed, 48, mname);
+            break;
+        }
+        case 2: { // along the unwrap line (the pivot bend's straight continuation), ulps off it
+            if (!bend) break;
+            const float u = static_cast<float>(rng.uniform(0.02, 2.0));
+            Vec2<float> t{p.x + (p.x - q.x) * u, p.y + (p.y - q.y) * u};
+            t = {nudge(t.x, static_cast<int>(rng.below(5)) - 2), nudge(t.y, static_cast<int>(rng.below(5)) - 2)};
+            tw.driveStepped(e, fromF<T>(t), std::min(speed, 2.0f), 64, mname + " (unwrap line)");
+            // Then sweep slowly across the line, an ulp at a time near it.
+            for (int k = 0; k < 6; ++k) {
+                const Vec2<T> now = tw.on->end(e).position;
+                const Vec2<T> nx{nudge(now.x, k % 2 ? 1 : -1), nudge(now.y, k % 3 ? 1 : -1)};
+                tw.drive(e, nx, mname + " (ulp across the unwrap line)");
+            }
+            break;
+        }
+        case 3: { // along the ray from the pivot through a convex corner, ulps off it
+            const Vec2<float> c = corners[rng.below(corners.size())];
+            const float u = static_cast<float>(rng.uniform(0.2, 2.5));
+            const Vec2<float> t = maybeNudge(rng, Vec2<float>{p.x + (c.x - p.x) * u, p.y + (c.y - p.y) * u});
+            tw.driveStepped(e, fromF<T>(t), speed, 48, mname + " (corner ray)");
+            break;
+        }
+        case 4: { // exactly onto the pivot, or through it and on
+            const float u = rng.below(2) ? 1.0f : static_cast<float>(rng.uniform(1.0, 3.0));
+            const Vec2<float> t{at.x + (p.x - at.x) * u, at.y + (p.y - at.y) * u};
+            tw.driveStepped(e, rng.below(2) ? pivotT : fromF<T>(t), speed, 48, mname + " (through the pivot)");
+            break;
+        }
+        case 5: { // exactly through a grid vertex, then on along the diagonal or a grid line
+            const Vec2<float> v{ts * static_cast<float>(rng.below(13)), ts * static_cast<float>(rng.below(13))};
+            tw.driveStepped(e, fromF<T>(v), speed, 48, mname + " (onto a vertex)");
+            const float r = ts * static_cast<float>(1 + rng.below(3)) * (rng.below(2) ? 1.0f : -1.0f);
+            const Vec2<float> w = rng.below(2) ? Vec2<float>{v.x + r, v.y + r} : Vec2<float>{v.x + r, v.y};
+            tw.driveStepped(e, fromF<T>(w), speed, 48, mname + " (on from the vertex)");
+            break;
+        }
+        case 6: { // along the grid line the end is nearest, sliding on faces
+            const Vec2<float> onLine = rng.below(2) ? Vec2<float>{std::round(at.x / ts) * ts, at.y}
+                                                    : Vec2<float>{at.x, std::round(at.y / ts) * ts};
+            tw.driveStepped(e, fromF<T>(onLine), speed, 8, mname + " (onto a grid line)");
+            const Vec2<float> now = toFv(tw.on->end(e).position);
+            const float r = static_cast<float>(rng.uniform(-3.0, 3.0)) * ts;
+            const Vec2<float> t = onLine.x == at.x ? Vec2<float>{now.x + r, now.y} : Vec2<float>{now.x, now.y + r};
+            tw.driveStepped(e, fromF<T>(t), std::min(speed, 4.0f), 64, mname + " (along the grid line)");
+            break;
+        }
+        default: { // free ends under gravity for a while (a swing, a rest on a floor)
+            const bool freeA = rng.below(2) == 0;
+            tw.apply("free the ends", [&](BasicRope<T, B>& r) {
+                r.setLocked(RopeEnd::B, false);
+                r.setLocked(RopeEnd::A, !freeA);
+            });
+            const float sp = std::min(speed, isFixed<T>() ? 200.0f : 100000.0f);
+            const Vec2<T> v = fromF<T>(Vec2<float>{sp * static_cast<float>(rng.uniform(-1.0, 1.0)),
+                                                   sp * static_cast<float>(rng.uniform(-1.0, 1.0))});
+            tw.apply("set a velocity", [&](BasicRope<T, B>& r) { (void)r.setVelocity(RopeEnd::B, v); });
+            const int frames = 10 + static_cast<int>(rng.below(50));
+            for (int f = 0; f < frames && tw.problem.empty(); ++f) {
+                tw.step(gravity, mname + " frame " + std::to_string(f));
+                // A rope far longer than its set length (a drive left it so) snaps and flies: Q16.16
+                // saturates at 32768 px, so the flight stops well before (on and off alike).
+                const Vec2<float> pa = toFv(tw.on->endA().position), pb = toFv(tw.on->endB().position);
+                if (isFixed<T>() &&
+                    std::max({std::fabs(pa.x), std::fabs(pa.y), std::fabs(pb.x), std::fabs(pb.y)}) > 8000.0f)
+                    break;
+            }
+            tw.apply("lock again", [&](BasicRope<T, B>& r) {
+                r.setLocked(RopeEnd::A, def.lockedA);
+                r.setLocked(RopeEnd::B, def.lockedB);
+            });
+            break;
+        }
+        }
+        // Keep Fixed ends within its range.
+        for (RopeEnd k : {RopeEnd::A, RopeEnd::B}) {
+            const Vec2<float> now = toFv(tw.on->end(k).position);
+            if (std::fabs(now.x) > 8000.0f || std::fabs(now.y) > 8000.0f) tw.drive(k, fromF<T>(a), "back home");
+        }
+    }
+    return tw.problem;
+}
+
+template <class T, class B>
+void hardSweep(std::uint64_t first, int count, const HardScene& hs) {
+    if (!onlySeed(first, count)) return;
+    quietTally() = 0;
+    int broken = 0;
+    std::string shown;
+    for (int i = 0; i < count; ++i) {
+        const std::string p = runHard<T, B>(first + static_cast<std::uint64_t>(i), hs);
+        if (p.empty()) continue;
+        if (++broken <= 3) shown += p + "\n\n";
+    }
+    EXPECT_GT(quietTally(), 0u) << "no certificate answered a move: the sweep tested nothing";
+    EXPECT_EQ(broken, 0) << broken << " of " << count << " hard scenes failed; the first:\n" << shown;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Resting and hanging: an end on a floor, a rope along a wall within a px of its face
+
+/// A 40 x 30 map of 8 px tiles: a floor (rows 20..29), a wall (columns 25..39 below row 2), a
+/// ceiling row 0 over columns 0..24.
+TileMap restingMap() {
+    TileMap map = TileMap::create(40, 30, 8).value();
+    for (int x = 0; x < 40; ++x)
+        for (int y = 20; y < 30; ++y) map.setSolid(x, y, true);
+    for (int x = 25; x < 40; ++x)
+        for (int y = 2; y < 20; ++y) map.setSolid(x, y, true);
+    for (int x = 0; x < 25; ++x) map.setSolid(x, 0, true);
+    return map;
+}
+
+template <class T, class B>
+std::string runResting(std::uint64_t seed, int frames) {
+    Random rng(seed);
+    TileMap map = restingMap();
+    RopeTwin<T, B> tw;
+    tw.map = &map;
+    // The wall's face is x = 200 px; the floor's y = 160 px; the ceiling's underside y = 8 px.
+    static constexpr float kGaps[] = {0.0f, 1.0f, 0.5f, 0.25f, 0.0009765625f, 0.75f, 3.0f};
+    const float gap = kGaps[rng.below(7)];
+    const bool wall = rng.below(3) != 0;
+    Vec2<float> a{}, b{};
+    if (wall) { // hanging along the wall, both ends within `gap` px of its face line
+        a = {std::nextafter(200.0f - gap, rng.below(2) ? 0.0f : 200.0f), 8.0f};
+        if (gap == 0.0f) a.x = 200.0f - static_cast<float>(rng.below(2)) * 0.0000152587890625f;
+        b = {a.x, 8.0f + static_cast<float>(rng.uniform(40.0, 160.0))};
+    } else { // an end dropped onto the floor, resting there with slack
+        a = {static_cast<float>(rng.uniform(20.0, 180.0)), 8.0f};
+        b = {a.x + static_cast<float>(rng.uniform(-60.0, 60.0)), static_cast<float>(rng.uniform(100.0, 160.0))};
+    }
+    a = toFv(fromF<T>(a));
+    b = toFv(fromF<T>(b));
+    if (!freePoint(map, a) || !freePoint(map, b) || !freeSegment(map, a, b)) return "";
+    tw.where = std::string("resting seed ") + std::to_string(seed) + (wall ? " (wall, gap " : " (floor, gap ") +
+               num(gap) + ")";
+    RopeDef<T> def;
+    def.endA = fromF<T>(a);
+    def.endB = fromF<T>(b);
+    const float dist = std::hypot(b.x - a.x, b.y - a.y);
+    def.length = fromF<T>(wall ? dist * static_cast<float>(rng.uniform(0.9, 1.3)) : 170.0f);
+    def.lockedA = true;
+    def.mode = wall && rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+    def.metric = rng.below(2) ? Metric::Magnitude : Metric::Manhattan;
+    if (rng.below(2)) def.friction = fromF<T>(0.96f);
+    if (!tw.make(def)) return tw.problem.empty() ? "" : tw.where + ": " + tw.problem;
+    const Vec2<T> gravity{fromF<T>(0.0f), fromF<T>(kUmiharaGravity)};
+    for (int f = 0; f < frames && tw.problem.empty(); ++f) {
+        if (rng.below(40) == 0) { // a small nudge toward or away from the wall, along the floor
+            const float s = static_cast<float>(std::exp(rng.uniform(std::log(0.01), std::log(3.0))));
+            const Vec2<T> v = fromF<T>(Vec2<float>{rng.below(2) ? s : -s, wall ? 0.0f : -s * 0.1f});
+            tw.apply("nudge", [&](BasicRope<T, B>& r) { (void)r.setVelocity(RopeEnd::B, v); });
+        }
+        if (f == frames / 2) tw.copyNow();
+        tw.step(gravity, "frame " + std::to_string(f));
+    }
+    return tw.problem;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Map edits mid-run: tiles set and cleared next to a quietly swinging end and under its sweep
+
+struct EditCase {
+    bool keepValid = true; ///< undo an edit that puts a tile under the rope (then check exactly)
+    int frames = 400;
+};
+
+template <class T, class B>
+std::string runEdits(std::uint64_t seed, const EditCase& ec) {
+    Random rng(seed);
+    TileMap map = TileMap::create(48, 36, 8).value();
+    for (int x = 20; x <= 27; ++x) map.setSolid(x, 0, true); // the ceiling the hook is under
+    RopeTwin<T, B> tw;
+    tw.map = &map;
+    tw.exact = ec.keepValid;
+    tw.where = "edits seed " + std::to_string(seed) + (ec.keepValid ? "" : " (tiles may land on the rope)");
+    const float len = static_cast<float>(rng.uniform(40.0, 180.0));
+    RopeDef<T> def;
+    def.endA = fromF<T>(Vec2<float>{192.0f, 8.0f});
+    def.endB = fromF<T>(Vec2<float>{192.0f + len * (rng.below(2) ? 1.0f : -1.0f), 8.0f});
+    def.length = fromF<T>(len);
+    def.lockedA = true;
+    def.metric = rng.below(2) ? Metric::Magnitude : Metric::Manhattan;
+    def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+    if (!tw.make(def)) return tw.problem.empty() ? "" : tw.where + ": " + tw.problem;
+    const Vec2<T> gravity{fromF<T>(0.0f), fromF<T>(kUmiharaGravity)};
+    const int copyAt = static_cast<int>(rng.below(static_cast<std::uint64_t>(ec.frames)));
+    for (int f = 0; f < ec.frames && tw.problem.empty(); ++f) {
+        if (f == copyAt) tw.copyNow();
+        if (rng.below(4) == 0) {
+            const Vec2<float> end = toFv(tw.on->endB().position);
+            const Vec2<float> vel = toFv(tw.on->endB().velocity());
+            Vec2<T> pivT{}, befT{};
+            bool bend = false;
+            pivotOf(*tw.on, RopeEnd::B, pivT, befT, bend);
+            const Vec2<float> piv = toFv(pivT);
+            Vec2<float> at{};
+            switch (rng.below(4)) {
+            case 0: // next to the end
+                at = {end.x + 8.0f * static_cast<float>(static_cast<int>(rng.below(5)) - 2),
+                      end.y + 8.0f * static_cast<float>(static_cast<int>(rng.below(5)) - 2)};
+                break;
+            case 1: { // where the end is going
+                const float k = static_cast<float>(rng.uniform(0.5, 4.0));
+                at = {end.x + vel.x * k, end.y + vel.y * k};
+                break;
+            }
+            default: { // under the region its segment sweeps (between the pivot and the end, and ahead)
+                const float u = static_cast<float>(rng.uniform(0.1, 1.3));
+                const Vec2<float> ahead{end.x + vel.x * 2.0f, end.y + vel.y * 2.0f};
+                const float w = static_cast<float>(rng.uniform(0.0, 1.0));
+                at = {piv.x + ((1 - w) * end.x + w * ahead.x - piv.x) * u,
+                      piv.y + ((1 - w) * end.y + w * ahead.y - piv.y) * u};
+                break;
+            }
+            }
+            const int cx = static_cast<int>(std::floor(at.x / 8.0f)), cy = static_cast<int>(std::floor(at.y / 8.0f));
+            if (cx >= 0 && cy >= 1 && cx < map.width() && cy < map.height()) {
+                const bool was = map.solid(cx, cy);
+                map.setSolid(cx, cy, !was);
+                if (ec.keepValid && !exact::checkRope(map, *tw.on).empty()) map.setSolid(cx, cy, was);
+            }
+        }
+        if (rng.below(60) == 0) { // now and then a push, slow or fast
+            const float s = hardSpeed(rng) * 0.01f;
+            const Vec2<T> v =
+                fromF<T>(Vec2<float>{static_cast<float>(rng.uniform(-s, s)), static_cast<float>(rng.uniform(-s, s))});
+            tw.apply("push", [&](BasicRope<T, B>& r) { (void)r.setVelocity(RopeEnd::B, v); });
+        }
+        tw.step(gravity, "frame " + std::to_string(f));
+    }
+    return tw.problem;
+}
+
+template <class Run>
+void sweepSeeds(std::uint64_t first, int count, const char* what, Run run) {
+    if (!onlySeed(first, count)) return;
+    quietTally() = 0;
+    int broken = 0;
+    std::string shown;
+    for (int i = 0; i < count; ++i) {
+        const std::string p = run(first + static_cast<std::uint64_t>(i));
+        if (p.empty()) continue;
+        if (++broken <= 3) shown += p + "\n\n";
+    }
+    EXPECT_GT(quietTally(), 0u) << "no certificate answered a move: the sweep tested nothing";
+    EXPECT_EQ(broken, 0) << broken << " of " << count << " " << what << " failed; the first:\n" << shown;
+}
+
+using FloatRing = BendRing<Bend<float>, kRetroBends>;
+using FixedRing = BendRing<Bend<Fixed>, kRetroBends>;
+using FixedDeque = std::deque<Bend<Fixed>>;
+using FloatDeque = std::deque<Bend<float>>;
+
+} // namespace
+
+// =============================================================================================
+// 1. Lockstep, the shared scene
+
+TEST(Certificate, SharedSceneMatchesExactSweepEveryFrameFloat) {
+    for (Metric m : {Metric::Magnitude, Metric::Manhattan})
+        for (Divide d : {Divide::Exact, Divide::Table}) {
+            const SharedResult r = runShared<float, FloatDeque>(4, bench::kSharedFrames, m, d, true);
+            EXPECT_EQ(r.problem, "") << "metric " << int(m) << " divide " << int(d);
+            EXPECT_EQ(r.framesCompared, std::uint64_t(bench::kSharedFrames));
+            EXPECT_GT(r.events, 0u) << "the scene no longer wraps: it tests nothing";
+        }
+}
+
+TEST(Certificate, SharedSceneMatchesExactSweepEveryFrameFixed) {
+    for (Metric m : {Metric::Magnitude, Metric::Manhattan})
+        for (Divide d : {Divide::Exact, Divide::Table}) {
+            const SharedResult deque = runShared<Fixed, FixedDeque>(4, bench::kSharedFrames, m, d, true);
+            EXPECT_EQ(deque.problem, "") << "deque, metric " << int(m) << " divide " << int(d);
+            EXPECT_GT(deque.events, 0u);
+            const SharedResult ring = runShared<Fixed, FixedRing>(4, bench::kSharedFrames, m, d, true);
+            EXPECT_EQ(ring.problem, "") << "ring, metric " << int(m) << " divide " << int(d);
+            EXPECT_GT(ring.events, 0u);
+        }
+}
+
+// =============================================================================================
+// 2. The certificate is alive: in the shared scene most end moves skip the sweep
+
+TEST(Certificate, SharedSceneAnswersMostMovesQuietly) {
+    // End A is locked, end B moves twice a frame (integrate and solve).
+    const std::uint64_t moves = 2u * bench::kSharedFrames;
+    auto expectQuiet = [&](const SharedResult& r, const char* what) {
+        ASSERT_EQ(r.problem, "") << what;
+        for (std::size_t i = 0; i < r.quiet.size(); ++i)
+            EXPECT_GE(r.quiet[i] * 10, moves * 9)
+                << what << ": rope " << i << " had " << r.quiet[i] << " quiet moves of " << moves;
+    };
+    expectQuiet(runShared<float, FloatDeque>(4, bench::kSharedFrames, Metric::Magnitude, Divide::Exact, false),
+                "float, Magnitude");
+    expectQuiet(runShared<float, FloatDeque>(4, bench::kSharedFrames, Metric::Manhattan, Divide::Exact, false),
+                "float, Manhattan");
+    expectQuiet(runShared<Fixed, FixedRing>(4, bench::kSharedFrames, Metric::Manhattan, Divide::Table, false),
+                "retro (Q16.16, ring, Manhattan, table)");
+}
+
+TEST(Certificate, OffCountsNoQuietMoves) {
+    const bench::SharedLayout layout = bench::makeSharedLayout(1);
+    RopeDef<float> def = sharedRope<float>(layout.hooks[0], Metric::Magnitude, Divide::Exact);
+    def.certificates = false;
+    Rope rope = Rope::create(def, &layout.map).value();
+    for (int f = 0; f < 100; ++f) rope.step(StepContext<float>{{0.0f, bench::kGravity}, &layout.map});
+    EXPECT_EQ(rope.quietMoves(), 0u);
+}
+
+// =============================================================================================
+// 1. Lockstep, random caves (and 3: the exact checker on some of them)
+
+TEST(Certificate, RandomCavesMatchExactSweepFloat) { caveSweep<float, FloatDeque>(1, 60, CaveCase{8, 90, false}); }
+
+TEST(Certificate, RandomCavesMatchExactSweepFloatRing) {
+    caveSweep<float, FloatRing>(1001, 20, CaveCase{8, 90, false});
+}
+
+TEST(Certificate, RandomCavesMatchExactSweepFixed) {
+    caveSweep<Fixed, FixedDeque>(2001, 25, CaveCase{8, 90, false});
+    caveSweep<Fixed, FixedRing>(3001, 25, CaveCase{8, 90, false});
+}
+
+TEST(Certificate, RandomCavesStayExactWithCertificates) {
+    caveSweep<float, FloatDeque>(4001, 12, CaveCase{6, 80, true});
+    caveSweep<Fixed, FixedRing>(5001, 12, CaveCase{6, 80, true});
+}
+
+// =============================================================================================
+// 1 and 3. Adversarial motions, judged by lockstep and by the exact checker after each operation
+
+TEST(Certificate, HardMotionsMatchExactSweepAndStayExactFloat) { hardSweep<float, FloatDeque>(10001, 50, HardScene{}); }
+
+TEST(Certificate, HardMotionsOnUnwrapLinesAndCornerRaysMatchExactSweep) {
+    hardSweep<float, FloatDeque>(11001, 25, HardScene{false, 24, 2});
+    hardSweep<float, FloatDeque>(12001, 25, HardScene{false, 24, 3});
+}
+
+TEST(Certificate, HardMotionsThroughPivotsAndVerticesMatchExactSweep) {
+    hardSweep<float, FloatDeque>(13001, 25, HardScene{false, 24, 4});
+    hardSweep<float, FloatDeque>(14001, 25, HardScene{false, 24, 5});
+    hardSweep<float, FloatDeque>(15001, 25, HardScene{false, 24, 6});
+}
+
+TEST(Certificate, HardMotionsAtPinchPointsMatchExactSweep) { hardSweep<float, FloatDeque>(16001, 40, HardScene{true}); }
+
+TEST(Certificate, HardMotionsMatchExactSweepFixed) {
+    hardSweep<Fixed, FixedDeque>(17001, 30, HardScene{});
+    hardSweep<Fixed, FixedRing>(18001, 30, HardScene{true});
+}
+
+TEST(Certificate, EndsRestingOnFloorsAndHangingAlongWallsMatchExactSweep) {
+    sweepSeeds(20001, 40, "resting ropes", [](std::uint64_t s) { return runResting<float, FloatDeque>(s, 300); });
+    sweepSeeds(21001, 20, "resting ropes (Q16.16)",
+               [](std::uint64_t s) { return runResting<Fixed, FixedRing>(s, 300); });
+}
+
+// =============================================================================================
+// 1. Map edits mid-run (TileMap::stamp must invalidate the certificates)
+
+TEST(Certificate, TileEditsNextToASwingingEndMatchExactSweep) {
+    sweepSeeds(30001, 30, "edited maps", [](std::uint64_t s) { return runEdits<float, FloatDeque>(s, EditCase{}); });
+    sweepSeeds(31001, 15, "edited maps (Q16.16)",
+               [](std::uint64_t s) { return runEdits<Fixed, FixedRing>(s, EditCase{}); });
+}
+
+TEST(Certificate, TilesSetOnTheRopeItselfMatchExactSweep) {
+    sweepSeeds(32001, 30, "edited maps", [](std::uint64_t s) {
+        return runEdits<float, FloatDeque>(s, EditCase{false, 400});
+    });
+}
+
+TEST(Certificate, TileSetWhereAQuietEndIsGoingStopsIt) {
+    // A pendulum that has been swinging quietly for a while; a tile set right in its way must
+    // stop it exactly as the certificate-off rope is stopped, on the very next move.
+    TileMap map = TileMap::create(48, 36, 8).value();
+    map.setSolid(24, 0, true);
+    RopeTwin<float, FloatDeque> tw;
+    tw.map = &map;
+    tw.where = "tile in the way";
+    RopeDef<float> def;
+    def.endA = {196.0f, 8.0f};
+    def.endB = {196.0f + 120.0f, 8.0f};
+    def.length = 120.0f;
+    def.lockedA = true;
+    ASSERT_TRUE(tw.make(def));
+    const Vec2<float> g{0.0f, kUmiharaGravity};
+    for (int f = 0; f < 30; ++f) tw.step(g);
+    const std::uint64_t quietBefore = tw.on->quietMoves();
+    EXPECT_GT(quietBefore, 20u) << "the swing should be answered by certificates";
+    for (int round = 0; round < 20 && tw.problem.empty(); ++round) {
+        // Just ahead of the end, in the cell it moves into next.
+        const Vec2<float> p = tw.on->endB().position, v = tw.on->endB().velocity();
+        const int cx = static_cast<int>(std::floor((p.x + v.x * 1.5f) / 8.0f));
+        const int cy = static_cast<int>(std::floor((p.y + v.y * 1.5f) / 8.0f));
+        map.setSolid(cx, cy, true);
+        if (!exact::checkRope(map, *tw.on).empty()) map.setSolid(cx, cy, false);
+        for (int f = 0; f < 6; ++f) tw.step(g, "round " + std::to_string(round) + " frame " + std::to_string(f));
+        // Cleared again unless the rope now bends on it (clearing would leave a bend in the air).
+        map.setSolid(cx, cy, false);
+        if (!exact::checkRope(map, *tw.on).empty()) map.setSolid(cx, cy, true);
+        for (int f = 0; f < 6; ++f) tw.step(g, "round " + std::to_string(round) + " after, frame " + std::to_string(f));
+    }
+    EXPECT_EQ(tw.problem, "");
+    EXPECT_GT(tw.on->stats().endBlocks + tw.on->stats().wraps, 0u) << "the tiles never got in the way";
+}
+
+TEST(Certificate, MapSwappedUnderARopeMatchesExactSweep) {
+    // The same rope stepped with one map, then a copy of it (same stamp), then the copy edited,
+    // then the first again, then no map at all, then the first map.
+    TileMap first = TileMap::create(48, 36, 8).value();
+    first.setSolid(24, 0, true);
+    TileMap second = first;
+    RopeTwin<float, FloatDeque> tw;
+    tw.map = &first;
+    tw.where = "map swap";
+    RopeDef<float> def;
+    def.endA = {196.0f, 8.0f};
+    def.endB = {300.0f, 8.0f};
+    def.length = 104.0f;
+    def.lockedA = true;
+    ASSERT_TRUE(tw.make(def));
+    const Vec2<float> g{0.0f, kUmiharaGravity};
+    for (int round = 0; round < 40 && tw.problem.empty(); ++round) {
+        for (int f = 0; f < 5; ++f) tw.step(g);
+        tw.map = &second;
+        for (int f = 0; f < 5; ++f) tw.step(g);
+        const Vec2<float> p = tw.on->endB().position;
+        second.setSolid(static_cast<int>(p.x / 8.0f) + 1, static_cast<int>(p.y / 8.0f), round % 2 == 0);
+        tw.exact = false; // the edited copy may hold a tile on the rope
+        for (int f = 0; f < 5; ++f) tw.step(g);
+        tw.map = &first;
+        tw.apply("step without a map", [&](Rope& r) { r.step(StepContext<float>{g, nullptr}); });
+        for (int f = 0; f < 5; ++f) tw.step(g);
+        second = first;
+    }
+    EXPECT_EQ(tw.problem, "");
+}
+
+// =============================================================================================
+// 1. A move to the point the end is at, with a zero of the other sign: the exact code leaves the
+// end where it is (clipMotion stops at once when target == start), so the certificate must too
+
+TEST(Certificate, StillEndKeepsItsNegativeZero) {
+    // Zero gravity, end B at rest at x = -0: integrate's target is (+0, 40) (−0 + +0 is +0),
+    // equal to the start as a value but not as bits.
+    TileMap map = TileMap::create(20, 20, 8).value();
+    map.setSolid(10, 10, true);
+    WorldDef<float> wd;
+    wd.gravity = {0.0f, 0.0f};
+    WorldTwin<World> twin(wd, map);
+    RopeDef<float> def;
+    def.endA = {40.0f, 40.0f};
+    def.endB = {-0.0f, 40.0f};
+    def.length = 40.0f;
+    def.lockedA = true;
+    ASSERT_TRUE(twin.add(def));
+    for (int f = 0; f < 3; ++f) {
+        twin.step();
+        EXPECT_EQ(twin.diff(), "") << "frame " << f;
+    }
+}
+
+TEST(Certificate, DriveOntoItsOwnPointWithTheOtherZeroKeepsTheBits) {
+    TileMap map = TileMap::create(20, 20, 8).value();
+    map.setSolid(10, 10, true);
+    RopeTwin<float, FloatDeque> tw;
+    tw.map = &map;
+    tw.where = "drive to -0";
+    RopeDef<float> def;
+    def.endA = {40.0f, 40.0f};
+    def.endB = {0.0f, 40.0f};
+    def.length = 40.0f;
+    def.lockedA = true;
+    ASSERT_TRUE(tw.make(def));
+    tw.drive(RopeEnd::B, {-0.0f, 40.0f}, "drive B from (+0, 40) to (-0, 40)");
+    tw.drive(RopeEnd::B, {0.0f, 40.0f}, "and back to (+0, 40)");
+    EXPECT_EQ(tw.problem, "");
+}
+
+// =============================================================================================
+// The long sweeps (ctest label `slow`)
+
+TEST(CertificateSlow, RandomCavesMatchExactSweep) {
+    caveSweep<float, FloatDeque>(100001, 400, CaveCase{12, 300, false});
+    caveSweep<float, FloatRing>(110001, 100, CaveCase{12, 300, false});
+    caveSweep<Fixed, FixedDeque>(120001, 150, CaveCase{12, 300, false});
+    caveSweep<Fixed, FixedRing>(130001, 150, CaveCase{12, 300, false});
+    caveSweep<float, FloatDeque>(140001, 100, CaveCase{8, 200, true});
+}
+
+TEST(CertificateSlow, HardMotionsMatchExactSweepAndStayExact) {
+    hardSweep<float, FloatDeque>(200001, 600, HardScene{false, 40});
+    hardSweep<float, FloatDeque>(210001, 300, HardScene{true, 40});
+    for (int focus = 2; focus <= 6; ++focus)
+        hardSweep<float, FloatDeque>(220001 + 1000 * static_cast<std::uint64_t>(focus), 150,
+                                     HardScene{false, 32, focus});
+    hardSweep<Fixed, FixedRing>(230001, 300, HardScene{false, 40});
+    hardSweep<Fixed, FixedDeque>(240001, 300, HardScene{true, 40});
+}
+
+TEST(CertificateSlow, RestingEditedAndSharedRunsMatchExactSweep) {
+    sweepSeeds(300001, 300, "resting ropes", [](std::uint64_t s) { return runResting<float, FloatDeque>(s, 900); });
+    sweepSeeds(310001, 150, "resting ropes (Q16.16)",
+               [](std::uint64_t s) { return runResting<Fixed, FixedDeque>(s, 900); });
+    sweepSeeds(320001, 300, "edited maps", [](std::uint64_t s) {
+        return runEdits<float, FloatDeque>(s, EditCase{true, 900});
+    });
+    sweepSeeds(330001, 300, "edited maps (raw)", [](std::uint64_t s) {
+        return runEdits<float, FloatRing>(s, EditCase{false, 900});
+    });
+    sweepSeeds(340001, 150, "edited maps (Q16.16)", [](std::uint64_t s) {
+        return runEdits<Fixed, FixedRing>(s, EditCase{true, 900});
+    });
+    const SharedResult many =
+        runShared<float, FloatDeque>(64, 3 * bench::kSharedFrames, Metric::Magnitude, Divide::Exact, false);
+    EXPECT_EQ(many.problem, "");
+}
