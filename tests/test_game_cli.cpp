@@ -14,7 +14,10 @@
 
 #include "cli_run.hpp"
 
+#include "umirope_game/game.hpp"
 #include "umirope_game/input.hpp"
+#include "umirope_game/level.hpp"
+#include "umirope_game/play_text.hpp"
 
 namespace {
 
@@ -127,4 +130,31 @@ TEST(PlayCommand, AReplayGivenAsTheLevelIsNamedAsOne) {
     EXPECT_EQ(r.code, 2);
     EXPECT_EQ(r.err, "umirope: tests/data/level1.replay is a replay, not a level; give it with --replay: umirope play "
                      "LEVEL --replay tests/data/level1.replay\n");
+}
+
+// The web page prints a run with umirope_game/play_text.hpp; the command must print the same
+// text from `player` on, and its --trace lines, or the two would drift apart.
+TEST(PlayText, IsWhatUmiropePlayPrintsFromThePlayerLineOn) {
+    const std::string src = UMIROPE_SOURCE_DIR;
+    auto level = umirope::game::loadLevel(src + "/levels/level1.tmj");
+    ASSERT_TRUE(level.ok()) << level.error().message;
+    auto replay = umirope::game::loadReplay(src + "/levels/level1.wrap.replay");
+    ASSERT_TRUE(replay.ok()) << replay.error().message;
+    auto made = umirope::game::Game::create(std::move(level).value());
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    umirope::game::Game g = std::move(made).value();
+    umirope::game::LineTally line;
+    std::string trace;
+    for (const umirope::game::Input in : replay.value().frames) {
+        g.step(in);
+        line.see(g);
+        if (g.frame() % 40 == 0) trace += umirope::game::stateLine(g) + "\n";
+    }
+    ASSERT_GT(line.totalWraps(), 0u) << "the wrap replay wraps the line";
+    const PlayRun r = play("levels/level1.tmj --replay levels/level1.wrap.replay --trace 40");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::size_t player = r.out.find("player   x ");
+    ASSERT_NE(player, std::string::npos) << r.out;
+    EXPECT_EQ(r.out.substr(0, r.out.find("level    ")), trace);
+    EXPECT_EQ(r.out.substr(player), umirope::game::summaryText(g, line));
 }

@@ -36,10 +36,6 @@ set(nlohmann_json_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 # libc++ 13 (emscripten 3.1.6) has no std::bit_cast and no std::from_chars for floating point;
 # every file gets them from web/compat/charconv_float.hpp.
 string(APPEND CMAKE_CXX_FLAGS " -include ${CMAKE_CURRENT_SOURCE_DIR}/compat/charconv_float.hpp")
-# wasm32 has a 32-bit size_t: include/umirope/snapshot.hpp brace-initialises a size_t from the
-# std::uint64_t payload size, which clang refuses as narrowing. It is checked to equal a size_t
-# just before (payload == rest - 8), so the conversion loses nothing; let it through here.
-string(APPEND CMAKE_CXX_FLAGS " -Wno-c++11-narrowing")
 # C++ exceptions on (emscripten's default compiles try/catch away): game/src/level.cpp catches
 # nlohmann-json's parse errors and turns them into messages, as natively. It costs about 150 kB
 # of .wasm.

@@ -13,6 +13,7 @@
 #include "umirope_game/game.hpp"
 #include "umirope_game/input.hpp"
 #include "umirope_game/level.hpp"
+#include "umirope_game/play_text.hpp"
 #include "umirope_game/preset.hpp"
 #include "umirope_render/canvas.hpp"
 #include "umirope_render/game_view.hpp"
@@ -44,39 +45,8 @@ struct PlayOptions {
     int gifStep = 2;
 };
 
-std::string fmt(float v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3f", static_cast<double>(v));
-    return buf;
-}
-
 // A px value for JSON, rounded to 1/1000 px like the text.
 double px(float v) { return std::round(static_cast<double>(v) * 1000.0) / 1000.0; }
-
-const char* lureName(game::LureState s) {
-    switch (s) {
-    case game::LureState::Idle:
-        return "idle";
-    case game::LureState::Flying:
-        return "flying";
-    case game::LureState::Returning:
-        return "returning";
-    case game::LureState::Hooked:
-        return "hooked";
-    }
-    return "?";
-}
-
-std::string stateLine(const game::Game& g) {
-    const auto& p = g.player();
-    std::string s = "frame " + std::to_string(g.frame()) + " player " + fmt(p.position.x) + "," + fmt(p.position.y) +
-                    " v " + fmt(p.velocity.x) + "," + fmt(p.velocity.y) + (p.grounded ? " grounded" : " air") +
-                    " lure " + lureName(g.lure().state);
-    if (const Rope* r = g.rope())
-        s += " length " + fmt(r->currentLength()) + " rest " + fmt(g.restLength()) + " bends " +
-             std::to_string(r->bends().size());
-    return s;
-}
 
 nlohmann::ordered_json stateJson(const game::Game& g) {
     using Json = nlohmann::ordered_json;
@@ -86,7 +56,7 @@ nlohmann::ordered_json stateJson(const game::Game& g) {
     j["position"] = {px(p.position.x), px(p.position.y)};
     j["velocity"] = {px(p.velocity.x), px(p.velocity.y)};
     j["grounded"] = p.grounded;
-    j["lure"] = lureName(g.lure().state);
+    j["lure"] = game::lureName(g.lure().state);
     if (const Rope* r = g.rope())
         j["rope"] = {{"length", px(r->currentLength())}, {"rest", px(g.restLength())}, {"bends", r->bends().size()}};
     else
@@ -94,37 +64,7 @@ nlohmann::ordered_json stateJson(const game::Game& g) {
     return j;
 }
 
-// What the line did over the whole run: its wraps and unwraps (summed over every cast) and the
-// most bends it had at once.
-struct LineTally {
-    std::uint64_t wraps = 0;
-    std::uint64_t unwraps = 0;
-    std::size_t maxBends = 0;
-    long long maxBendsFrame = -1; // first frame (counted from 1) with that many bends
-    // The rope of the current cast, as last seen.
-    std::uint64_t castWraps = 0, castUnwraps = 0, casts = 0;
-
-    void see(const game::Game& g) {
-        if (g.stats().casts != casts) { // a new cast is a new rope
-            wraps += castWraps;
-            unwraps += castUnwraps;
-            castWraps = castUnwraps = 0;
-            casts = g.stats().casts;
-        }
-        if (const Rope* r = g.rope()) {
-            castWraps = r->stats().wraps;
-            castUnwraps = r->stats().unwraps;
-            if (r->bends().size() > maxBends) {
-                maxBends = r->bends().size();
-                maxBendsFrame = static_cast<long long>(g.frame());
-            }
-        }
-    }
-    std::uint64_t totalWraps() const { return wraps + castWraps; }
-    std::uint64_t totalUnwraps() const { return unwraps + castUnwraps; }
-};
-
-nlohmann::ordered_json resultJson(const PlayOptions& o, const game::Game& g, const LineTally& line,
+nlohmann::ordered_json resultJson(const PlayOptions& o, const game::Game& g, const game::LineTally& line,
                                   const nlohmann::ordered_json& trace) {
     using Json = nlohmann::ordered_json;
     const game::Level& level = g.level();
@@ -145,7 +85,7 @@ nlohmann::ordered_json resultJson(const PlayOptions& o, const game::Game& g, con
                    {"grounded", p.grounded}};
     const auto& lure = g.lure();
     Json lj;
-    lj["state"] = lureName(lure.state);
+    lj["state"] = game::lureName(lure.state);
     lj["position"] =
         lure.state == game::LureState::Idle ? Json(nullptr) : Json({px(lure.position.x), px(lure.position.y)});
     lj["on"] = lure.state != game::LureState::Hooked ? Json(nullptr) : Json(lure.platform >= 0 ? "platform" : "tile");
@@ -175,43 +115,14 @@ nlohmann::ordered_json resultJson(const PlayOptions& o, const game::Game& g, con
     return j;
 }
 
-void printText(const PlayOptions& o, const game::Game& g, const LineTally& line) {
+// The level, preset and frames, then the summary the web page prints too (play_text.hpp).
+void printText(const PlayOptions& o, const game::Game& g, const game::LineTally& line) {
     const game::Level& level = g.level();
-    const auto& p = g.player();
-    const auto box = g.playerBox();
     std::printf("level    %s (%dx%d tiles of %d px, %zu platforms, %zu stalks)\n", o.level.c_str(), level.map.width(),
                 level.map.height(), level.map.tileSize(), level.platforms.size(), level.stalks.size());
     std::printf("preset   %s\n", o.preset.c_str());
     std::printf("frames   %llu\n", static_cast<unsigned long long>(g.frame()));
-    std::printf("player   x %s y %s px (feet %s,%s) v %s,%s px/frame %s\n", fmt(p.position.x).c_str(),
-                fmt(p.position.y).c_str(), fmt(box.x + box.w * 0.5f).c_str(), fmt(box.bottom()).c_str(),
-                fmt(p.velocity.x).c_str(), fmt(p.velocity.y).c_str(), p.grounded ? "grounded" : "in the air");
-    const auto& lure = g.lure();
-    std::printf("lure     %s", lureName(lure.state));
-    if (lure.state != game::LureState::Idle)
-        std::printf(" at %s,%s px%s", fmt(lure.position.x).c_str(), fmt(lure.position.y).c_str(),
-                    lure.state == game::LureState::Hooked ? (lure.platform >= 0 ? " on a platform" : " on a tile")
-                                                          : "");
-    std::printf("\n");
-    if (const Rope* r = g.rope())
-        std::printf("rope     length %s rest %s stretch %s px, bends %zu\n", fmt(r->currentLength()).c_str(),
-                    fmt(g.restLength()).c_str(), fmt(g.stretch()).c_str(), r->bends().size());
-    else
-        std::printf("rope     none\n");
-    std::printf("line     %llu wraps, %llu unwraps, at most %zu bends",
-                static_cast<unsigned long long>(line.totalWraps()),
-                static_cast<unsigned long long>(line.totalUnwraps()), line.maxBends);
-    if (line.maxBendsFrame >= 0) std::printf(" (first on frame %lld)", line.maxBendsFrame);
-    std::printf("\n");
-    if (g.goalReached())
-        std::printf("goal     reached at frame %lld\n", g.goalFrame());
-    else
-        std::printf("goal     not reached\n");
-    const auto& st = g.stats();
-    std::printf("stats    casts %llu hooks %llu misses %llu releases %llu snaps %llu falls %llu\n",
-                static_cast<unsigned long long>(st.casts), static_cast<unsigned long long>(st.hooks),
-                static_cast<unsigned long long>(st.misses), static_cast<unsigned long long>(st.releases),
-                static_cast<unsigned long long>(st.snaps), static_cast<unsigned long long>(st.falls));
+    std::fputs(game::summaryText(g, line).c_str(), stdout);
 }
 
 // Frame f of the GIF is shown until 60 Hz frame f·step: delays in whole centiseconds that add
@@ -274,7 +185,7 @@ int runPlay(const PlayOptions& o) {
     };
     auto wanted = [&](long long f) { return gif && f >= o.from && f <= to && (f - o.from) % o.gifStep == 0; };
 
-    LineTally line;
+    game::LineTally line;
     nlohmann::ordered_json trace = nlohmann::ordered_json::array();
     game::Replay played;
     played.level = o.level;
@@ -291,7 +202,7 @@ int runPlay(const PlayOptions& o) {
             if (o.json)
                 trace.push_back(stateJson(g));
             else
-                std::printf("%s\n", stateLine(g).c_str());
+                std::printf("%s\n", game::stateLine(g).c_str());
         }
         if (wanted(f + 1)) record();
         progress.update(static_cast<std::uint64_t>(f + 1));
