@@ -90,6 +90,7 @@ set_source_files_properties(src/stb_image.cpp PROPERTIES COMPILE_OPTIONS "-w")
 # The module the page loads: build-web/site/umirope.js and umirope.wasm.
 add_executable(umirope_web src/umirope_web.cpp src/play_text.cpp src/touch_buttons.cpp)
 target_link_libraries(umirope_web PRIVATE umirope_web_render umirope_web_warnings)
+target_include_directories(umirope_web PRIVATE ${UMIROPE_WEB_STAGE_INCLUDE}) # nlohmann-json: the buttons' JSON
 set_target_properties(umirope_web PROPERTIES OUTPUT_NAME umirope SUFFIX .js
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/site)
 target_link_options(umirope_web PRIVATE

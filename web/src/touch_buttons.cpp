@@ -2,21 +2,13 @@
 
 #include <algorithm>
 
+#include <nlohmann/json.hpp>
+
 #include "umirope_game/input.hpp"
 
 namespace umirope::web {
 
 namespace {
-
-// JSON string contents: the labels and key names are ASCII, with '"' and '\' escaped.
-std::string quoted(std::string_view s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
-    }
-    return out + "\"";
-}
 
 // An arrow for the arrow keys; else the key and what it does, up to the first comma, semicolon,
 // " the " or " of ": "C cast" (cast the lure), "X let go" (let go of the line).
@@ -52,13 +44,10 @@ std::vector<TouchButton> touchButtons(int scene) {
 }
 
 std::string touchButtonsJson(int scene) {
-    std::string out = "[";
-    for (const TouchButton& b : touchButtons(scene)) {
-        if (out.size() > 1) out += ", ";
-        out += "{\"label\": " + quoted(b.label) + ", \"key\": " + quoted(b.key) +
-               ", \"repeat\": " + (b.repeat ? "true" : "false") + "}";
-    }
-    return out + "]";
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const TouchButton& b : touchButtons(scene))
+        out.push_back({{"label", b.label}, {"key", b.key}, {"repeat", b.repeat}});
+    return out.dump();
 }
 
 } // namespace umirope::web
