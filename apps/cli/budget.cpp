@@ -24,7 +24,7 @@ namespace {
 
 /// 65816 cycles per counted operation, by scalar. Estimates, stated in docs/retro.md.
 struct CycleCosts {
-    double add, mul, div, divPow2, sqrt, lookup, wideAdd, wideMul, wideDiv;
+    double add, mul, div, divPow2, sqrt, lookup, wideAdd, wideMul, wideDiv, narrowAdd, narrowMul;
 };
 
 // Q16.16 in 32 bits on the 5A22. A 32-bit add is two 16-bit ADCs with loads and stores (~16).
@@ -35,10 +35,13 @@ struct CycleCosts {
 // value (~24). An integer square root 16 steps (~1000). A table look-up is the
 // normalising shifts (~8 × 8) plus an indexed long load (~16): ~80. The wide predicate type is
 // 64-bit-plus: an add ~40, a 33×33-bit product ~25 hardware multiplies (~700), the wrap
-// parameter's wide division ~1500.
-constexpr CycleCosts kFixedCosts{16, 420, 1000, 24, 1000, 80, 40, 700, 1500};
-// IEEE single in software on the same CPU (no FPU): typical soft-float routines.
-constexpr CycleCosts kFloatCosts{250, 450, 1100, 40, 1400, 80, 400, 1200, 2500};
+// parameter's wide division ~1500. A narrow predicate (whole px under 2^14, counted.hpp: tile
+// vertices, bends, the certificates' rays) works on 16-bit integers: an add ~12, a 16×16-bit
+// product 4 hardware multiplies with their sums (~120).
+constexpr CycleCosts kFixedCosts{16, 420, 1000, 24, 1000, 80, 40, 700, 1500, 12, 120};
+// IEEE single in software on the same CPU (no FPU): typical soft-float routines. A narrow
+// predicate gets no discount here: the values are floats, and their products need the wide type.
+constexpr CycleCosts kFloatCosts{250, 450, 1100, 40, 1400, 80, 400, 1200, 2500, 400, 1200};
 // (float divides by a power of two by subtracting from the exponent: ~40)
 
 /// CPU cycles per frame at 3.58 MHz (3 579 545 Hz / 60).
@@ -46,17 +49,19 @@ constexpr double kCyclesPerFrame = 3579545.0 / 60.0;
 
 struct Averages {
     double add = 0, mul = 0, div = 0, divPow2 = 0, sqrt = 0, lookup = 0, wideAdd = 0, wideMul = 0, wideDiv = 0;
+    double narrowAdd = 0, narrowMul = 0;
 };
 
 Averages average(const OpCounts& c, double n) {
     if (n <= 0) return {};
-    return {c.add / n,    c.mul / n,     c.div / n,     c.divPow2 / n, c.sqrt / n,
-            c.lookup / n, c.wideAdd / n, c.wideMul / n, c.wideDiv / n};
+    return {c.add / n,     c.mul / n,     c.div / n,     c.divPow2 / n,   c.sqrt / n,     c.lookup / n,
+            c.wideAdd / n, c.wideMul / n, c.wideDiv / n, c.narrowAdd / n, c.narrowMul / n};
 }
 
 double cycles(const Averages& a, const CycleCosts& k) {
     return a.add * k.add + a.mul * k.mul + a.div * k.div + a.divPow2 * k.divPow2 + a.sqrt * k.sqrt +
-           a.lookup * k.lookup + a.wideAdd * k.wideAdd + a.wideMul * k.wideMul + a.wideDiv * k.wideDiv;
+           a.lookup * k.lookup + a.wideAdd * k.wideAdd + a.wideMul * k.wideMul + a.wideDiv * k.wideDiv +
+           a.narrowAdd * k.narrowAdd + a.narrowMul * k.narrowMul;
 }
 
 struct Config {
@@ -204,9 +209,17 @@ nlohmann::ordered_json jsonCount(double v) {
 }
 
 nlohmann::ordered_json jsonOps(const Averages& a) {
-    return {{"mul", jsonCount(a.mul)},          {"div", jsonCount(a.div)},          {"div_pow2", jsonCount(a.divPow2)},
-            {"sqrt", jsonCount(a.sqrt)},        {"lookup", jsonCount(a.lookup)},    {"add", jsonCount(a.add)},
-            {"wide_add", jsonCount(a.wideAdd)}, {"wide_mul", jsonCount(a.wideMul)}, {"wide_div", jsonCount(a.wideDiv)}};
+    return {{"mul", jsonCount(a.mul)},
+            {"div", jsonCount(a.div)},
+            {"div_pow2", jsonCount(a.divPow2)},
+            {"sqrt", jsonCount(a.sqrt)},
+            {"lookup", jsonCount(a.lookup)},
+            {"add", jsonCount(a.add)},
+            {"wide_add", jsonCount(a.wideAdd)},
+            {"wide_mul", jsonCount(a.wideMul)},
+            {"wide_div", jsonCount(a.wideDiv)},
+            {"narrow_add", jsonCount(a.narrowAdd)},
+            {"narrow_mul", jsonCount(a.narrowMul)}};
 }
 
 nlohmann::ordered_json budgetJson(const std::vector<Measured>& rows, std::uint64_t overflows) {
@@ -243,6 +256,12 @@ std::string textWide(const Averages& a) {
     return buf;
 }
 
+std::string textNarrow(const Averages& a) {
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "%6s %6s", fmt(a.narrowAdd).c_str(), fmt(a.narrowMul).c_str());
+    return buf;
+}
+
 int runBudget(bool json) {
     const TileMap map = budgetMap();
     resetFixedOverflowCount();
@@ -264,18 +283,20 @@ int runBudget(bool json) {
     std::printf("per end = (one solve − its length sum) / free ends; per solve = one solve of a straight\n"
                 "stretched rope; wrap test = one swept end move with collision (mean of 720); frame = one\n"
                 "step in a map with wraps (mean of 600). Columns: mul div div/2^k sqrt lookup add;\n"
-                "wide: the wrap predicates' 128-bit (fixed) or double (float) add mul div.\n\n");
-    std::printf("%-9s %-5s %-5s %-6s | %-35s | %-35s | %-35s %-19s | %-35s | %8s %6s\n", "metric", "scal", "div",
-                "ends", "per end", "per solve", "per wrap test", "(wide add mul div)", "per frame", "cycles", "frame");
+                "wide: the wrap predicates' 128-bit (fixed) or double (float) add mul div; narrow: predicates\n"
+                "on whole px under 2^14 (16-bit on a 65816) add mul.\n\n");
+    std::printf("%-9s %-5s %-5s %-6s | %-35s | %-35s | %-35s %-19s | %-35s %-19s %-13s | %8s %6s\n", "metric", "scal",
+                "div", "ends", "per end", "per solve", "per wrap test", "(wide add mul div)", "per frame",
+                "(wide add mul div)", "(narrow)", "cycles", "frame");
     // (wraps and overflows follow each row)
     for (const Measured& r : rows) {
-        std::printf("%-9s %-5s %-5s %-6s | %s | %s | %s %s | %s | %8.0f %5.1f%% | %llu wraps, %llu overflows\n",
+        std::printf("%-9s %-5s %-5s %-6s | %s | %s | %s %s | %s %s %s | %8.0f %5.1f%% | %llu wraps, %llu overflows\n",
                     std::string(metricName(r.config.metric)).c_str(), r.config.fixed ? "fixed" : "float",
                     std::string(divideName(r.config.divide)).c_str(), r.config.locked ? "locked" : "free",
                     textOps(r.perEnd).c_str(), textOps(r.perSolve).c_str(), textOps(r.perWrapTest).c_str(),
-                    textWide(r.perWrapTest).c_str(), textOps(r.perFrame).c_str(), r.snesCycles,
-                    100.0 * r.snesCycles / kCyclesPerFrame, static_cast<unsigned long long>(r.wraps),
-                    static_cast<unsigned long long>(r.overflows));
+                    textWide(r.perWrapTest).c_str(), textOps(r.perFrame).c_str(), textWide(r.perFrame).c_str(),
+                    textNarrow(r.perFrame).c_str(), r.snesCycles, 100.0 * r.snesCycles / kCyclesPerFrame,
+                    static_cast<unsigned long long>(r.wraps), static_cast<unsigned long long>(r.overflows));
     }
     for (const Measured& r : rows)
         if (r.config.metric == Metric::Manhattan && r.config.fixed && r.config.divide == Divide::Table &&

@@ -22,8 +22,6 @@ struct ScalarTraits<float> {
     /// The largest magnitude whose whole px a float holds exactly, px (limits.hpp's
     /// kCoordinateLimit): grid coordinates up to it are exact.
     static constexpr float largest = 16777216.0f;
-    /// Division rounds: a quotient can land on the next integer (detail/collide.hpp's cellOf).
-    static constexpr bool roundingDivide = true;
     static constexpr float fromFloat(float v) { return v; }
     static constexpr float fromInt(int v) { return static_cast<float>(v); }
     static constexpr float toFloat(float v) { return v; }

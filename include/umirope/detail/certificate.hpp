@@ -19,9 +19,10 @@
 // position. The box is rebuilt, with a few more exact signs, when the end leaves it.
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <type_traits>
 
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
@@ -33,25 +34,26 @@ namespace umirope::detail {
 /// What one end knows about its quiet moves. Plain data: copying a rope copies it.
 template <class T>
 struct EndCertificate {
-    bool cone = false;          ///< the cone (conditions 2 and 3) holds for the key below
-    std::uint64_t stamp = 0;    ///< the map's stamp it was built on
-    std::uint64_t chain = 0;    ///< the rope's chain generation it was built for
-    bool keyedToOther = false;  ///< P or Q is the other end: valid only while it stays put
-    Vec2<T> other{};            ///< px, that end's position when built
-    Vec2<T> pivot{};            ///< P, px
-    Dir<T> u{};                 ///< the cone's first ray from P (it turns + toward v)
-    Dir<T> v{};                 ///< its last ray
-    std::int64_t gx0 = 0;       ///< G, vertex indices: [gx0, gx1] × [gy0, gy1]
+    bool cone = false;         ///< the cone (conditions 2 and 3) holds for the key below
+    std::uint64_t stamp = 0;   ///< the map's stamp it was built on
+    std::uint64_t chain = 0;   ///< the rope's chain generation it was built for
+    bool keyedToOther = false; ///< P or Q is the other end: valid only while it stays put
+    Vec2<T> other{};           ///< px, that end's position when built
+    Vec2<T> pivot{};           ///< P, px
+    Dir<T> u{};                ///< the cone's first ray from P (it turns + toward v)
+    Dir<T> v{};                ///< its last ray
+    double ray[6]{};           ///< float only: u's and v's differences and P, in double, for the filter
+    std::int64_t gx0 = 0;      ///< G, vertex indices: [gx0, gx1] × [gy0, gy1]
     std::int64_t gy0 = 0;
     std::int64_t gx1 = 0;
     std::int64_t gy1 = 0;
-    bool box = false;           ///< S holds condition 1 and lies in G
-    bool boxInCone = false;     ///< S also lies strictly inside the cone and misses P
-    bool proven = false;        ///< provenAt lies strictly inside the cone
-    Vec2<T> provenAt{};         ///< px
-    Vec2<T> lo{};               ///< S, px: grid vertices
+    bool box = false;       ///< S holds condition 1 and lies in G
+    bool boxInCone = false; ///< S also lies strictly inside the cone and misses P
+    bool proven = false;    ///< provenAt lies strictly inside the cone
+    Vec2<T> provenAt{};     ///< px
+    Vec2<T> lo{};           ///< S, px: grid vertices
     Vec2<T> hi{};
-    std::uint8_t cooldown = 0;  ///< moves to wait before building again after a failed build
+    std::uint8_t cooldown = 0; ///< moves to wait before building again after a failed build
 
     bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
         return cone && stamp == mapStamp && chain == chainGen && (!keyedToOther || otherEnd == other);
@@ -88,6 +90,29 @@ bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
     return crossSign(u, w) > 0 && crossSign(w, v) > 0;
 }
 
+// The sign of l − r when the filter of exact_sign.hpp decides it, else 0 (undecided).
+inline int filteredSign(double l, double r) {
+    const double det = l - r, bound = 4.0e-16 * (std::fabs(l) + std::fabs(r));
+    return det > bound ? 1 : (det < -bound ? -1 : 0);
+}
+
+/// True when point w lies strictly inside c's cone. For float the rays' differences are taken
+/// once, when the cone is built: they round exactly as exactSignFloat's would, so its filter
+/// decides the same signs; an undecided sign goes to the exact predicate.
+template <class T>
+bool insideConeOf(const EndCertificate<T>& c, Vec2<T> w) {
+    if constexpr (std::is_same_v<T, float>) {
+        const double* r = c.ray;
+        const double wx = double{w.x} - r[4], wy = double{w.y} - r[5];
+        const int first = filteredSign(r[0] * wy, r[1] * wx);
+        if (first < 0 || (first == 0 && crossSign(c.u, dirOf(w, c.pivot)) <= 0)) return false;
+        const int second = filteredSign(wx * r[3], wy * r[2]);
+        return second > 0 || (second == 0 && crossSign(dirOf(w, c.pivot), c.v) > 0);
+    } else {
+        return insideCone(c.u, c.v, dirOf(w, c.pivot));
+    }
+}
+
 // The compass cone around d: the 135° open cone between the compass rays on either side of the
 // 45° sector that holds d. False for a zero d.
 template <class T>
@@ -105,12 +130,21 @@ bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
 }
 
 /// Builds the cone of an end at s about pivot p (with q the point before a bend at p): the widest
-/// open cone around s − p that no corner within G and no straight continuation p − q enters.
-/// False when none exists (a corner on the end's own ray, or out of range).
+/// open cone around the direction of s's cell that no corner within G and no straight
+/// continuation p − q enters. False when none exists (a corner on that direction, out of range).
 template <class T>
 bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, bool bend, Vec2<T> q) {
     if (s == p) return false;
-    const Dir<T> d = dirOf(s, p);
+    // The cone need not hold s: every move it answers is tested against the cone anyway (by its
+    // box or its own points). float builds it around s, where its signs are cheap; the other
+    // scalars around the centre of s's cell, a whole px like the grid corners and most pivots,
+    // so that its signs are narrow ones (counted.hpp).
+    const int ts = map.tileSize();
+    const std::int64_t scx = cellOf(s.x, ts), scy = cellOf(s.y, ts);
+    if (!boxFits<T>(scx, scy, scx + 1, scy + 1, ts)) return false;
+    const Vec2<T> centre{ScalarTraits<T>::fromInt(static_cast<int>(scx * ts + ts / 2)),
+                         ScalarTraits<T>::fromInt(static_cast<int>(scy * ts + ts / 2))};
+    const Dir<T> d = std::is_same_v<T, float> || centre == p ? dirOf(s, p) : dirOf(centre, p);
     Dir<T> u, v;
     if (!compassCone(d, u, v)) return false;
     // Narrows the cone to exclude direction b; false when b is the end's own direction.
@@ -122,7 +156,6 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
         return side != 0;
     };
     if (bend && !exclude(dirOf(p, q))) return false;
-    const int ts = map.tileSize();
     const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
     // G holds the circle the end swings on about P, and a little more: corners beyond it are
     // out of the end's reach for as long as the rope keeps its length.
@@ -150,6 +183,15 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     c.pivot = p;
     c.u = u;
     c.v = v;
+    if constexpr (std::is_same_v<T, float>) {
+        const double ray[6] = {double{u.to.x} - u.from.x,
+                               double{u.to.y} - u.from.y,
+                               double{v.to.x} - v.from.x,
+                               double{v.to.y} - v.from.y,
+                               double{p.x},
+                               double{p.y}};
+        std::copy(ray, ray + 6, c.ray);
+    }
     c.proven = false;
     return true;
 }
@@ -191,18 +233,36 @@ struct GridBox {
     }
 };
 
-// Does box b (vertex indices) satisfy conditions 2 and 3 under c's cone: inside G, strictly inside
-// the cone, and missing P?
+// Does the box [lo, hi] (px, inside G) satisfy conditions 2 and 3 under c's cone: strictly
+// inside the cone, and missing P?
 template <class T>
-bool boxFitsCone(const EndCertificate<T>& c, const GridBox& b, int ts) {
-    if (b.x0 < c.gx0 || b.x1 > c.gx1 || b.y0 < c.gy0 || b.y1 > c.gy1) return false;
-    const Vec2<T> lo{tileCoord<T>(b.x0, ts), tileCoord<T>(b.y0, ts)};
-    const Vec2<T> hi{tileCoord<T>(b.x1, ts), tileCoord<T>(b.y1, ts)};
+bool boxFitsCone(const EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi) {
     const Vec2<T> p = c.pivot;
     if (!(p.x < lo.x) && !(hi.x < p.x) && !(p.y < lo.y) && !(hi.y < p.y)) return false;
     for (const Vec2<T> k : {lo, hi, Vec2<T>{lo.x, hi.y}, Vec2<T>{hi.x, lo.y}})
-        if (!insideCone(c.u, c.v, dirOf(k, p))) return false;
+        if (!insideConeOf(c, k)) return false;
     return true;
+}
+
+template <class T>
+Vec2<T> boxLo(const GridBox& b, int ts) {
+    return {tileCoord<T>(b.x0, ts), tileCoord<T>(b.y0, ts)};
+}
+template <class T>
+Vec2<T> boxHi(const GridBox& b, int ts) {
+    return {tileCoord<T>(b.x1, ts), tileCoord<T>(b.y1, ts)};
+}
+
+// The whole-px interval around the coordinates of a move a→b and two more like it ahead,
+// clipped to [lo, hi] px (whole, lo < hi), with length at least 1 px.
+template <class T>
+void pxSpan(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::int64_t& x1) {
+    using S = ScalarTraits<T>;
+    const T ahead = b + (b - a) + (b - a);
+    x0 = std::max(lo, S::floorToInt(minOf(a, minOf(b, ahead))));
+    x1 = std::min(hi, -S::floorToInt(-maxOf(a, maxOf(b, ahead))));
+    if (x1 <= x0) x1 = x0 + 1;
+    if (x1 > hi) x0 = (x1 = hi) - 1;
 }
 
 // The least box of empty tiles that holds the move from a to b: the cells around both points,
@@ -236,17 +296,48 @@ template <class T>
 bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     const int ts = map.tileSize();
     const std::int64_t bound[4] = {c.gx0, c.gx1, c.gy0, c.gy1};
-    GridBox box{};
-    if (!leastBox(map, a, b, bound, box)) return false;
-    for (std::int64_t i = 0; i < kBoxGrow; ++i) {
-        bool grew = false;
-        for (int side = 0; side < 4; ++side) grew = box.grow(map, side, bound) || grew;
-        if (!grew) break;
-    }
-    c.lo = Vec2<T>{tileCoord<T>(box.x0, ts), tileCoord<T>(box.y0, ts)};
-    c.hi = Vec2<T>{tileCoord<T>(box.x1, ts), tileCoord<T>(box.y1, ts)};
+    GridBox least{};
+    if (!leastBox(map, a, b, bound, least)) return false;
+    auto grown = [&](std::int64_t tiles) {
+        GridBox box = least;
+        for (std::int64_t i = 0; i < tiles; ++i) {
+            bool grew = false;
+            for (int side = 0; side < 4; ++side) grew = box.grow(map, side, bound) || grew;
+            if (!grew) break;
+        }
+        return box;
+    };
+    GridBox box = grown(kBoxGrow);
+    c.lo = boxLo<T>(box, ts);
+    c.hi = boxHi<T>(box, ts);
     c.box = true;
-    c.boxInCone = boxFitsCone(c, box, ts);
+    c.boxInCone = boxFitsCone(c, c.lo, c.hi);
+    // float decides a sign in a few operations of double (insideConeOf): a big box, checked by
+    // signs, lasts longest. Other scalars pay wide products per sign, so they take the biggest
+    // box that fits the cone, checked by comparisons alone: a smaller box of tiles, else a box
+    // of whole px around the move and two more like it (which fits beside a cone's ray, as a
+    // rope hanging along the line of a wall's face).
+    if constexpr (!std::is_same_v<T, float>) {
+        for (std::int64_t tiles = kBoxGrow / 2; !c.boxInCone && tiles >= 0; tiles = tiles > 1 ? tiles / 2 : tiles - 1) {
+            const GridBox smaller = grown(tiles);
+            if (boxFitsCone(c, boxLo<T>(smaller, ts), boxHi<T>(smaller, ts))) {
+                c.lo = boxLo<T>(smaller, ts);
+                c.hi = boxHi<T>(smaller, ts);
+                c.boxInCone = true;
+            }
+        }
+        std::int64_t x0, x1, y0, y1;
+        pxSpan(a.x, b.x, box.x0 * ts, box.x1 * ts, x0, x1);
+        pxSpan(a.y, b.y, box.y0 * ts, box.y1 * ts, y0, y1);
+        using S = ScalarTraits<T>;
+        const Vec2<T> lo{S::fromInt(static_cast<int>(x0)), S::fromInt(static_cast<int>(y0))};
+        const Vec2<T> hi{S::fromInt(static_cast<int>(x1)), S::fromInt(static_cast<int>(y1))};
+        if (!c.boxInCone && boxFitsCone(c, lo, hi)) {
+            c.lo = lo;
+            c.hi = hi;
+            c.boxInCone = true;
+        }
+    }
     return true;
 }
 
@@ -255,8 +346,8 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
 template <class T>
 bool quietWithin(EndCertificate<T>& c, Vec2<T> a, Vec2<T> b) {
     if (c.boxInCone) return true;
-    if (!(c.proven && c.provenAt == a) && !insideCone(c.u, c.v, dirOf(a, c.pivot))) return false;
-    if (!insideCone(c.u, c.v, dirOf(b, c.pivot))) return false;
+    if (!(c.proven && c.provenAt == a) && !insideConeOf(c, a)) return false;
+    if (!insideConeOf(c, b)) return false;
     c.proven = true;
     c.provenAt = b;
     return true;

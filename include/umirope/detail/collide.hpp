@@ -8,6 +8,7 @@
 // region is solid: a point may rest on a face; the crack between two solid tiles is solid.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -24,26 +25,15 @@ T tileCoord(std::int64_t cell, int tileSize) {
     return ScalarTraits<T>::fromInt(static_cast<int>(cell)) * ScalarTraits<T>::fromInt(tileSize);
 }
 
-/// True for a scalar whose division rounds, as ScalarTraits<T>::roundingDivide says (float and
-/// counted float); false when the traits do not say (Fixed's division rounds down, exactly).
-template <class T>
-    struct RoundingDivide : std::bool_constant < requires {
-    requires ScalarTraits<T>::roundingDivide;
-} > {};
-
-/// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly. A float
-/// quotient can round onto the next integer (any tile size: even v / 8 underflows for a
-/// subnormal v), so it is corrected against the grid lines, which are exact.
+/// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly. It is
+/// floor(floor(v) / tileSize) (tileSize is a whole number), so no quotient of the scalar rounds:
+/// the scalar's floor is exact, and the rest is integer arithmetic (a shift for a power of two).
 template <class T>
 std::int64_t cellOf(T v, int tileSize) {
-    std::int64_t c = ScalarTraits<T>::floorToInt(ScalarTraits<T>::divide(v, ScalarTraits<T>::fromInt(tileSize)));
-    constexpr std::int64_t kFar = std::int64_t{1} << 30; // beyond every map: no grid line to compare
-    if (!RoundingDivide<T>::value || c <= -kFar || c >= kFar) return c;
-    if (v < tileCoord<T>(c, tileSize))
-        --c;
-    else if (!(v < tileCoord<T>(c + 1, tileSize)))
-        ++c;
-    return c;
+    const std::int64_t i = ScalarTraits<T>::floorToInt(v);
+    if (std::has_single_bit(static_cast<unsigned>(tileSize)))
+        return i >> std::countr_zero(static_cast<unsigned>(tileSize));
+    return i >= 0 ? i / tileSize : -((-i + tileSize - 1) / tileSize);
 }
 
 inline bool solidAt(const TileMap& map, std::int64_t cx, std::int64_t cy) {

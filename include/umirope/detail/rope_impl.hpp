@@ -239,18 +239,21 @@ template <class T, class B>
 bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T> t, const TileMap& map) {
     detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
     const Vec2<T> other = (e == RopeEnd::A ? b_ : a_).position;
-    if (!c.holdsFor(map.stamp(), chainGen_, other)) {
-        c.cone = c.box = false;
-        if (c.cooldown > 0) {
-            --c.cooldown;
-            return false;
-        }
-        if (!makeCone(e, c, map, s)) {
-            c.cooldown = detail::kCertificateCooldown;
-            return false;
-        }
+    if (c.holdsFor(map.stamp(), chainGen_, other)) {
+        if (!(c.box && c.inBox(s) && c.inBox(t))) c.box = detail::buildBox(c, map, s, t);
+        if (c.box && detail::quietWithin(c, s, t)) return true;
     }
-    if (!(c.box && c.inBox(s) && c.inBox(t)) && !detail::buildBox(c, map, s, t)) return false;
+    // A move the certificate cannot answer: build it afresh for where the end is now (its cone
+    // may have been built around another direction), unless a build failed a moment ago.
+    if (c.cooldown > 0) {
+        --c.cooldown;
+        return false;
+    }
+    c.cone = c.box = false;
+    if (!makeCone(e, c, map, s) || !detail::buildBox(c, map, s, t)) {
+        c.cooldown = detail::kCertificateCooldown;
+        return false;
+    }
     return detail::quietWithin(c, s, t);
 }
 
@@ -260,7 +263,9 @@ Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, 
     const Vec2<T> start = end.position;
     if (!map || (certify_ && quietMove(e, start, target, *map))) {
         if (map) ++quietMoves_;
-        end.position = target;
+        // The exact path leaves an end whose target equals its start (as a value) untouched, so
+        // a −0 stays −0: the quiet path must store the same bits.
+        if (!map || !(target == start)) end.position = target;
         if (blocked) blocked[0] = blocked[1] = false;
         return target - start;
     }

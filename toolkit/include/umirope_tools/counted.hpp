@@ -10,6 +10,7 @@
 
 #include <cstdint>
 
+#include "umirope/detail/predicates.hpp"
 #include "umirope/reciprocal.hpp"
 #include "umirope/scalar.hpp"
 
@@ -17,25 +18,43 @@ namespace umirope {
 
 /// Operation counts (on this thread).
 struct OpCounts {
-    std::uint64_t add = 0;     ///< scalar additions, subtractions, negations
-    std::uint64_t mul = 0;     ///< scalar multiplications
-    std::uint64_t div = 0;     ///< scalar divisions by anything but a power of two
-    std::uint64_t divPow2 = 0; ///< divisions by a power of two (a tile size): shifts on a 65816
-    std::uint64_t sqrt = 0;    ///< square roots
-    std::uint64_t lookup = 0;  ///< reciprocal-table look-ups
-    std::uint64_t wideAdd = 0; ///< additions in the wide predicate type
-    std::uint64_t wideMul = 0; ///< multiplications in the wide predicate type (cross products)
-    std::uint64_t wideDiv = 0; ///< wide divisions (the event parameter of a wrap, ratio())
+    std::uint64_t add = 0;       ///< scalar additions, subtractions, negations
+    std::uint64_t mul = 0;       ///< scalar multiplications
+    std::uint64_t div = 0;       ///< scalar divisions by anything but a power of two
+    std::uint64_t divPow2 = 0;   ///< divisions by a power of two (a tile size): shifts on a 65816
+    std::uint64_t sqrt = 0;      ///< square roots
+    std::uint64_t lookup = 0;    ///< reciprocal-table look-ups
+    std::uint64_t wideAdd = 0;   ///< additions in the wide predicate type
+    std::uint64_t wideMul = 0;   ///< multiplications in the wide predicate type (cross products)
+    std::uint64_t wideDiv = 0;   ///< wide divisions (the event parameter of a wrap, ratio())
+    std::uint64_t narrowAdd = 0; ///< predicate additions on whole px under 2^14: 16-bit on a 65816
+    std::uint64_t narrowMul = 0; ///< predicate products of such differences: 16 × 16 bits
 
     friend constexpr OpCounts operator-(OpCounts a, OpCounts b) {
-        return {a.add - b.add,         a.mul - b.mul,         a.div - b.div,
-                a.divPow2 - b.divPow2, a.sqrt - b.sqrt,       a.lookup - b.lookup,
-                a.wideAdd - b.wideAdd, a.wideMul - b.wideMul, a.wideDiv - b.wideDiv};
+        return {a.add - b.add,
+                a.mul - b.mul,
+                a.div - b.div,
+                a.divPow2 - b.divPow2,
+                a.sqrt - b.sqrt,
+                a.lookup - b.lookup,
+                a.wideAdd - b.wideAdd,
+                a.wideMul - b.wideMul,
+                a.wideDiv - b.wideDiv,
+                a.narrowAdd - b.narrowAdd,
+                a.narrowMul - b.narrowMul};
     }
     friend constexpr OpCounts operator+(OpCounts a, OpCounts b) {
-        return {a.add + b.add,         a.mul + b.mul,         a.div + b.div,
-                a.divPow2 + b.divPow2, a.sqrt + b.sqrt,       a.lookup + b.lookup,
-                a.wideAdd + b.wideAdd, a.wideMul + b.wideMul, a.wideDiv + b.wideDiv};
+        return {a.add + b.add,
+                a.mul + b.mul,
+                a.div + b.div,
+                a.divPow2 + b.divPow2,
+                a.sqrt + b.sqrt,
+                a.lookup + b.lookup,
+                a.wideAdd + b.wideAdd,
+                a.wideMul + b.wideMul,
+                a.wideDiv + b.wideDiv,
+                a.narrowAdd + b.narrowAdd,
+                a.narrowMul + b.narrowMul};
     }
     friend constexpr bool operator==(const OpCounts&, const OpCounts&) = default;
 };
@@ -122,8 +141,6 @@ struct ScalarTraits<Counted<S>> {
     using C = Counted<S>;
     static constexpr const char* name = "counted";
     static constexpr float largest = Base::largest;
-    /// Division rounds when the base's does (detail/collide.hpp's cellOf).
-    static constexpr bool roundingDivide = requires { requires Base::roundingDivide; };
     static C fromFloat(float v) { return C::of(Base::fromFloat(v)); }
     static C fromInt(int v) { return C::of(Base::fromInt(v)); }
     static float toFloat(C v) { return Base::toFloat(v.v); }
@@ -145,19 +162,24 @@ struct ScalarTraits<Counted<S>> {
         ++(pow2 ? opCounts().divPow2 : opCounts().div);
         return C::of(Base::divide(num.v, den.v));
     }
+    /// True for a whole px under 2^14 in magnitude: differences of such values fit 16 bits and
+    /// their products 32, so a 65816 computes a predicate on them with 16 × 16-bit products
+    /// (docs/retro.md). Grid vertices, bends and the certificates' rays are such values.
+    static bool narrow(C x) {
+        return Base::floor(x.v) == x.v && Base::fromInt(-16384) < x.v && x.v < Base::fromInt(16384);
+    }
     /// The exact sign of (a − b)(c − d) − (e − f)(g − h), counted as the filter's work (four
-    /// differences, two products, one subtraction): the base's exactSign when it has one (float),
-    /// else the expression in the counted wide type (Fixed), which counts the same five and two.
+    /// differences, two products, one subtraction): narrow when every operand is narrow(), else
+    /// wide. The sign is the base's exactSign when it has one (float), else the expression in
+    /// the base's wide type (Fixed, where it cannot round).
     static int exactSign(C a, C b, C c, C d, C e, C f, C g, C h) {
-        if constexpr (requires { Base::exactSign(a.v, b.v, c.v, d.v, e.v, f.v, g.v, h.v); }) {
-            opCounts().wideAdd += 5;
-            opCounts().wideMul += 2;
-            return Base::exactSign(a.v, b.v, c.v, d.v, e.v, f.v, g.v, h.v);
-        } else {
-            const Wide v =
-                (toWide(a) - toWide(b)) * (toWide(c) - toWide(d)) - (toWide(e) - toWide(f)) * (toWide(g) - toWide(h));
-            return (Wide{} < v) ? 1 : ((v < Wide{}) ? -1 : 0);
-        }
+        const bool small =
+            narrow(a) && narrow(b) && narrow(c) && narrow(d) && narrow(e) && narrow(f) && narrow(g) && narrow(h);
+        opCounts().narrowAdd += small ? 5 : 0;
+        opCounts().narrowMul += small ? 2 : 0;
+        opCounts().wideAdd += small ? 0 : 5;
+        opCounts().wideMul += small ? 0 : 2;
+        return detail::ExactSign<S>::of(a.v, b.v, c.v, d.v, e.v, f.v, g.v, h.v);
     }
 };
 
