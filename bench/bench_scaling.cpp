@@ -15,10 +15,11 @@
 //                    cost without the cache misses of a big map.
 //   Memory/umirope/bends/K, Memory/box2d_chain, Memory/b2rope: bytes per rope.
 //
-// Each steady-state benchmark builds its world once, steps it once untimed, then times one world
-// step per iteration (all ropes); ns_per_rope_step uses the thread's CPU time. The ropes are
-// made afresh every kRestartFrames (cave: kCaveRestartFrames) frames, untimed, so that the swing
-// never dies out.
+// Each steady-state benchmark builds its world once. Each iteration is one run: it makes the
+// ropes afresh and steps them once (untimed), then times the run's remaining frames (kRestartFrames
+// − 1, cave: kCaveRestartFrames − 1) as one block, with one read of the thread's CPU clock before
+// and one after (manual time). Restarting keeps the swing from dying out. The clock used to be
+// read around every frame, which added one read's cost (scene.hpp) ÷ 64 to every rope-step.
 
 #include <benchmark/benchmark.h>
 
@@ -36,53 +37,52 @@ using umirope::World;
 
 inline constexpr int kRestartFrames = 600;
 
-// The machine is shared: each steady-state figure is the median of three runs.
-void repeated(benchmark::internal::Benchmark* b) { b->Repetitions(3)->ReportAggregatesOnly(true); }
+// The machine is shared: each steady-state figure is the median of three runs. Manual time: only
+// the block of frames in runSteady is timed, never the rope-making between blocks.
+void steady(benchmark::internal::Benchmark* b) {
+    b->UseManualTime()->Unit(benchmark::kMicrosecond)->Repetitions(3)->ReportAggregatesOnly(true);
+}
 
-// Steps *world one frame per iteration. reset() empties its world of ropes and makes them afresh
-// (untimed; at the start and every restartFrames frames), returning the world.
+// One run per iteration: reset() empties its world of ropes and makes them afresh, returning the
+// world; the world is stepped once, untimed, then restartFrames − 1 frames are timed as one block.
 template <class Reset>
 void runSteady(benchmark::State& state, int restartFrames, Reset reset) {
-    World* world = &reset();
-    world->step();
-    int frame = 1;
-    double cpuNs = 0.0;
+    const int timedFrames = restartFrames - 1;
+    double cpuNs = 0.0, wallNs = 0.0;
     std::int64_t ropeSteps = 0;
-    std::uint64_t wraps = 0, unwraps = 0, allocs = 0, swinging = 0, runs = 0;
-    auto collect = [&] {
-        for (const auto& r : world->ropes()) {
+    std::uint64_t wraps = 0, unwraps = 0, allocs = 0, swinging = 0, runs = 0, ropes = 0;
+    for (auto _ : state) {
+        World& world = reset();
+        world.step(); // the first step is not timed
+        const std::uint64_t a0 = allocationCount();
+        const auto t0 = Clock::now();
+        const double c0 = threadCpuNs();
+        for (int f = 0; f < timedFrames; ++f) world.step();
+        const double ns = threadCpuNs() - c0;
+        wallNs += nsSince(t0);
+        allocs += allocationCount() - a0;
+        state.SetIterationTime(ns * 1e-9);
+        cpuNs += ns;
+        ropes = world.ropeCount();
+        ropeSteps += static_cast<std::int64_t>(ropes) * timedFrames;
+        // The run's events (its untimed first step included, as they always were) and the ends
+        // still moving (> 0.1 px/frame) when it stops.
+        for (const auto& r : world.ropes()) {
             wraps += r.stats().wraps;
             unwraps += r.stats().unwraps;
             const Vec2<float> v = r.endB().velocity();
             if (v.x * v.x + v.y * v.y > 0.01f) ++swinging;
             ++runs;
         }
-    };
-    for (auto _ : state) {
-        if (frame == restartFrames) {
-            state.PauseTiming();
-            collect();
-            world = &reset();
-            world->step();
-            frame = 1;
-            state.ResumeTiming();
-        }
-        const std::uint64_t a0 = allocationCount();
-        const double c0 = threadCpuNs();
-        world->step();
-        cpuNs += threadCpuNs() - c0;
-        allocs += allocationCount() - a0;
-        ropeSteps += static_cast<std::int64_t>(world->ropeCount());
-        ++frame;
     }
-    collect();
     state.counters["ns_per_rope_step"] = cpuNs / double(ropeSteps);
+    state.counters["wall_ns_per_rope_step"] = wallNs / double(ropeSteps);
     state.counters["wraps_per_rope_step"] = double(wraps) / double(ropeSteps);
     state.counters["unwraps_per_rope_step"] = double(unwraps) / double(ropeSteps);
     state.counters["allocs_per_rope_step"] = double(allocs) / double(ropeSteps);
-    state.counters["swinging_share"] =
-        double(swinging) / double(runs); // ends still moving (> 0.1 px/frame) when a run stops
-    state.counters["ropes"] = double(world->ropeCount());
+    state.counters["swinging_share"] = double(swinging) / double(runs);
+    state.counters["frames"] = restartFrames; // per run, the first one untimed
+    state.counters["ropes"] = double(ropes);
 }
 
 umirope::WorldDef<float> worldDef() {
@@ -126,7 +126,7 @@ BENCHMARK(PulleyBends)
     ->Arg(64)
     ->Arg(200)
     ->Arg(256)
-    ->Apply(repeated);
+    ->Apply(steady);
 
 // ---------------------------------------------------------------------------------------------
 void WoundBends(benchmark::State& state) {
@@ -142,7 +142,7 @@ void WoundBends(benchmark::State& state) {
     });
     state.counters["bends"] = bends;
 }
-BENCHMARK(WoundBends)->Name("Wound/bends")->Arg(0)->Arg(4)->Arg(16)->Arg(64)->Arg(256)->Apply(repeated);
+BENCHMARK(WoundBends)->Name("Wound/bends")->Arg(0)->Arg(4)->Arg(16)->Arg(64)->Arg(256)->Apply(steady);
 
 // ---------------------------------------------------------------------------------------------
 inline constexpr int kCaveRopes = 64;
@@ -174,22 +174,8 @@ void caveMap(benchmark::State& state, bool spread) {
 }
 void CaveMap(benchmark::State& state) { caveMap(state, true); }
 void CaveMapOneSpot(benchmark::State& state) { caveMap(state, false); }
-BENCHMARK(CaveMap)
-    ->Name("Cave/map")
-    ->Arg(64)
-    ->Arg(256)
-    ->Arg(1024)
-    ->Arg(4096)
-    ->Unit(benchmark::kMicrosecond)
-    ->Apply(repeated);
-BENCHMARK(CaveMapOneSpot)
-    ->Name("Cave/map_one_spot")
-    ->Arg(64)
-    ->Arg(256)
-    ->Arg(1024)
-    ->Arg(4096)
-    ->Unit(benchmark::kMicrosecond)
-    ->Apply(repeated);
+BENCHMARK(CaveMap)->Name("Cave/map")->Arg(64)->Arg(256)->Arg(1024)->Arg(4096)->Apply(steady);
+BENCHMARK(CaveMapOneSpot)->Name("Cave/map_one_spot")->Arg(64)->Arg(256)->Arg(1024)->Arg(4096)->Apply(steady);
 
 // ---------------------------------------------------------------------------------------------
 // Memory per rope: heap bytes live after making N ropes (glibc's count, so Box2D's own block

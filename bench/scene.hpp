@@ -259,7 +259,9 @@ inline void noteLength(Accuracy& acc, double trueLength, double setLength) {
 
 // ---------------------------------------------------------------------------------------------
 // Timing. The machine is shared, so the per-rope-step figures use the thread's CPU time, which
-// other processes do not inflate; wall time is reported beside it.
+// other processes do not inflate; wall time is reported beside it. Reading the thread's CPU clock
+// is a system call that costs 0.2–2 µs on this machine, more under load (steady_clock: ~20 ns),
+// so the benchmarks read it around a block of many frames, never around each frame of a few ropes.
 using Clock = std::chrono::steady_clock;
 
 inline double nsSince(Clock::time_point t0) {
