@@ -3,10 +3,12 @@
 //
 // Each benchmark first runs the whole scene once, untimed, checking every rope after every frame
 // (accuracy counters). Then each timed iteration builds the scene afresh, steps it once untimed,
-// and times the remaining frames (manual time: scene building is never timed). The Box2D chain at
-// N >= 1000 (in one world: N >= 100) does both in one pass instead (timing each frame, checking
-// between frames). The time is the
-// thread's CPU time (the machine is shared; see scene.hpp).
+// and times the remaining frames as one block (manual time: scene building is never timed). The
+// Box2D chain at N >= 1000 (in one world: N >= 100) does both in one pass instead (timing each
+// frame, checking between frames). The time is the thread's CPU time (the machine is shared; see
+// scene.hpp), read once before and once after each block: at N = 1 that adds one read's cost
+// ÷ 599 to each rope-step (0.3–0.8 ns at the 0.2–0.5 µs measured for issue 13), and beside a
+// frame of the one-pass chain (4 ms or more) it is nothing.
 //
 // Counters (paired by tools/bench-table):
 //   ns_per_rope_step      timed CPU ns / (ropes × timed frames)
