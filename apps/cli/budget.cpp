@@ -18,13 +18,14 @@
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope_tools/counted.hpp"
+#include "umirope_tools/shared_scene.hpp"
 
 namespace umirope::cli {
 namespace {
 
 /// 65816 cycles per counted operation, by scalar. Estimates, stated in docs/retro.md.
 struct CycleCosts {
-    double add, mul, div, divPow2, sqrt, lookup, wideAdd, wideMul, wideDiv, narrowAdd, narrowMul;
+    double add, mul, div, divPow2, sqrt, lookup, wideAdd, wideMul, wideDiv, narrowAdd, narrowMul, mixedMul;
 };
 
 // Q16.16 in 32 bits on the 5A22. A 32-bit add is two 16-bit ADCs with loads and stores (~16).
@@ -37,11 +38,12 @@ struct CycleCosts {
 // 64-bit-plus: an add ~40, a 33×33-bit product ~25 hardware multiplies (~700), the wrap
 // parameter's wide division ~1500. A narrow predicate (whole px under 2^14, counted.hpp: tile
 // vertices, bends, the certificates' rays) works on 16-bit integers: an add ~12, a 16×16-bit
-// product 4 hardware multiplies with their sums (~120).
-constexpr CycleCosts kFixedCosts{16, 420, 1000, 24, 1000, 80, 40, 700, 1500, 12, 120};
+// product 4 hardware multiplies with their sums (~120); a product of a narrow difference and a
+// wide one (a ray of whole px times an end's Q16.16 offset) is 16 × 32 bits: twice that (~240).
+constexpr CycleCosts kFixedCosts{16, 420, 1000, 24, 1000, 80, 40, 700, 1500, 12, 120, 240};
 // IEEE single in software on the same CPU (no FPU): typical soft-float routines. A narrow
 // predicate gets no discount here: the values are floats, and their products need the wide type.
-constexpr CycleCosts kFloatCosts{250, 450, 1100, 40, 1400, 80, 400, 1200, 2500, 400, 1200};
+constexpr CycleCosts kFloatCosts{250, 450, 1100, 40, 1400, 80, 400, 1200, 2500, 400, 1200, 1200};
 // (float divides by a power of two by subtracting from the exponent: ~40)
 
 /// CPU cycles per frame at 3.58 MHz (3 579 545 Hz / 60).
@@ -49,19 +51,19 @@ constexpr double kCyclesPerFrame = 3579545.0 / 60.0;
 
 struct Averages {
     double add = 0, mul = 0, div = 0, divPow2 = 0, sqrt = 0, lookup = 0, wideAdd = 0, wideMul = 0, wideDiv = 0;
-    double narrowAdd = 0, narrowMul = 0;
+    double narrowAdd = 0, narrowMul = 0, mixedMul = 0;
 };
 
 Averages average(const OpCounts& c, double n) {
     if (n <= 0) return {};
-    return {c.add / n,     c.mul / n,     c.div / n,     c.divPow2 / n,   c.sqrt / n,     c.lookup / n,
-            c.wideAdd / n, c.wideMul / n, c.wideDiv / n, c.narrowAdd / n, c.narrowMul / n};
+    return {c.add / n,     c.mul / n,     c.div / n,     c.divPow2 / n,   c.sqrt / n,      c.lookup / n,
+            c.wideAdd / n, c.wideMul / n, c.wideDiv / n, c.narrowAdd / n, c.narrowMul / n, c.mixedMul / n};
 }
 
 double cycles(const Averages& a, const CycleCosts& k) {
     return a.add * k.add + a.mul * k.mul + a.div * k.div + a.divPow2 * k.divPow2 + a.sqrt * k.sqrt +
            a.lookup * k.lookup + a.wideAdd * k.wideAdd + a.wideMul * k.wideMul + a.wideDiv * k.wideDiv +
-           a.narrowAdd * k.narrowAdd + a.narrowMul * k.narrowMul;
+           a.narrowAdd * k.narrowAdd + a.narrowMul * k.narrowMul + a.mixedMul * k.mixedMul;
 }
 
 struct Config {
@@ -78,6 +80,9 @@ struct Measured {
     Averages perWrapTest;
     Averages perFrame;
     double snesCycles = 0;
+    bool shared = false; ///< measured in the benchmarks' shared scene too (one locked end)
+    Averages perShared;  ///< one step of that scene (mean of 600)
+    double sharedCycles = 0;
     std::uint64_t wraps = 0;     ///< wraps made in the wrap-test and frame scenes (they must wrap)
     std::uint64_t overflows = 0; ///< saturated Fixed results during the measurement
 };
@@ -184,6 +189,27 @@ Measured measure(const Config& c, const TileMap& map) {
         out.perFrame = average(opCounts() - start, frames);
         out.wraps += rope.stats().wraps;
     }
+    // 4. The benchmarks' shared scene (shared_scene.hpp): a rope hooked under the ceiling tile,
+    //    released horizontally, swinging past the column; 600 frames. Only with a locked end: with
+    //    both free the rope falls off its cell and out of Q16.16's range.
+    if (c.locked) {
+        const shared_scene::SharedLayout layout = shared_scene::makeSharedLayout(1);
+        const Vec2<float> hook = layout.hooks[0];
+        RopeDef<T> def;
+        def.metric = c.metric;
+        def.divide = c.divide;
+        def.endA = at(hook.x, hook.y);
+        def.endB = at(hook.x + shared_scene::kRopeLength, hook.y);
+        def.length = px(shared_scene::kRopeLength);
+        def.lockedA = true;
+        auto rope = made(BasicRope<T>::create(def, &layout.map), "shared scene");
+        const StepContext<T> ctx{Vec2<T>{px(0), px(kUmiharaGravity)}, &layout.map};
+        const OpCounts start = opCounts();
+        for (int f = 0; f < shared_scene::kSharedFrames; ++f) rope.step(ctx);
+        out.perShared = average(opCounts() - start, shared_scene::kSharedFrames);
+        out.sharedCycles = cycles(out.perShared, costs);
+        out.shared = true;
+    }
     out.snesCycles = cycles(out.perFrame, costs);
     out.overflows = fixedOverflowCount() - overflowsBefore;
     return out;
@@ -219,24 +245,30 @@ nlohmann::ordered_json jsonOps(const Averages& a) {
             {"wide_mul", jsonCount(a.wideMul)},
             {"wide_div", jsonCount(a.wideDiv)},
             {"narrow_add", jsonCount(a.narrowAdd)},
-            {"narrow_mul", jsonCount(a.narrowMul)}};
+            {"narrow_mul", jsonCount(a.narrowMul)},
+            {"mixed_mul", jsonCount(a.mixedMul)}};
 }
 
 nlohmann::ordered_json budgetJson(const std::vector<Measured>& rows, std::uint64_t overflows) {
     nlohmann::ordered_json configs = nlohmann::ordered_json::array();
     for (const Measured& r : rows)
-        configs.push_back({{"metric", metricName(r.config.metric)},
-                           {"scalar", r.config.fixed ? "fixed" : "float"},
-                           {"divide", divideName(r.config.divide)},
-                           {"ends", r.config.locked ? "locked" : "free"},
-                           {"per_end", jsonOps(r.perEnd)},
-                           {"per_solve", jsonOps(r.perSolve)},
-                           {"per_wrap_test", jsonOps(r.perWrapTest)},
-                           {"per_frame", jsonOps(r.perFrame)},
-                           {"wraps", r.wraps},
-                           {"fixed_overflows", r.overflows},
-                           {"snes_cycles", jsonCount(std::round(r.snesCycles))},
-                           {"frame_share", jsonCount(r.snesCycles / kCyclesPerFrame)}});
+        configs.push_back(
+            {{"metric", metricName(r.config.metric)},
+             {"scalar", r.config.fixed ? "fixed" : "float"},
+             {"divide", divideName(r.config.divide)},
+             {"ends", r.config.locked ? "locked" : "free"},
+             {"per_end", jsonOps(r.perEnd)},
+             {"per_solve", jsonOps(r.perSolve)},
+             {"per_wrap_test", jsonOps(r.perWrapTest)},
+             {"per_frame", jsonOps(r.perFrame)},
+             {"wraps", r.wraps},
+             {"fixed_overflows", r.overflows},
+             {"snes_cycles", jsonCount(std::round(r.snesCycles))},
+             {"frame_share", jsonCount(r.snesCycles / kCyclesPerFrame)},
+             {"per_shared_frame", r.shared ? jsonOps(r.perShared) : nlohmann::ordered_json()},
+             {"shared_snes_cycles", r.shared ? jsonCount(std::round(r.sharedCycles)) : nlohmann::ordered_json()},
+             {"shared_frame_share",
+              r.shared ? jsonCount(r.sharedCycles / kCyclesPerFrame) : nlohmann::ordered_json()}});
     return {{"cycles_per_frame", jsonCount(std::round(kCyclesPerFrame))},
             {"fixed_overflows", overflows},
             {"configs", std::move(configs)}};
@@ -258,7 +290,8 @@ std::string textWide(const Averages& a) {
 
 std::string textNarrow(const Averages& a) {
     char buf[80];
-    std::snprintf(buf, sizeof buf, "%6s %6s", fmt(a.narrowAdd).c_str(), fmt(a.narrowMul).c_str());
+    std::snprintf(buf, sizeof buf, "%6s %6s %6s", fmt(a.narrowAdd).c_str(), fmt(a.narrowMul).c_str(),
+                  fmt(a.mixedMul).c_str());
     return buf;
 }
 
@@ -284,7 +317,7 @@ int runBudget(bool json) {
                 "stretched rope; wrap test = one swept end move with collision (mean of 720); frame = one\n"
                 "step in a map with wraps (mean of 600). Columns: mul div div/2^k sqrt lookup add;\n"
                 "wide: the wrap predicates' 128-bit (fixed) or double (float) add mul div; narrow: predicates\n"
-                "on whole px under 2^14 (16-bit on a 65816) add mul.\n\n");
+                "on whole px under 2^14 (16-bit on a 65816) add mul, and mixed (16 x 32-bit) mul.\n\n");
     std::printf("%-9s %-5s %-5s %-6s | %-35s | %-35s | %-35s %-19s | %-35s %-19s %-13s | %8s %6s\n", "metric", "scal",
                 "div", "ends", "per end", "per solve", "per wrap test", "(wide add mul div)", "per frame",
                 "(wide add mul div)", "(narrow)", "cycles", "frame");
@@ -298,6 +331,15 @@ int runBudget(bool json) {
                     textNarrow(r.perFrame).c_str(), r.snesCycles, 100.0 * r.snesCycles / kCyclesPerFrame,
                     static_cast<unsigned long long>(r.wraps), static_cast<unsigned long long>(r.overflows));
     }
+    std::printf("\nthe benchmarks' shared scene (one rope hooked under the ceiling tile, swinging past the column, "
+                "600 frames), per frame:\n");
+    for (const Measured& r : rows)
+        if (r.shared)
+            std::printf("%-9s %-5s %-5s %-6s | %s %s %s | %8.0f %5.1f%%\n",
+                        std::string(metricName(r.config.metric)).c_str(), r.config.fixed ? "fixed" : "float",
+                        std::string(divideName(r.config.divide)).c_str(), "locked", textOps(r.perShared).c_str(),
+                        textWide(r.perShared).c_str(), textNarrow(r.perShared).c_str(), r.sharedCycles,
+                        100.0 * r.sharedCycles / kCyclesPerFrame);
     for (const Measured& r : rows)
         if (r.config.metric == Metric::Manhattan && r.config.fixed && r.config.divide == Divide::Table &&
             !r.config.locked)

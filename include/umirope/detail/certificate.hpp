@@ -37,8 +37,11 @@ struct EndCertificate {
     bool cone = false;         ///< the cone (conditions 2 and 3) holds for the key below
     std::uint64_t stamp = 0;   ///< the map's stamp it was built on
     std::uint64_t chain = 0;   ///< the rope's chain generation it was built for
-    bool keyedToOther = false; ///< P or Q is the other end: valid only while it stays put
-    Vec2<T> other{};           ///< px, that end's position when built
+    bool keyedToOther = false; ///< P or Q is the other end: valid only while it stays in the region
+    Vec2<T> otherLo{};         ///< px, the region [otherLo, otherHi] (a point for a pivot or Q that
+    Vec2<T> otherHi{};         ///< must stay put, the other end's box while it is free)
+    bool pair = false;         ///< no bend, the other end free: no cone; S and the region together
+                               ///< must hold no convex corner (the swept triangle lies in their box)
     Vec2<T> pivot{};           ///< P, px
     Dir<T> u{};                ///< the cone's first ray from P (it turns + toward v)
     Dir<T> v{};                ///< its last ray
@@ -56,7 +59,9 @@ struct EndCertificate {
     std::uint8_t cooldown = 0; ///< moves to wait before building again after a failed build
 
     bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
-        return cone && stamp == mapStamp && chain == chainGen && (!keyedToOther || otherEnd == other);
+        return cone && stamp == mapStamp && chain == chainGen &&
+               (!keyedToOther || (!(otherEnd.x < otherLo.x) && !(otherHi.x < otherEnd.x) && !(otherEnd.y < otherLo.y) &&
+                                  !(otherHi.y < otherEnd.y)));
     }
     bool inBox(Vec2<T> p) const { return !(p.x < lo.x) && !(hi.x < p.x) && !(p.y < lo.y) && !(hi.y < p.y); }
 };
@@ -180,6 +185,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
                                      });
     }
     if (!ok) return false;
+    c.pair = false;
     c.pivot = p;
     c.u = u;
     c.v = v;
@@ -194,6 +200,44 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     }
     c.proven = false;
     return true;
+}
+
+/// Prepares a pair certificate for an end at s whose pivot is the free other end, somewhere in
+/// [rlo, rhi] px: G is the box of both, grown by kBoxGrow tiles. Boxes built under it must keep
+/// the box around them and the region free of convex corners (pairCornerFree).
+template <class T>
+bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo, Vec2<T> rhi) {
+    const int ts = map.tileSize();
+    c.gx0 = std::min(cellOf(rlo.x, ts), cellOf(s.x, ts)) - kBoxGrow;
+    c.gy0 = std::min(cellOf(rlo.y, ts), cellOf(s.y, ts)) - kBoxGrow;
+    c.gx1 = std::max(cellOf(rhi.x, ts), cellOf(s.x, ts)) + 1 + kBoxGrow;
+    c.gy1 = std::max(cellOf(rhi.y, ts), cellOf(s.y, ts)) + 1 + kBoxGrow;
+    // As wide as a cone's G at most: farther apart, the scans would cost more than the sweeps.
+    const std::int64_t widest = 2 * kConeReachMax + 2 + 2 * kBoxGrow;
+    if (c.gx1 - c.gx0 > widest || c.gy1 - c.gy0 > widest) return false;
+    if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts)) return false;
+    c.pair = true;
+    c.proven = false;
+    return true;
+}
+
+// True when no convex corner lies in the box around [lo, hi] and c's region (px): every triangle
+// with its corners in the two lies in that box.
+template <class T>
+bool pairCornerFree(const EndCertificate<T>& c, const TileMap& map, Vec2<T> lo, Vec2<T> hi) {
+    const int ts = map.tileSize();
+    // The vertex lines inside the box: from the first at or after its low side to the last at or
+    // before its high side.
+    auto first = [&](T v) { return cellOf(v, ts) + (v == tileCoord<T>(cellOf(v, ts), ts) ? 0 : 1); };
+    const std::int64_t x0 = std::max<std::int64_t>(0, first(minOf(lo.x, c.otherLo.x)));
+    const std::int64_t y0 = std::max<std::int64_t>(0, first(minOf(lo.y, c.otherLo.y)));
+    const std::int64_t x1 = std::min<std::int64_t>(map.width(), cellOf(maxOf(hi.x, c.otherHi.x), ts));
+    const std::int64_t y1 = std::min<std::int64_t>(map.height(), cellOf(maxOf(hi.y, c.otherHi.y), ts));
+    bool any = false;
+    for (std::int64_t vy = y0; vy <= y1 && !any && x0 <= x1; ++vy)
+        map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(x0), static_cast<int>(x1),
+                                     [&](int, int) { any = true; });
+    return !any;
 }
 
 // The vertex interval [lo, hi] of the cells holding coordinate x, px: one grid line when x is on
@@ -308,6 +352,17 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
         return box;
     };
     GridBox box = grown(kBoxGrow);
+    if (c.pair) {
+        // No cone to check by signs: the box must fit, or the least one.
+        for (const GridBox& b : {box, least}) {
+            if (!pairCornerFree(c, map, boxLo<T>(b, ts), boxHi<T>(b, ts))) continue;
+            c.lo = boxLo<T>(b, ts);
+            c.hi = boxHi<T>(b, ts);
+            c.box = c.boxInCone = true;
+            return true;
+        }
+        return false;
+    }
     c.lo = boxLo<T>(box, ts);
     c.hi = boxHi<T>(box, ts);
     c.box = true;

@@ -22,7 +22,10 @@ namespace umirope::detail {
 
 template <class T>
 T tileCoord(std::int64_t cell, int tileSize) {
-    return ScalarTraits<T>::fromInt(static_cast<int>(cell)) * ScalarTraits<T>::fromInt(tileSize);
+    // The product in integers (a shift for a power of two), converted once: the same value as the
+    // scalars' product, which is exact wherever grid coordinates are.
+    constexpr std::int64_t kFar = std::int64_t{1} << 30; // beyond every scalar's range
+    return ScalarTraits<T>::fromInt(static_cast<int>(std::clamp(cell * tileSize, -kFar, kFar)));
 }
 
 /// The cell index along one axis holding coordinate v, px: floor(v / tileSize), exactly. It is

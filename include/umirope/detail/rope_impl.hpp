@@ -221,16 +221,25 @@ template <class T, class B>
 bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s) {
     const std::size_t n = bends_.size();
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
-    // With no bend or one, the pivot or the point before it is the other end: a free one moves
-    // every frame, and a cone keyed to it would not last a move.
-    const bool keyed = n <= 1;
-    if (keyed && !other.locked) return false;
-    const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
-    if (!detail::buildCone(c, map, s, neighbour(e), n > 0, q)) return false;
+    const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
+    c.otherLo = c.otherHi = other.position;
+    if (n == 0 && !other.locked) {
+        // Both ends free, no bend: the pivot is the other end, anywhere in its box (or its cell).
+        if (theirs.box && theirs.inBox(other.position)) {
+            c.otherLo = theirs.lo;
+            c.otherHi = theirs.hi;
+        }
+        if (!detail::buildPair(c, map, s, c.otherLo, c.otherHi)) return false;
+    } else {
+        // With one bend the point before it is the other end: a free one moves every frame, and
+        // a cone keyed to where it is would not last a move.
+        if (n == 1 && !other.locked) return false;
+        const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
+        if (!detail::buildCone(c, map, s, neighbour(e), n > 0, q)) return false;
+    }
     c.stamp = map.stamp();
     c.chain = chainGen_;
-    c.keyedToOther = keyed;
-    c.other = other.position;
+    c.keyedToOther = n <= 1;
     c.cone = true;
     return true;
 }

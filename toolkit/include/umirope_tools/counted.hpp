@@ -29,6 +29,7 @@ struct OpCounts {
     std::uint64_t wideDiv = 0;   ///< wide divisions (the event parameter of a wrap, ratio())
     std::uint64_t narrowAdd = 0; ///< predicate additions on whole px under 2^14: 16-bit on a 65816
     std::uint64_t narrowMul = 0; ///< predicate products of such differences: 16 × 16 bits
+    std::uint64_t mixedMul = 0;  ///< predicate products of a narrow difference and a wide one
 
     friend constexpr OpCounts operator-(OpCounts a, OpCounts b) {
         return {a.add - b.add,
@@ -41,7 +42,8 @@ struct OpCounts {
                 a.wideMul - b.wideMul,
                 a.wideDiv - b.wideDiv,
                 a.narrowAdd - b.narrowAdd,
-                a.narrowMul - b.narrowMul};
+                a.narrowMul - b.narrowMul,
+                a.mixedMul - b.mixedMul};
     }
     friend constexpr OpCounts operator+(OpCounts a, OpCounts b) {
         return {a.add + b.add,
@@ -54,7 +56,8 @@ struct OpCounts {
                 a.wideMul + b.wideMul,
                 a.wideDiv + b.wideDiv,
                 a.narrowAdd + b.narrowAdd,
-                a.narrowMul + b.narrowMul};
+                a.narrowMul + b.narrowMul,
+                a.mixedMul + b.mixedMul};
     }
     friend constexpr bool operator==(const OpCounts&, const OpCounts&) = default;
 };
@@ -168,17 +171,20 @@ struct ScalarTraits<Counted<S>> {
     static bool narrow(C x) {
         return Base::floor(x.v) == x.v && Base::fromInt(-16384) < x.v && x.v < Base::fromInt(16384);
     }
-    /// The exact sign of (a − b)(c − d) − (e − f)(g − h), counted as the filter's work (four
-    /// differences, two products, one subtraction): narrow when every operand is narrow(), else
-    /// wide. The sign is the base's exactSign when it has one (float), else the expression in
-    /// the base's wide type (Fixed, where it cannot round).
+    /// The exact sign of (a − b)(c − d) − (e − f)(g − h), counted as the filter's work: four
+    /// differences, two products, one subtraction. A difference of two narrow() values is a
+    /// narrow add, else a wide one; a product of two narrow differences is narrow, of one narrow
+    /// and one wide "mixed" (16 × 32 bits on a 65816), else wide; the subtraction is narrow when
+    /// both products are. The sign is the base's exactSign when it has one (float), else the
+    /// expression in the base's wide type (Fixed, where it cannot round).
     static int exactSign(C a, C b, C c, C d, C e, C f, C g, C h) {
-        const bool small =
-            narrow(a) && narrow(b) && narrow(c) && narrow(d) && narrow(e) && narrow(f) && narrow(g) && narrow(h);
-        opCounts().narrowAdd += small ? 5 : 0;
-        opCounts().narrowMul += small ? 2 : 0;
-        opCounts().wideAdd += small ? 0 : 5;
-        opCounts().wideMul += small ? 0 : 2;
+        const bool n1 = narrow(a) && narrow(b), n2 = narrow(c) && narrow(d);
+        const bool n3 = narrow(e) && narrow(f), n4 = narrow(g) && narrow(h);
+        OpCounts& k = opCounts();
+        for (bool n : {n1, n2, n3, n4}) ++(n ? k.narrowAdd : k.wideAdd);
+        for (int both : {int{n1} + int{n2}, int{n3} + int{n4}})
+            ++(both == 2 ? k.narrowMul : (both == 1 ? k.mixedMul : k.wideMul));
+        ++(n1 && n2 && n3 && n4 ? k.narrowAdd : k.wideAdd);
         return detail::ExactSign<S>::of(a.v, b.v, c.v, d.v, e.v, f.v, g.v, h.v);
     }
 };
