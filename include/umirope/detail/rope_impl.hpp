@@ -251,6 +251,11 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T> t, const TileMap& 
     if (c.holdsFor(map.stamp(), chainGen_, other)) {
         if (!(c.box && c.inBox(s) && c.inBox(t))) c.box = detail::buildBox(c, map, s, t);
         if (c.box && detail::quietWithin(c, s, t)) return true;
+        // Out of the cone: it was built around another direction; the next move rebuilds it.
+        if (c.box) {
+            c.cone = false;
+            return false;
+        }
     }
     // A move the certificate cannot answer: build it afresh for where the end is now (its cone
     // may have been built around another direction), unless a build failed a moment ago.

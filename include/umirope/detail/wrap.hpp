@@ -185,20 +185,26 @@ bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e) {
     // An end sitting on its bend has no turn to judge: the sweep from the bend before decides.
     while (chain.count() > 0 && chain.pivot() == s) chain.pop();
     Sweep<T> sw{s, e, dirOf(s, chain.pivot()), 0};
+    // While the ray is still s − p, its turn toward e is the leg's orientation about p (the same
+    // determinant, cyclically permuted): computed once.
+    bool rayFromStart = true;
     // Each event moves the sweep on along the leg or changes the pivot, so the loop ends; the
     // bound is a guard only.
     for (int guard = 0; guard < 65536; ++guard) {
         const Vec2<T> p = chain.pivot();
         const bool bend = chain.count() > 0;
-        if (orientSign(s, e, p) == 0) {
+        const int legSide = orientSign(s, e, p);
+        if (legSide == 0) {
             // The leg runs along the line through the pivot: no turn. Reaching or passing the
             // pivot bend drops it; the rest of the leg is swept about the point before.
             if (!bend || dotSign(sw.ray, dirOf(e, p)) > 0) return true;
             sw.ray = dirOf(p, chain.beforePivot());
+            rayFromStart = false;
             chain.pop();
             continue;
         }
-        sw.side = crossSign(sw.ray, dirOf(e, p));
+        sw.side = rayFromStart ? legSide : crossSign(sw.ray, dirOf(e, p));
+        rayFromStart = false;
         if (sw.side == 0) return true; // the last event happened where the leg ends
         const WrapCorner<T> corner = firstWrapCorner(map, p, sw);
         const Dir<T> straight = bend ? dirOf(p, chain.beforePivot()) : Dir<T>{};
