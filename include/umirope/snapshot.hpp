@@ -152,6 +152,47 @@ struct RopeSnapshotAccess {
         }
     }
 
+    // A loaded rope, checked as create() would check its definition, and then what only a saved
+    // state has.
+    static Status validateLoaded(const BasicRope<T, B>& r, const std::string& where, const TileMap* map) {
+        using S = ScalarTraits<T>;
+        const std::size_t n = r.bends_.size();
+        // What BasicRope::create would refuse (a value out of its range, an end inside a solid
+        // tile, a bend off a convex corner, a segment through a tile) is refused by the same
+        // validator, on the rope described as a definition.
+        RopeDef<T> def;
+        def.endA = r.a_.position;
+        def.endB = r.b_.position;
+        def.velocityA = r.a_.position - r.a_.previous;
+        def.velocityB = r.b_.position - r.b_.previous;
+        for (std::size_t i = 0; i < r.bends_.size(); ++i) def.bends.push_back(r.bends_[i].point);
+        def.length = r.length_;
+        def.stiffness = r.stiffness_;
+        def.friction = r.friction_;
+        def.metric = r.metric_;
+        def.mode = r.mode_;
+        def.divide = r.divide_;
+        def.lockedA = r.a_.locked;
+        def.lockedB = r.b_.locked;
+        def.inverseMassA = r.a_.inverseMass;
+        def.inverseMassB = r.b_.inverseMass;
+        if (Status valid = BasicRope<T, B>::validate(def, map); !valid) return Error{where + valid.error().message};
+        // What only a saved state has: previous positions, the mass shares and the cached inner
+        // length, each within what a running rope reaches.
+        const T zero = S::fromInt(0), one = S::fromInt(1);
+        for (const Particle<T>* p : {&r.a_, &r.b_}) {
+            const float x = S::toFloat(p->previous.x), y = S::toFloat(p->previous.y);
+            if (!(std::abs(x) < 2.0f * kCoordinateLimit) || !(std::abs(y) < 2.0f * kCoordinateLimit))
+                return Error{where + "end velocity is over 16777216 px/frame"};
+        }
+        if (r.massShareA_ < zero || one < r.massShareA_ || r.massShareB_ < zero || one < r.massShareB_)
+            return Error{where + "mass share is not in [0, 1]"};
+        const float innerLimit = 4.0f * kCoordinateLimit * static_cast<float>(n + 1);
+        if (r.inner_ < zero || !(S::toFloat(r.inner_) <= innerLimit))
+            return Error{where + "inner length is negative or longer than its bends allow"};
+        return {};
+    }
+
     static Result<BasicRope<T, B>> load(detail::SnapshotReader& in, std::size_t index, const TileMap* map) {
         using S = ScalarTraits<T>;
         const std::string where = "snapshot rope " + std::to_string(index) + ": ";
@@ -198,39 +239,7 @@ struct RopeSnapshotAccess {
                           r.b_.position.y, r.b_.previous.x, r.b_.previous.y, r.length_, r.stiffness_, r.friction_,
                           r.inner_, r.a_.inverseMass, r.b_.inverseMass, r.massShareA_, r.massShareB_})
             if (!S::isFinite(v)) return Error{where + "holds a value that is not finite"};
-        // What BasicRope::create would refuse (a value out of its range, an end inside a solid
-        // tile, a bend off a convex corner, a segment through a tile) is refused by the same
-        // validator, on the rope described as a definition.
-        RopeDef<T> def;
-        def.endA = r.a_.position;
-        def.endB = r.b_.position;
-        def.velocityA = r.a_.position - r.a_.previous;
-        def.velocityB = r.b_.position - r.b_.previous;
-        for (std::size_t i = 0; i < r.bends_.size(); ++i) def.bends.push_back(r.bends_[i].point);
-        def.length = r.length_;
-        def.stiffness = r.stiffness_;
-        def.friction = r.friction_;
-        def.metric = r.metric_;
-        def.mode = r.mode_;
-        def.divide = r.divide_;
-        def.lockedA = r.a_.locked;
-        def.lockedB = r.b_.locked;
-        def.inverseMassA = r.a_.inverseMass;
-        def.inverseMassB = r.b_.inverseMass;
-        if (Status valid = BasicRope<T, B>::validate(def, map); !valid) return Error{where + valid.error().message};
-        // What only a saved state has: previous positions, the mass shares and the cached inner
-        // length, each within what a running rope reaches.
-        const T zero = S::fromInt(0), one = S::fromInt(1);
-        for (const Particle<T>* p : {&r.a_, &r.b_}) {
-            const float x = S::toFloat(p->previous.x), y = S::toFloat(p->previous.y);
-            if (!(std::abs(x) < 2.0f * kCoordinateLimit) || !(std::abs(y) < 2.0f * kCoordinateLimit))
-                return Error{where + "end velocity is over 16777216 px/frame"};
-        }
-        if (r.massShareA_ < zero || one < r.massShareA_ || r.massShareB_ < zero || one < r.massShareB_)
-            return Error{where + "mass share is not in [0, 1]"};
-        const float innerLimit = 4.0f * kCoordinateLimit * static_cast<float>(n + 1);
-        if (r.inner_ < zero || !(S::toFloat(r.inner_) <= innerLimit))
-            return Error{where + "inner length is negative or longer than its bends allow"};
+        if (Status valid = validateLoaded(r, where, map); !valid) return valid.error();
         return r;
     }
 };
@@ -261,14 +270,16 @@ struct WorldSnapshotAccess {
         return detail::sealSnapshot<T, B>(p.out.data(), p.out.size());
     }
 
-    static Result<BasicWorld<T, B>> load(const std::uint8_t* data, std::size_t size) {
+    // The header and the checksum: which version, and where the checked payload lies.
+    static Status readHeader(const std::uint8_t* data, std::size_t size, std::uint32_t& version,
+                             const std::uint8_t*& body, std::size_t& bodyBytes) {
         using S = ScalarTraits<T>;
         detail::SnapshotReader h{data, size};
         std::string magic;
         for (int i = 0; i < 8; ++i) magic.push_back(static_cast<char>(h.u8()));
         if (!h.ok) return Error{"snapshot is " + std::to_string(size) + " bytes, too short for its header"};
         if (magic != "UMIRSNAP") return Error{"not a umirope snapshot (bad magic)"};
-        const std::uint32_t version = h.u32();
+        version = h.u32();
         const std::uint8_t scalar = h.u8();
         const std::uint32_t capacity = h.u32();
         const std::uint64_t payload = h.u64();
@@ -291,22 +302,17 @@ struct WorldSnapshotAccess {
             return Error{"snapshot is truncated or has trailing bytes: header says " + std::to_string(payload) +
                          " payload bytes, file has " + std::to_string(rest < 8 ? 0 : rest - 8)};
         // Equal to rest - 8 above, so it fits a size_t (also where size_t has 32 bits).
-        const std::size_t bodyBytes = static_cast<std::size_t>(payload);
-        const std::uint8_t* body = data + h.at;
+        bodyBytes = static_cast<std::size_t>(payload);
+        body = data + h.at;
         detail::SnapshotReader sum{data + h.at + bodyBytes, 8};
         if (sum.u64() != detail::snapshotChecksum(body, bodyBytes))
             return Error{"snapshot checksum does not match: the file is damaged"};
 
-        detail::SnapshotReader in{body, bodyBytes};
-        BasicWorld<T, B> world;
-        world.tag_ = detail::newWorldTag();
-        world.frame_ = in.u64();
-        world.gravity_ = in.vec<T>();
-        if (!S::isFinite(world.gravity_.x) || !S::isFinite(world.gravity_.y))
-            return Error{"snapshot gravity is not finite"};
-        if (!(std::abs(S::toFloat(world.gravity_.x)) <= kMaxGravity) ||
-            !(std::abs(S::toFloat(world.gravity_.y)) <= kMaxGravity))
-            return Error{"snapshot gravity is over 4096 px/frame²"};
+        return {};
+    }
+
+    // The map, when the world has one: its size, then a byte a tile.
+    static Status readMap(detail::SnapshotReader& in, BasicWorld<T, B>& world) {
         const std::uint8_t hasMap = in.u8();
         if (hasMap > 1) return Error{"snapshot map flag is " + std::to_string(hasMap) + ", expected 0 or 1"};
         if (hasMap) {
@@ -326,6 +332,10 @@ struct WorldSnapshotAccess {
                 }
             world.map_ = std::move(map);
         }
+        return {};
+    }
+
+    static Status readSlots(detail::SnapshotReader& in, std::uint32_t version, BasicWorld<T, B>& world) {
         // Version 1 holds the live ropes alone (no slots were ever freed); version 2 each slot's
         // generation, a live flag and, when live, its rope.
         const std::uint32_t slots = in.u32();
@@ -353,6 +363,27 @@ struct WorldSnapshotAccess {
             slot.rope.emplace(std::move(r).value());
             ++world.live_;
         }
+        return {};
+    }
+
+    static Result<BasicWorld<T, B>> load(const std::uint8_t* data, std::size_t size) {
+        using S = ScalarTraits<T>;
+        std::uint32_t version = 0;
+        const std::uint8_t* body = nullptr;
+        std::size_t bodyBytes = 0;
+        if (Status header = readHeader(data, size, version, body, bodyBytes); !header) return header.error();
+        detail::SnapshotReader in{body, bodyBytes};
+        BasicWorld<T, B> world;
+        world.tag_ = detail::newWorldTag();
+        world.frame_ = in.u64();
+        world.gravity_ = in.vec<T>();
+        if (!S::isFinite(world.gravity_.x) || !S::isFinite(world.gravity_.y))
+            return Error{"snapshot gravity is not finite"};
+        if (!(std::abs(S::toFloat(world.gravity_.x)) <= kMaxGravity) ||
+            !(std::abs(S::toFloat(world.gravity_.y)) <= kMaxGravity))
+            return Error{"snapshot gravity is over 4096 px/frame²"};
+        if (Status m = readMap(in, world); !m) return m.error();
+        if (Status r = readSlots(in, version, world); !r) return r.error();
         if (in.at != in.size) return Error{"snapshot has " + std::to_string(in.size - in.at) + " unread payload bytes"};
         return world;
     }
