@@ -33,16 +33,19 @@ inline int exactSignOfSum(const double* terms, int n) {
     return m == 0 ? 0 : (e[m - 1] > 0.0 ? 1 : -1);
 }
 
+/// The sign of l − r, where l and r are products of two differences of floats each taken in
+/// double, when rounding cannot have changed it; 0 when it might have (undecided). Each
+/// difference and product rounds once (relative error u = 2^-53), the subtraction once:
+/// |error| <= (3u + 16u²)(|l| + |r|) (Shewchuk's orient2d bound A). 4e-16 exceeds 3.33e-16.
+inline int filteredSign(double l, double r) {
+    const double det = l - r, bound = 4.0e-16 * (std::fabs(l) + std::fabs(r));
+    return det > bound ? 1 : (det < -bound ? -1 : 0);
+}
+
 /// The sign of (a − b)(c − d) − (e − f)(g − h) for floats, exactly.
 inline int exactSignFloat(float a, float b, float c, float d, float e, float f, float g, float h) {
-    const double l = (double{a} - b) * (double{c} - d);
-    const double r = (double{e} - f) * (double{g} - h);
-    const double det = l - r;
-    // Each difference and product rounds once (relative error u = 2^-53), the subtraction once:
-    // |error| <= (3u + 16u²)(|l| + |r|) (Shewchuk's orient2d bound A). 4e-16 exceeds 3.33e-16.
-    const double bound = 4.0e-16 * (std::fabs(l) + std::fabs(r));
-    if (det > bound) return 1;
-    if (det < -bound) return -1;
+    const int filtered = filteredSign((double{a} - b) * (double{c} - d), (double{e} - f) * (double{g} - h));
+    if (filtered != 0) return filtered;
     // A product of two floats is exact in double; the expanded sum has eight such terms.
     const double t[8] = {double{a} * c,    -(double{a} * d), -(double{b} * c), double{b} * d,
                          -(double{e} * g), double{e} * h,    double{f} * g,    -(double{f} * h)};

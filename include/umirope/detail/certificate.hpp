@@ -89,16 +89,16 @@ bool boxFits(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1,
     return vertexFits<T>(x0, ts) && vertexFits<T>(y0, ts) && vertexFits<T>(x1, ts) && vertexFits<T>(y1, ts);
 }
 
+/// True for the scalar whose exact signs are cheap (float: a double filter on precomputed rays,
+/// insideConeOf). The others pay wide products per sign, so they build cones of narrow signs and
+/// boxes that fit them (counted.hpp, docs/retro.md).
+template <class T>
+inline constexpr bool kCheapSigns = std::is_same_v<T, float>;
+
 /// True when w lies strictly inside the open cone from u to v (turning +).
 template <class T>
 bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
     return crossSign(u, w) > 0 && crossSign(w, v) > 0;
-}
-
-// The sign of l − r when the filter of exact_sign.hpp decides it, else 0 (undecided).
-inline int filteredSign(double l, double r) {
-    const double det = l - r, bound = 4.0e-16 * (std::fabs(l) + std::fabs(r));
-    return det > bound ? 1 : (det < -bound ? -1 : 0);
 }
 
 /// True when point w lies strictly inside c's cone. For float the rays' differences are taken
@@ -106,7 +106,7 @@ inline int filteredSign(double l, double r) {
 /// decides the same signs; an undecided sign goes to the exact predicate.
 template <class T>
 bool insideConeOf(const EndCertificate<T>& c, Vec2<T> w) {
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (kCheapSigns<T>) {
         const double* r = c.ray;
         const double wx = double{w.x} - r[4], wy = double{w.y} - r[5];
         const int first = filteredSign(r[0] * wy, r[1] * wx);
@@ -149,7 +149,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     if (!boxFits<T>(scx, scy, scx + 1, scy + 1, ts)) return false;
     const Vec2<T> centre{ScalarTraits<T>::fromInt(static_cast<int>(scx * ts + ts / 2)),
                          ScalarTraits<T>::fromInt(static_cast<int>(scy * ts + ts / 2))};
-    const Dir<T> d = std::is_same_v<T, float> || centre == p ? dirOf(s, p) : dirOf(centre, p);
+    const Dir<T> d = kCheapSigns<T> || centre == p ? dirOf(s, p) : dirOf(centre, p);
     Dir<T> u, v;
     if (!compassCone(d, u, v)) return false;
     // Narrows the cone to exclude direction b; false when b is the end's own direction.
@@ -189,7 +189,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     c.pivot = p;
     c.u = u;
     c.v = v;
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (kCheapSigns<T>) {
         const double ray[6] = {double{u.to.x} - u.from.x,
                                double{u.to.y} - u.from.y,
                                double{v.to.x} - v.from.x,
@@ -372,7 +372,7 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     // box that fits the cone, checked by comparisons alone: a smaller box of tiles, else a box
     // of whole px around the move and two more like it (which fits beside a cone's ray, as a
     // rope hanging along the line of a wall's face).
-    if constexpr (!std::is_same_v<T, float>) {
+    if constexpr (!kCheapSigns<T>) {
         for (std::int64_t tiles = kBoxGrow / 2; !c.boxInCone && tiles >= 0; tiles = tiles > 1 ? tiles / 2 : tiles - 1) {
             const GridBox smaller = grown(tiles);
             if (boxFitsCone(c, boxLo<T>(smaller, ts), boxHi<T>(smaller, ts))) {

@@ -275,12 +275,16 @@ template <class T, class B>
 Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, bool* blocked) {
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> start = end.position;
-    if (!map || (certify_ && quietMove(e, start, target, *map))) {
-        if (map) ++quietMoves_;
-        // The exact path leaves an end whose target equals its start (as a value) untouched, so
-        // a −0 stays −0: the quiet path must store the same bits.
-        if (!map || !(target == start)) end.position = target;
-        if (blocked) blocked[0] = blocked[1] = false;
+    if (blocked) blocked[0] = blocked[1] = false;
+    if (!map) {
+        end.position = target;
+        return target - start;
+    }
+    // A move to its own start (as a value: −0 and +0 are one) does nothing, and stores nothing.
+    if (target == start) return end.position - start;
+    if (certify_ && quietMove(e, start, target, *map)) {
+        ++quietMoves_;
+        end.position = target;
         return target - start;
     }
     const detail::ClippedMotion<T> motion = detail::clipMotion(*map, start, target);
