@@ -12,8 +12,10 @@
 
 #include <cstdint>
 #include <deque>
+#include <span>
 #include <vector>
 
+#include "umirope/box.hpp"
 #include "umirope/detail/certificate.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/particle.hpp"
@@ -72,6 +74,8 @@ template <class T>
 struct StepContext {
     Vec2<T> gravity{};            ///< px/frame², added to each free end every frame
     const TileMap* map = nullptr; ///< scenery to collide with and wrap around; null: none
+    std::span<const Box<T>> boxes{}; ///< moving boxes where they stand this frame (box.hpp): solid
+                                     ///< like tiles, wrapped around; used only with a map
 };
 
 /// Counts of what the geometry did, for HUDs, tests and benchmarks.

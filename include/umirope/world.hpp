@@ -3,7 +3,7 @@
 /// A fixed-step world: a tile map (optional), gravity, and the ropes stepped in it at 60 Hz.
 ///
 /// Sections: WorldDef · RopeId · BasicWorld (create, ropes by id, the operations a game needs,
-/// stepping, iteration) · World.
+/// moving boxes, stepping, iteration) · World.
 ///
 /// The world owns its scenery and its ropes; a game names a rope by the RopeId createRope gave
 /// and never passes the map by hand. An id carries its slot, a generation and its world's tag:
@@ -15,11 +15,13 @@
 #include <deque>
 #include <iterator>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "umirope/box.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/result.hpp"
 #include "umirope/rope.hpp"
@@ -104,9 +106,34 @@ public:
     /// Sets the velocity of an end, px/frame.
     [[nodiscard]] Status setVelocity(RopeId id, RopeEnd end, Vec2<T> velocity);
 
+    // --- Moving boxes (box.hpp; docs/wrapping.md, "Moving boxes") --------------------------
+
+    /// Adds a moving box at def.position. Needs a map (the world's scenery). Refuses non-finite
+    /// values, a size not over 0 or past kCoordinateLimit, a position past it, and a box whose
+    /// interior meets a rope (a segment or an end) or a solid tile.
+    [[nodiscard]] Result<BoxId> createBox(const BoxDef<T>& def);
+    /// Removes the box; its id is refused from now on.
+    [[nodiscard]] Status destroyBox(BoxId id);
+    /// Sets where the box's top-left corner is to be after the next step(), px. step() moves it
+    /// there in a straight line, at any speed: ropes wrap round its corners and unwrap off them,
+    /// a bend on a corner moves with the box, ends in its way are pushed, a free end on its top
+    /// face and a locked end on any face are carried. A box is kinematic: nothing stops it, and
+    /// it may pass through tiles (a rope it would trap is cut: cutRopes()).
+    [[nodiscard]] Status moveBox(BoxId id, Vec2<T> position);
+    /// The box's extent now, px, or an Error for an id that names no live box of this world.
+    [[nodiscard]] Result<Box<T>> box(BoxId id) const;
+    /// The live boxes' extents now, px, in creation order (the order step() moves them).
+    [[nodiscard]] std::span<const Box<T>> boxes() const { return boxes_; }
+    /// The ropes the last step() cut because a moving box trapped them: the box would carry the
+    /// line into a wall, another box, or itself, or pin an end against a wall. A cut rope is
+    /// destroyed, like destroyRope: its id is refused from then on. The game decides what a cut
+    /// means (Umihara Kawase's line snaps back to the lure).
+    [[nodiscard]] const std::vector<RopeId>& cutRopes() const { return cut_; }
+
     // --- Stepping ----------------------------------------------------------------------------
 
-    /// Advances every rope by one frame. First, each rope's locked ends that rest on a conveyor
+    /// Advances every rope by one frame. First, each moving box goes to where moveBox put it
+    /// (a box not moved stays), carrying and wrapping the ropes. Then each rope's locked ends that rest on a conveyor
     /// belt's open top face (belt.hpp) are carried by the belt: driven (driveEnd) to
     /// carryOnBelt's point, so the rope wraps and unwraps on the way and an end carried to the
     /// belt's end stays there; then the rope steps. A free end is not carried (it has no
@@ -138,7 +165,7 @@ public:
     /// Frames stepped so far.
     [[nodiscard]] std::uint64_t frame() const { return frame_; }
     /// What a rope's step() needs.
-    [[nodiscard]] StepContext<T> context() const { return StepContext<T>{gravity_, map()}; }
+    [[nodiscard]] StepContext<T> context() const { return StepContext<T>{gravity_, map(), boxes_}; }
 
 private:
     struct Slot {
@@ -151,7 +178,22 @@ private:
     /// The live slot id names, or an Error saying why there is none.
     Result<Slot*> slotOf(RopeId id);
 
+    /// Moves box i (an index of boxes_) to its target, carrying, pushing and wrapping every
+    /// rope; ropes it traps are cut (destroyed and listed in cut_).
+    void moveBoxNow(std::size_t i);
+    /// The live slot of a box id, or an Error saying why there is none.
+    Result<std::size_t> boxSlotOf(BoxId id) const;
+
+    struct BoxSlot {
+        std::uint32_t generation = 0; ///< of the live box, or of the last one (free slot)
+        std::int64_t dense = -1;      ///< its index in boxes_, or −1 when the slot is free
+    };
     std::optional<TileMap> map_;
+    std::vector<Box<T>> boxes_;       // live boxes, dense, in creation order
+    std::vector<Vec2<T>> boxTargets_; // top-left each box goes to at the next step, px
+    std::vector<std::uint32_t> boxSlotIndex_; // boxes_[i]'s slot
+    std::vector<BoxSlot> boxSlots_;
+    std::vector<RopeId> cut_;
     Vec2<T> gravity_{};
     std::vector<Slot> slots_;
     std::size_t live_ = 0;
