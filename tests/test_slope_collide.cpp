@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "umirope/detail/clip.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_tools/cave.hpp"
 #include "umirope_tools/chain.hpp"

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "umirope/box.hpp"
+#include "umirope/detail/boxes.hpp"
 #include "umirope/detail/certificate.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/particle.hpp"
@@ -25,6 +26,11 @@
 #include "umirope/vec2.hpp"
 
 namespace umirope {
+
+namespace detail {
+template <class T, class B>
+struct BoxMotion;
+} // namespace detail
 
 /// What the length constraint corrects.
 enum class RopeMode : std::uint8_t {
@@ -72,8 +78,8 @@ struct RopeDef {
 /// What a step needs from the world around the rope.
 template <class T>
 struct StepContext {
-    Vec2<T> gravity{};            ///< px/frame², added to each free end every frame
-    const TileMap* map = nullptr; ///< scenery to collide with and wrap around; null: none
+    Vec2<T> gravity{};               ///< px/frame², added to each free end every frame
+    const TileMap* map = nullptr;    ///< scenery to collide with and wrap around; null: none
     std::span<const Box<T>> boxes{}; ///< moving boxes where they stand this frame (box.hpp): solid
                                      ///< like tiles, wrapped around; used only with a map
 };
@@ -116,8 +122,10 @@ public:
     /// Moves an end to target as a continuous straight motion, ignoring its lock (a hook that
     /// is carried, a player who walks): with a map the end collides and the rope wraps on the
     /// way. The Verlet velocity is kept (previous moves by the same amount). Returns where the
-    /// end stopped, px. Refuses a non-finite target, leaving the rope unchanged.
-    [[nodiscard]] Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map);
+    /// end stopped, px. Refuses a non-finite target, leaving the rope unchanged. Moving boxes
+    /// (with a map) collide and are wrapped around too.
+    [[nodiscard]] Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map,
+                                           std::span<const Box<T>> boxes = {});
 
     /// Sets the set length, px (> 0, at most 16777216).
     [[nodiscard]] Status setLength(T length);
@@ -166,7 +174,9 @@ private:
     /// Moves one end from where it is to target through the map (when set): clipped at tile
     /// faces, sliding along them, the rope wrapping on each leg. Returns the motion, px; the
     /// faces that stopped it go to *blocked (when set), for the velocity the end keeps.
-    Vec2<T> moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked);
+    /// The boxes of the set collide and are wrapped around like tiles.
+    Vec2<T> moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
+                    const detail::BoxSet<T>& boxes = {});
     /// False (and a bendOverflows count) when the bend store is full.
     bool pushBend(RopeEnd e, Vec2<T> corner, int side);
     void popBend(RopeEnd e);
@@ -203,6 +213,8 @@ private:
 
     template <class, class>
     friend struct RopeSnapshotAccess; // snapshot.hpp: saves and restores the private state
+    template <class, class>
+    friend struct detail::BoxMotion; // box_motion.hpp: moves the bends and ends a moving box carries
 };
 
 /// The float rope with a std::deque of bends: what most games want.

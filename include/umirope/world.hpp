@@ -72,7 +72,8 @@ public:
 
     // --- Ropes by id -------------------------------------------------------------------------
 
-    /// Adds a rope; the definition is validated against the map (see BasicRope::create).
+    /// Adds a rope; the definition is validated against the map (see BasicRope::create) and
+    /// refused when a segment or an end meets a moving box's interior.
     [[nodiscard]] Result<RopeId> createRope(const RopeDef<T>& def);
     /// Removes the rope; its id and every copy of it are refused from now on.
     [[nodiscard]] Status destroyRope(RopeId id);
@@ -109,8 +110,8 @@ public:
     // --- Moving boxes (box.hpp; docs/wrapping.md, "Moving boxes") --------------------------
 
     /// Adds a moving box at def.position. Needs a map (the world's scenery). Refuses non-finite
-    /// values, a size not over 0 or past kCoordinateLimit, a position past it, and a box whose
-    /// interior meets a rope (a segment or an end) or a solid tile.
+    /// values, a size not over 0 or past kCoordinateLimit, a box reaching past it, and a box
+    /// whose interior meets a rope (a segment or an end). It may overlap tiles.
     [[nodiscard]] Result<BoxId> createBox(const BoxDef<T>& def);
     /// Removes the box; its id is refused from now on.
     [[nodiscard]] Status destroyBox(BoxId id);
@@ -189,11 +190,14 @@ private:
         std::int64_t dense = -1;      ///< its index in boxes_, or −1 when the slot is free
     };
     std::optional<TileMap> map_;
-    std::vector<Box<T>> boxes_;       // live boxes, dense, in creation order
-    std::vector<Vec2<T>> boxTargets_; // top-left each box goes to at the next step, px
+    std::vector<Box<T>> boxes_;               // live boxes, dense, in creation order
+    std::vector<Vec2<T>> boxTargets_;         // top-left each box goes to at the next step, px
     std::vector<std::uint32_t> boxSlotIndex_; // boxes_[i]'s slot
     std::vector<BoxSlot> boxSlots_;
+    std::vector<Vec2<T>> boxSizes_; // boxes_[i]'s width and height, px, as created
     std::vector<RopeId> cut_;
+    std::vector<detail::PolyNode<T>> scratch_;       // a rope's polyline while a box moves it
+    std::vector<detail::PolyNode<T>> scratchBefore_; // and as it was before
     Vec2<T> gravity_{};
     std::vector<Slot> slots_;
     std::size_t live_ = 0;

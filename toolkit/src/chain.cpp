@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "umirope/detail/collide.hpp"
+#include "umirope/detail/clip.hpp"
 #include "umirope/limits.hpp"
 
 namespace umirope {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "umirope/detail/collide.hpp"
+#include "umirope/detail/clip.hpp"
 #include "umirope/limits.hpp"
 
 namespace umirope {

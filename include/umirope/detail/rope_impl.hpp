@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <string>
 
+#include "umirope/detail/clip.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/wrap.hpp"
 #include "umirope/limits.hpp"
@@ -275,7 +276,8 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
 }
 
 template <class T, class B>
-Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked) {
+Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
+                                 const detail::BoxSet<T>& boxes) {
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> start = end.position;
     if (blocked) *blocked = {};
@@ -285,7 +287,8 @@ Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, 
     }
     // A move to its own start (as a value: −0 and +0 are one) does nothing, and stores nothing.
     if (target == start) return end.position - start;
-    if (certify_) {
+    // Certificates know the tiles only: among moving boxes every move takes the exact path.
+    if (certify_ && boxes.empty()) {
         Vec2<T> landed = target;
         detail::Blocks faced{};
         if (quietMove(e, start, landed, *map, faced)) {
@@ -297,7 +300,7 @@ Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, 
             return end.position - start;
         }
     }
-    const detail::ClippedMotion<T> motion = detail::clipMotion(*map, start, target);
+    const detail::ClippedMotion<T> motion = detail::clipMotion(*map, start, target, boxes);
     detail::Blocks blocks = motion.blocks();
     if (motion.blockedX || motion.blockedY || motion.blockedDiag) ++stats_.endBlocks;
     // A store that can fill up is copied before each leg, so that a leg whose wrap finds it full
@@ -306,14 +309,14 @@ Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, 
     EndChain chain{*this, e};
     for (int leg = 0; leg < motion.legs; ++leg) {
         if (!canFill) {
-            detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg]);
+            detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg], boxes);
             end.position = motion.legEnd[leg];
             continue;
         }
         const B savedBends = bends_;
         const T savedInner = inner_;
         const RopeStats savedStats = stats_;
-        if (!detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg])) {
+        if (!detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg], boxes)) {
             bends_ = savedBends;
             inner_ = savedInner;
             stats_ = savedStats;
@@ -338,7 +341,7 @@ void BasicRope<T, B>::integrate(const StepContext<T>& ctx) {
         const Vec2<T> velocity = p.predicted(friction_, ctx.gravity) - p.position;
         const Vec2<T> from = p.position;
         detail::Blocks blocked;
-        moveEnd(e, from + velocity, ctx.map, &blocked);
+        moveEnd(e, from + velocity, ctx.map, &blocked, detail::BoxSet<T>{ctx.boxes});
         // A straight face stops its axis; a diagonal one takes only the part into it.
         p.previous = p.position - detail::keptVelocity(blocked, velocity);
     }
@@ -380,8 +383,9 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     // end through its corner).
     const Vec2<T> moveA = a_.locked ? Vec2<T>{} : dirA * (lenA < shareA ? lenA : shareA);
     const Vec2<T> moveB = b_.locked ? Vec2<T>{} : dirB * (lenB < shareB ? lenB : shareB);
-    if (!a_.locked) moveEnd(RopeEnd::A, a_.position + moveA, ctx.map, nullptr);
-    if (!b_.locked) moveEnd(RopeEnd::B, b_.position + moveB, ctx.map, nullptr);
+    const detail::BoxSet<T> boxes{ctx.boxes};
+    if (!a_.locked) moveEnd(RopeEnd::A, a_.position + moveA, ctx.map, nullptr, boxes);
+    if (!b_.locked) moveEnd(RopeEnd::B, b_.position + moveB, ctx.map, nullptr, boxes);
 }
 
 template <class T, class B>
@@ -391,7 +395,8 @@ void BasicRope<T, B>::step(const StepContext<T>& ctx) {
 }
 
 template <class T, class B>
-Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileMap* map) {
+Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileMap* map,
+                                          std::span<const Box<T>> boxes) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(target.x) || !S::isFinite(target.y)) return Error{"drive target is not finite"};
     const float limit = kCoordinateLimit;
@@ -399,7 +404,7 @@ Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileM
         return Error{"drive target is over 16777216 px from the origin"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> velocity = p.velocity();
-    moveEnd(e, target, map, nullptr);
+    moveEnd(e, target, map, nullptr, detail::BoxSet<T>{boxes});
     p.previous = p.position - velocity;
     return p.position;
 }

@@ -3,8 +3,11 @@
 // for a new scalar or bend store (`template class BasicWorld<T, MyStore>;`), as rope_impl.hpp.
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "umirope/belt.hpp"
+#include "umirope/detail/box_motion.hpp"
 #include "umirope/world.hpp"
 
 namespace umirope {
@@ -38,6 +41,14 @@ Result<RopeId> BasicWorld<T, B>::createRope(const RopeDef<T>& def) {
     if (at == slots_.size() && slots_.size() >= 0xffffffffu) return Error{"too many ropes in one world"};
     auto made = RopeType::create(def, map());
     if (!made) return made.error();
+    if (!boxes_.empty()) {
+        std::vector<Vec2<T>> pts;
+        made.value().points(pts);
+        for (std::size_t i = 0; i < boxes_.size(); ++i)
+            for (std::size_t k = 0; k < pts.size(); ++k)
+                if (detail::segmentMeetsOpenBox(pts[k], pts[k + 1 < pts.size() ? k + 1 : k], boxes_[i]))
+                    return Error{"createRope: the rope runs through moving box " + std::to_string(i)};
+    }
     if (at == slots_.size()) slots_.emplace_back();
     Slot& slot = slots_[at];
     slot.rope.emplace(std::move(made).value());
@@ -102,7 +113,7 @@ template <class T, class B>
 Result<Vec2<T>> BasicWorld<T, B>::driveEnd(RopeId id, RopeEnd end, Vec2<T> target) {
     auto slot = slotOf(id);
     if (!slot) return Error{"driveEnd: " + slot.error().message};
-    return slot.value()->rope->driveEnd(end, target, map());
+    return slot.value()->rope->driveEnd(end, target, map(), boxes_);
 }
 
 template <class T, class B>
@@ -152,17 +163,127 @@ std::vector<RopeId> BasicWorld<T, B>::ropeIds() const {
 }
 
 template <class T, class B>
+Result<std::size_t> BasicWorld<T, B>::boxSlotOf(BoxId id) const {
+    if (id.world != tag_) {
+        if (id.generation == 0 || id.world == 0) return Error{"box id is null: it names no box"};
+        return Error{"box id belongs to another world"};
+    }
+    if (id.index >= boxSlots_.size() || id.generation == 0 || id.generation > boxSlots_[id.index].generation)
+        return Error{"box id was never made by this world"};
+    const BoxSlot& slot = boxSlots_[id.index];
+    if (slot.dense < 0 || slot.generation != id.generation) return Error{"box id names a box that was destroyed"};
+    return static_cast<std::size_t>(slot.dense);
+}
+
+namespace detail {
+// A box's values: finite, a size over 0, and all of it inside the coordinate limit.
+template <class T>
+Status checkBoxPlace(Vec2<T> position, Vec2<T> size, const char* what) {
+    using S = ScalarTraits<T>;
+    const std::string w = what;
+    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return Error{w + ": the position is not finite"};
+    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return Error{w + ": the size is not finite"};
+    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return Error{w + ": the size is not over 0 px"};
+    const double limit = kCoordinateLimit;
+    for (const double v :
+         {double{S::toFloat(position.x)}, double{S::toFloat(position.y)},
+          double{S::toFloat(position.x)} + S::toFloat(size.x), double{S::toFloat(position.y)} + S::toFloat(size.y)})
+        if (!(std::abs(v) < limit)) return Error{w + ": the box reaches past 16777216 px from the origin"};
+    return {};
+}
+} // namespace detail
+
+template <class T, class B>
+Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
+    if (!map_) return Error{"createBox: the world has no map (moving boxes live in its scenery)"};
+    if (auto ok = detail::checkBoxPlace(def.position, def.size, "createBox"); !ok) return ok.error();
+    const Box<T> box{def.position, def.position + def.size};
+    if (!(box.lo.x < box.hi.x) || !(box.lo.y < box.hi.y)) return Error{"createBox: the size rounds to 0 px there"};
+    std::vector<Vec2<T>> pts;
+    for (const Slot& s : slots_) {
+        if (!s.rope) continue;
+        s.rope->points(pts);
+        for (std::size_t k = 0; k < pts.size(); ++k)
+            if (detail::segmentMeetsOpenBox(pts[k], pts[k + 1 < pts.size() ? k + 1 : k], box))
+                return Error{"createBox: the box would stand over a rope"};
+    }
+    std::size_t at = 0;
+    while (at < boxSlots_.size() && (boxSlots_[at].dense >= 0 || boxSlots_[at].generation == 0xffffffffu)) ++at;
+    if (at == boxSlots_.size() && boxSlots_.size() >= 0xffffffffu) return Error{"createBox: too many boxes"};
+    if (at == boxSlots_.size()) boxSlots_.emplace_back();
+    BoxSlot& slot = boxSlots_[at];
+    ++slot.generation;
+    slot.dense = static_cast<std::int64_t>(boxes_.size());
+    boxes_.push_back(box);
+    boxTargets_.push_back(def.position);
+    boxSizes_.push_back(def.size);
+    boxSlotIndex_.push_back(static_cast<std::uint32_t>(at));
+    return BoxId{static_cast<std::uint32_t>(at), slot.generation, tag_};
+}
+
+template <class T, class B>
+Status BasicWorld<T, B>::destroyBox(BoxId id) {
+    auto at = boxSlotOf(id);
+    if (!at) return Error{"destroyBox: " + at.error().message};
+    const std::size_t i = at.value();
+    boxes_.erase(boxes_.begin() + static_cast<std::ptrdiff_t>(i));
+    boxTargets_.erase(boxTargets_.begin() + static_cast<std::ptrdiff_t>(i));
+    boxSizes_.erase(boxSizes_.begin() + static_cast<std::ptrdiff_t>(i));
+    boxSlotIndex_.erase(boxSlotIndex_.begin() + static_cast<std::ptrdiff_t>(i));
+    boxSlots_[id.index].dense = -1;
+    for (std::size_t k = i; k < boxSlotIndex_.size(); ++k)
+        boxSlots_[boxSlotIndex_[k]].dense = static_cast<std::int64_t>(k);
+    return {};
+}
+
+template <class T, class B>
+Status BasicWorld<T, B>::moveBox(BoxId id, Vec2<T> position) {
+    auto at = boxSlotOf(id);
+    if (!at) return Error{"moveBox: " + at.error().message};
+    if (auto ok = detail::checkBoxPlace(position, boxSizes_[at.value()], "moveBox"); !ok) return ok;
+    const Box<T> to{position, position + boxSizes_[at.value()]};
+    if (!(to.lo.x < to.hi.x) || !(to.lo.y < to.hi.y)) return Error{"moveBox: the box's size rounds to 0 px there"};
+    boxTargets_[at.value()] = position;
+    return {};
+}
+
+template <class T, class B>
+Result<Box<T>> BasicWorld<T, B>::box(BoxId id) const {
+    auto at = boxSlotOf(id);
+    if (!at) return Error{"box: " + at.error().message};
+    return boxes_[at.value()];
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::moveBoxNow(std::size_t i) {
+    const Box<T> from = boxes_[i];
+    const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]};
+    if (to == from) return;
+    boxes_[i] = to;
+    for (std::size_t s = 0; s < slots_.size(); ++s) {
+        Slot& slot = slots_[s];
+        if (!slot.rope) continue;
+        if (detail::BoxMotion<T, B>::apply(*slot.rope, *map_, boxes_, i, from, scratch_, scratchBefore_)) continue;
+        cut_.push_back(RopeId{static_cast<std::uint32_t>(s), slot.generation, tag_});
+        slot.rope.reset();
+        --live_;
+    }
+}
+
+template <class T, class B>
 void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
     for (const RopeEnd end : {RopeEnd::A, RopeEnd::B}) {
         const Particle<T>& p = end == RopeEnd::A ? rope.endA() : rope.endB();
         if (!p.locked) continue;
         const Vec2<T> to = carryOnBelt(*map_, p.position);
-        if (!(to == p.position)) (void)rope.driveEnd(end, to, map()); // a finite target: never refused
+        if (!(to == p.position)) (void)rope.driveEnd(end, to, map(), boxes_); // a finite target: never refused
     }
 }
 
 template <class T, class B>
 void BasicWorld<T, B>::step() {
+    cut_.clear();
+    for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
     const StepContext<T> ctx = context();
     const bool belts = map_ && map_->beltCount() != 0;
     for (Slot& s : slots_) {

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "umirope/detail/boxes.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
 #include "umirope/tilemap.hpp"
@@ -154,25 +155,46 @@ void forEachCornerNear(const TileMap& map, Vec2<T> p, Vec2<T> a, Vec2<T> b, F&& 
 
 // The first corner the sweep about p meets that the segment would enter the solid at. Corners
 // met at once (on one ray from p) are one event at the farthest of them: the rope bends there,
-// lying flush along the nearer ones.
+// lying flush along the nearer ones. The candidates are the map's convex corners and the boxes'
+// corners; where boxes touch a point, its solid sectors are the union of the tiles' and theirs
+// (the crossing of a box's face with a tile's is concave, so no other point can be a corner).
 template <class T>
-WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw) {
+WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw, const BoxSet<T>& boxes) {
     const int ts = map.tileSize();
     const int pathSideOfPivot = orientSign(sw.start, sw.end, p);
     const Dir<T> m = dirOf(sw.end, sw.start);
     WrapCorner<T> best;
-    forEachCornerNear(map, p, sw.start, sw.end, [&](int vx, int vy) {
-        const Vec2<T> c{tileCoord<T>(vx, ts), tileCoord<T>(vy, ts)};
+    auto consider = [&](Vec2<T> c, std::uint8_t sectors) {
         if (c == p) return;
         bool onPath = false;
         if (!ahead(p, sw, c, pathSideOfPivot, onPath)) return;
-        if (!blocksAt(map.sectorMask(vx, vy), dirOf(c, p), sw.side, onPath, dirOf(p, c), m)) return;
+        if (!blocksAt(sectors, dirOf(c, p), sw.side, onPath, dirOf(p, c), m)) return;
         if (best.found) {
             const int order = crossSign(dirOf(best.point, p), dirOf(c, p));
             if (order == sw.side) return; // c comes later in the sweep
             if (order == 0 && dotSign(dirOf(c, best.point), dirOf(best.point, p)) <= 0) return; // nearer
         }
         best = WrapCorner<T>{true, c, onPath};
+    };
+    const bool withBoxes = !boxes.empty();
+    forEachCornerNear(map, p, sw.start, sw.end, [&](int vx, int vy) {
+        const Vec2<T> c{tileCoord<T>(vx, ts), tileCoord<T>(vy, ts)};
+        std::uint8_t sectors = map.sectorMask(vx, vy);
+        if (withBoxes) {
+            sectors = static_cast<std::uint8_t>(sectors | boxSectorsAt(boxes, c));
+            if (!TileMap::convexSectors(sectors)) return;
+        }
+        consider(c, sectors);
+    });
+    // A handful of boxes in a game: each corner is tested (ahead() rejects those off the sweep).
+    boxes.forEach([&](const Box<T>& b) {
+        Vec2<T> cs[4];
+        cornersOf(b, cs);
+        for (const Vec2<T>& c : cs) {
+            if (c == p || touchesTiles(map, c)) continue;
+            const std::uint8_t sectors = boxSectorsAt(boxes, c);
+            if (TileMap::convexSectors(sectors)) consider(c, sectors);
+        }
     });
     return best;
 }
@@ -192,15 +214,20 @@ bool reachesStraight(const Sweep<T>& sw, Vec2<T> p, Dir<T> straight) {
 ///   count(), pivot(), beforePivot(), pivotSide() (the turn at the pivot walking toward the end),
 ///   push(corner, side) -> bool (false when the bend store is full), pop().
 /// Returns false when a wrap found the store full; the chain is then part way through the leg.
+/// The boxes of the set are solid and wrapped around too. A sweep that starts from a segment
+/// other than s − pivot (a moving box's corner pushed into the segment pivot → q: the sweep about
+/// the pivot starts along that segment) passes it as startRay.
 template <class T, class Chain>
-bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e) {
+bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e, const BoxSet<T>& boxes = {},
+              const Dir<T>* startRay = nullptr) {
     if (s == e) return true;
     // An end sitting on its bend has no turn to judge: the sweep from the bend before decides.
-    while (chain.count() > 0 && chain.pivot() == s) chain.pop();
-    Sweep<T> sw{s, e, dirOf(s, chain.pivot()), 0};
+    if (!startRay)
+        while (chain.count() > 0 && chain.pivot() == s) chain.pop();
+    Sweep<T> sw{s, e, startRay ? *startRay : dirOf(s, chain.pivot()), 0};
     // While the ray is still s − p, its turn toward e is the leg's orientation about p (the same
     // determinant, cyclically permuted): computed once.
-    bool rayFromStart = true;
+    bool rayFromStart = !startRay;
     // Each event moves the sweep on along the leg or changes the pivot, so the loop ends; the
     // bound is a guard only.
     for (int guard = 0; guard < 65536; ++guard) {
@@ -219,7 +246,7 @@ bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e) {
         sw.side = rayFromStart ? legSide : crossSign(sw.ray, dirOf(e, p));
         rayFromStart = false;
         if (sw.side == 0) return true; // the last event happened where the leg ends
-        const WrapCorner<T> corner = firstWrapCorner(map, p, sw);
+        const WrapCorner<T> corner = firstWrapCorner(map, p, sw, boxes);
         const Dir<T> straight = bend ? dirOf(p, chain.beforePivot()) : Dir<T>{};
         bool unwrap = bend && chain.pivotSide() == -sw.side && reachesStraight(sw, p, straight);
         // On one ray the unwrap goes first: the sweep about the point before meets the corner.
