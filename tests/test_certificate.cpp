@@ -26,6 +26,7 @@
 
 #include "../bench/scene.hpp"
 #include "exact_harness.hpp"
+#include "sanitizer.hpp"
 #include "umirope/bend_ring.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
@@ -157,7 +158,11 @@ bool verbose() {
 /// Seed override for one rerun: UMIROPE_CERT_SEED=n.
 bool onlySeed(std::uint64_t& first, int& count) {
     const char* one = std::getenv("UMIROPE_CERT_SEED");
-    if (!one) return true;
+    if (!one) {
+        // A quarter of the seeds under ASan/UBSan (sanitizer.hpp); every one in `make test`.
+        count = umirope::testing::sanitizerScaled(count);
+        return true;
+    }
     const std::uint64_t seed = std::strtoull(one, nullptr, 10);
     if (seed < first || seed >= first + static_cast<std::uint64_t>(count)) return false;
     first = seed;

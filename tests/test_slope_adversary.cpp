@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "exact_harness.hpp"
+#include "sanitizer.hpp"
 #include "umirope/detail/world_impl.hpp" // BasicWorld<Fixed> too
 #include "umirope/world.hpp"
 
@@ -153,7 +154,7 @@ template <class T>
 void ulpsOffTheFace() {
     const TileMap map = ascii(kRamp);
     Random rng(7);
-    for (int k = 0; k < 400; ++k) {
+    for (int k = 0; k < sanitizerScaled(400); ++k) { // a quarter under ASan/UBSan (sanitizer.hpp)
         const float speed = kQuickSpeeds[rng.below(std::size(kQuickSpeeds))];
         const float u = static_cast<float>(rng.uniform(4.0, 44.0));
         auto made = locked<T>(map, {44, 0}, {u - 6.0f, 48.0f - u - 6.0f});
@@ -198,7 +199,7 @@ void throughATip() {
         }
     // The same lines moved by ±1..3 ulps: either side of the tip, the end stops or goes by.
     Random rng(11);
-    for (int k = 0; k < 600; ++k) {
+    for (int k = 0; k < sanitizerScaled(600); ++k) { // a quarter under ASan/UBSan (sanitizer.hpp)
         const Vec2<float> d = dirs[rng.below(std::size(dirs))];
         const float speed = kQuickSpeeds[rng.below(std::size(kQuickSpeeds))];
         const float reach = static_cast<float>(rng.uniform(1.0, 20.0));
@@ -236,7 +237,7 @@ void cornerLines() {
     ASSERT_GE(corners.size(), 6u);
     Random rng(23);
     int ran = 0;
-    for (int k = 0; k < 500; ++k) {
+    for (int k = 0; k < sanitizerScaled(500); ++k) { // a quarter under ASan/UBSan (sanitizer.hpp)
         const Vec2<float> c1 = corners[rng.below(corners.size())], c2 = corners[rng.below(corners.size())];
         if (c1 == c2) continue;
         const float u = static_cast<float>(rng.uniform(-2.0, -0.1));
@@ -257,7 +258,7 @@ void cornerLines() {
                 << "k " << k << " motion " << m << " to (" << t.x << ", " << t.y << ") at " << speed;
         }
     }
-    EXPECT_GT(ran, 100);
+    EXPECT_GT(ran, sanitizerScaled(100));
 }
 
 // ---- A V valley, a pinch of two tips --------------------------------------------------------
@@ -316,7 +317,7 @@ void throughThePinch() {
             ASSERT_EQ(drive(rope, map, RopeEnd::B, fromF<T>(maybeNudge(rng, from)), speed), "")
                 << d.x << "," << d.y << " back at " << speed;
         }
-    for (int k = 0; k < 600; ++k) {
+    for (int k = 0; k < sanitizerScaled(600); ++k) { // a quarter under ASan/UBSan (sanitizer.hpp)
         const Vec2<float> d = dirs[rng.below(std::size(dirs))];
         const float r = static_cast<float>(rng.uniform(0.5, 12.0));
         const Vec2<float> from = maybeNudge(rng, Vec2<float>{pinch.x - r * d.x, pinch.y - r * d.y});
@@ -365,7 +366,7 @@ template <class T>
 void flushWhileSwinging() {
     const TileMap map = ascii(kRamp);
     Random rng(29);
-    for (int trial = 0; trial < 40; ++trial) {
+    for (int trial = 0; trial < sanitizerScaled(40); ++trial) { // a quarter under ASan/UBSan
         // A on the face's line past the foot, B swept onto the line above the top tip: flush.
         auto made = locked<T>(map, {0, 48}, {0, 8});
         ASSERT_TRUE(made.ok()) << made.error().message;
@@ -506,8 +507,10 @@ void restsOnARamp(const char* text, Vec2<float> anchor, Vec2<float> start, bool 
 
 } // namespace
 
-TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFloat) { worldSweep<float>(1, 300); }
-TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFixed) { worldSweep<Fixed>(1001, 150); }
+// A quarter of the worlds (and below: of the cases, of the neighbourhoods) under ASan/UBSan
+// (sanitizer.hpp); all of them in `make test`.
+TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFloat) { worldSweep<float>(1, sanitizerScaled(300)); }
+TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFixed) { worldSweep<Fixed>(1001, sanitizerScaled(150)); }
 TEST(SlopeAdversarySlow, WorldsOnSlopesForAMinuteAndAHalf) {
     worldSweep<float>(5001, 60, 5400);
     worldSweep<Fixed>(6001, 30, 5400);
@@ -579,8 +582,12 @@ void oddTileSizes(std::uint64_t first, const std::vector<int>& sizes, int count)
 
 } // namespace
 
-TEST(SlopeAdversary, OddTileSizesKeepInvariantsFloat) { oddTileSizes<float>(50000, {1, 3, 5, 7, 13, 4096}, 60); }
-TEST(SlopeAdversary, OddTileSizesKeepInvariantsFixed) { oddTileSizes<Fixed>(51000, {1, 3, 5, 7, 13, 1000}, 60); }
+TEST(SlopeAdversary, OddTileSizesKeepInvariantsFloat) {
+    oddTileSizes<float>(50000, {1, 3, 5, 7, 13, 4096}, sanitizerScaled(60));
+}
+TEST(SlopeAdversary, OddTileSizesKeepInvariantsFixed) {
+    oddTileSizes<Fixed>(51000, {1, 3, 5, 7, 13, 1000}, sanitizerScaled(60));
+}
 
 namespace {
 
@@ -626,9 +633,14 @@ void everyNeighbourhood(int stride, int minMotions) {
 
 } // namespace
 
-// Every 7th of the 1296 neighbourhoods by default; all of them in the slow suite.
-TEST(SlopeAdversary, NeighbourhoodsOfAVertexDrivenThroughItFloat) { everyNeighbourhood<float>(7, 700); }
-TEST(SlopeAdversary, NeighbourhoodsOfAVertexDrivenThroughItFixed) { everyNeighbourhood<Fixed>(7, 700); }
+// Every 7th of the 1296 neighbourhoods by default (every 28th under ASan/UBSan); all of them in
+// the slow suite.
+TEST(SlopeAdversary, NeighbourhoodsOfAVertexDrivenThroughItFloat) {
+    everyNeighbourhood<float>(7 * kSanitizerScale, sanitizerScaled(700));
+}
+TEST(SlopeAdversary, NeighbourhoodsOfAVertexDrivenThroughItFixed) {
+    everyNeighbourhood<Fixed>(7 * kSanitizerScale, sanitizerScaled(700));
+}
 TEST(SlopeAdversarySlow, EveryNeighbourhoodOfAVertexDrivenThroughIt) {
     everyNeighbourhood<float>(1, 5000);
     everyNeighbourhood<Fixed>(1, 5000);
@@ -672,7 +684,7 @@ void fromFarOff(std::uint64_t seed, int count) {
 
 } // namespace
 
-TEST(SlopeAdversary, MotionsFromFarOffTheMapAtAMillionPxAFrame) { fromFarOff(60000, 300); }
+TEST(SlopeAdversary, MotionsFromFarOffTheMapAtAMillionPxAFrame) { fromFarOff(60000, sanitizerScaled(300)); }
 
 namespace {
 

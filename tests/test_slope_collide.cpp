@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sanitizer.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_tools/cave.hpp"
 #include "umirope_tools/chain.hpp"
@@ -207,7 +208,8 @@ void thrownEndNeverEnters() {
         const Vec2<double> corners[4] = {{16, 16}, {24, 16}, {16, 24}, {24, 24}};
         for (const Vec2<double> c : corners) aims.push_back({(2 * c.x + 20) / 3, (2 * c.y + 20) / 3});
         std::vector<Vec2<double>> dirs;
-        for (int k = 0; k < 240; ++k) {
+        // Every 4th of the 240 directions under ASan/UBSan (sanitizer.hpp), all in `make test`.
+        for (int k = 0; k < 240; k += umirope::testing::kSanitizerScale) {
             const double a = (k + 0.37) * 3.14159265358979323846 / 120.0;
             dirs.push_back({std::cos(a), std::sin(a)});
         }
@@ -252,8 +254,8 @@ void thrownEndNeverEnters() {
             }
         }
     }
-    EXPECT_GT(motions, 50000);
-    EXPECT_GT(diagonalStops, 5000);
+    EXPECT_GT(motions, umirope::testing::sanitizerScaled(50000));
+    EXPECT_GT(diagonalStops, umirope::testing::sanitizerScaled(5000));
 }
 
 } // namespace
@@ -590,8 +592,12 @@ void randomSlopeMaps(std::uint64_t seed, int trials, int motions) {
 
 } // namespace
 
-TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFreeFloat) { randomSlopeMaps<float>(11, 100, 300); }
-TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFreeFixed) { randomSlopeMaps<Fixed>(12, 100, 300); }
+TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFreeFloat) {
+    randomSlopeMaps<float>(11, umirope::testing::sanitizerScaled(100), 300);
+}
+TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFreeFixed) {
+    randomSlopeMaps<Fixed>(12, umirope::testing::sanitizerScaled(100), 300);
+}
 
 namespace {
 
@@ -635,7 +641,8 @@ TEST(SlopeCollision, DrivenAndSwingingRopesOverSlopesStayOutOfTheSolid) {
     Random rng(99);
     const char shapes[] = "......./\\7r#";
     int ropes = 0;
-    for (int trial = 0; trial < 60; ++trial) {
+    const int trials = umirope::testing::sanitizerScaled(60); // a quarter under ASan/UBSan (sanitizer.hpp)
+    for (int trial = 0; trial < trials; ++trial) {
         std::string text;
         for (int y = 0; y < 12; ++y) {
             for (int x = 0; x < 12; ++x) text += shapes[rng.below(sizeof(shapes) - 1)];
@@ -682,7 +689,7 @@ TEST(SlopeCollision, DrivenAndSwingingRopesOverSlopesStayOutOfTheSolid) {
                     << text;
         }
     }
-    EXPECT_EQ(ropes, 60);
+    EXPECT_EQ(ropes, trials);
 }
 
 TEST(SlopeCollision, AChainLaidOnARampSlidesDownItAndStaysOut) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli_run.hpp"
+#include "sanitizer.hpp"
 
 using namespace umirope::testing;
 
@@ -18,8 +19,10 @@ namespace {
 void stressSeeds(int first, int last, const char* speedMax, const std::string& extra = "") {
     std::string broken;
     for (int seed = first; seed <= last; ++seed) {
-        const CliRun r = runUmirope("stress --seed " + std::to_string(seed) +
-                                    " --ropes 200 --frames 2000 --speed-max " + speedMax + extra);
+        // 500 frames a seed under ASan/UBSan (sanitizer.hpp), where the command is built with them
+        // too; the full 2000 in `make test`.
+        const CliRun r = runUmirope("stress --seed " + std::to_string(seed) + " --ropes 200 --frames " +
+                                    std::to_string(2000 / kSanitizerScale) + " --speed-max " + speedMax + extra);
         if (r.code == 0) continue;
         broken += "seed " + std::to_string(seed) + " (exit " + std::to_string(r.code) + "):\n" + r.out.substr(0, 600) +
                   r.err.substr(0, 300) + "\n";

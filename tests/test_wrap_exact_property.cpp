@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "exact_harness.hpp"
+#include "sanitizer.hpp"
 
 using namespace umirope;
 using namespace umirope::testing;
@@ -131,6 +132,8 @@ void sweep(std::uint64_t first, int count, const HardCase& hc) {
         if (seed < first || seed >= first + static_cast<std::uint64_t>(count)) return;
         first = seed;
         count = 1;
+    } else {
+        count = sanitizerScaled(count); // a quarter of the seeds under ASan/UBSan (sanitizer.hpp)
     }
     for (int i = 0; i < count; ++i) {
         const std::string p = runHardCase<T>(first + static_cast<std::uint64_t>(i), hc);

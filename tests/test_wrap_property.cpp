@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "sanitizer.hpp"
 #include "umirope/path.hpp"
 #include "wrap_harness.hpp"
 
@@ -103,21 +104,24 @@ void randomWalkRetrace(std::uint64_t seed, int frames, std::int64_t& checkedFram
 
 TEST(WrapProperty, RandomWalksKeepInvariantsAndRetraceExactly) {
     std::int64_t checked = 0;
-    for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    // A quarter of the seeds under ASan/UBSan (sanitizer.hpp), every one in `make test`.
+    const int seeds = umirope::testing::sanitizerScaled(300);
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
         randomWalkRetrace(seed, 120, checked);
         if (::testing::Test::HasFatalFailure()) return;
     }
-    EXPECT_GT(checked, 30000);
+    EXPECT_GT(checked, 100 * seeds);
     std::printf("checked %lld frames\n", static_cast<long long>(checked));
 }
 
 // The same in caves with slopes (CaveDef::slopes 0.5): tips, ramps and their 135° tops.
 TEST(WrapProperty, RandomWalksRoundSlopesKeepInvariantsAndRetraceExactly) {
     std::int64_t checked = 0;
-    for (std::uint64_t seed = 1; seed <= 150; ++seed) {
+    const int seeds = umirope::testing::sanitizerScaled(150);
+    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
         randomWalkRetrace(seed, 120, checked, 0.5);
         if (::testing::Test::HasFatalFailure()) return;
     }
-    EXPECT_GT(checked, 15000);
+    EXPECT_GT(checked, 100 * seeds);
     std::printf("checked %lld frames in caves with slopes\n", static_cast<long long>(checked));
 }

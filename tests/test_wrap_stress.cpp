@@ -3,13 +3,16 @@
 // must find nothing on any rope-frame.
 #include <gtest/gtest.h>
 
+#include "sanitizer.hpp"
 #include "umirope_tools/stress.hpp"
 
 using namespace umirope;
 
 TEST(WrapStress, DynamicRopesInRandomCavesKeepEveryInvariant) {
     std::uint64_t frames = 0, wraps = 0, unwraps = 0;
-    for (std::uint64_t seed = 100; seed < 116; ++seed) {
+    // 4 of the 16 seeds under ASan/UBSan (sanitizer.hpp), all of them in `make test`.
+    const std::uint64_t seeds = static_cast<std::uint64_t>(umirope::testing::sanitizerScaled(16));
+    for (std::uint64_t seed = 100; seed < 100 + seeds; ++seed) {
         StressDef def;
         def.seed = seed;
         def.ropes = 24;
@@ -25,9 +28,9 @@ TEST(WrapStress, DynamicRopesInRandomCavesKeepEveryInvariant) {
         wraps += s.wraps;
         unwraps += s.unwraps;
     }
-    EXPECT_EQ(frames, 16u * 24u * 600u);
-    EXPECT_GT(wraps, 1000u); // the run really wraps
-    EXPECT_GT(unwraps, 1000u);
+    EXPECT_EQ(frames, seeds * 24u * 600u);
+    EXPECT_GT(wraps, 1000u / (16u / seeds)); // the run really wraps
+    EXPECT_GT(unwraps, 1000u / (16u / seeds));
     std::printf("%llu rope-frames, %llu wraps, %llu unwraps, 0 broken\n", static_cast<unsigned long long>(frames),
                 static_cast<unsigned long long>(wraps), static_cast<unsigned long long>(unwraps));
 }
