@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
 #include "umirope/umirope.hpp"
+#include "umirope_tools/cave.hpp"
 #include "umirope_tools/check.hpp"
 
 using namespace umirope;
@@ -232,4 +234,63 @@ TEST(MovingBox, BadBoxesAreRefusedWithAReason) {
     EXPECT_FALSE(s.world.box(b));
     World noMap = World::create(WorldDef<float>{}).value();
     EXPECT_FALSE(noMap.createBox(BoxDef<float>{{0.0f, 0.0f}, {8.0f, 8.0f}}));
+}
+
+// Random caves (slopes too), ropes hanging and swinging in them, and boxes flying along random
+// waypoints at up to 100 px/frame, through the tiles as well: every frame, no segment enters a
+// box or a tile. A rope a box traps is cut (counted, not a failure); most ropes are not.
+TEST(MovingBox, RandomBoxesThroughRandomCavesNeverLetTheLineThrough) {
+    int cut = 0, ropes = 0, bentOnBoxes = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        CaveDef cave;
+        cave.width = 40;
+        cave.height = 30;
+        cave.density = 0.30;
+        cave.slopes = 0.3;
+        World w = World::create(WorldDef<float>{}, randomCave(seed, cave).value()).value();
+        Random rng(seed * 7919);
+        auto point = [&] { return Vec2<float>{float(rng.uniform(8, 312)), float(rng.uniform(8, 232))}; };
+        for (int tries = 0; tries < 200 && w.ropeCount() < 6; ++tries) {
+            RopeDef<float> def;
+            def.endA = point();
+            def.endB = def.endA + Vec2<float>{float(rng.uniform(-60, 60)), float(rng.uniform(10, 80))};
+            def.length = length(def.endB - def.endA, Metric::Magnitude);
+            def.lockedA = true;
+            def.velocityB = {float(rng.uniform(-4, 4)), 0.0f};
+            if (def.length > 1.0f) (void)w.createRope(def);
+        }
+        std::vector<BoxId> boxes;
+        std::vector<Vec2<float>> goals;
+        std::vector<float> speeds;
+        for (int tries = 0; tries < 200 && boxes.size() < 3; ++tries) {
+            const auto b = w.createBox(
+                BoxDef<float>{point(), {float(8 + rng.below(33)), float(8 + rng.below(33))}});
+            if (!b) continue;
+            boxes.push_back(b.value());
+            goals.push_back(point());
+            speeds.push_back(float(rng.uniform(0.5, 100.0)));
+        }
+        ropes += static_cast<int>(w.ropeCount());
+        for (int f = 0; f < 300; ++f) {
+            for (std::size_t i = 0; i < boxes.size(); ++i) {
+                const Vec2<float> at = w.box(boxes[i]).value().lo, to = goals[i] - at;
+                const float d = length(to, Metric::Magnitude);
+                if (d <= speeds[i]) {
+                    ASSERT_TRUE(w.moveBox(boxes[i], goals[i]));
+                    goals[i] = point();
+                    speeds[i] = float(rng.uniform(0.5, 100.0));
+                } else {
+                    ASSERT_TRUE(w.moveBox(boxes[i], at + to * (speeds[i] / d)));
+                }
+            }
+            w.step();
+            cut += static_cast<int>(w.cutRopes().size());
+            bentOnBoxes += checkWorld(w, f);
+            ASSERT_FALSE(::testing::Test::HasFailure()) << "seed " << seed << " frame " << f;
+        }
+    }
+    // The sweep did what it is for: lines caught on boxes. (Most ropes end cut: boxes this fast
+    // through a cave carry nearly every line they catch into a wall.)
+    EXPECT_GT(bentOnBoxes, 100);
+    std::printf("random boxes: %d ropes, %d cut, %d bend-frames on boxes\n", ropes, cut, bentOnBoxes);
 }

@@ -6,16 +6,19 @@
 //     sweep about their fixed neighbours (wrap.hpp's sweep, the bend playing the moving end),
 //     and a bend the rope no longer turns round is released, its two segments swept straight;
 //  2. carry: a locked end on the box's boundary, a free end on its top face, move with it;
-//  3. push: an end inside the box where it now stands is pushed out through the face it came in
-//     by (an end pinned against a wall stays in: trapped);
+//  3. push: an end the box ran over is pushed out through the face it met it by (an end pinned
+//     against a wall stays in: trapped);
 //  4. wrap: a corner whose path crosses a segment the rope holds becomes a bend, and the two new
 //     segments sweep from the old one to the corner, about its ends (so they wrap what lies
 //     between, the box itself included);
-//  5. check: no segment enters the box or any solid, every bend on a convex corner turning round
-//     it. A rope that fails is trapped: the caller cuts it.
+//  5. check: no segment enters the box or any solid or lies in the seam where a box's face meets
+//     another solid, every bend on a convex corner turning round it with solid inside the turn.
+//     A rope that fails is trapped: the caller cuts it.
 // The rope is worked on as a small polyline (its ends and bends), copied out and back.
 
+#include <algorithm>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "umirope/detail/boxes.hpp"
@@ -237,39 +240,58 @@ private:
         return false;
     }
 
-    // 3. Ends inside the box where it now stands: pushed out through the face the box reached
-    // them by (the face whose slab the end, seen from the box, entered last).
+    // 3. Ends the box ran over (inside the area it swept, not merely where it now stands: a
+    // fast box passes over an end in one step): pushed to its leading face along the axis they
+    // met it by, moving with the box on that axis. An end pinned against a wall stays in: trapped.
     static bool push(Rope& rope, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others) {
+        const Vec2<T> d = to.lo - from.lo;
         for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
             Particle<T>& p = e == RopeEnd::A ? rope.a_ : rope.b_;
-            if (!segmentMeetsOpenBox(p.position, p.position, to)) continue;
-            const Vec2<T> d = to.lo - from.lo;
-            const Vec2<T> target = pushOut(p.position, d, to);
+            int axis = -1;
+            if (segmentMeetsOpenBox(p.position, p.position, to))
+                axis = entryAxis(p.position, d, from, true);
+            else
+                axis = entryAxis(p.position, d, from, false);
+            if (axis < 0) continue;
+            const Vec2<T> target = axis == 0 ? Vec2<T>{d.x > T{} ? to.hi.x : to.lo.x, p.position.y}
+                                             : Vec2<T>{p.position.x, d.y > T{} ? to.hi.y : to.lo.y};
             const Vec2<T> was = p.position;
             rope.moveEnd(e, target, &map, nullptr, others);
             if (segmentMeetsOpenBox(p.position, p.position, to)) return false; // pinned: trapped
-            // Pushed along an axis, the end moves with the box on it.
-            const Vec2<T> moved = p.position - was;
             const Vec2<T> v = p.velocity();
-            p.previous = p.position - Vec2<T>{moved.x == T{} ? v.x : d.x, moved.y == T{} ? v.y : d.y};
+            p.previous = p.position - (axis == 0 ? Vec2<T>{d.x, v.y} : Vec2<T>{v.x, d.y});
+            (void)was;
         }
         return true;
     }
 
-    // Where an end at q inside `to` leaves it: across the leading face of the box's motion d,
-    // the axis chosen by which slab (relative to the box) it entered last, in double (either
-    // face is a free place; the choice is physics, not safety).
-    static Vec2<T> pushOut(Vec2<T> q, Vec2<T> d, const Box<T>& to) {
+    // Seen from the box, a point q moves by −d. The axis (0 x, 1 y) of the face through which that
+    // motion enters the open box `from` (the slab entered last), or −1 when it never does. In
+    // double: whether a box grazing an end pushes it is physics, not safety (the check at the end
+    // judges the rope exactly). `inside`: q ends inside the box, so it surely met it.
+    static int entryAxis(Vec2<T> q, Vec2<T> d, const Box<T>& from, bool inside) {
         using S = ScalarTraits<T>;
         auto f = [](T v) { return double{S::toFloat(v)}; };
-        const double dx = f(d.x), dy = f(d.y);
-        // How far back along d the point, seen from the box, was still outside each slab.
-        const double tx = dx > 0 ? (f(q.x) - f(to.hi.x)) / -dx : (dx < 0 ? (f(q.x) - f(to.lo.x)) / -dx : -1e300);
-        const double ty = dy > 0 ? (f(q.y) - f(to.hi.y)) / -dy : (dy < 0 ? (f(q.y) - f(to.lo.y)) / -dy : -1e300);
-        const bool alongX = dx != 0 && (dy == 0 || tx <= ty);
-        if (alongX) return {dx > 0 ? to.hi.x : to.lo.x, q.y};
-        if (dy != 0) return {q.x, dy > 0 ? to.hi.y : to.lo.y};
-        return {q.x, to.lo.y}; // the box did not move (created over the end): up
+        double enter = -1e300, leave = 1e300;
+        int axis = -1;
+        for (int k = 0; k < 2; ++k) {
+            const double qk = f(k == 0 ? q.x : q.y), dk = -f(k == 0 ? d.x : d.y);
+            const double lo = f(k == 0 ? from.lo.x : from.lo.y), hi = f(k == 0 ? from.hi.x : from.hi.y);
+            if (dk == 0.0) {
+                if (!(lo < qk && qk < hi)) return -1;
+                continue;
+            }
+            double t0 = (lo - qk) / dk, t1 = (hi - qk) / dk;
+            if (t0 > t1) std::swap(t0, t1);
+            if (t0 > enter) {
+                enter = t0;
+                axis = k;
+            }
+            leave = std::min(leave, t1);
+        }
+        if (axis < 0) return -1;
+        if (inside) return axis;
+        return (enter < leave && enter < 1.0 && leave > 0.0) ? axis : -1;
     }
 
     // 4. Corners whose paths cross a segment: the earliest crossing is wrapped, then the next.
@@ -416,18 +438,56 @@ private:
             if (n[u].p == n[u + 1].p) return false;
             if (segmentMeetsBoxes(n[u].p, n[u + 1].p, every) || segmentEntersSolid(map, n[u].p, n[u + 1].p))
                 return false;
+            if (inSeam(n[u].p, n[u + 1].p, map, every)) return false;
         }
         for (const std::size_t e : {std::size_t{0}, n.size() - 1})
             if (segmentMeetsBoxes(n[e].p, n[e].p, every) || insideSolid(map, n[e].p)) return false;
         for (std::size_t k = 1; k + 1 < n.size(); ++k) {
             const int turn = orientSign(n[k - 1].p, n[k].p, n[k + 1].p);
             if (turn == 0 || turn != n[k].side || !convexInScene(map, every, n[k].p)) return false;
-            const int c = cornerIndex(to, n[k].p);
-            if (c >= 0 && !strictlyBetween(dirOf(n[k - 1].p, n[k].p), dirOf(n[k + 1].p, n[k].p),
-                                           dirOf(cornerOf(to, (c + 2) & 3), n[k].p)))
-                return false;
+            if (!solidInsideTurn(map, every, n[k - 1].p, n[k].p, n[k + 1].p)) return false;
         }
+        (void)to;
         return true;
+    }
+
+    // Does some solid sector at bend p (the union's, as convexInScene) lie inside the turn
+    // a → p → b? A bend with nothing inside its turn holds the rope on air.
+    static bool solidInsideTurn(const TileMap& map, const BoxSet<T>& boxes, Vec2<T> a, Vec2<T> p, Vec2<T> b) {
+        const int ts = map.tileSize();
+        const std::int64_t vx = cellOf(p.x, ts), vy = cellOf(p.y, ts);
+        std::uint8_t sectors = boxSectorsAt(boxes, p);
+        if (p.x == tileCoord<T>(vx, ts) && p.y == tileCoord<T>(vy, ts) && vx >= 0 && vy >= 0 && vx <= map.width() &&
+            vy <= map.height())
+            sectors = static_cast<std::uint8_t>(sectors | map.sectorMask(static_cast<int>(vx), static_cast<int>(vy)));
+        for (int k = 0; k < 8; ++k)
+            if ((sectors >> k) & 1u)
+                if (openConesMeet(dirOf(a, p), dirOf(b, p), sectorEdge<T>(k), sectorEdge<T>(k + 1))) return true;
+        return false;
+    }
+
+    // Does the segment a–b lie along a box's face with solid right across it (a tile or another
+    // box): in the seam between two solids, which is inside their union, like a crack between
+    // tiles? Judged an ulp across the face at the middle of the overlap.
+    static bool inSeam(Vec2<T> a, Vec2<T> b, const TileMap& map, const BoxSet<T>& boxes) {
+        bool seam = false;
+        boxes.forEach([&](const Box<T>& box) {
+            for (int axis = 0; axis < 2 && !seam; ++axis)
+                for (int hiFace = 0; hiFace < 2 && !seam; ++hiFace) {
+                    auto c = [&](Vec2<T> v, int k) { return k == 0 ? v.x : v.y; };
+                    const T face = c(hiFace ? box.hi : box.lo, axis);
+                    if (!(c(a, axis) == face) || !(c(b, axis) == face)) continue;
+                    const int other = 1 - axis;
+                    const T lo = maxOf(minOf(c(a, other), c(b, other)), c(box.lo, other));
+                    const T hi = minOf(maxOf(c(a, other), c(b, other)), c(box.hi, other));
+                    if (!(lo < hi)) continue;
+                    const T mid = lo + ScalarTraits<T>::divide(hi - lo, ScalarTraits<T>::fromInt(2));
+                    const T across = stepUlp(face, hiFace ? 1 : -1);
+                    const Vec2<T> q = axis == 0 ? Vec2<T>{across, mid} : Vec2<T>{mid, across};
+                    seam = insideSolid(map, q) || segmentMeetsBoxes(q, q, boxes);
+                }
+        });
+        return seam;
     }
 };
 
