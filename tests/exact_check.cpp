@@ -23,6 +23,7 @@ enum class Place {
     TileInterior, // inside the open square of a solid tile
     Crack,        // on the open edge shared by two solid tiles
     FullVertex,   // on a grid vertex with four solid tiles around it
+    BoxSolid,     // solid all round only with the moving boxes: in a box, or on a seam of one
 };
 
 const char* placeName(Place p) {
@@ -35,6 +36,8 @@ const char* placeName(Place p) {
         return "the crack between solid tiles";
     case Place::FullVertex:
         return "the vertex inside four solid tiles at";
+    case Place::BoxSolid:
+        return "a moving box's interior or a seam between a box and other scenery";
     }
     return "?";
 }
@@ -98,8 +101,8 @@ bool shapeHolds(TileShape shape, const mpq_class& fu, const mpq_class& fv, int d
 
 class Grid {
 public:
-    explicit Grid(const TileMap& map)
-        : map_(map), ts_(map.tileSize()), loX_(-2), hiX_(static_cast<long>(map.width()) + 2), loY_(-2),
+    Grid(const TileMap& map, const std::vector<QBox>& boxes)
+        : map_(map), boxes_(boxes), ts_(map.tileSize()), loX_(-2), hiX_(static_cast<long>(map.width()) + 2), loY_(-2),
           hiY_(static_cast<long>(map.height()) + 2), slopes_(map.slopeCount() > 0) {}
 
     TileShape shape(long cx, long cy) const {
@@ -110,7 +113,32 @@ public:
     // Which of the eight open sectors around the point (x, y) px are solid (bit k: sector k), read
     // from the tiles' polygons: the tile each sector starts in, and which side of the tile's
     // diagonal it leaves the point by.
-    unsigned sectors(const mpq_class& x, const mpq_class& y) const {
+    unsigned sectors(const mpq_class& x, const mpq_class& y) const { return tileSectors(x, y) | boxSectors(x, y); }
+
+    // The sectors around (x, y) px that start inside some box's open interior: on a face the
+    // sector's direction decides (every face is at 0° or 90°, never along a sector).
+    unsigned boxSectors(const mpq_class& x, const mpq_class& y) const {
+        auto along = [](const mpq_class& v, const mpq_class& lo, const mpq_class& hi, int d) {
+            return (lo < v && v < hi) || (v == lo && d > 0) || (v == hi && d < 0);
+        };
+        unsigned mask = 0;
+        for (const QBox& b : boxes_)
+            for (int k = 0; k < 8; ++k)
+                if (along(x, b.lo.x, b.hi.x, kSectorInX[k]) && along(y, b.lo.y, b.hi.y, kSectorInY[k])) mask |= 1u << k;
+        return mask;
+    }
+
+    // Is (x, y) px a corner of some box?
+    bool boxCorner(const mpq_class& x, const mpq_class& y) const {
+        for (const QBox& b : boxes_)
+            if ((x == b.lo.x || x == b.hi.x) && (y == b.lo.y || y == b.hi.y)) return true;
+        return false;
+    }
+
+    bool hasBoxes() const { return !boxes_.empty(); }
+
+    // The tiles' solid sectors alone.
+    unsigned tileSectors(const mpq_class& x, const mpq_class& y) const {
         const mpq_class u = x / ts_, v = y / ts_;
         const bool iu = isInteger(u), iv = isInteger(v);
         const long fu = floorClamped(u, loX_, hiX_), fv = floorClamped(v, loY_, hiY_);
@@ -136,7 +164,9 @@ public:
         // Inside the region: every sector around the point solid (the polygons are closed, so
         // the rays between the sectors are then solid too).
         if (sectors(x, y) != 0xFFu) return l;
-        if (!iu && !iv)
+        if (!boxes_.empty() && tileSectors(x, y) != 0xFFu)
+            l.place = Place::BoxSolid;
+        else if (!iu && !iv)
             l.place = Place::TileInterior;
         else if (iu && iv)
             l.place = Place::FullVertex;
@@ -178,10 +208,27 @@ public:
         }
     }
 
+    // Parameters t in (0, 1) where segment p + t·d crosses a face line of a box (x = lo.x, hi.x;
+    // y = lo.y, hi.y).
+    void boxCrossings(const QPoint& p, const QPoint& d, std::vector<mpq_class>& ts) const {
+        auto push = [&ts](const mpq_class& at, const mpq_class& from, const mpq_class& step) {
+            if (sgn(step) == 0) return;
+            mpq_class t = (at - from) / step;
+            if (sgn(t) > 0 && t < 1) ts.push_back(std::move(t));
+        };
+        for (const QBox& b : boxes_) {
+            push(b.lo.x, p.x, d.x);
+            push(b.hi.x, p.x, d.x);
+            push(b.lo.y, p.y, d.y);
+            push(b.hi.y, p.y, d.y);
+        }
+    }
+
     int tileSize() const { return ts_; }
 
 private:
     const TileMap& map_;
+    const std::vector<QBox>& boxes_;
     int ts_;
     long loX_, hiX_, loY_, hiY_;
     bool slopes_;
@@ -246,6 +293,7 @@ bool segmentEnters(const Grid& g, const QPoint& p, const QPoint& q, QPoint& at, 
     g.crossings(p, d, 1, ts);
     g.crossings(p, d, 2, ts);
     g.crossings(p, d, 3, ts);
+    g.boxCrossings(p, d, ts);
     std::sort(ts.begin(), ts.end());
     ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
     // Between two consecutive crossings the open piece lies in one face of the grid cut by its
@@ -300,6 +348,11 @@ std::string pointText(const QPoint& p) { return cat("(", numText(p.x), ", ", num
 
 std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoint>& points,
                                      const std::vector<int>& sides) {
+    return checkPolyline(map, std::vector<QBox>{}, points, sides);
+}
+
+std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QBox>& boxes,
+                                     const std::vector<QPoint>& points, const std::vector<int>& sides) {
     std::vector<Violation> bad;
     const std::size_t n = points.size();
     if (n < 2) {
@@ -307,7 +360,7 @@ std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoin
         return bad;
     }
     if (sides.size() != n - 2) bad.push_back({3, 0, cat(num(sides.size()), " sides for ", num(n - 2), " bends")});
-    const Grid g(map);
+    const Grid g(map, boxes);
     const int ts = g.tileSize();
 
     // Ends: not inside the solid region.
@@ -322,9 +375,20 @@ std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoin
         const std::string name = cat(pointName(i, n), " at ", pointText(c));
         const mpq_class u = c.x / ts, v = c.y / ts;
         const bool onVertex = isInteger(u) && isInteger(v);
+        const bool onBoxCorner = g.boxCorner(c.x, c.y);
         unsigned mask = 0; // the solid sectors around the vertex (bit k: sector k)
-        if (!onVertex) {
-            bad.push_back({1, i, cat(name, " is not on a grid vertex")});
+        if (!onVertex && !onBoxCorner) {
+            bad.push_back(
+                {1, i,
+                 cat(name, g.hasBoxes() ? " is not on a grid vertex or a box corner" : " is not on a grid vertex")});
+        } else if (!onVertex || g.boxSectors(c.x, c.y) != 0) {
+            // A box's corner, or a vertex a box touches: the union's sectors decide.
+            mask = g.sectors(c.x, c.y);
+            if (!convexSectorRun(mask))
+                bad.push_back({1, i,
+                               cat(name, onBoxCorner ? " (a box corner)" : " (a grid vertex a box touches)",
+                                   " is not a convex corner of the tiles and boxes (", num(__builtin_popcount(mask)),
+                                   " of 8 sectors solid, no run under 180°)")});
         } else {
             const long vx = floorClamped(u, -2, static_cast<long>(map.width()) + 2);
             const long vy = floorClamped(v, -2, static_cast<long>(map.height()) + 2);
@@ -361,7 +425,7 @@ std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoin
         const int side = i - 1 < sides.size() ? sides[i - 1] : 0;
         if (side != turn)
             bad.push_back({3, i, cat(name, " turns ", turn > 0 ? "+1" : "-1", " but stores side ", num(side))});
-        if (onVertex) {
+        if (onVertex || onBoxCorner) {
             // The turn's cone, from the reversed incoming direction to the outgoing one.
             const mpq_class ux = -inx, uy = -iny;
             const int w = sgn(cross(ux, uy, outx, outy));
@@ -388,6 +452,17 @@ std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoin
                                " meets ", where(loc), " at ", pointText(at))});
     }
     return bad;
+}
+
+std::vector<Violation> checkPolylineF(const TileMap& map, std::span<const Box<float>> boxes,
+                                      const std::vector<Vec2<float>>& points, const std::vector<int>& sides) {
+    std::vector<QBox> qb;
+    if (!toRational(boxes, qb)) return {{2, 0, "a box is not finite"}};
+    std::vector<QPoint> q(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (!toRational(points[i].x, q[i].x) || !toRational(points[i].y, q[i].y))
+            return {{2, i, cat("point ", num(i), " is not finite")}};
+    return checkPolyline(map, qb, q, sides);
 }
 
 std::vector<Violation> checkPolylineF(const TileMap& map, const std::vector<Vec2<float>>& points,

@@ -4,6 +4,15 @@
 ///
 /// Sections: Violation · exact conversion · checkPolyline · checkRope · describe.
 ///
+/// Moving boxes (box.hpp): the overloads that take boxes check against the union of the tiles
+/// and the boxes. A box is solid in its open interior lo < p < hi, its faces free; its faces lie
+/// at 0° and 90°, so the eight-sector reading below holds for the union at any point, on the grid
+/// or off it: a box corner no scenery touches has one 90° run (convex), a box corner on a wall's
+/// face or a tile corner under a box's face has a run of 180° or more (not convex), a box's
+/// corner touching another corner diagonally is a pinch (convex, as for tiles); the seam where a
+/// box's face meets another solid face is inside the region, as a crack is. Segments are also
+/// split where they cross a box's face lines.
+///
 /// It shares no code with the product: it includes nothing from src/, does not use check.hpp or
 /// collide.hpp, and reads only the TileMap's tile shapes and size and the points (and Bend::side
 /// signs) the rope stores; it does not use TileMap's sectorMask, cornerMask or isConvexCorner.
@@ -31,9 +40,12 @@
 #include <gmpxx.h>
 
 #include <cstddef>
+#include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "umirope/box.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
@@ -67,6 +79,12 @@ struct QPoint {
     mpq_class y;
 };
 
+/// A moving box with rational extent, px: the open interior lo < p < hi.
+struct QBox {
+    QPoint lo;
+    QPoint hi;
+};
+
 // ---------------------------------------------------------------------------------------------
 // Exact conversion
 
@@ -74,6 +92,16 @@ struct QPoint {
 bool toRational(float v, mpq_class& out);
 /// v as the exact rational raw / 65536; false for the saturated extremes (overflowed values).
 bool toRational(Fixed v, mpq_class& out);
+/// The boxes as exact rationals; false (out partly filled) when a coordinate is not finite.
+template <class T>
+bool toRational(std::span<const Box<T>> boxes, std::vector<QBox>& out) {
+    out.assign(boxes.size(), QBox{});
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+        if (!toRational(boxes[i].lo.x, out[i].lo.x) || !toRational(boxes[i].lo.y, out[i].lo.y) ||
+            !toRational(boxes[i].hi.x, out[i].hi.x) || !toRational(boxes[i].hi.y, out[i].hi.y))
+            return false;
+    return true;
+}
 
 // ---------------------------------------------------------------------------------------------
 // checkPolyline
@@ -87,6 +115,16 @@ std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QPoin
 /// The same on float points; a non-finite point is reported (invariant 2) and nothing else.
 std::vector<Violation> checkPolylineF(const TileMap& map, const std::vector<Vec2<float>>& points,
                                       const std::vector<int>& sides);
+
+/// Checks the polyline against the union of the tiles and the boxes (see the file comment).
+/// With no boxes, the same as the overload without them.
+std::vector<Violation> checkPolyline(const TileMap& map, const std::vector<QBox>& boxes,
+                                     const std::vector<QPoint>& points, const std::vector<int>& sides);
+
+/// The same on float points and float boxes; a non-finite point or box is reported
+/// (invariant 2) and nothing else.
+std::vector<Violation> checkPolylineF(const TileMap& map, std::span<const Box<float>> boxes,
+                                      const std::vector<Vec2<float>>& points, const std::vector<int>& sides);
 
 // ---------------------------------------------------------------------------------------------
 // checkRope
@@ -110,6 +148,32 @@ std::vector<Violation> checkRope(const TileMap& map, const BasicRope<T, B>& rope
     return checkPolyline(map, q, sides);
 }
 
+/// Checks what a rope stores against the tiles and the moving boxes (a world's boxes()).
+template <class T, class B>
+std::vector<Violation> checkRope(const TileMap& map, std::span<const Box<std::type_identity_t<T>>> boxes,
+                                 const BasicRope<T, B>& rope) {
+    std::vector<QBox> qb;
+    if (!toRational(boxes, qb)) return {{2, 0, "a box is not finite (or overflowed)"}};
+    std::vector<Vec2<T>> pts;
+    rope.points(pts);
+    std::vector<QPoint> q(pts.size());
+    std::vector<Violation> bad;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (!toRational(pts[i].x, q[i].x) || !toRational(pts[i].y, q[i].y)) {
+            bad.push_back({2, i, detail::cat("point ", std::to_string(i), " is not finite (or overflowed)")});
+        }
+    }
+    if (!bad.empty()) return bad;
+    std::vector<int> sides;
+    sides.reserve(rope.bends().size());
+    for (std::size_t i = 0; i < rope.bends().size(); ++i) sides.push_back(rope.bends()[i].side);
+    return checkPolyline(map, qb, q, sides);
+}
+
+/// The boxes as text, for failure messages ("[(x, y) (x, y)] ..." lo and hi each).
+template <class T>
+std::string boxesText(std::span<const Box<T>> boxes);
+
 // ---------------------------------------------------------------------------------------------
 // describe
 
@@ -121,6 +185,20 @@ template <class T, class B>
 std::string ropeText(const BasicRope<T, B>& rope);
 
 std::string pointText(const QPoint& p);
+
+template <class T>
+std::string boxesText(std::span<const Box<T>> boxes) {
+    std::string out;
+    for (const Box<T>& b : boxes) {
+        QPoint lo, hi;
+        if (toRational(b.lo.x, lo.x) && toRational(b.lo.y, lo.y) && toRational(b.hi.x, hi.x) &&
+            toRational(b.hi.y, hi.y))
+            out += detail::cat("[", pointText(lo), " ", pointText(hi), "] ");
+        else
+            out += "[non-finite] ";
+    }
+    return out;
+}
 
 template <class T, class B>
 std::string ropeText(const BasicRope<T, B>& rope) {

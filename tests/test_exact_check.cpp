@@ -269,3 +269,87 @@ TEST(ExactCheck, ChecksARopeThroughThePublicApi) {
     ASSERT_TRUE(frope.ok()) << frope.error().message;
     EXPECT_EQ(describe(checkRope(map, frope.value())), "");
 }
+
+// --- moving boxes -----------------------------------------------------------------------------
+
+namespace {
+// A box off the grid in open space: (30.5, 10.25) to (38.5, 20.25) px, right of kOne's tile.
+const Box<float> kFreeBox{{30.5f, 10.25f}, {38.5f, 20.25f}};
+// A box flush against kOne's tile from the left: (10, 4) to (16, 20) px.
+const Box<float> kFlushBox{{10, 4}, {16, 20}};
+
+std::vector<Violation> checkBoxes(const char* ascii, std::vector<Box<float>> boxes, std::vector<Vec2<float>> pts,
+                                  std::vector<int> sides = {}) {
+    const TileMap map = mapOf(ascii);
+    return checkPolylineF(map, boxes, pts, sides);
+}
+} // namespace
+
+TEST(ExactCheck, SegmentThroughABoxBreaksInvariant2) {
+    EXPECT_TRUE(fires(checkBoxes(kOne, {kFreeBox}, {{28, 15}, {39, 15}}), 2, "moving box"));
+    // An ulp of a float into the box's top face.
+    const float below = std::nextafter(10.25f, 11.0f);
+    EXPECT_TRUE(fires(checkBoxes(kOne, {kFreeBox}, {{28, below}, {39, below}}), 2, "moving box"));
+    // The tiles alone see nothing.
+    EXPECT_TRUE(check(kOne, {{28, 15}, {39, 15}}).empty());
+}
+
+TEST(ExactCheck, RopeFlushAlongABoxFacePasses) {
+    for (const std::vector<Vec2<float>>& flush :
+         {std::vector<Vec2<float>>{{28, 10.25f}, {39, 10.25f}}, std::vector<Vec2<float>>{{38.5f, 2}, {38.5f, 39}},
+          std::vector<Vec2<float>>{{28.5f, 12.25f}, {32.5f, 8.25f}}}) {
+        const auto v = checkBoxes(kOne, {kFreeBox}, flush);
+        EXPECT_TRUE(v.empty()) << describe(v);
+    }
+}
+
+TEST(ExactCheck, RopeWrappedAroundABoxCornerPasses) {
+    // Round the top-right corner (38.5, 10.25), turning +1 (clockwise on screen, y down).
+    const auto v = checkBoxes(kOne, {kFreeBox}, {{28, 4}, {38.5f, 10.25f}, {39, 30}}, {1});
+    EXPECT_TRUE(v.empty()) << describe(v);
+    // The same corner turned the other way has the box outside the turn.
+    EXPECT_TRUE(fires(checkBoxes(kOne, {kFreeBox}, {{28, 4}, {38.5f, 10.25f}, {39, 2}}, {-1}), 3, "inside the turn"));
+    // An ulp off the corner: on no vertex and no corner.
+    EXPECT_TRUE(fires(checkBoxes(kOne, {kFreeBox}, {{28, 4}, {38.5f, std::nextafter(10.25f, 0.0f)}, {39, 30}}, {1}), 1,
+                      "box corner"));
+}
+
+TEST(ExactCheck, EndOnABoxFacePassesAndInsideBreaksInvariant2) {
+    auto v = checkBoxes(kOne, {kFreeBox}, {{35, 20.25f}, {35, 39}});
+    EXPECT_TRUE(v.empty()) << describe(v);
+    v = checkBoxes(kOne, {kFreeBox}, {{35, 15}, {35, 39}});
+    EXPECT_TRUE(fires(v, 2, "end A")) << describe(v);
+}
+
+TEST(ExactCheck, BoxFlushOnATileMakesASeamAndNoCorners) {
+    // Along x = 16 between the box's right face and the tile's left face.
+    EXPECT_TRUE(fires(checkBoxes(kOne, {kFlushBox}, {{16, 17}, {16, 19}}), 2, "seam"));
+    // Below the box it is the tile's face alone.
+    auto v = checkBoxes(kOne, {kFlushBox}, {{16, 21}, {16, 39}});
+    EXPECT_TRUE(v.empty()) << describe(v);
+    // The box's corner (16, 20) on the tile's face; the tile's corner (16, 16) on the box's face.
+    EXPECT_TRUE(fires(checkBoxes(kOne, {kFlushBox}, {{30, 39}, {16, 20}, {4, 30}}, {1}), 1, "convex corner of the"));
+    EXPECT_TRUE(fires(checkBoxes(kOne, {kFlushBox}, {{28, 4}, {16, 16}, {4, 8}}, {1}), 1, "convex corner of the"));
+    // Its free corner (16, 4) is one.
+    v = checkBoxes(kOne, {kFlushBox}, {{4, 0}, {16, 4}, {20, 12}}, {1});
+    EXPECT_TRUE(v.empty()) << describe(v);
+}
+
+TEST(ExactCheck, TwoBoxesFaceToFaceMakeASeamAndCornerToCornerAPinch) {
+    EXPECT_TRUE(fires(checkBoxes(kOne, {{{30, 26}, {34, 36}}, {{34, 28}, {38, 34}}}, {{34, 25}, {34, 37}}), 2, "seam"));
+    const auto v = checkBoxes(kOne, {{{28, 28}, {33, 33}}, {{33, 33}, {38, 38}}}, {{28, 38}, {38, 28}});
+    EXPECT_TRUE(v.empty()) << describe(v);
+}
+
+TEST(ExactCheck, ChecksARopeAgainstBoxesThroughThePublicApi) {
+    const TileMap map = mapOf(kOne);
+    RopeDef<Fixed> def;
+    def.endA = {Fixed{28}, Fixed{15}};
+    def.endB = {Fixed{39}, Fixed{15}};
+    def.length = Fixed{11};
+    auto rope = BasicRope<Fixed>::create(def, &map);
+    ASSERT_TRUE(rope.ok()) << rope.error().message;
+    const std::vector<Box<Fixed>> boxes{{{Fixed{30}, Fixed{10}}, {Fixed{38}, Fixed{20}}}};
+    EXPECT_TRUE(fires(checkRope(map, std::span<const Box<Fixed>>(boxes), rope.value()), 2, "moving box"));
+    EXPECT_EQ(describe(checkRope(map, std::span<const Box<Fixed>>{}, rope.value())), "");
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace umirope {
 
@@ -134,6 +135,146 @@ double cross(Vec2<double> a, Vec2<double> b) { return a.x * b.y - a.y * b.x; }
 constexpr double kSaneExtent = 1099511627776.0;
 bool sane(Vec2<double> p) { return std::fabs(p.x) <= kSaneExtent && std::fabs(p.y) <= kSaneExtent; }
 
+// --- Moving boxes --------------------------------------------------------------------------
+
+// Directions strictly inside each 45° sector (as vertexSectors numbers them), px.
+constexpr int kSectorInX[8] = {2, 1, -1, -2, -2, -1, 1, 2};
+constexpr int kSectorInY[8] = {1, 2, 2, 1, -1, -2, -2, -1};
+
+// The sectors around p that start inside the open box: exact comparisons (a face is free, a
+// point on it sees the box on one side).
+unsigned boxSectors(const Box<double>& box, Vec2<double> p) {
+    auto along = [](double v, double lo, double hi, int d) {
+        return (lo < v && v < hi) || (v == lo && d > 0) || (v == hi && d < 0);
+    };
+    unsigned mask = 0;
+    for (int k = 0; k < 8; ++k)
+        if (along(p.x, box.lo.x, box.hi.x, kSectorInX[k]) && along(p.y, box.lo.y, box.hi.y, kSectorInY[k]))
+            mask |= 1u << k;
+    return mask;
+}
+
+unsigned boxesSectors(std::span<const Box<double>> boxes, Vec2<double> p) {
+    unsigned mask = 0;
+    for (const Box<double>& b : boxes) mask |= boxSectors(b, p);
+    return mask;
+}
+
+// The tiles' solid sectors around any point p (a grid vertex, a face, open space), from their
+// polygons: the tile each sector starts in, and for a slope which side of its diagonal. A
+// coordinate within 1e-9 tile of a grid line is on it, a form within 1e-9 of 0 is on the
+// diagonal (then the sector's direction decides), as the tiles-only check rounds.
+unsigned tileSectorsAt(const TileMap& map, Vec2<double> p) {
+    const double t = map.tileSize();
+    double u = p.x / t, v = p.y / t;
+    const bool iu = std::fabs(u - std::round(u)) <= 1e-9, iv = std::fabs(v - std::round(v)) <= 1e-9;
+    if (iu) u = std::round(u);
+    if (iv) v = std::round(v);
+    if (iu && iv) {
+        if (u < -1.0 || v < -1.0 || u > map.width() + 1.0 || v > map.height() + 1.0) return 0;
+        return vertexSectors(map, static_cast<int>(u), static_cast<int>(v));
+    }
+    if (u < -2.0 || v < -2.0 || u > map.width() + 2.0 || v > map.height() + 2.0) return 0;
+    const long fu = static_cast<long>(std::floor(u)), fv = static_cast<long>(std::floor(v));
+    auto side = [](double value, int slope) {
+        if (std::fabs(value) > 1e-9) return value > 0.0 ? 1 : -1;
+        return slope > 0 ? 1 : (slope < 0 ? -1 : 0);
+    };
+    unsigned mask = 0;
+    for (int k = 0; k < 8; ++k) {
+        const int dx = kSectorInX[k], dy = kSectorInY[k];
+        const long cx = iu && dx < 0 ? fu - 1 : fu, cy = iv && dy < 0 ? fv - 1 : fv;
+        const double lu = u - cx, lv = v - cy;
+        bool in = false;
+        switch (map.shape(static_cast<int>(cx), static_cast<int>(cy))) {
+        case TileShape::Full:
+            in = true;
+            break;
+        case TileShape::SlopeBR:
+            in = side(lu + lv - 1.0, dx + dy) > 0;
+            break;
+        case TileShape::SlopeBL:
+            in = side(lv - lu, dy - dx) > 0;
+            break;
+        case TileShape::SlopeTR:
+            in = side(lu - lv, dx - dy) > 0;
+            break;
+        case TileShape::SlopeTL:
+            in = side(1.0 - lu - lv, -dx - dy) > 0;
+            break;
+        default:
+            break;
+        }
+        if (in) mask |= 1u << k;
+    }
+    return mask;
+}
+
+// An open interval of a line, px.
+struct Span1 {
+    double lo, hi;
+};
+
+// The seam test along one axis-aligned line: the segment runs along the line (coordinate `at`
+// on the other axis) over [s0, s1]; `before` and `after` hold the stretches of the line where a
+// solid face meets it from the lower and the higher side. A seam: some stretch of both, and of
+// the segment, longer than inset.
+bool seamOverlap(const std::vector<Span1>& before, const std::vector<Span1>& after, double s0, double s1,
+                 double inset) {
+    for (const Span1& b : before)
+        for (const Span1& a : after) {
+            const double lo = std::max({b.lo, a.lo, s0}), hi = std::min({b.hi, a.hi, s1});
+            if (hi - lo > inset) return true;
+        }
+    return false;
+}
+
+// The faces meeting the line {axis coordinate == at} from each side, over the stretch [s0, s1] of
+// the other axis (axis 1: the line y = at, stretches in x; axis 0: x = at, stretches in y).
+// Boxes always; tiles' full sides only when the line is a grid line and some box lies on it
+// (tile against tile is the tiles-only check's crack).
+void facesOnLine(const TileMap& map, std::span<const Box<double>> boxes, int axis, double at, double s0, double s1,
+                 std::vector<Span1>& before, std::vector<Span1>& after) {
+    auto lo = [axis](const Box<double>& b) { return axis == 1 ? b.lo.y : b.lo.x; };
+    auto hi = [axis](const Box<double>& b) { return axis == 1 ? b.hi.y : b.hi.x; };
+    auto lo2 = [axis](const Box<double>& b) { return axis == 1 ? b.lo.x : b.lo.y; };
+    auto hi2 = [axis](const Box<double>& b) { return axis == 1 ? b.hi.x : b.hi.y; };
+    for (const Box<double>& b : boxes) {
+        if (hi(b) == at) before.push_back({lo2(b), hi2(b)}); // the box lies on the lower side
+        if (lo(b) == at) after.push_back({lo2(b), hi2(b)});
+    }
+    if (before.empty() && after.empty()) return;
+    const double t = map.tileSize();
+    if (std::fabs(at / t - std::round(at / t)) * t > 1e-9) return;
+    const long line = std::lround(at / t);
+    const long c0 = static_cast<long>(std::floor(s0 / t)) - 1, c1 = static_cast<long>(std::floor(s1 / t)) + 1;
+    for (long c = std::max(0L, c0); c <= std::min(static_cast<long>(axis == 1 ? map.width() : map.height()) - 1, c1);
+         ++c) {
+        // The tile before the line (row line−1 or column line−1) shows its bottom/right side.
+        const TileShape prev = axis == 1 ? map.shape(static_cast<int>(c), static_cast<int>(line - 1))
+                                         : map.shape(static_cast<int>(line - 1), static_cast<int>(c));
+        const TileShape next = axis == 1 ? map.shape(static_cast<int>(c), static_cast<int>(line))
+                                         : map.shape(static_cast<int>(line), static_cast<int>(c));
+        if (fullSide(prev, axis == 1 ? 3 : 1)) before.push_back({c * t, (c + 1) * t});
+        if (fullSide(next, axis == 1 ? 2 : 0)) after.push_back({c * t, (c + 1) * t});
+    }
+}
+
+// The pieces joined into one string (appending: no chains of temporaries, which GCC 12's
+// -Wrestrict misreads).
+template <class... Piece>
+std::string cat(const Piece&... pieces) {
+    std::string out;
+    (out.append(pieces), ...);
+    return out;
+}
+
+std::string pointText(Vec2<double> p) {
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "(%.9g, %.9g)", p.x, p.y);
+    return buf;
+}
+
 } // namespace
 
 bool segmentCrossesSolid(const TileMap& map, Vec2<double> a, Vec2<double> b, double inset) {
@@ -247,6 +388,116 @@ std::vector<InvariantViolation> checkRopePolyline(const TileMap& map, const std:
         if (!inside)
             out.push_back({3, i - 1, "bend " + std::to_string(i - 1) + " does not turn around its solid corner"});
     }
+    return out;
+}
+
+} // namespace umirope
+
+namespace umirope {
+
+bool segmentCrossesBoxes(const TileMap& map, std::span<const Box<double>> boxes, Vec2<double> a, Vec2<double> b,
+                         double inset) {
+    if (boxes.empty()) return false;
+    if (!sane(a) || !sane(b)) return true; // nothing can be vouched for (NaN fails `sane` too)
+    for (const Box<double>& box : boxes) {
+        const HalfPlane poly[4] = {{1.0, 0.0, box.lo.x + inset},
+                                   {-1.0, 0.0, -(box.hi.x - inset)},
+                                   {0.0, 1.0, box.lo.y + inset},
+                                   {0.0, -1.0, -(box.hi.y - inset)}};
+        if (segmentMeetsOpenPolygon(a, b, poly, 4)) return true;
+    }
+    // Seams: a box's face against another solid face, the segment along the line between them.
+    std::vector<Span1> before, after;
+    if (a.y == b.y) {
+        facesOnLine(map, boxes, 1, a.y, std::min(a.x, b.x), std::max(a.x, b.x), before, after);
+        if (seamOverlap(before, after, std::min(a.x, b.x), std::max(a.x, b.x), inset)) return true;
+    }
+    before.clear();
+    after.clear();
+    if (a.x == b.x) {
+        facesOnLine(map, boxes, 0, a.x, std::min(a.y, b.y), std::max(a.y, b.y), before, after);
+        if (seamOverlap(before, after, std::min(a.y, b.y), std::max(a.y, b.y), inset)) return true;
+    }
+    return false;
+}
+
+bool pointInScenery(const TileMap& map, std::span<const Box<double>> boxes, Vec2<double> p, double inset) {
+    if (pointInSolid(map, p, inset)) return true;
+    if (!sane(p)) return false;
+    bool onFace = false;
+    for (const Box<double>& b : boxes) {
+        if (b.lo.x + inset < p.x && p.x < b.hi.x - inset && b.lo.y + inset < p.y && p.y < b.hi.y - inset) return true;
+        const bool inX = b.lo.x <= p.x && p.x <= b.hi.x, inY = b.lo.y <= p.y && p.y <= b.hi.y;
+        if ((inX && (p.y == b.lo.y || p.y == b.hi.y)) || (inY && (p.x == b.lo.x || p.x == b.hi.x))) onFace = true;
+    }
+    // On a box's face with solid all round: a seam, a box's corner in a wall's, a box on a box.
+    return onFace && (tileSectorsAt(map, p) | boxesSectors(boxes, p)) == 0xFFu;
+}
+
+std::vector<InvariantViolation> checkRopePolyline(const TileMap& map, std::span<const Box<double>> boxes,
+                                                  const std::vector<Vec2<double>>& pts, CheckTolerance tol) {
+    if (boxes.empty()) {
+        std::vector<InvariantViolation> out = checkRopePolyline(map, pts, tol);
+        if (!out.empty() && out.back().what.find("not finite or is over") != std::string::npos) return out;
+        for (std::size_t i : {std::size_t{0}, pts.size() - 1})
+            if (!pts.empty() && pointInSolid(map, pts[i], tol.penetration))
+                out.push_back(
+                    {4, i, cat(i == 0 ? "end A" : "end B", " at ", pointText(pts[i]), " lies inside a solid tile")});
+        return out;
+    }
+    std::vector<InvariantViolation> out;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+        if (!sane(pts[i])) {
+            out.push_back({2, i, "point " + std::to_string(i) + " is not finite or is over 2^40 px from the origin"});
+            return out;
+        }
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+        if (segmentCrossesSolid(map, pts[i], pts[i + 1], tol.penetration))
+            out.push_back({2, i, "segment " + std::to_string(i) + " passes through a solid tile"});
+        else if (segmentCrossesBoxes(map, boxes, pts[i], pts[i + 1], tol.penetration))
+            out.push_back({2, i,
+                           cat("segment ", std::to_string(i), " ", pointText(pts[i]), " -> ", pointText(pts[i + 1]),
+                               " passes through a moving box (or along a seam of one)")});
+    }
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+        const Vec2<double> c = pts[i];
+        const unsigned tiles = tileSectorsAt(map, c), sectors = tiles | boxesSectors(boxes, c);
+        if (!convexSectors(sectors)) {
+            const double fx = c.x / map.tileSize(), fy = c.y / map.tileSize();
+            const bool onVertex = std::fabs(fx - std::round(fx)) <= 1e-9 && std::fabs(fy - std::round(fy)) <= 1e-9;
+            out.push_back({1, i - 1,
+                           cat("bend ", std::to_string(i - 1), " at ", pointText(c),
+                               onVertex || sectors != tiles ? " is not on a convex corner of the tiles and boxes"
+                                                            : " is not on a grid vertex or a box corner")});
+            continue;
+        }
+        // Invariant 3, as the tiles-only check judges it, on the union's sectors.
+        const Vec2<double> in{c.x - pts[i - 1].x, c.y - pts[i - 1].y};
+        const Vec2<double> outv{pts[i + 1].x - c.x, pts[i + 1].y - c.y};
+        const double lin = std::hypot(in.x, in.y), lout = std::hypot(outv.x, outv.y);
+        if (lin == 0.0 || lout == 0.0) continue;
+        const double sine = cross(in, outv) / (lin * lout);
+        if (std::fabs(sine) <= tol.straight && (in.x * outv.x + in.y * outv.y) > 0.0) continue;
+        const Vec2<double> back{-in.x, -in.y};
+        const double turnSign = cross(outv, back);
+        bool inside = false;
+        for (int k = 0; k < 8 && !inside; ++k) {
+            if (!((sectors >> k) & 1u)) continue;
+            const Vec2<double> d{static_cast<double>(kSectorInX[k]), static_cast<double>(kSectorInY[k])};
+            const double a = cross(outv, d) / lout, b = cross(d, back) / lin;
+            if (turnSign > 0 ? (a >= -1e-9 && b >= -1e-9) : (turnSign < 0 ? (a <= 1e-9 && b <= 1e-9) : false))
+                inside = true;
+        }
+        if (!inside)
+            out.push_back(
+                {3, i - 1,
+                 cat("bend ", std::to_string(i - 1), " at ", pointText(c), " does not turn around its solid corner")});
+    }
+    for (std::size_t i : {std::size_t{0}, pts.size() - 1})
+        if (!pts.empty() && pointInScenery(map, boxes, pts[i], tol.penetration))
+            out.push_back(
+                {4, i,
+                 cat(i == 0 ? "end A" : "end B", " at ", pointText(pts[i]), " lies inside the tiles or a moving box")});
     return out;
 }
 
