@@ -127,6 +127,8 @@ TEST(CliErrors, OutOfRangeValueIsBadInput) {
     expectBadInput("stress --ropes 0", "--ropes");
     expectBadInput("stress --frames -5", "--frames");
     expectBadInput("stress --speed-max 0", "--speed-max");
+    expectBadInput("stress --boxes 65", "--boxes");
+    expectBadInput("stress --box-speed 0", "--box-speed");
     expectBadInput("compare --stiffness 2", "stiffness");
     expectBadInput("compare --scale 9", "scale");
     expectBadInput("compare --frames -1", "frames");

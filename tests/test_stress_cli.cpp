@@ -52,3 +52,22 @@ TEST(StressCliSlow, SlopesSeeds1To50At40PxPerFrameBreakNothing) { stressSeeds(1,
 TEST(StressCliSlow, SlopesSeeds51To100At40PxPerFrameBreakNothing) { stressSeeds(51, 100, "40", " --slopes 0.5"); }
 TEST(StressCliSlow, SlopesSeeds1To20At1000PxPerFrameBreakNothing) { stressSeeds(1, 20, "1000", " --slopes 0.5"); }
 TEST(StressCliSlow, SlopesSeeds1To20At100000PxPerFrameBreakNothing) { stressSeeds(1, 20, "100000", " --slopes 0.5"); }
+
+// Moving boxes (issue 17): `--boxes N` adds N boxes a cave on random paths, every rope checked
+// against them too; cut ropes are reported on their own line and do not fail the run. Without
+// --boxes the output has no such line (the runs above are the runs before boxes).
+TEST(StressCli, BoxesReportCutRopesApart) {
+    const CliRun r = runUmirope("stress --seed 1 --ropes 16 --frames 300 --boxes 4");
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("4 moving boxes a cave at up to 100 px/frame"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("broken: 0 "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\ncut: "), std::string::npos) << r.out;
+    const CliRun plain = runUmirope("stress --seed 1 --ropes 16 --frames 30");
+    EXPECT_EQ(plain.code, 0) << plain.out << plain.err;
+    EXPECT_EQ(plain.out.find("cut:"), std::string::npos) << plain.out;
+    EXPECT_EQ(plain.out.find("boxes"), std::string::npos) << plain.out;
+    const CliRun json = runUmirope("stress --seed 1 --ropes 8 --frames 30 --boxes 2 --box-speed 1000 --json");
+    EXPECT_EQ(json.code, 0) << json.out << json.err;
+    EXPECT_NE(json.out.find("\"box_speed\":1000.0"), std::string::npos) << json.out;
+    EXPECT_NE(json.out.find("\"cut\":"), std::string::npos) << json.out;
+}

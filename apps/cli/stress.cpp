@@ -36,6 +36,13 @@ nlohmann::ordered_json toJson(const StressDef& d, const StressReport& s) {
                    {"bend_not_taut", s.violations[3]},
                    {"end_inside_tile", s.endsInSolid},
                    {"non_finite", s.violations[0]}};
+    if (d.boxes > 0 || d.fixedPoint) {
+        j["boxes"] = d.boxes;
+        j["box_speed"] = d.boxSpeed;
+        j["scalar"] = d.fixedPoint ? "fixed" : "float";
+        j["boxes_placed"] = s.boxes;
+        j["cut"] = s.cut;
+    }
     j["first_problems"] = s.firstProblems;
     return j;
 }
@@ -47,8 +54,13 @@ int runStressCommand(const StressOptions& o) {
         // The header first, flushed, so a long run redirected to a file says what it is doing.
         char slopes[48] = "";
         if (d.slopes > 0.0) std::snprintf(slopes, sizeof slopes, ", slopes %g", d.slopes);
-        std::printf("stress: seed %llu, %d ropes in %d caves, %d frames, speed up to %g px/frame%s\n",
-                    static_cast<unsigned long long>(d.seed), d.ropes, caves, d.frames, double(d.speedMax), slopes);
+        char boxes[96] = "";
+        if (d.boxes > 0 || d.fixedPoint)
+            std::snprintf(boxes, sizeof boxes, ", %d moving boxes a cave at up to %g px/frame%s", d.boxes,
+                          double(d.boxSpeed), d.fixedPoint ? ", Q16.16" : "");
+        std::printf("stress: seed %llu, %d ropes in %d caves, %d frames, speed up to %g px/frame%s%s\n",
+                    static_cast<unsigned long long>(d.seed), d.ropes, caves, d.frames, double(d.speedMax), slopes,
+                    boxes);
         std::fflush(stdout);
     }
     const std::string work =
@@ -70,6 +82,9 @@ int runStressCommand(const StressOptions& o) {
                 static_cast<unsigned long long>(s.broken()), static_cast<unsigned long long>(s.violations[1]),
                 static_cast<unsigned long long>(s.violations[2]), static_cast<unsigned long long>(s.violations[3]),
                 static_cast<unsigned long long>(s.endsInSolid), static_cast<unsigned long long>(s.violations[0]));
+    if (d.boxes > 0 || d.fixedPoint)
+        std::printf("cut: %llu (ropes a moving box trapped, cut by the trap rule; not broken; %llu boxes placed)\n",
+                    static_cast<unsigned long long>(s.cut), static_cast<unsigned long long>(s.boxes));
     for (const auto& p : s.firstProblems) std::printf("  %s\n", p.c_str());
     return s.broken() == 0 ? 0 : 1;
 }
@@ -86,6 +101,12 @@ const Registrar reg{
                   NumberRange{0.0, 100000.0, true, "px/frame"});
         addNumber(sub, "--slopes", d.slopes, "chance a cave's surface tile becomes a 45° slope",
                   NumberRange{0.0, 1.0, false, ""});
+        addWhole(sub, "--boxes", d.boxes,
+                 "moving boxes per cave on random paths (8-48 px, through tiles too), moved every frame; 0: none", 0,
+                 64);
+        addNumber(sub, "--box-speed", d.boxSpeed, "fastest a moving box goes",
+                  NumberRange{0.0, 100000.0, true, "px/frame"});
+        sub.add_flag("--fixed", d.fixedPoint, "run the world in Q16.16 (BasicWorld<Fixed>); goes the moving-box way");
         sub.add_flag("--json", o->json, "print one JSON object instead of the text (schema: docs/cli.md)");
         return [o] { return runStressCommand(*o); };
     }};

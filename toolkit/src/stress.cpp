@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "umirope/fixed.hpp"
 #include "umirope/world.hpp"
 #include "umirope_tools/cave.hpp"
 #include "umirope_tools/check.hpp"
@@ -33,6 +34,190 @@ Vec2<float> freePoint(const TileMap& map, Random& rng) {
     return {-100.0f, -100.0f}; // outside the map is open space
 }
 
+// A moving box on a random path: legs from waypoint to waypoint (anywhere in the map, through
+// tiles too), each at its own speed.
+struct Mover {
+    BoxId id;
+    Vec2<double> at;    // top-left now, px
+    Vec2<double> to;    // the waypoint, px
+    Vec2<double> size;  // px
+    double speed = 0.0; // px/frame on this leg
+};
+
+Vec2<double> waypoint(const TileMap& map, Vec2<double> size, Random& rng) {
+    const double w = map.width() * map.tileSize(), h = map.height() * map.tileSize();
+    return {std::floor(rng.uniform(0, w - size.x)), std::floor(rng.uniform(0, h - size.y))};
+}
+
+// The stress run with moving boxes, in float or Q16.16: the caves and ropes are the ones the
+// run without boxes makes from the seed (the same draws), the boxes come from their own stream.
+// Every frame moves each box one step of its leg (moveBox), then World::step() moves the boxes
+// and steps every rope; driven ropes have their end B locked and driven before the step.
+template <class T>
+Result<StressReport> runBoxedStress(const StressDef& def) {
+    using Tr = ScalarTraits<T>;
+    auto fv = [](Vec2<float> v) { return Vec2<T>{Tr::fromFloat(v.x), Tr::fromFloat(v.y)}; };
+    auto fd = [](Vec2<double> v) {
+        return Vec2<T>{Tr::fromFloat(static_cast<float>(v.x)), Tr::fromFloat(static_cast<float>(v.y))};
+    };
+    StressReport report;
+    Random rng(def.seed);
+    Random boxRng(def.seed ^ 0xB0C5B0C5B0C5B0C5ull);
+    int made = 0;
+    while (made < def.ropes) {
+        CaveDef cd;
+        cd.width = def.mapWidth;
+        cd.height = def.mapHeight;
+        cd.density = rng.uniform(0.30, 0.45);
+        cd.smoothing = static_cast<int>(rng.below(4));
+        cd.slopes = def.slopes;
+        auto cave = randomCave(rng.next(), cd);
+        if (!cave) return cave.error();
+        auto wm = BasicWorld<T>::create(WorldDef<T>{}, std::move(cave).value());
+        if (!wm) return wm.error();
+        BasicWorld<T> world = std::move(wm).value();
+        ++report.maps;
+        const TileMap& map = *world.map();
+        std::vector<Driven> ropes;
+        std::vector<bool> alive;
+        const int here = std::min(def.ropesPerMap, def.ropes - made);
+        for (int r = 0; r < here; ++r) {
+            RopeDef<float> rd;
+            for (int tries = 0;; ++tries) {
+                rd.endA = freePoint(map, rng);
+                rd.endB = freePoint(map, rng);
+                const float len = length(rd.endB - rd.endA, Metric::Magnitude);
+                if (len > 4.0f && len < 200.0f &&
+                    !segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
+                    break;
+                if (tries > 10000)
+                    return Error{"stress: could not place a rope in cave " + std::to_string(report.maps)};
+            }
+            const Kind kind = static_cast<Kind>(rng.below(4));
+            rd.length = length(rd.endB - rd.endA, Metric::Magnitude);
+            rd.stiffness = rng.uniform() < 0.5 ? 1.0f : 0.2f;
+            rd.metric = static_cast<Metric>(rng.below(3));
+            rd.mode = rng.uniform() < 0.5 ? RopeMode::Rod : RopeMode::Rope;
+            rd.friction = static_cast<float>(rng.uniform(0.98, 1.0));
+            rd.lockedA = kind != Kind::BothFree;
+            const double throwAngle = rng.uniform(0, 2 * M_PI);
+            const double throwSpeed = rng.uniform(0, def.speedMax);
+            rd.velocityB = {static_cast<float>(throwSpeed * std::cos(throwAngle)),
+                            static_cast<float>(throwSpeed * std::sin(throwAngle))};
+            if (kind == Kind::BothFree)
+                rd.velocityA = {static_cast<float>(rng.uniform(-def.speedMax, def.speedMax) * 0.5),
+                                static_cast<float>(rng.uniform(-def.speedMax, def.speedMax) * 0.5)};
+            RopeDef<T> td;
+            td.endA = fv(rd.endA);
+            td.endB = fv(rd.endB);
+            td.length = Tr::fromFloat(rd.length);
+            td.stiffness = Tr::fromFloat(rd.stiffness);
+            td.metric = rd.metric;
+            td.mode = rd.mode;
+            td.friction = Tr::fromFloat(rd.friction);
+            td.lockedA = rd.lockedA;
+            td.lockedB = kind == Kind::Driven; // the world steps it: a driven end stays where it was driven
+            td.velocityA = fv(rd.velocityA);
+            td.velocityB = fv(rd.velocityB);
+            auto id = world.createRope(td);
+            if (!id) return Error{"stress: " + id.error().message};
+            ropes.push_back({id.value(), kind, rd.length, static_cast<float>(rng.uniform(0, 6.28)),
+                             rng.uniform(0, 2 * M_PI), static_cast<float>(rng.uniform(0.5, def.speedMax))});
+            alive.push_back(true);
+        }
+        made += here;
+        // The boxes, where they meet no rope and no tile (createBox refuses the rest).
+        std::vector<Mover> movers;
+        for (int b = 0; b < def.boxes; ++b)
+            for (int tries = 0; tries < 200; ++tries) {
+                Mover m;
+                m.size = {std::floor(boxRng.uniform(8, 49)), std::floor(boxRng.uniform(8, 49))};
+                m.at = waypoint(map, m.size, boxRng);
+                auto id = world.createBox(BoxDef<T>{fd(m.at), fd(m.size)});
+                if (!id) continue;
+                m.id = id.value();
+                m.to = waypoint(map, m.size, boxRng);
+                m.speed = boxRng.uniform(0.01, 1.0) * def.boxSpeed;
+                movers.push_back(m);
+                ++report.boxes;
+                break;
+            }
+        for (int f = 0; f < def.frames; ++f) {
+            for (Mover& m : movers) {
+                const double dx = m.to.x - m.at.x, dy = m.to.y - m.at.y, dist = std::hypot(dx, dy);
+                if (dist <= m.speed) {
+                    m.at = m.to;
+                    m.to = waypoint(map, m.size, boxRng);
+                    m.speed = boxRng.uniform(0.01, 1.0) * def.boxSpeed;
+                } else {
+                    m.at = {m.at.x + dx / dist * m.speed, m.at.y + dy / dist * m.speed};
+                }
+                const Status moved = world.moveBox(m.id, fd(m.at));
+                if (!moved) return Error{"stress: moveBox: " + moved.error().message};
+            }
+            for (std::size_t r = 0; r < ropes.size(); ++r) {
+                Driven& d = ropes[r];
+                if (!alive[r]) continue;
+                auto& rope = world.rope(d.id);
+                if (d.kind == Kind::Reel) {
+                    const float target =
+                        d.baseLength * (1.0f + 0.6f * std::sin(d.phase + 0.02f * static_cast<float>(f)));
+                    (void)world.setLength(d.id, Tr::fromFloat(std::max(2.0f, target)));
+                }
+                if (d.kind == Kind::Driven) {
+                    d.heading += rng.uniform(-0.5, 0.5);
+                    const Vec2<float> b{Tr::toFloat(rope.endB().position.x), Tr::toFloat(rope.endB().position.y)};
+                    const Vec2<T> target = fv({static_cast<float>(b.x + d.speed * std::cos(d.heading)),
+                                               static_cast<float>(b.y + d.speed * std::sin(d.heading))});
+                    const auto moved = world.driveEnd(d.id, RopeEnd::B, target);
+                    if (!moved || !(moved.value() == target)) d.heading += M_PI * rng.uniform(0.5, 1.5);
+                }
+            }
+            world.step();
+            for (const RopeId cut : world.cutRopes())
+                for (std::size_t r = 0; r < ropes.size(); ++r)
+                    if (alive[r] && ropes[r].id == cut) {
+                        alive[r] = false;
+                        ++report.cut;
+                    }
+            const auto boxes = world.boxes();
+            for (std::size_t r = 0; r < ropes.size(); ++r) {
+                if (!alive[r]) continue;
+                const Driven& d = ropes[r];
+                const auto& rope = world.rope(d.id);
+                ++report.ropeFrames;
+                report.maxBends = std::max<std::uint64_t>(report.maxBends, rope.bends().size());
+                auto where = [&] {
+                    return "cave " + std::to_string(report.maps) + " rope " + std::to_string(d.id.index) + " frame " +
+                           std::to_string(f) + ": ";
+                };
+                const Vec2<float> a{Tr::toFloat(rope.endA().position.x), Tr::toFloat(rope.endA().position.y)};
+                const Vec2<float> b{Tr::toFloat(rope.endB().position.x), Tr::toFloat(rope.endB().position.y)};
+                if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) {
+                    ++report.violations[0];
+                    if (report.firstProblems.size() < 10) report.firstProblems.push_back(where() + "non-finite end");
+                    continue;
+                }
+                for (const auto& v : checkRope(map, boxes, rope)) {
+                    if (v.invariant == 4)
+                        ++report.endsInSolid;
+                    else
+                        ++report.violations[v.invariant];
+                    if (report.firstProblems.size() < 10) report.firstProblems.push_back(where() + v.what);
+                }
+            }
+        }
+        for (std::size_t r = 0; r < ropes.size(); ++r) {
+            if (!alive[r]) continue;
+            const auto& st = world.rope(ropes[r].id).stats();
+            report.wraps += st.wraps;
+            report.unwraps += st.unwraps;
+            report.endBlocks += st.endBlocks;
+        }
+    }
+    return report;
+}
+
 } // namespace
 
 Result<StressReport> runStress(const StressDef& def) {
@@ -44,6 +229,11 @@ Result<StressReport> runStress(const StressDef& def) {
     if (def.ropesPerMap <= 0) return Error{"stress: ropes per map must be above 0"};
     if (!std::isfinite(def.slopes) || def.slopes < 0.0 || def.slopes > 1.0)
         return Error{"stress: --slopes must be a chance in [0, 1]"};
+    if (def.boxes < 0 || def.boxes > 64) return Error{"stress: --boxes must be in [0, 64]"};
+    if (!std::isfinite(def.boxSpeed) || !(def.boxSpeed > 0.0f) || def.boxSpeed > 100000.0f)
+        return Error{"stress: --box-speed must be in (0, 100000] px/frame"};
+    if (def.boxes > 0 || def.fixedPoint)
+        return def.fixedPoint ? runBoxedStress<Fixed>(def) : runBoxedStress<float>(def);
     StressReport report;
     Random rng(def.seed);
     int made = 0;

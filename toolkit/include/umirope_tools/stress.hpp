@@ -2,7 +2,9 @@
 /// @file stress.hpp
 /// The stress run behind `umirope stress`: random caves and dynamic ropes (swinging, reeling,
 /// both ends free, ends driven faster than a tile per frame), every rope checked every frame by
-/// the independent checker (check.hpp).
+/// the independent checker (check.hpp). With boxes, each cave also holds kinematic boxes moved
+/// every frame along random paths (World::moveBox), and every rope is checked against the tiles
+/// and the boxes; ropes the trap rule cuts (World::cutRopes) are counted apart, not as broken.
 
 #include <cstdint>
 #include <string>
@@ -14,14 +16,18 @@ namespace umirope {
 
 /// What to run.
 struct StressDef {
-    std::uint64_t seed = 1; ///< picks the caves and the ropes
-    int ropes = 64;         ///< ropes in all, > 0
-    int frames = 600;       ///< frames of 1/60 s each rope is stepped, >= 0
-    float speedMax = 40.0f; ///< px/frame, fastest drive of a driven end and fastest throw, > 0
-    int ropesPerMap = 8;    ///< ropes sharing one random cave
-    int mapWidth = 64;      ///< tiles
-    int mapHeight = 48;     ///< tiles
-    double slopes = 0.0;    ///< chance a surface tile of a cave becomes a 45° slope (CaveDef::slopes), [0, 1]
+    std::uint64_t seed = 1;  ///< picks the caves and the ropes
+    int ropes = 64;          ///< ropes in all, > 0
+    int frames = 600;        ///< frames of 1/60 s each rope is stepped, >= 0
+    float speedMax = 40.0f;  ///< px/frame, fastest drive of a driven end and fastest throw, > 0
+    int ropesPerMap = 8;     ///< ropes sharing one random cave
+    int mapWidth = 64;       ///< tiles
+    int mapHeight = 48;      ///< tiles
+    double slopes = 0.0;     ///< chance a surface tile of a cave becomes a 45° slope (CaveDef::slopes), [0, 1]
+    int boxes = 0;           ///< moving boxes per cave, [0, 64]; 0: the run as before boxes existed
+    float boxSpeed = 100.0f; ///< px/frame, fastest a box moves, (0, 100000]; each leg of a box's path
+                             ///< gets a speed up to it
+    bool fixedPoint = false; ///< with boxes: the world in Q16.16 (BasicWorld<Fixed>) instead of float
 };
 
 /// What happened.
@@ -35,6 +41,8 @@ struct StressReport {
     std::uint64_t endsInSolid = 0;              ///< frames in which an end was inside a solid tile
     std::vector<std::string> firstProblems;     ///< up to 10, for people
     int maps = 0;                               ///< caves made
+    std::uint64_t boxes = 0;                    ///< boxes placed (a cave may have no room for one)
+    std::uint64_t cut = 0;                      ///< ropes the trap rule cut (World::cutRopes): not broken
     /// Total broken checks.
     std::uint64_t broken() const { return violations[0] + violations[1] + violations[2] + violations[3] + endsInSolid; }
 };
