@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <type_traits>
 
 #include "umirope/fixed.hpp"
 #include "umirope/world.hpp"
@@ -204,6 +205,16 @@ Result<StressReport> runBoxedStress(const StressDef& def) {
                     else
                         ++report.violations[v.invariant];
                     if (report.firstProblems.size() < 10) report.firstProblems.push_back(where() + v.what);
+                }
+                std::vector<std::string> judged;
+                if constexpr (std::is_same_v<T, Fixed>) {
+                    if (def.judgeFixed) judged = def.judgeFixed(map, boxes, rope);
+                } else {
+                    if (def.judgeFloat) judged = def.judgeFloat(map, boxes, rope);
+                }
+                for (const std::string& what : judged) {
+                    ++report.judged;
+                    if (report.firstProblems.size() < 10) report.firstProblems.push_back(where() + what);
                 }
             }
         }

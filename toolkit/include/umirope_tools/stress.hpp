@@ -7,10 +7,15 @@
 /// and the boxes; ropes the trap rule cuts (World::cutRopes) are counted apart, not as broken.
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "umirope/box.hpp"
+#include "umirope/fixed.hpp"
 #include "umirope/result.hpp"
+#include "umirope/rope.hpp"
 
 namespace umirope {
 
@@ -28,6 +33,12 @@ struct StressDef {
     float boxSpeed = 100.0f; ///< px/frame, fastest a box moves, (0, 100000]; each leg of a box's path
                              ///< gets a speed up to it
     bool fixedPoint = false; ///< with boxes: the world in Q16.16 (BasicWorld<Fixed>) instead of float
+    /// A second judge of the boxed run (tests hang the exact checker here), called on every live
+    /// rope after every frame with the map and the boxes; returns the problems it finds in words
+    /// (empty: none), each counted in StressReport::judged. Unset: none.
+    std::function<std::vector<std::string>(const TileMap&, std::span<const Box<float>>, const Rope&)> judgeFloat;
+    std::function<std::vector<std::string>(const TileMap&, std::span<const Box<Fixed>>, const BasicRope<Fixed>&)>
+        judgeFixed; ///< the same for a Q16.16 run
 };
 
 /// What happened.
@@ -43,8 +54,11 @@ struct StressReport {
     int maps = 0;                               ///< caves made
     std::uint64_t boxes = 0;                    ///< boxes placed (a cave may have no room for one)
     std::uint64_t cut = 0;                      ///< ropes the trap rule cut (World::cutRopes): not broken
+    std::uint64_t judged = 0;                   ///< problems StressDef's judge found
     /// Total broken checks.
-    std::uint64_t broken() const { return violations[0] + violations[1] + violations[2] + violations[3] + endsInSolid; }
+    std::uint64_t broken() const {
+        return violations[0] + violations[1] + violations[2] + violations[3] + endsInSolid + judged;
+    }
 };
 
 /// Runs the stress test. Refuses out-of-range settings.
