@@ -68,3 +68,60 @@ TEST(CheckAgreement, FloatAndExactCheckersJudgeSegmentsAmongBoxesAlike) {
     EXPECT_EQ(disagreements, 0) << first;
     EXPECT_GT(solid, 300) << "the cases should meet the solid often";
 }
+
+TEST(CheckAgreement, FloatAndExactCheckersFindTheSameCornersAmongBoxes) {
+    // Invariant 1 alone: is the bend on a convex corner of the union of tiles and boxes? Bends at
+    // box corners, grid vertices and lattice points, among random tiles, slopes and boxes that
+    // often touch the tiles and each other (1 px lattice, 8 px tiles).
+    Random rng(1717);
+    const TileShape shapes[] = {TileShape::Full, TileShape::SlopeBR, TileShape::SlopeBL, TileShape::SlopeTR,
+                                TileShape::SlopeTL};
+    int disagreements = 0, corners = 0;
+    std::string first;
+    for (int trial = 0; trial < 3000; ++trial) {
+        TileMap map = TileMap::create(6, 6, 8).value();
+        for (int y = 0; y < 6; ++y)
+            for (int x = 0; x < 6; ++x)
+                if (rng.uniform() < 0.25) map.setShape(x, y, shapes[rng.below(trial % 2 == 0 ? 1 : 5)]);
+        std::vector<Box<float>> boxes;
+        const int n = 1 + static_cast<int>(rng.below(3));
+        for (int i = 0; i < n; ++i) {
+            // Half the boxes on the tile grid, so that corners meet tiles' corners and faces.
+            const float step = rng.uniform() < 0.5 ? 8.0f : 1.0f;
+            const float x = step * static_cast<float>(rng.below(static_cast<std::uint64_t>(44 / step)));
+            const float y = step * static_cast<float>(rng.below(static_cast<std::uint64_t>(44 / step)));
+            boxes.push_back({{x, y},
+                             {x + step * (1.0f + static_cast<float>(rng.below(step > 1.0f ? 2 : 16))),
+                              y + step * (1.0f + static_cast<float>(rng.below(step > 1.0f ? 2 : 16)))}});
+        }
+        Vec2<float> c;
+        if (rng.uniform() < 0.6) {
+            const Box<float>& b = boxes[rng.below(boxes.size())];
+            c = {rng.uniform() < 0.5 ? b.lo.x : b.hi.x, rng.uniform() < 0.5 ? b.lo.y : b.hi.y};
+        } else if (rng.uniform() < 0.7) {
+            c = {8.0f * static_cast<float>(rng.below(7)), 8.0f * static_cast<float>(rng.below(7))};
+        } else {
+            c = {static_cast<float>(rng.below(49)), static_cast<float>(rng.below(49))};
+        }
+        const std::vector<Vec2<float>> pts{{c.x - 13.0f, c.y - 29.0f}, c, {c.x + 31.0f, c.y - 7.0f}};
+        bool exact = false;
+        for (const auto& v : exact::checkPolylineF(map, boxes, pts, {1}))
+            if (v.invariant == 1) exact = true;
+        std::vector<Box<double>> db;
+        for (const Box<float>& x : boxes) db.push_back({{x.lo.x, x.lo.y}, {x.hi.x, x.hi.y}});
+        bool approx = false;
+        for (const auto& v : checkRopePolyline(map, db, {{pts[0].x, pts[0].y}, {c.x, c.y}, {pts[2].x, pts[2].y}}))
+            if (v.invariant == 1) approx = true;
+        corners += !exact;
+        if (exact != approx) {
+            ++disagreements;
+            if (first.empty())
+                first = exact::detail::cat("trial ", std::to_string(trial), ": exact ", exact ? "no corner" : "corner",
+                                           ", float ", approx ? "no corner" : "corner", " at (", std::to_string(c.x),
+                                           ", ", std::to_string(c.y), ") boxes ",
+                                           exact::boxesText(std::span<const Box<float>>(boxes)), "\n", map.toAscii());
+        }
+    }
+    EXPECT_EQ(disagreements, 0) << first;
+    EXPECT_GT(corners, 300) << "the cases should land on corners often";
+}
