@@ -49,8 +49,10 @@ int checkWorld(const World& w, int frame) {
     for (const Rope& r : w.ropes()) {
         r.points(pts);
         for (std::size_t k = 0; k + 1 < pts.size(); ++k)
-            EXPECT_FALSE(segmentCrossesSolid(*w.map(), d(pts[k]), d(pts[k + 1]))) << "frame " << frame << ": segment " << k;
-        EXPECT_FALSE(pointInSolid(*w.map(), d(pts.front())) || pointInSolid(*w.map(), d(pts.back()))) << "frame " << frame;
+            EXPECT_FALSE(segmentCrossesSolid(*w.map(), d(pts[k]), d(pts[k + 1])))
+                << "frame " << frame << ": segment " << k;
+        EXPECT_FALSE(pointInSolid(*w.map(), d(pts.front())) || pointInSolid(*w.map(), d(pts.back())))
+            << "frame " << frame;
         for (const Box<float>& b : w.boxes()) {
             for (std::size_t k = 0; k + 1 < pts.size(); ++k)
                 EXPECT_FALSE(meetsOpenBox(pts[k], pts[k + 1], b))
@@ -58,7 +60,8 @@ int checkWorld(const World& w, int frame) {
                     << pts[k + 1].x << ", " << pts[k + 1].y << ") enters box (" << b.lo.x << ", " << b.lo.y << ")-("
                     << b.hi.x << ", " << b.hi.y << ")";
             for (std::size_t k = 1; k + 1 < pts.size(); ++k) {
-                if (!((pts[k].x == b.lo.x || pts[k].x == b.hi.x) && (pts[k].y == b.lo.y || pts[k].y == b.hi.y))) continue;
+                if (!((pts[k].x == b.lo.x || pts[k].x == b.hi.x) && (pts[k].y == b.lo.y || pts[k].y == b.hi.y)))
+                    continue;
                 ++onBoxes;
                 // The far corner, inside the box's quadrant at this one, lies inside the turn.
                 const Vec2<float> far{pts[k].x == b.lo.x ? b.hi.x : b.lo.x, pts[k].y == b.lo.y ? b.hi.y : b.lo.y};

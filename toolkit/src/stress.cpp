@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <span>
+#include <string>
 #include <type_traits>
 
 #include "umirope/fixed.hpp"
@@ -48,6 +50,29 @@ struct Mover {
 Vec2<double> waypoint(const TileMap& map, Vec2<double> size, Random& rng) {
     const double w = map.width() * map.tileSize(), h = map.height() * map.tileSize();
     return {std::floor(rng.uniform(0, w - size.x)), std::floor(rng.uniform(0, h - size.y))};
+}
+
+// The rope's points (A, bends, B) and the boxes, px, to 9 digits: enough to rebuild the frame.
+template <class R, class T>
+std::string sceneText(const R& rope, std::span<const Box<T>> boxes) {
+    std::string out = "rope";
+    char buf[96];
+    auto add = [&](Vec2<T> p) {
+        std::snprintf(buf, sizeof buf, " (%.9g, %.9g)", static_cast<double>(ScalarTraits<T>::toFloat(p.x)),
+                      static_cast<double>(ScalarTraits<T>::toFloat(p.y)));
+        out += buf;
+    };
+    add(rope.endA().position);
+    for (std::size_t i = 0; i < rope.bends().size(); ++i) add(rope.bends()[i].point);
+    add(rope.endB().position);
+    out += " | boxes";
+    for (const Box<T>& b : boxes) {
+        out += " [";
+        add(b.lo);
+        add(b.hi);
+        out += " ]";
+    }
+    return out;
 }
 
 // The stress run with moving boxes, in float or Q16.16: the caves and ropes are the ones the
@@ -204,7 +229,8 @@ Result<StressReport> runBoxedStress(const StressDef& def) {
                         ++report.endsInSolid;
                     else
                         ++report.violations[v.invariant];
-                    if (report.firstProblems.size() < 10) report.firstProblems.push_back(where() + v.what);
+                    if (report.firstProblems.size() < 10)
+                        report.firstProblems.push_back(where() + v.what + " | " + sceneText(rope, boxes));
                 }
                 std::vector<std::string> judged;
                 if constexpr (std::is_same_v<T, Fixed>) {

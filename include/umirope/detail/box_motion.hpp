@@ -112,8 +112,8 @@ struct BoxMotion {
 
     /// Moves the rope with box `at` of `all` from `from` to where all[at] now stands. False when
     /// the box traps the rope (the caller cuts it). `nodes` and `before` are scratch space.
-    static bool apply(Rope& rope, const TileMap& map, std::span<const Box<T>> all, std::size_t at,
-                      const Box<T>& from, Nodes& nodes, Nodes& before) {
+    static bool apply(Rope& rope, const TileMap& map, std::span<const Box<T>> all, std::size_t at, const Box<T>& from,
+                      Nodes& nodes, Nodes& before) {
         const Box<T>& to = all[at];
         if (!near(rope, from, to)) return true;
         const BoxSet<T> others{all, at}, every{all};
@@ -151,7 +151,8 @@ private:
     static void extract(const Rope& rope, Nodes& nodes) {
         nodes.clear();
         nodes.push_back({rope.a_.position, 0});
-        for (std::size_t i = 0; i < rope.bends_.size(); ++i) nodes.push_back({rope.bends_[i].point, rope.bends_[i].side});
+        for (std::size_t i = 0; i < rope.bends_.size(); ++i)
+            nodes.push_back({rope.bends_[i].point, rope.bends_[i].side});
         nodes.push_back({rope.b_.position, 0});
     }
 
