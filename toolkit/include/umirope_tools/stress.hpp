@@ -2,26 +2,43 @@
 /// @file stress.hpp
 /// The stress run behind `umirope stress`: random caves and dynamic ropes (swinging, reeling,
 /// both ends free, ends driven faster than a tile per frame), every rope checked every frame by
-/// the independent checker (check.hpp).
+/// the independent checker (check.hpp). With boxes, each cave also holds kinematic boxes moved
+/// every frame along random paths (World::moveBox), and every rope is checked against the tiles
+/// and the boxes; ropes the trap rule cuts (World::cutRopes) are counted apart, not as broken.
 
 #include <cstdint>
+#include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "umirope/box.hpp"
+#include "umirope/fixed.hpp"
 #include "umirope/result.hpp"
+#include "umirope/rope.hpp"
 
 namespace umirope {
 
 /// What to run.
 struct StressDef {
-    std::uint64_t seed = 1; ///< picks the caves and the ropes
-    int ropes = 64;         ///< ropes in all, > 0
-    int frames = 600;       ///< frames of 1/60 s each rope is stepped, >= 0
-    float speedMax = 40.0f; ///< px/frame, fastest drive of a driven end and fastest throw, > 0
-    int ropesPerMap = 8;    ///< ropes sharing one random cave
-    int mapWidth = 64;      ///< tiles
-    int mapHeight = 48;     ///< tiles
-    double slopes = 0.0;    ///< chance a surface tile of a cave becomes a 45° slope (CaveDef::slopes), [0, 1]
+    std::uint64_t seed = 1;  ///< picks the caves and the ropes
+    int ropes = 64;          ///< ropes in all, > 0
+    int frames = 600;        ///< frames of 1/60 s each rope is stepped, >= 0
+    float speedMax = 40.0f;  ///< px/frame, fastest drive of a driven end and fastest throw, > 0
+    int ropesPerMap = 8;     ///< ropes sharing one random cave
+    int mapWidth = 64;       ///< tiles
+    int mapHeight = 48;      ///< tiles
+    double slopes = 0.0;     ///< chance a surface tile of a cave becomes a 45° slope (CaveDef::slopes), [0, 1]
+    int boxes = 0;           ///< moving boxes per cave, [0, 64]; 0: the run as before boxes existed
+    float boxSpeed = 100.0f; ///< px/frame, fastest a box moves, (0, 100000]; each leg of a box's path
+                             ///< gets a speed up to it
+    bool fixedPoint = false; ///< with boxes: the world in Q16.16 (BasicWorld<Fixed>) instead of float
+    /// A second judge of the boxed run (tests hang the exact checker here), called on every live
+    /// rope after every frame with the map and the boxes; returns the problems it finds in words
+    /// (empty: none), each counted in StressReport::judged. Unset: none.
+    std::function<std::vector<std::string>(const TileMap&, std::span<const Box<float>>, const Rope&)> judgeFloat;
+    std::function<std::vector<std::string>(const TileMap&, std::span<const Box<Fixed>>, const BasicRope<Fixed>&)>
+        judgeFixed; ///< the same for a Q16.16 run
 };
 
 /// What happened.
@@ -35,8 +52,13 @@ struct StressReport {
     std::uint64_t endsInSolid = 0;              ///< frames in which an end was inside a solid tile
     std::vector<std::string> firstProblems;     ///< up to 10, for people
     int maps = 0;                               ///< caves made
+    std::uint64_t boxes = 0;                    ///< boxes placed (a cave may have no room for one)
+    std::uint64_t cut = 0;                      ///< ropes the trap rule cut (World::cutRopes): not broken
+    std::uint64_t judged = 0;                   ///< problems StressDef's judge found
     /// Total broken checks.
-    std::uint64_t broken() const { return violations[0] + violations[1] + violations[2] + violations[3] + endsInSolid; }
+    std::uint64_t broken() const {
+        return violations[0] + violations[1] + violations[2] + violations[3] + endsInSolid + judged;
+    }
 };
 
 /// Runs the stress test. Refuses out-of-range settings.
