@@ -266,8 +266,7 @@ TEST(MovingBox, RandomBoxesThroughRandomCavesNeverLetTheLineThrough) {
         std::vector<Vec2<float>> goals;
         std::vector<float> speeds;
         for (int tries = 0; tries < 200 && boxes.size() < 3; ++tries) {
-            const auto b = w.createBox(
-                BoxDef<float>{point(), {float(8 + rng.below(33)), float(8 + rng.below(33))}});
+            const auto b = w.createBox(BoxDef<float>{point(), {float(8 + rng.below(33)), float(8 + rng.below(33))}});
             if (!b) continue;
             boxes.push_back(b.value());
             goals.push_back(point());

@@ -126,7 +126,9 @@ public:
     /// The live boxes' extents now, px, in creation order (the order step() moves them).
     [[nodiscard]] std::span<const Box<T>> boxes() const { return boxes_; }
     /// The ropes the last step() cut because a moving box trapped them: the box would carry the
-    /// line into a wall, another box, or itself, or pin an end against a wall. A cut rope is
+    /// line into a wall, another box, or itself, or pin it or an end against a wall (in the seam
+    /// between a box's face and another solid, inside their union, after the box's move or the
+    /// rope's own step). A cut rope is
     /// destroyed, like destroyRope: its id is refused from then on. The game decides what a cut
     /// means (Umihara Kawase's line snaps back to the lure).
     [[nodiscard]] const std::vector<RopeId>& cutRopes() const { return cut_; }

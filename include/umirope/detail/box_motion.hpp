@@ -133,6 +133,18 @@ struct BoxMotion {
         return store(rope, nodes);
     }
 
+    /// After the ropes' own step among the boxes standing still: false when the rope now breaks
+    /// the invariants near a box (an end slid into the seam between a box and a wall is the case
+    /// the collision alone does not see): the caller cuts it. Ropes no box reaches cost a
+    /// bounding-box test per box.
+    static bool stillHolds(const Rope& rope, const TileMap& map, std::span<const Box<T>> all, Nodes& nodes) {
+        bool close = false;
+        for (const Box<T>& b : all) close = close || near(rope, b, b);
+        if (!close) return true;
+        extract(rope, nodes);
+        return holds(nodes, map, all.front(), BoxSet<T>{all});
+    }
+
 private:
     // Whether any point of the rope lies in the closed box spanning both positions (a rope
     // farther off cannot be touched: its segments would have to cross the box, which they may
@@ -442,7 +454,9 @@ private:
             if (inSeam(n[u].p, n[u + 1].p, map, every)) return false;
         }
         for (const std::size_t e : {std::size_t{0}, n.size() - 1})
-            if (segmentMeetsBoxes(n[e].p, n[e].p, every) || insideSolid(map, n[e].p)) return false;
+            if (segmentMeetsBoxes(n[e].p, n[e].p, every) || insideSolid(map, n[e].p) ||
+                inSeam(n[e].p, n[e].p, map, every))
+                return false;
         for (std::size_t k = 1; k + 1 < n.size(); ++k) {
             const int turn = orientSign(n[k - 1].p, n[k].p, n[k + 1].p);
             if (turn == 0 || turn != n[k].side || !convexInScene(map, every, n[k].p)) return false;
@@ -469,7 +483,7 @@ private:
 
     // Does the segment a–b lie along a box's face with solid right across it (a tile or another
     // box): in the seam between two solids, which is inside their union, like a crack between
-    // tiles? Judged an ulp across the face at the middle of the overlap.
+    // tiles? Judged on the overlap moved an ulp across the face.
     static bool inSeam(Vec2<T> a, Vec2<T> b, const TileMap& map, const BoxSet<T>& boxes) {
         bool seam = false;
         boxes.forEach([&](const Box<T>& box) {
@@ -481,11 +495,13 @@ private:
                     const int other = 1 - axis;
                     const T lo = maxOf(minOf(c(a, other), c(b, other)), c(box.lo, other));
                     const T hi = minOf(maxOf(c(a, other), c(b, other)), c(box.hi, other));
-                    if (!(lo < hi)) continue;
-                    const T mid = lo + ScalarTraits<T>::divide(hi - lo, ScalarTraits<T>::fromInt(2));
+                    // A segment overlaps the face's span; a point (an end) lies on the face.
+                    if (a == b ? (hi < lo) : !(lo < hi)) continue;
+                    // The overlap moved one ulp across the face: does it enter a solid there?
                     const T across = stepUlp(face, hiFace ? 1 : -1);
-                    const Vec2<T> q = axis == 0 ? Vec2<T>{across, mid} : Vec2<T>{mid, across};
-                    seam = insideSolid(map, q) || segmentMeetsBoxes(q, q, boxes);
+                    const Vec2<T> q0 = axis == 0 ? Vec2<T>{across, lo} : Vec2<T>{lo, across};
+                    const Vec2<T> q1 = axis == 0 ? Vec2<T>{across, hi} : Vec2<T>{hi, across};
+                    seam = firstSolidEntry(map, q0, q1).hit || insideSolid(map, q0) || segmentMeetsBoxes(q0, q1, boxes);
                 }
         });
         return seam;

@@ -286,10 +286,15 @@ void BasicWorld<T, B>::step() {
     for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
     const StepContext<T> ctx = context();
     const bool belts = map_ && map_->beltCount() != 0;
-    for (Slot& s : slots_) {
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+        Slot& s = slots_[i];
         if (!s.rope) continue;
         if (belts) carryEndsOnBelts(*s.rope);
         s.rope->step(ctx);
+        if (boxes_.empty() || detail::BoxMotion<T, B>::stillHolds(*s.rope, *map_, boxes_, scratch_)) continue;
+        cut_.push_back(RopeId{static_cast<std::uint32_t>(i), s.generation, tag_});
+        s.rope.reset();
+        --live_;
     }
     ++frame_;
 }
