@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -409,9 +410,13 @@ struct WorldSnapshotAccess {
     }
 };
 
-/// The world's full state as bytes (see the file comment for the format).
+/// The world's full state as bytes (see the file comment for the format). The format does not
+/// hold moving boxes yet: a world with boxes throws std::invalid_argument saying so (a program
+/// error, as World::rope's bad id), rather than saving a world that would load without them.
 template <class T, class B>
 std::vector<std::uint8_t> saveSnapshot(const BasicWorld<T, B>& world) {
+    if (!world.boxes().empty())
+        throw std::invalid_argument("saveSnapshot: the world has moving boxes, which snapshots do not hold yet");
     return WorldSnapshotAccess<T, B>::save(world);
 }
 
@@ -426,9 +431,10 @@ Status writeSnapshotFile(const std::string& path, const std::vector<std::uint8_t
 /// Reads a whole file (up to 256 MiB). The error names the file.
 Result<std::vector<std::uint8_t>> readSnapshotFile(const std::string& path);
 
-/// Saves world to the file at path.
+/// Saves world to the file at path. Refuses a world with moving boxes (see saveSnapshot).
 template <class T, class B>
 Status saveSnapshotFile(const BasicWorld<T, B>& world, const std::string& path) {
+    if (!world.boxes().empty()) return Error{path + ": the world has moving boxes, which snapshots do not hold yet"};
     return writeSnapshotFile(path, saveSnapshot(world));
 }
 
