@@ -33,11 +33,13 @@ template <class T>
 struct TowardA {
     std::vector<PolyNode<T>>& n;
     std::size_t& at;
+    int& budget; // wraps left for the box's whole step: a sweep that would need more fails
     std::size_t count() const { return at - 1; }
     Vec2<T> pivot() const { return n[at - 1].p; }
     Vec2<T> beforePivot() const { return n[at - 2].p; }
     int pivotSide() const { return n[at - 1].side; }
     bool push(Vec2<T> c, int side) {
+        if (--budget < 0) return false;
         n.insert(n.begin() + static_cast<std::ptrdiff_t>(at), PolyNode<T>{c, side});
         ++at;
         return true;
@@ -53,11 +55,13 @@ template <class T>
 struct TowardB {
     std::vector<PolyNode<T>>& n;
     std::size_t& at;
+    int& budget;
     std::size_t count() const { return n.size() - at - 2; }
     Vec2<T> pivot() const { return n[at + 1].p; }
     Vec2<T> beforePivot() const { return n[at + 2].p; }
     int pivotSide() const { return -n[at + 1].side; }
     bool push(Vec2<T> c, int side) {
+        if (--budget < 0) return false;
         n.insert(n.begin() + static_cast<std::ptrdiff_t>(at + 1), PolyNode<T>{c, -side});
         return true;
     }
@@ -112,6 +116,7 @@ template <class T, class B>
 struct BoxMotion {
     using Rope = BasicRope<T, B>;
     using Nodes = std::vector<PolyNode<T>>;
+    static constexpr int kWrapBudget = 256;
 
     /// Moves the rope with box `at` of `all` from `from` to where all[at] now stands. False when
     /// the box traps the rope (the caller cuts it). `nodes` and `before` are scratch space.
@@ -122,13 +127,16 @@ struct BoxMotion {
         const BoxSet<T> others{all, at}, every{all};
         extract(rope, nodes);
         before = nodes;
-        if (!moveBends(nodes, map, from, to, others, every)) return false;
+        // Wraps one box step may make, over all its sweeps: a real rope needs a handful; more is a
+        // rope the box winds round and round in one step, or sides gone inconsistent: trapped.
+        int budget = kWrapBudget;
+        if (!moveBends(nodes, map, from, to, others, every, budget)) return false;
         if (!store(rope, nodes)) return false;
         // After the bends: an end carried past a bend that stayed behind would pop it.
         carry(rope, map, from, to, others);
         if (!push(rope, map, from, to, others)) return false;
         extract(rope, nodes);
-        if (!wrapCorners(nodes, before, map, from, to, others)) return false;
+        if (!wrapCorners(nodes, before, map, from, to, others, budget)) return false;
         if (!holds(nodes, map, to, every)) return false;
         return store(rope, nodes);
     }
@@ -206,7 +214,7 @@ private:
     // the segments to their fixed neighbours, through everything but the box itself (its other
     // corners catch the rope in step 4, by their own paths). Then loose bends are released.
     static bool moveBends(Nodes& n, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others,
-                          const BoxSet<T>& every) {
+                          const BoxSet<T>& every, int& budget) {
         constexpr std::size_t kRun = 64; // a run longer than this (a rope wound round the box) is trapped
         Vec2<T> target[kRun];
         for (std::size_t i = 1; i + 1 < n.size(); ++i) {
@@ -218,11 +226,11 @@ private:
             const Vec2<T> firstFrom = n[i].p, lastFrom = n[j].p;
             // Toward B first: its pushes go after the run, so the run keeps its indices.
             std::size_t last = j;
-            TowardB<T> right{n, last};
-            sweepLeg(right, map, lastFrom, target[j - i], others);
+            TowardB<T> right{n, last, budget};
+            if (!sweepLeg(right, map, lastFrom, target[j - i], others)) return false;
             std::size_t first = i;
-            TowardA<T> left{n, first};
-            sweepLeg(left, map, firstFrom, target[0], others);
+            TowardA<T> left{n, first, budget};
+            if (!sweepLeg(left, map, firstFrom, target[0], others)) return false;
             for (std::size_t k = 0; k <= j - i; ++k) n[first + k].p = target[k];
             last = first + (j - i);
             const std::size_t before = n.size();
@@ -231,22 +239,22 @@ private:
             i = last + (n.size() - before); // on past the run: its bends stand on `to`'s corners now
         }
         settleSides(n);
-        return releaseLoose(n, map, every);
+        return releaseLoose(n, map, every, budget);
     }
 
     // A bend the rope no longer turns round, the way it stores, is released: the rope runs
     // straight from the point before to the point after, and the sweep of that segment from the
     // released corner to the point after wraps what lies between (the corner itself again, when
     // the straight line would cross its solid). The point after may then be loose in turn.
-    static bool releaseLoose(Nodes& n, const TileMap& map, const BoxSet<T>& every) {
+    static bool releaseLoose(Nodes& n, const TileMap& map, const BoxSet<T>& every, int& budget) {
         for (int guard = 0; guard < 256; ++guard) {
             std::size_t at = 0;
             for (std::size_t k = 1; k + 1 < n.size() && at == 0; ++k)
                 if (orientSign(n[k - 1].p, n[k].p, n[k + 1].p) != n[k].side) at = k;
             if (at == 0) return true;
             const Vec2<T> from = n[at].p, to = n[at + 1].p;
-            TowardA<T> left{n, at};
-            sweepLeg(left, map, from, to, every);
+            TowardA<T> left{n, at, budget};
+            if (!sweepLeg(left, map, from, to, every)) return false;
             // The moving point reached the point after: it is that point now.
             n.erase(n.begin() + static_cast<std::ptrdiff_t>(at));
         }
@@ -309,7 +317,7 @@ private:
 
     // 4. Corners whose paths cross a segment: the earliest crossing is wrapped, then the next.
     static bool wrapCorners(Nodes& n, const Nodes& before, const TileMap& map, const Box<T>& from, const Box<T>& to,
-                            const BoxSet<T>& others) {
+                            const BoxSet<T>& others, int& budget) {
         for (int guard = 0; guard < 64; ++guard) {
             int corner = -1;
             std::size_t seg = 0;
@@ -327,7 +335,7 @@ private:
                 }
             }
             if (corner < 0) return true;
-            wrapOne(n, map, from, to, corner, seg, others);
+            if (!wrapOne(n, map, from, to, corner, seg, others, budget)) return false;
         }
         return false;
     }
@@ -374,22 +382,23 @@ private:
     // each new segment sweeps from the old segment's line to the corner about its fixed end,
     // through everything but the box; then, seen from the box, the new segments turn from the
     // old segment's direction and may lie onto its faces (boxFrameWraps).
-    static void wrapOne(Nodes& n, const TileMap& map, const Box<T>& from, const Box<T>& to, int k, std::size_t seg,
-                        const BoxSet<T>& others) {
+    static bool wrapOne(Nodes& n, const TileMap& map, const Box<T>& from, const Box<T>& to, int k, std::size_t seg,
+                        const BoxSet<T>& others, int& budget) {
         const Vec2<T> c0 = cornerOf(from, k), c1 = cornerOf(to, k);
         const Vec2<T> a = n[seg].p, b = n[seg + 1].p;
         std::size_t at = seg + 1;
         n.insert(n.begin() + static_cast<std::ptrdiff_t>(at), PolyNode<T>{c0, 0});
         const Dir<T> towardB = dirOf(b, a), towardA = dirOf(a, b);
-        TowardA<T> left{n, at};
-        sweepLeg(left, map, c0, c1, others, &towardB);
-        TowardB<T> right{n, at};
-        sweepLeg(right, map, c0, c1, others, &towardA);
+        TowardA<T> left{n, at, budget};
+        if (!sweepLeg(left, map, c0, c1, others, &towardB)) return false;
+        TowardB<T> right{n, at, budget};
+        if (!sweepLeg(right, map, c0, c1, others, &towardA)) return false;
         n[at].p = c1;
         std::size_t r = at;
         boxFrameWraps(n, r, true, towardB, from, to);
         boxFrameWraps(n, at, false, towardA, from, to);
         settleSides(n);
+        return true;
     }
 
     // Seen from the box, a segment from its corner at n[at] to the neighbour F (toward B or A)
