@@ -109,6 +109,14 @@ TEST(CliErrors, MissingFileIsBadInput) {
     expectBadInput("play '" + kSrc + "/levels/level1.tmj' --replay " + missing + ".replay", missing);
 }
 
+TEST(CliErrors, TraceJsonToAPathThatCannotBeWrittenIsBadInput) {
+    // The file is opened before the run: a directory that does not exist, or a directory itself.
+    const std::string level = "play '" + kSrc + "/levels/level2.tmj' --replay '" + kSrc + "/tests/data/level2.replay' ";
+    expectBadInput(level + "--trace-json /nonexistent/umirope/trace.jsonl",
+                   "play --trace-json: /nonexistent/umirope/trace.jsonl: cannot open for writing");
+    expectBadInput(level + "--trace-json '" + kSrc + "/levels'", "cannot open for writing");
+}
+
 TEST(CliErrors, MalformedNumberIsBadInput) {
     expectBadInput("stress --frames abc", "--frames");
     expectBadInput("stress --ropes 1.5", "--ropes");

@@ -1,9 +1,11 @@
 // umirope play: runs a level headless from a recorded input file and prints the final state, as
-// text or one JSON object; optionally draws the last frame (PNG) or the run (GIF).
+// text or one JSON object; optionally draws the last frame (PNG) or the run (GIF), and writes the
+// line and the platforms of every frame as JSON lines (--trace-json).
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <SDL.h>
 #include <nlohmann/json.hpp>
@@ -24,7 +26,40 @@
 namespace umirope::cli {
 namespace {
 
-/// The longest run, frames (as for a replay file).
+/// One line of --trace-json after a frame: {"frame":n,"rope":[[x,y],...],"platforms":[[x,y,w,h],...]}
+// with the rope's polyline (end A, bends, end B; [] without a rope) and each platform's box
+// (top-left and size, from the world's moving boxes), px, each float with 9 significant digits
+// (%.9g reads back as the same float).
+void writeTraceLine(std::FILE* f, const game::Game& g, std::vector<Vec2<float>>& pts) {
+    const auto num = [f](float v) { std::fprintf(f, "%.9g", static_cast<double>(v)); };
+    std::fprintf(f, "{\"frame\":%llu,\"rope\":[", static_cast<unsigned long long>(g.frame()));
+    pts.clear();
+    if (const Rope* r = g.rope()) r->points(pts);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        std::fputs(i == 0 ? "[" : ",[", f);
+        num(pts[i].x);
+        std::fputc(',', f);
+        num(pts[i].y);
+        std::fputc(']', f);
+    }
+    std::fputs("],\"platforms\":[", f);
+    const auto boxes = g.world().boxes();
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const Box<float>& b = boxes[i];
+        std::fputs(i == 0 ? "[" : ",[", f);
+        num(b.lo.x);
+        std::fputc(',', f);
+        num(b.lo.y);
+        std::fputc(',', f);
+        num(b.hi.x - b.lo.x);
+        std::fputc(',', f);
+        num(b.hi.y - b.lo.y);
+        std::fputc(']', f);
+    }
+    std::fputs("]}\n", f);
+}
+
+// The longest run, frames (as for a replay file).
 constexpr long long kMaxFrames = 10'000'000;
 
 struct PlayOptions {
@@ -39,6 +74,7 @@ struct PlayOptions {
     bool json = false;
     std::string png;
     std::string gif;
+    std::string traceJson;
     long long from = 0;
     long long to = -1; // -1: the last frame
     int scale = 2;
@@ -161,6 +197,16 @@ int runPlay(const PlayOptions& o) {
     auto made = game::Game::create(std::move(level).value(), *preset);
     if (!made) return fail(made.error().message);
     game::Game g = std::move(made).value();
+    // The trace file is opened before the run, so a bad path fails at once.
+    const auto closeFile = [](std::FILE* f) {
+        if (f) std::fclose(f);
+    };
+    std::unique_ptr<std::FILE, decltype(closeFile)> traceFile(nullptr, closeFile);
+    if (!o.traceJson.empty()) {
+        traceFile.reset(std::fopen(o.traceJson.c_str(), "wb"));
+        if (!traceFile) return fail("play --trace-json: " + o.traceJson + ": cannot open for writing");
+    }
+    std::vector<Vec2<float>> tracePoints;
 
     // Pictures: the whole level, one level px a scale × scale block.
     const Vec2<int> size = render::levelPixels(g.level());
@@ -204,11 +250,17 @@ int runPlay(const PlayOptions& o) {
             else
                 std::printf("%s\n", game::stateLine(g).c_str());
         }
+        if (traceFile) writeTraceLine(traceFile.get(), g, tracePoints);
         if (wanted(f + 1)) record();
         progress.update(static_cast<std::uint64_t>(f + 1));
         if (o.stopAtGoal && g.goalReached()) break;
     }
     progress.finish();
+    if (traceFile) {
+        const bool ok = std::ferror(traceFile.get()) == 0;
+        if (std::fclose(traceFile.release()) != 0 || !ok)
+            return fail("play --trace-json: " + o.traceJson + ": write failed");
+    }
     if (!o.record.empty())
         if (Status saved = game::saveReplay(o.record, played); !saved) return fail(saved.error().message);
     std::string wrote;
@@ -250,6 +302,9 @@ const Registrar reg{
         sub.add_flag("--json", o->json, "print one JSON object instead of the text (schema: docs/cli.md)");
         addText(sub, "--png", o->png, "draw the last frame (the whole level) to this PNG file");
         addText(sub, "--gif", o->gif, "draw the run (frames --from to --to) as an animated GIF");
+        addText(sub, "--trace-json", o->traceJson,
+                "write each frame's rope polyline and platform boxes to this file, one JSON object a line "
+                "(schema: docs/cli.md)");
         addWhole(sub, "--from", o->from, "first frame of the GIF (0: before the first step)", 0LL, kMaxFrames);
         addWhole(sub, "--to", o->to, "last frame of the GIF", 0LL, kMaxFrames, "the last frame");
         addWhole(sub, "--scale", o->scale, "picture px per level px", 1, 8);

@@ -150,8 +150,9 @@ float slopeSurface(TileShape s, int cx, int cy, float x, float ts) {
 } // namespace
 
 namespace {
-// The game never steps its world: both ends of the line are locked and driven (the lure by its
-// flight or its platform, the player by the box), so the world's gravity is never read.
+// Both ends of the line are locked and driven (the lure by its flight, the player by the box), so
+// the world's gravity is never read and a rope's own step changes nothing; the game steps the
+// world once a frame for its moving boxes (the platforms) and its belts.
 World lineWorld(const TileMap& map) { return World::create(WorldDef<float>{{0.0f, 0.0f}}, map).value(); }
 } // namespace
 
@@ -187,6 +188,13 @@ Result<Game> Game::create(Level level, const Preset& preset) {
         p.def = def;
         p.position = def.path.front();
         p.target = def.path.size() > 1 ? 1 : 0;
+        // Each platform is a moving box of the line's world: the line wraps round it.
+        auto box = g.world_.createBox(BoxDef<float>{p.position, def.size});
+        if (!box)
+            return Error{g.level_.name + ": platform " + std::to_string(g.platforms_.size()) + " at (" +
+                         std::to_string(p.position.x) + ", " + std::to_string(p.position.y) +
+                         ") px: " + box.error().message};
+        g.boxes_.push_back(box.value());
         g.platforms_.push_back(std::move(p));
     }
     for (const auto& s : g.level_.stalks) g.stalks_.emplace_back(s);
@@ -311,6 +319,8 @@ void Game::movePlatforms() {
         }
         p.delta = p.position - old;
         if (p.delta.x == 0.0f && p.delta.y == 0.0f) continue;
+        // Its box goes there when the world steps (stepWorld), carrying a lure hooked on it.
+        (void)world_.moveBox(boxes_[i], p.position);
         // Carry a rider (swept: the tiles still stop the player).
         if (player_.grounded && player_.groundPlatform == static_cast<int>(i)) {
             sweep(player_.position, p.delta.x, true, nullptr);
@@ -337,11 +347,6 @@ void Game::movePlatforms() {
             } else {
                 sweep(player_.position, dx, true, nullptr);
             }
-        }
-        // A lure hooked in the platform moves with it (rope end A, wrapping on the way).
-        if (rope_ && lure_.state == LureState::Hooked && lure_.platform == static_cast<int>(i)) {
-            auto at = world_.driveEnd(*rope_, RopeEnd::A, p.position + lure_.offset);
-            if (at) lure_.position = at.value();
         }
     }
 }
@@ -483,12 +488,22 @@ bool Game::followFloorDown(float reach, bool held) {
     return false;
 }
 
-void Game::carryLureOnBelt() {
-    if (!rope_ || lure_.state != LureState::Hooked || lure_.platform >= 0 || level_.map.beltCount() == 0) return;
-    const V to = carryOnBelt(level_.map, lure_.position);
-    if (to == lure_.position) return;
-    auto at = world_.driveEnd(*rope_, RopeEnd::A, to);
-    if (at) lure_.position = at.value();
+void Game::stepWorld() {
+    // The boxes move (a lure hooked on a platform's face is carried: a locked end on a box's
+    // face), then a locked end on a belt's top is carried along it (the lure: the player's end,
+    // the box's centre, is never on a face); both ends are locked, so the rope's step is a no-op.
+    world_.step();
+    if (!rope_) return;
+    const auto& cut = world_.cutRopes();
+    if (std::find(cut.begin(), cut.end(), *rope_) != cut.end()) {
+        // A platform trapped the line against a wall: the world cut it. The line snaps.
+        rope_.reset();
+        ++stats_.snaps;
+        ++stats_.cuts;
+        dropLine();
+        return;
+    }
+    lure_.position = rope()->endA().position;
 }
 
 void Game::movePlayer() {
@@ -643,7 +658,7 @@ void Game::step(Input in) {
     previous_ = in;
 
     movePlatforms();
-    carryLureOnBelt();
+    stepWorld();
     if (in.has(kRelease) && (lure_.state == LureState::Hooked || lure_.state == LureState::Flying)) {
         ++stats_.releases;
         dropLine();

@@ -5,18 +5,22 @@
 ///
 /// Sections: Player · Platform · Lure · GameStats · Game.
 ///
-/// A frame, in order: platforms move (carrying a rider, pushing the player out, dragging a hooked
-/// lure: rope end A); a lure hooked on a belt's top is carried along it (carryOnBelt, belt.hpp);
-/// the controls and the rope's tension change the player's velocity; the player's box moves axis
-/// by axis through the tiles and platforms (exact tile traversal: no tunnelling at any speed),
-/// a belt under the feet adding its speed along x, and near a 45° slope the feet (the box's
-/// bottom centre) kept on its surface; the rope's end B follows the box's centre along the same
-/// two legs (wrapping on the way); the lure flies, hooks (tile faces, slope diagonals, platforms)
-/// or comes back; stalks react; goal and falls are checked.
+/// A frame, in order: platforms move (carrying a rider, pushing the player out); the world steps:
+/// each platform is one of its moving boxes (World::moveBox), so the line wraps round the
+/// platforms' corners as round tiles', a bend on a platform's corner moves with it, a lure hooked
+/// on a platform's face is carried with it (rope end A, a locked end on the box's face) and a lure
+/// hooked on a belt's top is carried along it (carryOnBelt, belt.hpp); a line the world cut (a
+/// platform trapped it against a wall: World::cutRopes) snaps; the controls and the rope's tension change the player's
+/// velocity; the player's box moves axis by axis through the tiles and platforms (exact tile traversal: no tunnelling
+/// at any speed), a belt under the feet adding its speed along x, and near a 45° slope the feet (the box's bottom
+/// centre) kept on its surface; the rope's end B follows the box's centre along the same two legs (wrapping on the
+/// way); the lure flies, hooks (tile faces, slope diagonals, platforms) or comes back; stalks react; goal and falls are
+/// checked.
 ///
-/// The rope is the library's Rope with both ends locked: the game drives them (driveEnd) and
-/// reads the geometry back; the elasticity is the game's: a rest length (reeled at reelSpeed)
-/// and a spring on the stretch, currentLength − rest, pulling the player toward the last bend.
+/// The rope is the library's Rope with both ends locked: the game drives them (driveEnd), steps
+/// the world once a frame for the platforms and belts, and reads the geometry back; the elasticity is the game's: a
+/// rest length (reeled at reelSpeed) and a spring on the stretch, currentLength − rest, pulling the player toward the
+/// last bend.
 
 #include <cstdint>
 #include <optional>
@@ -77,7 +81,8 @@ struct GameStats {
     std::uint64_t hooks = 0;    ///< casts that hooked something
     std::uint64_t misses = 0;   ///< casts that came back
     std::uint64_t releases = 0; ///< lines let go with the release button
-    std::uint64_t snaps = 0;    ///< lines snapped by overstretching
+    std::uint64_t snaps = 0;    ///< lines snapped: by overstretching, or cut by a platform (cuts)
+    std::uint64_t cuts = 0;     ///< of the snaps, lines a platform cut (trapped against a wall)
     std::uint64_t falls = 0;    ///< falls out of the map (respawned at the start)
 };
 
@@ -111,6 +116,9 @@ public:
     void linePoints(std::vector<Vec2<float>>& out) const;
 
     const std::vector<Platform>& platforms() const { return platforms_; }
+    /// The world the line lives in: the level's map, the platforms as moving boxes (boxes(), in
+    /// the platforms' order) and the line's rope.
+    const World& world() const { return world_; }
     const std::vector<Stalk>& stalks() const { return stalks_; }
     const Level& level() const { return level_; }
     const TileMap& map() const { return level_.map; }
@@ -153,15 +161,18 @@ private:
     /// ground; held: the box stands on a tile beside the feet (then only a slope counts).
     /// Returns true if the feet are on that floor.
     bool followFloorDown(float reach, bool held);
-    /// A lure hooked on a belt's top is carried with it (rope end A, wrapping on the way).
-    void carryLureOnBelt();
+    /// Steps the world: the platforms' boxes go where movePlatforms put them (wrapping the line,
+    /// carrying a lure hooked on one), a lure hooked on a belt's top is carried along it; a line
+    /// the world cut snaps.
+    void stepWorld();
 
     Level level_;
     Preset preset_;
     Player player_{};
     Lure lure_{};
-    World world_; ///< the level's map and the line's rope (the game drives it, never steps it)
+    World world_; ///< the level's map, the platforms' boxes and the line's rope
     std::optional<RopeId> rope_;
+    std::vector<BoxId> boxes_;           ///< the world's box for each platform, in the platforms' order
     std::vector<Vec2<float>> returning_; ///< the line's polyline while the lure comes back, px
     std::vector<Platform> platforms_;
     std::vector<Stalk> stalks_;
