@@ -9,10 +9,12 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_run.hpp"
+#include "platform_check.hpp"
 
 #include "umirope_game/game.hpp"
 #include "umirope_game/input.hpp"
@@ -178,4 +180,48 @@ TEST(PlayCommand, SlopeAndBeltLevelsReachTheGoalFromTheirReplays) {
                     EXPECT_EQ(j["line"]["max_bends"], 1) << level << ext;
                 }
             }
+}
+
+TEST(PlayCommand, TraceJsonWritesEveryFramesLineAndPlatformsAndTheLinePassesTheChecker) {
+    // level6's replay with --trace-json: one object a line per frame stepped, the rope's
+    // polyline ([] without a rope) and the ferry's box; read back (9 digits give back the
+    // floats), every frame's line passes the tiles' checker and the exact test against the boxes
+    // as written (platform_check.hpp; x + w gives back the right face: the ferry's width
+    // subtracts exactly), and the line bends on the ferry's corner.
+    const std::string out = tempPath(".jsonl");
+    const PlayRun r = play("levels/level6.tmj --replay levels/level6.wrap.replay --require-goal --trace-json " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto level = umirope::game::loadLevel(std::string(UMIROPE_SOURCE_DIR) + "/levels/level6.tmj");
+    ASSERT_TRUE(level.ok()) << level.error().message;
+    auto replay = umirope::game::loadReplay(std::string(UMIROPE_SOURCE_DIR) + "/levels/level6.wrap.replay");
+    ASSERT_TRUE(replay.ok()) << replay.error().message;
+    std::ifstream in(out);
+    std::string line;
+    long long frames = 0, bent = 0, withRope = 0;
+    while (std::getline(in, line)) {
+        ++frames;
+        const auto j = nlohmann::json::parse(line);
+        ASSERT_EQ(j["frame"].get<long long>(), frames);
+        const auto f = [](const nlohmann::json& v) { return static_cast<double>(v.get<float>()); };
+        std::vector<umirope::Box<float>> boxes;
+        for (const auto& b : j["platforms"]) {
+            const float x = b[0].get<float>(), y = b[1].get<float>();
+            boxes.push_back({{x, y}, {x + b[2].get<float>(), y + b[3].get<float>()}});
+        }
+        ASSERT_EQ(boxes.size(), 1u);
+        std::vector<umirope::Vec2<double>> pts;
+        for (const auto& p : j["rope"]) pts.push_back({f(p[0]), f(p[1])});
+        ASSERT_TRUE(pts.empty() || pts.size() >= 2) << line;
+        if (pts.empty()) continue;
+        ++withRope;
+        const auto v = umirope::testing::checkLineWithBoxes(level.value().map, pts, boxes);
+        ASSERT_TRUE(v.empty()) << "frame " << frames << ": " << v.front();
+        bent += umirope::testing::bendsOnBoxCorners(pts, boxes) > 0 ? 1 : 0;
+    }
+    std::remove(out.c_str());
+    EXPECT_EQ(frames, static_cast<long long>(replay.value().frames.size()));
+    EXPECT_GT(withRope, 0);
+    EXPECT_GE(bent, 60);
+    std::printf("[ level6 trace-json ] %lld frames, %lld with a rope, %lld bent on the ferry's corner\n", frames,
+                withRope, bent);
 }

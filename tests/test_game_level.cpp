@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "platform_check.hpp"
 #include "umirope_game/game.hpp"
 #include "umirope_tools/check.hpp"
 
@@ -38,6 +39,22 @@ std::string errorOf(const std::string& json) {
 }
 
 Result<Replay> replayFile(const std::string& name) { return loadReplay(kSource + "/tests/data/" + name); }
+
+// The rope's polyline, px, in double (exact: a float is a double).
+std::vector<Vec2<double>> polylineOf(const Rope& r) {
+    std::vector<Vec2<float>> pts;
+    r.points(pts);
+    std::vector<Vec2<double>> out;
+    for (auto p : pts) out.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+    return out;
+}
+
+// The line's problems against the tiles and the platforms' boxes (platform_check.hpp); empty: good.
+std::vector<std::string> lineProblems(const Game& g) {
+    const Rope* r = g.rope();
+    return r ? umirope::testing::checkLineWithBoxes(g.map(), polylineOf(*r), g.world().boxes())
+             : std::vector<std::string>{};
+}
 
 } // namespace
 
@@ -296,7 +313,7 @@ TEST(ShippedLevels, AllLoadAndStartOutsideTheScenery) {
         ASSERT_TRUE(g.ok()) << g.error().message;
         ++loaded;
     }
-    EXPECT_GE(loaded, 10); // five Tiled levels and their ASCII fallbacks
+    EXPECT_GE(loaded, 12); // six Tiled levels and their ASCII fallbacks
     int withPlatforms = 0, withStalks = 0;
     for (const char* name : {"level1.tmj", "level2.tmj", "level3.tmj"}) {
         auto l = loadLevel(kSource + "/levels/" + name);
@@ -309,7 +326,7 @@ TEST(ShippedLevels, AllLoadAndStartOutsideTheScenery) {
 }
 
 TEST(ShippedLevels, TiledAndAsciiVersionsAreTheSameLevel) {
-    for (const char* name : {"level1", "level2", "level3", "level4", "level5"}) {
+    for (const char* name : {"level1", "level2", "level3", "level4", "level5", "level6"}) {
         auto t = loadLevel(kSource + "/levels/" + name + ".tmj");
         auto a = loadLevel(kSource + "/levels/" + name + ".txt");
         ASSERT_TRUE(t.ok()) << t.error().message;
@@ -353,11 +370,9 @@ Game playRecorded(const std::string& levelFile, const std::string& replayName) {
     Game g = Game::create(std::move(level).value()).value();
     for (Input in : replay.value().frames) {
         g.step(in);
-        if (const Rope* r = g.rope()) {
-            const auto v = checkRope(g.map(), *r);
-            EXPECT_TRUE(v.empty()) << "frame " << g.frame() << ": " << v.front().what;
-            if (!v.empty()) break;
-        }
+        const auto v = lineProblems(g);
+        EXPECT_TRUE(v.empty()) << "frame " << g.frame() << ": " << v.front();
+        if (!v.empty()) break;
     }
     return g;
 }
@@ -439,8 +454,8 @@ TEST(ShippedLevels, EachLevelHasAWrapReplayWhoseLineBendsRoundACornerOnTheWayToT
             for (Input in : replay.value().frames) {
                 g.step(in);
                 if (const Rope* r = g.rope()) {
-                    const auto v = checkRope(g.map(), *r);
-                    ASSERT_TRUE(v.empty()) << "frame " << g.frame() << ": " << v.front().what;
+                    const auto v = lineProblems(g);
+                    ASSERT_TRUE(v.empty()) << "frame " << g.frame() << ": " << v.front();
                     maxBends = std::max(maxBends, r->bends().size());
                     bentFrames += r->bends().empty() ? 0 : 1;
                     for (const auto& b : r->bends()) {
@@ -457,6 +472,47 @@ TEST(ShippedLevels, EachLevelHasAWrapReplayWhoseLineBendsRoundACornerOnTheWayToT
             std::printf("[ %s%s wrap ] %lld frames with a bend, goal at frame %lld\n", name, ext, bentFrames,
                         g.goalFrame());
         }
+    }
+}
+
+TEST(ShippedLevels, Level6sReplayCrossesTheSeaOnALineWrappedOverTheFerry) {
+    // level6, the cable car: nothing to hook over the sea, so the lure is cast down-right onto
+    // the ferry's top and the player steps off the cliff: the line bends on the ferry's top-left
+    // corner and the bend moves with the ferry, which carries the player across, under the rock
+    // that scrapes a rider off the ferry's top; let go over the far shore. Every frame the line
+    // passes the tiles' checker and the exact test against the ferry's box (platform_check.hpp).
+    for (const char* ext : {".tmj", ".txt"}) {
+        SCOPED_TRACE(std::string("level6") + ext);
+        auto level = loadLevel(kSource + "/levels/level6" + ext);
+        ASSERT_TRUE(level.ok()) << level.error().message;
+        auto replay = loadReplay(kSource + "/levels/level6.wrap.replay");
+        ASSERT_TRUE(replay.ok()) << replay.error().message;
+        Game g = Game::create(std::move(level).value()).value();
+        ASSERT_EQ(g.world().boxes().size(), 1u);
+        long long framesOnFerry = 0, firstOnFerry = -1;
+        float ferryTravel = 0.0f, startX = g.platforms()[0].position.x;
+        for (Input in : replay.value().frames) {
+            g.step(in);
+            const auto v = lineProblems(g);
+            ASSERT_TRUE(v.empty()) << "frame " << g.frame() << ": " << v.front();
+            // The game's platform and the world's box are one.
+            EXPECT_EQ(g.world().boxes()[0].lo, g.platforms()[0].position) << "frame " << g.frame();
+            if (const Rope* r = g.rope())
+                if (umirope::testing::bendsOnBoxCorners(polylineOf(*r), g.world().boxes()) > 0) {
+                    ++framesOnFerry;
+                    if (firstOnFerry < 0)
+                        firstOnFerry = static_cast<long long>(g.frame()), startX = g.platforms()[0].position.x;
+                    ferryTravel = g.platforms()[0].position.x - startX;
+                }
+        }
+        EXPECT_GE(framesOnFerry, 60) << "the line rides the ferry's corner for a second or more";
+        EXPECT_GE(ferryTravel, 64.0f) << "the bend moved with the ferry";
+        EXPECT_TRUE(g.goalReached());
+        EXPECT_EQ(g.stats().falls, 0u);
+        EXPECT_EQ(g.stats().cuts, 0u);
+        std::printf("[ level6%s ] line bent on the ferry's corner for %lld frames from frame %lld (the ferry moved "
+                    "%.2f px meanwhile), goal at frame %lld\n",
+                    ext, framesOnFerry, firstOnFerry, static_cast<double>(ferryTravel), g.goalFrame());
     }
 }
 

@@ -10,8 +10,9 @@ Tilesets of the twin: "umirope" (levels/tiles.png: gid 1 rock, 2 weeds, 3-5 rock
 9 slope_tl 'r' (property `shape`), 10 belt right '>', 11 belt left '<' (property `conveyor`, the
 `@belt` speed in force: one tile per speed and direction, from gid 12 for speeds other than 1).
 Objects: 'S' start, 'G' goal (the bounding box), 'Y' stalks (4 segments of 3 px, stiffness
-0.08 as level1's). Platforms ('P') are not written: the new levels have none. Standard library
-only.
+0.08 as level1's), 'P' platforms (each horizontal run, one tile tall, numbered in reading order)
+with their `@path N x,y ... [speed S] [loop]` as a polyline object (offsets from the platform as
+drawn) and the properties `path`, `speed`, `loop`. Standard library only.
 """
 import json
 import os
@@ -53,7 +54,7 @@ def shapes_png():
 
 
 def parse(path):
-    rows, speeds, speed = [], [], 1.0
+    rows, speeds, speed, paths = [], [], 1.0, {}
     for line in open(path).read().split('\n'):
         if line.startswith(';'):
             continue
@@ -61,22 +62,35 @@ def parse(path):
             words = line[1:].split()
             if words and words[0] == 'belt':
                 speed = float(words[1])
+            if words and words[0] == 'path':
+                points, pspeed, loop, i = [], 0.5, False, 2
+                while i < len(words):
+                    if words[i] == 'speed':
+                        pspeed, i = float(words[i + 1]), i + 2
+                        continue
+                    if words[i] == 'loop':
+                        loop = True
+                    else:
+                        x, y = words[i].split(',')
+                        points.append((float(x) * 8, float(y) * 8))
+                    i += 1
+                paths[int(words[1])] = (points, pspeed, loop)
             continue
         rows.append(line)
         speeds.append(speed)
     while rows and not rows[-1].strip():
         rows.pop()
         speeds.pop()
-    return rows, speeds
+    return rows, speeds, paths
 
 
 def main():
     src = sys.argv[1]
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.splitext(src)[0] + '.tmj'
-    rows, speeds = parse(src)
+    rows, speeds, paths = parse(src)
     w, h = max(len(r) for r in rows), len(rows)
     belt_tiles = {}  # (speed, +1/-1) -> tile id in "shapes"
-    data, objects, goal = [], [], None
+    data, objects, goal, platforms = [], [], None, []
     for cy, row in enumerate(rows):
         for cx in range(w):
             c = row[cx] if cx < len(row) else '.'
@@ -103,11 +117,25 @@ def main():
                                 'properties': [{'name': 'segments', 'type': 'int', 'value': 4},
                                                {'name': 'segmentLength', 'type': 'float', 'value': 3.0},
                                                {'name': 'stiffness', 'type': 'float', 'value': 0.08}]})
+            elif c == 'P':
+                if cx > 0 and row[cx - 1] == 'P':
+                    platforms[-1][2] += 8
+                else:
+                    platforms.append([cx * 8.0, cy * 8.0, 8])
             elif c not in '. ':
                 sys.exit('%s: %r is not written by this tool' % (src, c))
             data.append(gid)
     objects.append({'type': 'goal', 'name': 'goal', 'x': goal[0], 'y': goal[1], 'width': goal[2] - goal[0],
                     'height': goal[3] - goal[1]})
+    for n, (px, py, pw) in enumerate(platforms):
+        points, pspeed, loop = paths.get(n, ([(px, py)], 0.5, False))
+        path_id = len(objects) + 2  # ids are given in order below: the path follows its platform
+        objects.append({'type': 'platform', 'name': 'platform%d' % n, 'x': px, 'y': py, 'width': pw, 'height': 8,
+                        'properties': [{'name': 'path', 'type': 'object', 'value': path_id},
+                                       {'name': 'speed', 'type': 'float', 'value': pspeed},
+                                       {'name': 'loop', 'type': 'bool', 'value': loop}]})
+        objects.append({'type': 'path', 'name': 'path%d' % n, 'x': px, 'y': py,
+                        'polyline': [{'x': x - px, 'y': y - py} for x, y in points]})
     for i, o in enumerate(objects):
         o.setdefault('width', 0)
         o.setdefault('height', 0)
