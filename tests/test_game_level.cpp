@@ -459,7 +459,13 @@ TEST(ShippedLevels, EachLevelHasAWrapReplayWhoseLineBendsRoundACornerOnTheWayToT
                     maxBends = std::max(maxBends, r->bends().size());
                     bentFrames += r->bends().empty() ? 0 : 1;
                     for (const auto& b : r->bends()) {
-                        // A bend sits on a tile corner: both coordinates on the 8 px grid.
+                        // A bend sits on a tile corner (both coordinates on the 8 px grid) or on
+                        // a platform's corner (level2's: the ferry wraps the line on the way).
+                        bool onPlatform = false;
+                        for (const auto& box : g.world().boxes())
+                            onPlatform = onPlatform || ((b.point.x == box.lo.x || b.point.x == box.hi.x) &&
+                                                        (b.point.y == box.lo.y || b.point.y == box.hi.y));
+                        if (onPlatform) continue;
                         EXPECT_EQ(std::fmod(b.point.x, 8.0f), 0.0f) << "frame " << g.frame();
                         EXPECT_EQ(std::fmod(b.point.y, 8.0f), 0.0f) << "frame " << g.frame();
                     }

@@ -79,7 +79,7 @@ TEST(GamePicture, ShippedWrapReplaysShowTheLineWhereTheSimulationHasIt) {
     const struct {
         int level;
         long long frame;
-    } shots[] = {{1, 80}, {2, 388}, {3, 870}, {4, 145}, {5, 95}};
+    } shots[] = {{1, 80}, {2, 360}, {3, 870}, {4, 145}, {5, 95}, {6, 100}};
     for (const auto& shot : shots) {
         SCOPED_TRACE("level " + std::to_string(shot.level) + " frame " + std::to_string(shot.frame));
         const std::string png = umirope::testing::tempFilePath("umirope_game_picture_", ".png");
