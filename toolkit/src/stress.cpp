@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "umirope/fixed.hpp"
 #include "umirope/world.hpp"
@@ -35,6 +36,37 @@ Vec2<float> freePoint(const TileMap& map, Random& rng) {
         if (!pointInSolid(map, {p.x, p.y}, -0.5)) return p;
     }
     return {-100.0f, -100.0f}; // outside the map is open space
+}
+
+// One random rope for cave `mapIndex`: its definition and the way the run drives it (`kind`),
+// drawn in the order every seed has always drawn them.
+template <class N>
+Result<RopeDef<float>> drawRope(const TileMap& map, Random& rng, const StressDef& def, N mapIndex, Kind& kind) {
+    RopeDef<float> rd;
+    for (int tries = 0;; ++tries) {
+        rd.endA = freePoint(map, rng);
+        rd.endB = freePoint(map, rng);
+        const float len = length(rd.endB - rd.endA, Metric::Magnitude);
+        if (len > 4.0f && len < 200.0f &&
+            !segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
+            break;
+        if (tries > 10000) return Error{"stress: could not place a rope in cave " + std::to_string(mapIndex)};
+    }
+    kind = static_cast<Kind>(rng.below(4));
+    rd.length = length(rd.endB - rd.endA, Metric::Magnitude);
+    rd.stiffness = rng.uniform() < 0.5 ? 1.0f : 0.2f;
+    rd.metric = static_cast<Metric>(rng.below(3));
+    rd.mode = rng.uniform() < 0.5 ? RopeMode::Rod : RopeMode::Rope;
+    rd.friction = static_cast<float>(rng.uniform(0.98, 1.0));
+    rd.lockedA = kind != Kind::BothFree;
+    const double throwAngle = rng.uniform(0, 2 * M_PI);
+    const double throwSpeed = rng.uniform(0, def.speedMax);
+    rd.velocityB = {static_cast<float>(throwSpeed * std::cos(throwAngle)),
+                    static_cast<float>(throwSpeed * std::sin(throwAngle))};
+    if (kind == Kind::BothFree)
+        rd.velocityA = {static_cast<float>(rng.uniform(-def.speedMax, def.speedMax) * 0.5),
+                        static_cast<float>(rng.uniform(-def.speedMax, def.speedMax) * 0.5)};
+    return rd;
 }
 
 // A moving box on a random path: legs from waypoint to waypoint (anywhere in the map, through
@@ -108,31 +140,10 @@ Result<StressReport> runBoxedStress(const StressDef& def) {
         std::vector<bool> alive;
         const int here = std::min(def.ropesPerMap, def.ropes - made);
         for (int r = 0; r < here; ++r) {
-            RopeDef<float> rd;
-            for (int tries = 0;; ++tries) {
-                rd.endA = freePoint(map, rng);
-                rd.endB = freePoint(map, rng);
-                const float len = length(rd.endB - rd.endA, Metric::Magnitude);
-                if (len > 4.0f && len < 200.0f &&
-                    !segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
-                    break;
-                if (tries > 10000)
-                    return Error{"stress: could not place a rope in cave " + std::to_string(report.maps)};
-            }
-            const Kind kind = static_cast<Kind>(rng.below(4));
-            rd.length = length(rd.endB - rd.endA, Metric::Magnitude);
-            rd.stiffness = rng.uniform() < 0.5 ? 1.0f : 0.2f;
-            rd.metric = static_cast<Metric>(rng.below(3));
-            rd.mode = rng.uniform() < 0.5 ? RopeMode::Rod : RopeMode::Rope;
-            rd.friction = static_cast<float>(rng.uniform(0.98, 1.0));
-            rd.lockedA = kind != Kind::BothFree;
-            const double throwAngle = rng.uniform(0, 2 * M_PI);
-            const double throwSpeed = rng.uniform(0, def.speedMax);
-            rd.velocityB = {static_cast<float>(throwSpeed * std::cos(throwAngle)),
-                            static_cast<float>(throwSpeed * std::sin(throwAngle))};
-            if (kind == Kind::BothFree)
-                rd.velocityA = {static_cast<float>(rng.uniform(-def.speedMax, def.speedMax) * 0.5),
-                                static_cast<float>(rng.uniform(-def.speedMax, def.speedMax) * 0.5)};
+            Kind kind = Kind::Swing;
+            auto drawn = drawRope(map, rng, def, report.maps, kind);
+            if (!drawn) return drawn.error();
+            RopeDef<float> rd = std::move(drawn).value();
             RopeDef<T> td;
             td.endA = fv(rd.endA);
             td.endB = fv(rd.endB);
@@ -291,31 +302,10 @@ Result<StressReport> runStress(const StressDef& def) {
         std::vector<Driven> ropes;
         const int here = std::min(def.ropesPerMap, def.ropes - made);
         for (int r = 0; r < here; ++r) {
-            RopeDef<float> rd;
-            for (int tries = 0;; ++tries) {
-                rd.endA = freePoint(map, rng);
-                rd.endB = freePoint(map, rng);
-                const float len = length(rd.endB - rd.endA, Metric::Magnitude);
-                if (len > 4.0f && len < 200.0f &&
-                    !segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
-                    break;
-                if (tries > 10000)
-                    return Error{"stress: could not place a rope in cave " + std::to_string(report.maps)};
-            }
-            const Kind kind = static_cast<Kind>(rng.below(4));
-            rd.length = length(rd.endB - rd.endA, Metric::Magnitude);
-            rd.stiffness = rng.uniform() < 0.5 ? 1.0f : 0.2f;
-            rd.metric = static_cast<Metric>(rng.below(3));
-            rd.mode = rng.uniform() < 0.5 ? RopeMode::Rod : RopeMode::Rope;
-            rd.friction = static_cast<float>(rng.uniform(0.98, 1.0));
-            rd.lockedA = kind != Kind::BothFree;
-            const double throwAngle = rng.uniform(0, 2 * M_PI);
-            const double throwSpeed = rng.uniform(0, def.speedMax);
-            rd.velocityB = {static_cast<float>(throwSpeed * std::cos(throwAngle)),
-                            static_cast<float>(throwSpeed * std::sin(throwAngle))};
-            if (kind == Kind::BothFree)
-                rd.velocityA = {static_cast<float>(rng.uniform(-def.speedMax, def.speedMax) * 0.5),
-                                static_cast<float>(rng.uniform(-def.speedMax, def.speedMax) * 0.5)};
+            Kind kind = Kind::Swing;
+            auto drawn = drawRope(map, rng, def, report.maps, kind);
+            if (!drawn) return drawn.error();
+            RopeDef<float> rd = std::move(drawn).value();
             auto id = world.createRope(rd);
             if (!id) return Error{"stress: " + id.error().message};
             ropes.push_back({id.value(), kind, rd.length, static_cast<float>(rng.uniform(0, 6.28)),
