@@ -65,12 +65,16 @@ fuzz: deps fuzz-deps
 	fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(JOBS)
 
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, at -O1 with asserts
-# on (ASan's recommended level; it builds in less than half the time of -O3).
+# on (ASan's recommended level; it builds in less than half the time of -O3). Left out here, to
+# keep CI under 30 minutes: the slowest families under ASan (each 40-80 s), which loop the same
+# code over every speed and direction and run whole in `make test`; tests/sanitizer.hpp scales
+# the other heavy sweeps down under the sanitizers.
+SANITIZE_SKIP := SlopeAdversary.EndDrivenThroughATip|CliProgress\.|SlopeCollision.ThrownEndNeverEntersAnySlope
 sanitize: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DUMIROPE_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target umirope-tests umirope_cli umirope-demo
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) -LE slow
+	  ctest --output-on-failure -j $(JOBS) -LE slow -E '$(SANITIZE_SKIP)'
 
 # The demo and the game as a web page (web/README.md): emscripten builds it into
 # $(WEB_BUILD)/site/, plain files any web server can serve; web-test drives Debian's
