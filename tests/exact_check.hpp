@@ -130,21 +130,28 @@ std::vector<Violation> checkPolylineF(const TileMap& map, std::span<const Box<fl
 // checkRope
 
 /// Checks what a rope stores: points() and each bend's side.
+// A rope's points as rationals and its bends' sides; the points that are not finite go to bad.
 template <class T, class B>
-std::vector<Violation> checkRope(const TileMap& map, const BasicRope<T, B>& rope) {
+std::vector<Violation> ropeRational(const BasicRope<T, B>& rope, std::vector<QPoint>& q, std::vector<int>& sides) {
     std::vector<Vec2<T>> pts;
     rope.points(pts);
-    std::vector<QPoint> q(pts.size());
+    q.assign(pts.size(), QPoint{});
     std::vector<Violation> bad;
     for (std::size_t i = 0; i < pts.size(); ++i) {
         if (!toRational(pts[i].x, q[i].x) || !toRational(pts[i].y, q[i].y)) {
             bad.push_back({2, i, detail::cat("point ", std::to_string(i), " is not finite (or overflowed)")});
         }
     }
-    if (!bad.empty()) return bad;
-    std::vector<int> sides;
-    sides.reserve(rope.bends().size());
+    sides.clear();
     for (std::size_t i = 0; i < rope.bends().size(); ++i) sides.push_back(rope.bends()[i].side);
+    return bad;
+}
+
+template <class T, class B>
+std::vector<Violation> checkRope(const TileMap& map, const BasicRope<T, B>& rope) {
+    std::vector<QPoint> q;
+    std::vector<int> sides;
+    if (std::vector<Violation> bad = ropeRational(rope, q, sides); !bad.empty()) return bad;
     return checkPolyline(map, q, sides);
 }
 
@@ -154,19 +161,9 @@ std::vector<Violation> checkRope(const TileMap& map, std::span<const Box<std::ty
                                  const BasicRope<T, B>& rope) {
     std::vector<QBox> qb;
     if (!toRational(boxes, qb)) return {{2, 0, "a box is not finite (or overflowed)"}};
-    std::vector<Vec2<T>> pts;
-    rope.points(pts);
-    std::vector<QPoint> q(pts.size());
-    std::vector<Violation> bad;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        if (!toRational(pts[i].x, q[i].x) || !toRational(pts[i].y, q[i].y)) {
-            bad.push_back({2, i, detail::cat("point ", std::to_string(i), " is not finite (or overflowed)")});
-        }
-    }
-    if (!bad.empty()) return bad;
+    std::vector<QPoint> q;
     std::vector<int> sides;
-    sides.reserve(rope.bends().size());
-    for (std::size_t i = 0; i < rope.bends().size(); ++i) sides.push_back(rope.bends()[i].side);
+    if (std::vector<Violation> bad = ropeRational(rope, q, sides); !bad.empty()) return bad;
     return checkPolyline(map, qb, q, sides);
 }
 

@@ -38,6 +38,17 @@ Vec2<float> freePoint(const TileMap& map, Random& rng) {
     return {-100.0f, -100.0f}; // outside the map is open space
 }
 
+// The next random cave of a run (its draws in the order every seed has always made them).
+Result<TileMap> drawCave(Random& rng, const StressDef& def) {
+    CaveDef cd;
+    cd.width = def.mapWidth;
+    cd.height = def.mapHeight;
+    cd.density = rng.uniform(0.30, 0.45);
+    cd.smoothing = static_cast<int>(rng.below(4));
+    cd.slopes = def.slopes;
+    return randomCave(rng.next(), cd);
+}
+
 // One random rope for cave `mapIndex`: its definition and the way the run drives it (`kind`),
 // drawn in the order every seed has always drawn them.
 template <class N>
@@ -123,13 +134,7 @@ Result<StressReport> runBoxedStress(const StressDef& def) {
     Random boxRng(def.seed ^ 0xB0C5B0C5B0C5B0C5ull);
     int made = 0;
     while (made < def.ropes) {
-        CaveDef cd;
-        cd.width = def.mapWidth;
-        cd.height = def.mapHeight;
-        cd.density = rng.uniform(0.30, 0.45);
-        cd.smoothing = static_cast<int>(rng.below(4));
-        cd.slopes = def.slopes;
-        auto cave = randomCave(rng.next(), cd);
+        auto cave = drawCave(rng, def);
         if (!cave) return cave.error();
         auto wm = BasicWorld<T>::create(WorldDef<T>{}, std::move(cave).value());
         if (!wm) return wm.error();
@@ -286,13 +291,7 @@ Result<StressReport> runStress(const StressDef& def) {
     Random rng(def.seed);
     int made = 0;
     while (made < def.ropes) {
-        CaveDef cd;
-        cd.width = def.mapWidth;
-        cd.height = def.mapHeight;
-        cd.density = rng.uniform(0.30, 0.45);
-        cd.smoothing = static_cast<int>(rng.below(4));
-        cd.slopes = def.slopes;
-        auto cave = randomCave(rng.next(), cd);
+        auto cave = drawCave(rng, def);
         if (!cave) return cave.error();
         auto wm = World::create(WorldDef<float>{}, std::move(cave).value());
         if (!wm) return wm.error();
