@@ -16,7 +16,11 @@ TileMap::TileMap(int width, int height, int tileSize)
       colWords_((static_cast<std::size_t>(height) + 1 + 63) / 64),
       rowWords_((static_cast<std::size_t>(width) + 1 + 63) / 64),
       columnBits_((static_cast<std::size_t>(width) + 1) * colWords_, 0),
-      rowBits_((static_cast<std::size_t>(height) + 1) * rowWords_, 0) {}
+      rowBits_((static_cast<std::size_t>(height) + 1) * rowWords_, 0),
+      solidRowWords_((static_cast<std::size_t>(width) + 63) / 64),
+      solidColWords_((static_cast<std::size_t>(height) + 63) / 64),
+      solidRows_(static_cast<std::size_t>(height) * solidRowWords_, 0),
+      solidColumns_(static_cast<std::size_t>(width) * solidColWords_, 0) {}
 
 std::uint64_t TileMap::nextStamp() {
     static std::atomic<std::uint64_t> counter{0};
@@ -244,6 +248,12 @@ void TileMap::setShape(int cx, int cy, TileShape shape) {
     }
     t = static_cast<std::uint8_t>(shape);
     stamp_ = nextStamp();
+    const bool isSolid = shape != TileShape::Empty;
+    std::uint64_t& r = solidRows_[static_cast<std::size_t>(cy) * solidRowWords_ + static_cast<std::size_t>(cx >> 6)];
+    std::uint64_t& c = solidColumns_[static_cast<std::size_t>(cx) * solidColWords_ + static_cast<std::size_t>(cy >> 6)];
+    const std::uint64_t rb = std::uint64_t{1} << (cx & 63), cb = std::uint64_t{1} << (cy & 63);
+    r = isSolid ? (r | rb) : (r & ~rb);
+    c = isSolid ? (c | cb) : (c & ~cb);
     for (int dy = 0; dy <= 1; ++dy)
         for (int dx = 0; dx <= 1; ++dx) updateCorner(cx + dx, cy + dy);
 }

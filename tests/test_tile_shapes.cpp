@@ -137,3 +137,37 @@ TEST(TileShape, SnapshotsKeepShapesAndBeltsAndOldMapsKeepTheirBytes) {
     EXPECT_EQ(loaded.map()->beltSpeed(1, 1), 0.75f);
     EXPECT_EQ(saveSnapshot(loaded), bytes);
 }
+
+// emptyRect reads bit rows and columns kept by setShape; a tile-by-tile read is the reference.
+TEST(TileMap, EmptyRectAgreesWithEveryTileAfterEdits) {
+    auto made = TileMap::create(150, 70, 8); // rows and columns that cross 64-bit words
+    ASSERT_TRUE(made);
+    TileMap map = made.value();
+    std::uint64_t seed = 12345;
+    auto next = [&](int n) {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<int>((seed >> 33) % static_cast<std::uint64_t>(n));
+    };
+    auto reference = [&](int x0, int y0, int x1, int y1) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
+                if (map.solid(x, y)) return false;
+        return true;
+    };
+    int empty = 0, solid = 0;
+    for (int round = 0; round < 4000; ++round) {
+        // Sparse edits, some back to empty, every shape, so both answers come up often.
+        if (round % 4 == 0)
+            map.setShape(next(150), next(70), static_cast<TileShape>(next(2) == 0 ? 0 : 1 + next(kTileShapeCount - 1)));
+        const int x0 = next(170) - 10, y0 = next(90) - 10;
+        const int x1 = x0 + next(80) - 5, y1 = y0 + next(40) - 5;
+        const bool expected = reference(x0, y0, x1, y1);
+        ASSERT_EQ(map.emptyRect(x0, y0, x1, y1), expected) << x0 << "," << y0 << " to " << x1 << "," << y1;
+        (expected ? empty : solid) += 1;
+    }
+    EXPECT_GT(empty, 400);
+    EXPECT_GT(solid, 400);
+    // Off the map everything is empty, however far.
+    EXPECT_TRUE(map.emptyRect(-1000000, -5, -1, 80));
+    EXPECT_TRUE(map.emptyRect(150, 0, 1 << 30, 70));
+}

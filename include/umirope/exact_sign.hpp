@@ -42,14 +42,20 @@ inline int filteredSign(double l, double r) {
     return det > bound ? 1 : (det < -bound ? -1 : 0);
 }
 
-/// The sign of (a − b)(c − d) − (e − f)(g − h) for floats, exactly.
-inline int exactSignFloat(float a, float b, float c, float d, float e, float f, float g, float h) {
-    const int filtered = filteredSign((double{a} - b) * (double{c} - d), (double{e} - f) * (double{g} - h));
-    if (filtered != 0) return filtered;
+/// The sign of (a − b)(c − d) − (e − f)(g − h) for floats, exactly, summed as an expansion: the
+/// rare case the filter leaves undecided, kept out of line so that the filter inlines.
+[[gnu::noinline]] inline int exactSignFloatExpanded(float a, float b, float c, float d, float e, float f, float g,
+                                                    float h) {
     // A product of two floats is exact in double; the expanded sum has eight such terms.
     const double t[8] = {double{a} * c,    -(double{a} * d), -(double{b} * c), double{b} * d,
                          -(double{e} * g), double{e} * h,    double{f} * g,    -(double{f} * h)};
     return exactSignOfSum(t, 8);
+}
+
+/// The sign of (a − b)(c − d) − (e − f)(g − h) for floats, exactly.
+inline int exactSignFloat(float a, float b, float c, float d, float e, float f, float g, float h) {
+    const int filtered = filteredSign((double{a} - b) * (double{c} - d), (double{e} - f) * (double{g} - h));
+    return filtered != 0 ? filtered : exactSignFloatExpanded(a, b, c, d, e, f, g, h);
 }
 
 } // namespace umirope::detail

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string_view>
 
+#include "umirope/inline.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/vec2.hpp"
 
@@ -47,7 +48,7 @@ constexpr std::optional<Metric> parseMetric(std::string_view s) {
 
 /// The length of v under metric m, px. Never negative.
 template <class T>
-T length(Vec2<T> v, Metric m) {
+UMIROPE_INLINE T length(Vec2<T> v, Metric m) {
     const T ax = absOf(v.x);
     const T ay = absOf(v.y);
     switch (m) {

@@ -147,7 +147,7 @@ T tableReciprocal(T len) {
 /// normalizedOrZero(v, m) does), with Divide::Table one look-up and two multiplications. For a
 /// len already known (the solver has the end segments' lengths).
 template <class T>
-Vec2<T> normalizedByLength(Vec2<T> v, T len, Divide d) {
+UMIROPE_INLINE Vec2<T> normalizedByLength(Vec2<T> v, T len, Divide d) {
     if (!(T{} < len) || !ScalarTraits<T>::isFinite(len)) return Vec2<T>{};
     if (d == Divide::Exact) return {ScalarTraits<T>::divide(v.x, len), ScalarTraits<T>::divide(v.y, len)};
     const int e = TableOps<T>::exponent(len);

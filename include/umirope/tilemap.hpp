@@ -9,6 +9,7 @@
 /// so a rope or an end may lie exactly on a face, straight or diagonal. Every vertex of that
 /// region is a grid vertex, and a rope bends only at a convex one (isConvexCorner).
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -155,6 +156,24 @@ public:
         scanBits(rowBits_.data() + static_cast<std::size_t>(vy) * rowWords_, vx0, vx1, [&](int vx) { f(vx, vy); });
     }
 
+    /// True when every tile of columns [cx0, cx1) and rows [cy0, cy1) is empty; tiles outside the
+    /// map count as empty. Reads a word per 64 tiles along the rectangle's longer side and one per
+    /// line across it, so a rope's certificate boxes (detail/certificate.hpp) cost little to grow.
+    bool emptyRect(std::int64_t cx0, std::int64_t cy0, std::int64_t cx1, std::int64_t cy1) const {
+        cx0 = std::max<std::int64_t>(cx0, 0);
+        cy0 = std::max<std::int64_t>(cy0, 0);
+        cx1 = std::min<std::int64_t>(cx1, width_);
+        cy1 = std::min<std::int64_t>(cy1, height_);
+        if (cx1 <= cx0 || cy1 <= cy0) return true;
+        const bool byRows = cx1 - cx0 >= cy1 - cy0;
+        const std::uint64_t* bits = byRows ? solidRows_.data() : solidColumns_.data();
+        const std::size_t words = byRows ? solidRowWords_ : solidColWords_;
+        const int lo = static_cast<int>(byRows ? cx0 : cy0), hi = static_cast<int>(byRows ? cx1 : cy1) - 1;
+        for (std::int64_t line = byRows ? cy0 : cx0; line < (byRows ? cy1 : cx1); ++line)
+            if (anyBits(bits + static_cast<std::size_t>(line) * words, lo, hi)) return false;
+        return true;
+    }
+
     /// Number of tiles with a solid part.
     std::int64_t solidCount() const;
 
@@ -182,6 +201,17 @@ private:
         }
     }
 
+    // True when any bit in [lo, hi] of the bit string at words is set.
+    static bool anyBits(const std::uint64_t* words, int lo, int hi) {
+        for (int w = lo >> 6; w <= (hi >> 6); ++w) {
+            std::uint64_t bits = words[w];
+            if (w == (lo >> 6)) bits &= ~std::uint64_t{0} << (lo & 63);
+            if (w == (hi >> 6) && (hi & 63) != 63) bits &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;
+            if (bits) return true;
+        }
+        return false;
+    }
+
     /// A fresh stamp: a process-wide counter, so two maps never share one by chance.
     static std::uint64_t nextStamp();
 
@@ -197,6 +227,11 @@ private:
     std::size_t rowWords_ = 0; // per vertex row
     std::vector<std::uint64_t> columnBits_;
     std::vector<std::uint64_t> rowBits_;
+    // Tiles with a solid part as bits, by tile row and by tile column, kept by setShape.
+    std::size_t solidRowWords_ = 0; // words per tile row
+    std::size_t solidColWords_ = 0; // per tile column
+    std::vector<std::uint64_t> solidRows_;
+    std::vector<std::uint64_t> solidColumns_;
 };
 
 } // namespace umirope

@@ -9,7 +9,7 @@
 // (collide.hpp, wrap.hpp) changes nothing when:
 //  1. every tile under S is empty and S has area: the segment s→t lies in S, so it enters no solid
 //     interior and clipMotion returns the whole motion as one free leg;
-//  2. S lies strictly inside an open cone at P (from ray u to ray v, under 180°) and inside a grid
+//  2. S lies strictly inside an open cone at P (from ray u to ray v, at most 180°) and inside a grid
 //     box G that holds P, and no convex corner but P lies in the cone ∩ G: the swept triangle
 //     (P, s, t) lies in the cone ∩ G, so the sweep meets no corner;
 //  3. P is not in S and, with a bend at P, the bend's straight continuation P − Q is not inside
@@ -27,6 +27,7 @@
 
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
+#include "umirope/inline.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 
@@ -65,6 +66,7 @@ struct EndCertificate {
                                   !(otherHi.y < otherEnd.y)));
     }
     bool inBox(Vec2<T> p) const { return !(p.x < lo.x) && !(hi.x < p.x) && !(p.y < lo.y) && !(hi.y < p.y); }
+    bool inOpenBox(Vec2<T> p) const { return lo.x < p.x && p.x < hi.x && lo.y < p.y && p.y < hi.y; }
 };
 
 /// How far around its pivot a cone looks for corners, tiles: G reaches this much past the end's
@@ -73,7 +75,7 @@ inline constexpr std::int64_t kConeReachMin = 2;
 inline constexpr std::int64_t kConeReachMax = 64;
 /// How far a box grows past the move it is built for, tiles a side: a box 13 tiles across lasts a
 /// pendulum at 10 px/frame about ten frames, and costs a strip of tile reads per tile grown.
-inline constexpr std::int64_t kBoxGrow = 6;
+inline constexpr std::int64_t kBoxGrow = 4;
 /// Moves to skip building after a build fails (near a corner or a wall, where events come).
 inline constexpr std::uint8_t kCertificateCooldown = 4;
 
@@ -102,44 +104,54 @@ bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
     return crossSign(u, w) > 0 && crossSign(w, v) > 0;
 }
 
+// insideConeOf by exact signs alone: the rare point its filter leaves undecided, kept out of
+// line so that the filter inlines.
+template <class T>
+[[gnu::noinline]] bool insideConeExactly(const EndCertificate<T>& c, Vec2<T> w) {
+    return insideCone(c.u, c.v, dirOf(w, c.pivot));
+}
+
 /// True when point w lies strictly inside c's cone. For float the rays' differences are taken
 /// once, when the cone is built: they round exactly as exactSignFloat's would, so its filter
 /// decides the same signs; an undecided sign goes to the exact predicate.
 template <class T>
-bool insideConeOf(const EndCertificate<T>& c, Vec2<T> w) {
+UMIROPE_INLINE bool insideConeOf(const EndCertificate<T>& c, Vec2<T> w) {
     if constexpr (kCheapSigns<T>) {
         const double* r = c.ray;
         const double wx = double{w.x} - r[4], wy = double{w.y} - r[5];
         const int first = filteredSign(r[0] * wy, r[1] * wx);
-        if (first < 0 || (first == 0 && crossSign(c.u, dirOf(w, c.pivot)) <= 0)) return false;
         const int second = filteredSign(wx * r[3], wy * r[2]);
-        return second > 0 || (second == 0 && crossSign(dirOf(w, c.pivot), c.v) > 0);
+        if (first < 0 || second < 0) return false;
+        return (first > 0 && second > 0) || insideConeExactly(c, w);
     } else {
         return insideCone(c.u, c.v, dirOf(w, c.pivot));
     }
 }
 
-// The compass cone around d: the 135° open cone between the compass rays on either side of the
-// 45° sector that holds d. False for a zero d.
+// The compass half-plane around d: the open 180° cone between compass rays that holds the 45°
+// sector of d, reaching 90° to 135° ahead of d on the side `turn` (+1: toward v; −1 toward u)
+// and 45° to 90° behind it. Still convex, so a move between two of its points sweeps a triangle
+// inside it; wide, so that a pendulum keeps one cone for most of a swing. False for a zero d.
 template <class T>
-bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
+bool compassCone(Dir<T> d, int turn, Dir<T>& u, Dir<T>& v) {
     static constexpr int kCompass[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
     auto ray = [](int i) { return axisDir<T>(kCompass[(i + 8) % 8][0], kCompass[(i + 8) % 8][1]); };
     for (int k = 0; k < 8; ++k) {
         if (crossSign(ray(k), d) >= 0 && crossSign(d, ray(k + 1)) > 0) {
-            u = ray(k - 1);
-            v = ray(k + 2);
+            u = ray(turn < 0 ? k - 2 : k - 1);
+            v = ray(turn < 0 ? k + 2 : k + 3);
             return true;
         }
     }
     return false;
 }
 
-/// Builds the cone of an end at s about pivot p (with q the point before a bend at p): the widest
-/// open cone around the direction of s's cell that no corner within G and no straight
-/// continuation p − q enters. False when none exists (a corner on that direction, out of range).
+/// Builds the cone of an end at s about pivot p (with q the point before a bend at p), for a move
+/// toward t: the widest open cone around the direction of s's cell, reaching farther on t's side,
+/// that no corner within G and no straight continuation p − q enters. False when none exists (a
+/// corner on that direction, out of range).
 template <class T>
-bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, bool bend, Vec2<T> q) {
+bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> p, bool bend, Vec2<T> q) {
     if (s == p) return false;
     // The cone need not hold s: every move it answers is tested against the cone anyway (by its
     // box or its own points). float builds it around s, where its signs are cheap; the other
@@ -152,7 +164,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
                          ScalarTraits<T>::fromInt(static_cast<int>(scy * ts + ts / 2))};
     const Dir<T> d = kCheapSigns<T> || centre == p ? dirOf(s, p) : dirOf(centre, p);
     Dir<T> u, v;
-    if (!compassCone(d, u, v)) return false;
+    if (!compassCone(d, crossSign(d, dirOf(t, s)), u, v)) return false;
     // Narrows the cone to exclude direction b; false when b is the end's own direction.
     auto exclude = [&](Dir<T> b) {
         if (!insideCone(u, v, b)) return true;
@@ -251,10 +263,7 @@ void vertexSpan(T x, int ts, std::int64_t& lo, std::int64_t& hi) {
 
 // True when the tiles of columns [x0, x1) and rows [y0, y1) are all empty.
 inline bool tilesEmpty(const TileMap& map, std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1) {
-    for (std::int64_t y = y0; y < y1; ++y)
-        for (std::int64_t x = x0; x < x1; ++x)
-            if (solidAt(map, x, y)) return false;
-    return true;
+    return map.emptyRect(x0, y0, x1, y1);
 }
 
 /// A box of empty tiles, in vertex indices [x0, x1] × [y0, y1], that can grow a strip at a time.
@@ -344,7 +353,12 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     GridBox least{};
     if (!leastBox(map, a, b, bound, least)) return false;
     auto grown = [&](std::int64_t tiles) {
-        GridBox box = least;
+        // Open space first: the box grown by `tiles` on every side (up to the bound), in one read
+        // of the map, is what the strips below would reach when all their tiles are empty.
+        GridBox box{std::max(least.x0 - tiles, bound[0]), std::max(least.y0 - tiles, bound[2]),
+                    std::min(least.x1 + tiles, bound[1]), std::min(least.y1 + tiles, bound[3])};
+        if (tilesEmpty(map, box.x0, box.y0, box.x1, box.y1)) return box;
+        box = least;
         for (std::int64_t i = 0; i < tiles; ++i) {
             bool grew = false;
             for (int side = 0; side < 4; ++side) grew = box.grow(map, side, bound) || grew;
@@ -400,7 +414,7 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
 /// True when the move a→b, within c's box, is quiet under c's cone. The point last proven inside
 /// the cone is remembered: the next move usually starts there, and needs only its end tested.
 template <class T>
-bool quietWithin(EndCertificate<T>& c, Vec2<T> a, Vec2<T> b) {
+UMIROPE_INLINE bool quietWithin(EndCertificate<T>& c, Vec2<T> a, Vec2<T> b) {
     if (c.boxInCone) return true;
     if (!(c.proven && c.provenAt == a) && !insideConeOf(c, a)) return false;
     if (!insideConeOf(c, b)) return false;

@@ -41,8 +41,8 @@ T tileCoord(std::int64_t cell, int tileSize) {
 template <class T>
 std::int64_t cellOf(T v, int tileSize) {
     const std::int64_t i = ScalarTraits<T>::floorToInt(v);
-    if (std::has_single_bit(static_cast<unsigned>(tileSize)))
-        return i >> std::countr_zero(static_cast<unsigned>(tileSize));
+    // Not std::has_single_bit: without -mpopcnt it is a libgcc call, on every cell lookup.
+    if ((tileSize & (tileSize - 1)) == 0) return i >> std::countr_zero(static_cast<unsigned>(tileSize));
     return i >= 0 ? i / tileSize : -((-i + tileSize - 1) / tileSize);
 }
 

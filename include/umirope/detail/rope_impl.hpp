@@ -137,13 +137,13 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
 
 template <class T, class B>
 Vec2<T> BasicRope<T, B>::neighbour(RopeEnd e) const {
-    if (bends_.size() == 0) return e == RopeEnd::A ? b_.position : a_.position;
+    if (bends_.empty()) return e == RopeEnd::A ? b_.position : a_.position;
     return e == RopeEnd::A ? bends_.front().point : bends_.back().point;
 }
 
 template <class T, class B>
 T BasicRope<T, B>::currentLength() const {
-    if (bends_.size() == 0) return umirope::length(b_.position - a_.position, metric_);
+    if (bends_.empty()) return umirope::length(b_.position - a_.position, metric_);
     return umirope::length(bends_.front().point - a_.position, metric_) + inner_ +
            umirope::length(b_.position - bends_.back().point, metric_);
 }
@@ -174,7 +174,7 @@ bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
         return false;
     }
     ++chainGen_;
-    if (bends_.size() > 0) inner_ = inner_ + umirope::length(corner - neighbour(e), metric_);
+    if (!bends_.empty()) inner_ = inner_ + umirope::length(corner - neighbour(e), metric_);
     const Bend<T> bend{corner, static_cast<std::int8_t>(e == RopeEnd::B ? side : -side)};
     if (e == RopeEnd::B)
         bends_.push_back(bend);
@@ -219,7 +219,7 @@ struct BasicRope<T, B>::EndChain {
 };
 
 template <class T, class B>
-bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s) {
+bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
     const std::size_t n = bends_.size();
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
     const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
@@ -236,7 +236,7 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
         // a cone keyed to where it is would not last a move.
         if (n == 1 && !other.locked) return false;
         const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
-        if (!detail::buildCone(c, map, s, neighbour(e), n > 0, q)) return false;
+        if (!detail::buildCone(c, map, s, t, neighbour(e), n > 0, q)) return false;
     }
     c.stamp = map.stamp();
     c.chain = chainGen_;
@@ -247,12 +247,14 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
 
 template <class T, class B>
 bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap& map, detail::Blocks& blocks) {
-    // A move into the face the end lies on is stopped on it (faceStop): only the slide along the
-    // face is left to prove, and a stop where the end stands has nothing left.
-    if (detail::faceStop(map, s, t, t, blocks) && t == s) return true;
     detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
     const Vec2<T> other = (e == RopeEnd::A ? b_ : a_).position;
-    if (c.holdsFor(map.stamp(), chainGen_, other)) {
+    const bool holds = c.holdsFor(map.stamp(), chainGen_, other);
+    // A move into the face the end lies on is stopped on it (faceStop): only the slide along the
+    // face is left to prove, and a stop where the end stands has nothing left. Strictly inside a
+    // box of empty tiles no tile touches the end, so there is no face to look for.
+    if (!(holds && c.box && c.inOpenBox(s)) && detail::faceStop(map, s, t, t, blocks) && t == s) return true;
+    if (holds) {
         if (!(c.box && c.inBox(s) && c.inBox(t))) c.box = detail::buildBox(c, map, s, t);
         if (c.box && detail::quietWithin(c, s, t)) return true;
         // Out of the cone: it was built around another direction; the next move rebuilds it.
@@ -268,7 +270,7 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
         return false;
     }
     c.cone = c.box = false;
-    if (!makeCone(e, c, map, s) || !detail::buildBox(c, map, s, t)) {
+    if (!makeCone(e, c, map, s, t) || !detail::buildBox(c, map, s, t)) {
         c.cooldown = detail::kCertificateCooldown;
         return false;
     }
@@ -289,6 +291,16 @@ Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, 
     if (target == start) return end.position - start;
     // Certificates know the tiles only: among moving boxes every move takes the exact path.
     if (certify_ && boxes.empty()) {
+        // The common quiet move first, inline: a certificate that holds, with s strictly inside
+        // its box (no face to stop on) and t in it (nothing to build); quietMove does the rest.
+        detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
+        if (c.box && c.inOpenBox(start) && c.inBox(target) &&
+            c.holdsFor(map->stamp(), chainGen_, (e == RopeEnd::A ? b_ : a_).position) &&
+            detail::quietWithin(c, start, target)) {
+            ++quietMoves_;
+            end.position = target;
+            return target - start;
+        }
         Vec2<T> landed = target;
         detail::Blocks faced{};
         if (quietMove(e, start, landed, *map, faced)) {
@@ -357,8 +369,8 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     if (!(zero < wsum)) return;
     // The end segments' lengths (the seed's CalcRopeLength); the inner part is cached.
     const T lenA = umirope::length(neighbour(RopeEnd::A) - a_.position, metric_);
-    const T lenB = bends_.size() == 0 ? lenA : umirope::length(b_.position - neighbour(RopeEnd::B), metric_);
-    const T total = bends_.size() == 0 ? lenA : lenA + inner_ + lenB;
+    const T lenB = bends_.empty() ? lenA : umirope::length(b_.position - neighbour(RopeEnd::B), metric_);
+    const T total = bends_.empty() ? lenA : lenA + inner_ + lenB;
     const T error = total - length_;
     if (mode_ == RopeMode::Rope && !(zero < error)) return;
     // A rigid rope (stiffness 1) skips the multiplication; x·1 == x, so the result is the same.
