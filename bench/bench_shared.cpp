@@ -159,17 +159,41 @@ void SharedB2Rope(benchmark::State& state) {
     runShared<B2RopeScene>(state, "b2rope", [](const SharedLayout& l) { return B2RopeScene(l); });
 }
 
+// This machine is shared: a run's mean per rope-step moves by 10-30 % between runs seconds apart
+// (Shared/umirope/1 gave 50 to 69 ns in six repetitions). So every run that takes a few seconds
+// at most is repeated 3 times and reported by its median (tools/bench-table); the Box2D chain at
+// N >= 1000 (tens of seconds a run) runs once.
+constexpr int kSharedRepeats = 3;
+
 void sharedArgs(benchmark::internal::Benchmark* b) {
     b->Arg(1)->Arg(100)->Arg(1000)->Arg(10000)->UseManualTime()->Unit(benchmark::kMillisecond);
+    b->Repetitions(kSharedRepeats);
 }
 
 BENCHMARK(SharedUmirope)->Name("Shared/umirope")->Apply(sharedArgs);
 BENCHMARK(SharedUmiropeRetro)->Name("Shared/umirope_retro")->Apply(sharedArgs);
-BENCHMARK(SharedBox2DChain)->Name("Shared/box2d_chain")->Apply(sharedArgs);
+BENCHMARK(SharedBox2DChain)
+    ->Name("Shared/box2d_chain")
+    ->Arg(1)
+    ->Arg(100)
+    ->Repetitions(kSharedRepeats)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(SharedBox2DChain)
+    ->Name("Shared/box2d_chain")
+    ->Arg(1000)
+    ->Arg(10000)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(SharedBox2DChainOneWorld)
     ->Name("Shared/box2d_chain_one_world")
     ->Arg(1)
     ->Arg(100)
+    ->Repetitions(kSharedRepeats)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(SharedBox2DChainOneWorld)
+    ->Name("Shared/box2d_chain_one_world")
     ->Arg(1000)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

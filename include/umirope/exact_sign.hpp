@@ -9,6 +9,8 @@
 
 #include <cmath>
 
+#include "umirope/inline.hpp"
+
 namespace umirope::detail {
 
 /// The sign (−1, 0, +1) of the sum of n doubles, exactly: they are added into a nonoverlapping
@@ -44,8 +46,8 @@ inline int filteredSign(double l, double r) {
 
 /// The sign of (a − b)(c − d) − (e − f)(g − h) for floats, exactly, summed as an expansion: the
 /// rare case the filter leaves undecided, kept out of line so that the filter inlines.
-[[gnu::noinline]] inline int exactSignFloatExpanded(float a, float b, float c, float d, float e, float f, float g,
-                                                    float h) {
+UMIROPE_NOINLINE inline int exactSignFloatExpanded(float a, float b, float c, float d, float e, float f, float g,
+                                                   float h) {
     // A product of two floats is exact in double; the expanded sum has eight such terms.
     const double t[8] = {double{a} * c,    -(double{a} * d), -(double{b} * c), double{b} * d,
                          -(double{e} * g), double{e} * h,    double{f} * g,    -(double{f} * h)};

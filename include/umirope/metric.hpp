@@ -49,16 +49,14 @@ constexpr std::optional<Metric> parseMetric(std::string_view s) {
 /// The length of v under metric m, px. Never negative.
 template <class T>
 UMIROPE_INLINE T length(Vec2<T> v, Metric m) {
-    const T ax = absOf(v.x);
-    const T ay = absOf(v.y);
     switch (m) {
     case Metric::Magnitude:
         return ScalarTraits<T>::sqrt(v.x * v.x + v.y * v.y);
     case Metric::Manhattan:
-        return ax + ay;
+        return absOf(v.x) + absOf(v.y);
     case Metric::Octagonal: {
-        const T hi = maxOf(ax, ay);
-        const T lo = minOf(ax, ay);
+        const T hi = maxOf(absOf(v.x), absOf(v.y));
+        const T lo = minOf(absOf(v.x), absOf(v.y));
         const T blend = hi * scalar<T>(29.0f / 32.0f) + lo * scalar<T>(61.0f / 128.0f);
         return maxOf(hi, blend);
     }

@@ -107,7 +107,7 @@ bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
 // insideConeOf by exact signs alone: the rare point its filter leaves undecided, kept out of
 // line so that the filter inlines.
 template <class T>
-[[gnu::noinline]] bool insideConeExactly(const EndCertificate<T>& c, Vec2<T> w) {
+UMIROPE_NOINLINE bool insideConeExactly(const EndCertificate<T>& c, Vec2<T> w) {
     return insideCone(c.u, c.v, dirOf(w, c.pivot));
 }
 

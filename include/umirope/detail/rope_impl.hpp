@@ -13,6 +13,7 @@
 #include "umirope/detail/clip.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/wrap.hpp"
+#include "umirope/inline.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/rope.hpp"
 
@@ -278,8 +279,28 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
 }
 
 template <class T, class B>
-Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
-                                 const detail::BoxSet<T>& boxes) {
+UMIROPE_INLINE Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
+                                                const detail::BoxSet<T>& boxes) {
+    // The common quiet move, inline: a certificate that holds, with s strictly inside its box (no
+    // face to stop on) and t in it (nothing to build). Certificates know the tiles only: among
+    // moving boxes every move takes the exact path. The rest is moveEndFully's, out of line.
+    Particle<T>& end = e == RopeEnd::A ? a_ : b_;
+    const Vec2<T> start = end.position;
+    detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
+    if (map && certify_ && boxes.empty() && c.box && c.inOpenBox(start) && c.inBox(target) && !(target == start) &&
+        c.holdsFor(map->stamp(), chainGen_, (e == RopeEnd::A ? b_ : a_).position) &&
+        detail::quietWithin(c, start, target)) {
+        if (blocked) *blocked = {};
+        ++quietMoves_;
+        end.position = target;
+        return target - start;
+    }
+    return moveEndFully(e, target, map, blocked, boxes);
+}
+
+template <class T, class B>
+UMIROPE_NOINLINE Vec2<T> BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map,
+                                                       detail::Blocks* blocked, const detail::BoxSet<T>& boxes) {
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> start = end.position;
     if (blocked) *blocked = {};
@@ -289,18 +310,7 @@ Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, 
     }
     // A move to its own start (as a value: −0 and +0 are one) does nothing, and stores nothing.
     if (target == start) return end.position - start;
-    // Certificates know the tiles only: among moving boxes every move takes the exact path.
     if (certify_ && boxes.empty()) {
-        // The common quiet move first, inline: a certificate that holds, with s strictly inside
-        // its box (no face to stop on) and t in it (nothing to build); quietMove does the rest.
-        detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
-        if (c.box && c.inOpenBox(start) && c.inBox(target) &&
-            c.holdsFor(map->stamp(), chainGen_, (e == RopeEnd::A ? b_ : a_).position) &&
-            detail::quietWithin(c, start, target)) {
-            ++quietMoves_;
-            end.position = target;
-            return target - start;
-        }
         Vec2<T> landed = target;
         detail::Blocks faced{};
         if (quietMove(e, start, landed, *map, faced)) {
