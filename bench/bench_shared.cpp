@@ -2,13 +2,13 @@
 // fixed-point type exists), Shared/box2d_chain/N, Shared/b2rope/N.
 //
 // Each benchmark first runs the whole scene once, untimed, checking every rope after every frame
-// (accuracy counters). Then each timed iteration builds the scene afresh, steps it once untimed,
-// and times the remaining frames as one block (manual time: scene building is never timed). The
-// Box2D chain at N >= 1000 (in one world: N >= 100) does both in one pass instead (timing each
-// frame, checking between frames). The time is the thread's CPU time (the machine is shared; see
-// scene.hpp), read once before and once after each block: at N = 1 that adds one read's cost
-// ÷ 599 to each rope-step (0.3–0.8 ns at the 0.2–0.5 µs measured for issue 13), and beside a
-// frame of the one-pass chain (4 ms or more) it is nothing.
+// (accuracy counters). Then each timed iteration builds the scene afresh (below N = 100, 100 / N
+// scenes), steps it once untimed, and times the remaining frames as one block (manual time:
+// scene building is never timed). The Box2D chain at N >= 1000 (in one world: N >= 100) does both
+// in one pass instead (timing each frame, checking between frames). The time is the thread's CPU
+// time (the machine is shared; see scene.hpp), read once before and once after each block: a
+// read costs 1.3 µs here, which the 100 × 599 rope-steps of a block make 0.02 ns each, and beside
+// a frame of the one-pass chain (4 ms or more) it is nothing.
 //
 // Counters (paired by tools/bench-table):
 //   ns_per_rope_step      timed CPU ns / (ropes × timed frames)
@@ -24,8 +24,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "alloc_count.hpp"
 #include "twins.hpp"
@@ -36,6 +39,11 @@ namespace {
 // Frames per run. The Box2D chain at N = 10000 takes minutes for 600 frames on a small machine,
 // so it runs the first 120 frames only (2 s of the 10 s scene); in one shared world (whose cost per
 // rope grows with N) N = 1000 runs the first 30 frames. Everything else runs all 600.
+/// Rope-steps a frame's timed block holds at least, ropes: the thread's CPU clock costs 1.3 µs a
+/// read here (measured 2026-12-20), 2 ns on each of a single rope's 599 timed steps; so an N = 1
+/// run times 100 scenes in one block (0.02 ns each).
+constexpr int kBlockRopes = 100;
+
 int framesFor(const std::string& kind, int n) {
     if (kind == "box2d_chain" && n >= 10000) return 120;
     if (kind == "box2d_chain_one_world" && n >= 1000) return 30;
@@ -101,14 +109,23 @@ void runShared(benchmark::State& state, const std::string& kind, Make make) {
             }
             accuracies.emplace(key, acc);
         } else {
+            // Fewer than kBlockRopes ropes: more scenes of the same N, each stepped through its
+            // frames in turn, in one timed block, so the clock's own cost is spread thin.
+            std::vector<std::unique_ptr<Scene>> more;
+            for (int k = 1; k < std::max(1, kBlockRopes / n); ++k) more.emplace_back(new Scene(make(layout)));
             scene.step(); // the first step is not timed
+            for (auto& m : more) m->step();
             const std::uint64_t a0 = allocationCount();
             const auto t0 = Clock::now();
             const double c0 = threadCpuNs();
             for (int f = 1; f < frames; ++f) scene.step();
+            for (auto& m : more)
+                for (int f = 1; f < frames; ++f) m->step();
             ns = threadCpuNs() - c0;
             wallNs += nsSince(t0);
             allocs += allocationCount() - a0;
+            ropeSteps +=
+                static_cast<std::int64_t>(more.size()) * static_cast<std::int64_t>(scene.ropes()) * (frames - 1);
         }
         state.SetIterationTime(ns * 1e-9);
         timedNs += ns;
