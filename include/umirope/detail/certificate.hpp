@@ -104,6 +104,25 @@ bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
     return crossSign(u, w) > 0 && crossSign(w, v) > 0;
 }
 
+// The cone rays u and v from p as doubles, {u's differences, v's, p}: the differences round as
+// exactSignFloat's do, so the double filter decides the same signs.
+template <class T>
+void coneRays(Dir<T> u, Dir<T> v, Vec2<T> p, double* ray) {
+    const double r[6] = {double{u.to.x} - u.from.x, double{u.to.y} - u.from.y, double{v.to.x} - v.from.x,
+                         double{v.to.y} - v.from.y, double{p.x},           double{p.y}};
+    std::copy(r, r + 6, ray);
+}
+
+// Whether float point w lies strictly inside the cone of rays `ray` (coneRays), by the double
+// filter alone: +1 inside, −1 outside, 0 when a sign is undecided (then ask the exact signs).
+UMIROPE_INLINE int coneSideFiltered(const double* r, Vec2<float> w) {
+    const double wx = double{w.x} - r[4], wy = double{w.y} - r[5];
+    const int first = filteredSign(r[0] * wy, r[1] * wx);
+    const int second = filteredSign(wx * r[3], wy * r[2]);
+    if (first < 0 || second < 0) return -1;
+    return first > 0 && second > 0 ? 1 : 0;
+}
+
 // insideConeOf by exact signs alone: the rare point its filter leaves undecided, kept out of
 // line so that the filter inlines.
 template <class T>
@@ -117,12 +136,8 @@ UMIROPE_NOINLINE bool insideConeExactly(const EndCertificate<T>& c, Vec2<T> w) {
 template <class T>
 UMIROPE_INLINE bool insideConeOf(const EndCertificate<T>& c, Vec2<T> w) {
     if constexpr (kCheapSigns<T>) {
-        const double* r = c.ray;
-        const double wx = double{w.x} - r[4], wy = double{w.y} - r[5];
-        const int first = filteredSign(r[0] * wy, r[1] * wx);
-        const int second = filteredSign(wx * r[3], wy * r[2]);
-        if (first < 0 || second < 0) return false;
-        return (first > 0 && second > 0) || insideConeExactly(c, w);
+        const int side = coneSideFiltered(c.ray, w);
+        return side > 0 || (side == 0 && insideConeExactly(c, w));
     } else {
         return insideCone(c.u, c.v, dirOf(w, c.pivot));
     }
@@ -165,13 +180,23 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     const Dir<T> d = kCheapSigns<T> || centre == p ? dirOf(s, p) : dirOf(centre, p);
     Dir<T> u, v;
     if (!compassCone(d, crossSign(d, dirOf(t, s)), u, v)) return false;
+    // float tests each corner by the double filter first (a corner is a float point), keeping
+    // the rays' doubles in step with the cone as it narrows.
+    double ray[6]{};
+    if constexpr (kCheapSigns<T>) coneRays(u, v, p, ray);
     // Narrows the cone to exclude direction b; false when b is the end's own direction.
     auto exclude = [&](Dir<T> b) {
         if (!insideCone(u, v, b)) return true;
         const int side = crossSign(d, b);
         if (side > 0) v = b;
         if (side < 0) u = b;
+        if constexpr (kCheapSigns<T>) coneRays(u, v, p, ray);
         return side != 0;
+    };
+    auto excludeCorner = [&](Vec2<T> corner) {
+        if constexpr (kCheapSigns<T>)
+            if (coneSideFiltered(ray, corner) < 0) return true;
+        return exclude(dirOf(corner, p));
     };
     if (bend && !exclude(dirOf(p, q))) return false;
     const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
@@ -194,7 +219,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
         map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(x0), static_cast<int>(x1),
                                      [&](int vx, int cy) {
                                          const Vec2<T> corner{tileCoord<T>(vx, ts), tileCoord<T>(cy, ts)};
-                                         if (ok && !(corner == p)) ok = exclude(dirOf(corner, p));
+                                         if (ok && !(corner == p)) ok = excludeCorner(corner);
                                      });
     }
     if (!ok) return false;
@@ -202,15 +227,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     c.pivot = p;
     c.u = u;
     c.v = v;
-    if constexpr (kCheapSigns<T>) {
-        const double ray[6] = {double{u.to.x} - u.from.x,
-                               double{u.to.y} - u.from.y,
-                               double{v.to.x} - v.from.x,
-                               double{v.to.y} - v.from.y,
-                               double{p.x},
-                               double{p.y}};
-        std::copy(ray, ray + 6, c.ray);
-    }
+    if constexpr (kCheapSigns<T>) std::copy(ray, ray + 6, c.ray);
     c.proven = false;
     return true;
 }
