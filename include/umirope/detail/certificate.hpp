@@ -73,9 +73,6 @@ struct EndCertificate {
 /// distance from P (at most kConeReachMax), so a pendulum keeps one cone for its whole swing.
 inline constexpr std::int64_t kConeReachMin = 2;
 inline constexpr std::int64_t kConeReachMax = 64;
-/// How far a box grows past the move it is built for, tiles a side: a box 13 tiles across lasts a
-/// pendulum at 10 px/frame about ten frames, and costs a strip of tile reads per tile grown.
-inline constexpr std::int64_t kBoxGrow = 4;
 /// Moves to skip building after a build fails (near a corner or a wall, where events come).
 inline constexpr std::uint8_t kCertificateCooldown = 4;
 
@@ -98,6 +95,14 @@ bool boxFits(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1,
 template <class T>
 inline constexpr bool kCheapSigns = std::is_same_v<T, float>;
 
+/// How far a box grows past the move it is built for, tiles a side, and so how long it lasts: a
+/// box 9 tiles across holds a pendulum at 10 px/frame about seven frames, one 13 across ten. float
+/// tests a move against the cone in a few operations, so its smaller boxes, cheaper to build,
+/// cost less in all (Shared/umirope 2-3 ns less than with 6); the other scalars pay wide products
+/// per test and keep a box longer (`umirope budget`'s free scene: 15.5 % of a frame, 16.7 % with 4).
+template <class T>
+inline constexpr std::int64_t kBoxGrow = kCheapSigns<T> ? 4 : 6;
+
 /// True when w lies strictly inside the open cone from u to v (turning +).
 template <class T>
 bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
@@ -108,8 +113,12 @@ bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
 // exactSignFloat's do, so the double filter decides the same signs.
 template <class T>
 void coneRays(Dir<T> u, Dir<T> v, Vec2<T> p, double* ray) {
-    const double r[6] = {double{u.to.x} - u.from.x, double{u.to.y} - u.from.y, double{v.to.x} - v.from.x,
-                         double{v.to.y} - v.from.y, double{p.x},           double{p.y}};
+    const double r[6] = {double{u.to.x} - u.from.x,
+                         double{u.to.y} - u.from.y,
+                         double{v.to.x} - v.from.x,
+                         double{v.to.y} - v.from.y,
+                         double{p.x},
+                         double{p.y}};
     std::copy(r, r + 6, ray);
 }
 
@@ -233,17 +242,17 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
 }
 
 /// Prepares a pair certificate for an end at s whose pivot is the free other end, somewhere in
-/// [rlo, rhi] px: G is the box of both, grown by kBoxGrow tiles. Boxes built under it must keep
+/// [rlo, rhi] px: G is the box of both, grown by kBoxGrow<T> tiles. Boxes built under it must keep
 /// the box around them and the region free of convex corners (pairCornerFree).
 template <class T>
 bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo, Vec2<T> rhi) {
     const int ts = map.tileSize();
-    c.gx0 = std::min(cellOf(rlo.x, ts), cellOf(s.x, ts)) - kBoxGrow;
-    c.gy0 = std::min(cellOf(rlo.y, ts), cellOf(s.y, ts)) - kBoxGrow;
-    c.gx1 = std::max(cellOf(rhi.x, ts), cellOf(s.x, ts)) + 1 + kBoxGrow;
-    c.gy1 = std::max(cellOf(rhi.y, ts), cellOf(s.y, ts)) + 1 + kBoxGrow;
+    c.gx0 = std::min(cellOf(rlo.x, ts), cellOf(s.x, ts)) - kBoxGrow<T>;
+    c.gy0 = std::min(cellOf(rlo.y, ts), cellOf(s.y, ts)) - kBoxGrow<T>;
+    c.gx1 = std::max(cellOf(rhi.x, ts), cellOf(s.x, ts)) + 1 + kBoxGrow<T>;
+    c.gy1 = std::max(cellOf(rhi.y, ts), cellOf(s.y, ts)) + 1 + kBoxGrow<T>;
     // As wide as a cone's G at most: farther apart, the scans would cost more than the sweeps.
-    const std::int64_t widest = 2 * kConeReachMax + 2 + 2 * kBoxGrow;
+    const std::int64_t widest = 2 * kConeReachMax + 2 + 2 * kBoxGrow<T>;
     if (c.gx1 - c.gx0 > widest || c.gy1 - c.gy0 > widest) return false;
     if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts)) return false;
     c.pair = true;
@@ -383,7 +392,7 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
         }
         return box;
     };
-    GridBox box = grown(kBoxGrow);
+    GridBox box = grown(kBoxGrow<T>);
     if (c.pair) {
         // No cone to check by signs: the box must fit, or the least one.
         for (const GridBox& b : {box, least}) {
@@ -405,7 +414,8 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     // of whole px around the move and two more like it (which fits beside a cone's ray, as a
     // rope hanging along the line of a wall's face).
     if constexpr (!kCheapSigns<T>) {
-        for (std::int64_t tiles = kBoxGrow / 2; !c.boxInCone && tiles >= 0; tiles = tiles > 1 ? tiles / 2 : tiles - 1) {
+        for (std::int64_t tiles = kBoxGrow<T> / 2; !c.boxInCone && tiles >= 0;
+             tiles = tiles > 1 ? tiles / 2 : tiles - 1) {
             const GridBox smaller = grown(tiles);
             if (boxFitsCone(c, boxLo<T>(smaller, ts), boxHi<T>(smaller, ts))) {
                 c.lo = boxLo<T>(smaller, ts);
