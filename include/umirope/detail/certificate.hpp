@@ -9,7 +9,7 @@
 // (collide.hpp, wrap.hpp) changes nothing when:
 //  1. every tile under S is empty and S has area: the segment s→t lies in S, so it enters no solid
 //     interior and clipMotion returns the whole motion as one free leg;
-//  2. S lies strictly inside an open cone at P (from ray u to ray v, at most 180°) and inside a grid
+//  2. S lies strictly inside an open cone at P (from ray u to ray v, under 180°) and inside a grid
 //     box G that holds P, and no convex corner but P lies in the cone ∩ G: the swept triangle
 //     (P, s, t) lies in the cone ∩ G, so the sweep meets no corner;
 //  3. P is not in S and, with a bend at P, the bend's straight continuation P − Q is not inside
@@ -152,30 +152,27 @@ UMIROPE_INLINE bool insideConeOf(const EndCertificate<T>& c, Vec2<T> w) {
     }
 }
 
-// The compass half-plane around d: the open 180° cone between compass rays that holds the 45°
-// sector of d, reaching 90° to 135° ahead of d on the side `turn` (+1: toward v; −1 toward u)
-// and 45° to 90° behind it. Still convex, so a move between two of its points sweeps a triangle
-// inside it; wide, so that a pendulum keeps one cone for most of a swing. False for a zero d.
+// The compass cone around d: the 135° open cone between the compass rays on either side of the
+// 45° sector that holds d. False for a zero d.
 template <class T>
-bool compassCone(Dir<T> d, int turn, Dir<T>& u, Dir<T>& v) {
+bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
     static constexpr int kCompass[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
     auto ray = [](int i) { return axisDir<T>(kCompass[(i + 8) % 8][0], kCompass[(i + 8) % 8][1]); };
     for (int k = 0; k < 8; ++k) {
         if (crossSign(ray(k), d) >= 0 && crossSign(d, ray(k + 1)) > 0) {
-            u = ray(turn < 0 ? k - 2 : k - 1);
-            v = ray(turn < 0 ? k + 2 : k + 3);
+            u = ray(k - 1);
+            v = ray(k + 2);
             return true;
         }
     }
     return false;
 }
 
-/// Builds the cone of an end at s about pivot p (with q the point before a bend at p), for a move
-/// toward t: the widest open cone around the direction of s's cell, reaching farther on t's side,
-/// that no corner within G and no straight continuation p − q enters. False when none exists (a
-/// corner on that direction, out of range).
+/// Builds the cone of an end at s about pivot p (with q the point before a bend at p): the widest
+/// open cone around the direction of s's cell that no corner within G and no straight
+/// continuation p − q enters. False when none exists (a corner on that direction, out of range).
 template <class T>
-bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> p, bool bend, Vec2<T> q) {
+bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, bool bend, Vec2<T> q) {
     if (s == p) return false;
     // The cone need not hold s: every move it answers is tested against the cone anyway (by its
     // box or its own points). float builds it around s, where its signs are cheap; the other
@@ -188,7 +185,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
                          ScalarTraits<T>::fromInt(static_cast<int>(scy * ts + ts / 2))};
     const Dir<T> d = kCheapSigns<T> || centre == p ? dirOf(s, p) : dirOf(centre, p);
     Dir<T> u, v;
-    if (!compassCone(d, crossSign(d, dirOf(t, s)), u, v)) return false;
+    if (!compassCone(d, u, v)) return false;
     // float tests each corner by the double filter first (a corner is a float point), keeping
     // the rays' doubles in step with the cone as it narrows.
     double ray[6]{};

@@ -220,7 +220,7 @@ struct BasicRope<T, B>::EndChain {
 };
 
 template <class T, class B>
-bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
+bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s) {
     const std::size_t n = bends_.size();
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
     const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
@@ -237,7 +237,7 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
         // a cone keyed to where it is would not last a move.
         if (n == 1 && !other.locked) return false;
         const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
-        if (!detail::buildCone(c, map, s, t, neighbour(e), n > 0, q)) return false;
+        if (!detail::buildCone(c, map, s, neighbour(e), n > 0, q)) return false;
     }
     c.stamp = map.stamp();
     c.chain = chainGen_;
@@ -271,7 +271,7 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
         return false;
     }
     c.cone = c.box = false;
-    if (!makeCone(e, c, map, s, t) || !detail::buildBox(c, map, s, t)) {
+    if (!makeCone(e, c, map, s) || !detail::buildBox(c, map, s, t)) {
         c.cooldown = detail::kCertificateCooldown;
         return false;
     }
