@@ -55,8 +55,10 @@ UMIROPE_INLINE T length(Vec2<T> v, Metric m) {
     case Metric::Manhattan:
         return absOf(v.x) + absOf(v.y);
     case Metric::Octagonal: {
-        const T hi = maxOf(absOf(v.x), absOf(v.y));
-        const T lo = minOf(absOf(v.x), absOf(v.y));
+        const T ax = absOf(v.x);
+        const T ay = absOf(v.y);
+        const T hi = maxOf(ax, ay);
+        const T lo = minOf(ax, ay);
         const T blend = hi * scalar<T>(29.0f / 32.0f) + lo * scalar<T>(61.0f / 128.0f);
         return maxOf(hi, blend);
     }

@@ -177,9 +177,10 @@ private:
     /// The boxes of the set collide and are wrapped around like tiles.
     Vec2<T> moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
                     const detail::BoxSet<T>& boxes = {});
-    /// moveEnd for every move its inline quiet check does not answer.
+    /// moveEnd for every move its inline quiet check does not answer; without `certificate` the
+    /// exact path alone (the inline check has found the move out of the end's cone).
     Vec2<T> moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
-                         const detail::BoxSet<T>& boxes);
+                         const detail::BoxSet<T>& boxes, bool certificate);
     /// False (and a bendOverflows count) when the bend store is full.
     bool pushBend(RopeEnd e, Vec2<T> corner, int side);
     void popBend(RopeEnd e);

@@ -288,19 +288,25 @@ UMIROPE_INLINE Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const
     const Vec2<T> start = end.position;
     detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
     if (map && certify_ && boxes.empty() && c.box && c.inOpenBox(start) && c.inBox(target) && !(target == start) &&
-        c.holdsFor(map->stamp(), chainGen_, (e == RopeEnd::A ? b_ : a_).position) &&
-        detail::quietWithin(c, start, target)) {
-        if (blocked) *blocked = {};
-        ++quietMoves_;
-        end.position = target;
-        return target - start;
+        c.holdsFor(map->stamp(), chainGen_, (e == RopeEnd::A ? b_ : a_).position)) {
+        if (detail::quietWithin(c, start, target)) {
+            if (blocked) *blocked = {};
+            ++quietMoves_;
+            end.position = target;
+            return target - start;
+        }
+        // Out of the cone (quietMove would find the same): it was built around another direction;
+        // the next move rebuilds it, and this one takes the exact path.
+        c.cone = false;
+        return moveEndFully(e, target, map, blocked, boxes, false);
     }
-    return moveEndFully(e, target, map, blocked, boxes);
+    return moveEndFully(e, target, map, blocked, boxes, true);
 }
 
 template <class T, class B>
 UMIROPE_NOINLINE Vec2<T> BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map,
-                                                       detail::Blocks* blocked, const detail::BoxSet<T>& boxes) {
+                                                       detail::Blocks* blocked, const detail::BoxSet<T>& boxes,
+                                                       bool certificate) {
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> start = end.position;
     if (blocked) *blocked = {};
@@ -310,7 +316,7 @@ UMIROPE_NOINLINE Vec2<T> BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target
     }
     // A move to its own start (as a value: −0 and +0 are one) does nothing, and stores nothing.
     if (target == start) return end.position - start;
-    if (certify_ && boxes.empty()) {
+    if (certificate && certify_ && boxes.empty()) {
         Vec2<T> landed = target;
         detail::Blocks faced{};
         if (quietMove(e, start, landed, *map, faced)) {
