@@ -92,6 +92,7 @@ void runShared(benchmark::State& state, const std::string& kind, Make make) {
     std::uint64_t allocs = 0;
     for (auto _ : state) {
         Scene scene = make(layout);
+        std::int64_t scenes = 1; // timed in this iteration
         double ns = 0.0;
         if (onePass) {
             Accuracy acc;
@@ -124,12 +125,11 @@ void runShared(benchmark::State& state, const std::string& kind, Make make) {
             ns = threadCpuNs() - c0;
             wallNs += nsSince(t0);
             allocs += allocationCount() - a0;
-            ropeSteps +=
-                static_cast<std::int64_t>(more.size()) * static_cast<std::int64_t>(scene.ropes()) * (frames - 1);
+            scenes += static_cast<std::int64_t>(more.size());
         }
         state.SetIterationTime(ns * 1e-9);
         timedNs += ns;
-        ropeSteps += static_cast<std::int64_t>(scene.ropes()) * (frames - 1);
+        ropeSteps += scenes * static_cast<std::int64_t>(scene.ropes()) * (frames - 1);
         benchmark::DoNotOptimize(scene);
     }
     const Accuracy& acc = accuracies.at(key);

@@ -186,29 +186,25 @@ private:
         return static_cast<std::size_t>(cy) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(cx);
     }
     void updateCorner(int vx, int vy);
+    // Word w of the bit string at words, keeping only the bits in [lo, hi].
+    static std::uint64_t wordIn(const std::uint64_t* words, int w, int lo, int hi) {
+        std::uint64_t bits = words[w];
+        if (w == (lo >> 6)) bits &= ~std::uint64_t{0} << (lo & 63);
+        if (w == (hi >> 6) && (hi & 63) != 63) bits &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;
+        return bits;
+    }
     template <class F>
     static void scanBits(const std::uint64_t* words, int lo, int hi, F&& f) {
         if (hi < lo) return;
         for (int w = lo >> 6; w <= (hi >> 6); ++w) {
-            std::uint64_t bits = words[w];
-            if (w == (lo >> 6)) bits &= ~std::uint64_t{0} << (lo & 63);
-            if (w == (hi >> 6) && (hi & 63) != 63) bits &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;
-            while (bits) {
-                const int b = __builtin_ctzll(bits);
-                f(w * 64 + b);
-                bits &= bits - 1;
-            }
+            for (std::uint64_t bits = wordIn(words, w, lo, hi); bits; bits &= bits - 1)
+                f(w * 64 + __builtin_ctzll(bits));
         }
     }
-
     // True when any bit in [lo, hi] of the bit string at words is set.
     static bool anyBits(const std::uint64_t* words, int lo, int hi) {
-        for (int w = lo >> 6; w <= (hi >> 6); ++w) {
-            std::uint64_t bits = words[w];
-            if (w == (lo >> 6)) bits &= ~std::uint64_t{0} << (lo & 63);
-            if (w == (hi >> 6) && (hi & 63) != 63) bits &= (std::uint64_t{1} << ((hi & 63) + 1)) - 1;
-            if (bits) return true;
-        }
+        for (int w = lo >> 6; w <= (hi >> 6); ++w)
+            if (wordIn(words, w, lo, hi)) return true;
         return false;
     }
 

@@ -284,11 +284,6 @@ void vertexSpan(T x, int ts, std::int64_t& lo, std::int64_t& hi) {
     hi = x == tileCoord<T>(lo, ts) ? lo : lo + 1;
 }
 
-// True when the tiles of columns [x0, x1) and rows [y0, y1) are all empty.
-inline bool tilesEmpty(const TileMap& map, std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1) {
-    return map.emptyRect(x0, y0, x1, y1);
-}
-
 /// A box of empty tiles, in vertex indices [x0, x1] × [y0, y1], that can grow a strip at a time.
 struct GridBox {
     std::int64_t x0, y0, x1, y1;
@@ -301,10 +296,10 @@ struct GridBox {
         if (side == 2) n.y0 = y0 - 1;
         if (side == 3) n.y1 = y1 + 1;
         if (n.x0 < bound[0] || n.x1 > bound[1] || n.y0 < bound[2] || n.y1 > bound[3]) return false;
-        const bool empty = side == 0   ? tilesEmpty(map, n.x0, y0, x0, y1)
-                           : side == 1 ? tilesEmpty(map, x1, y0, n.x1, y1)
-                           : side == 2 ? tilesEmpty(map, x0, n.y0, x1, y0)
-                                       : tilesEmpty(map, x0, y1, x1, n.y1);
+        const bool empty = side == 0   ? map.emptyRect(n.x0, y0, x0, y1)
+                           : side == 1 ? map.emptyRect(x1, y0, n.x1, y1)
+                           : side == 2 ? map.emptyRect(x0, n.y0, x1, y0)
+                                       : map.emptyRect(x0, y1, x1, n.y1);
         if (empty) *this = n;
         return empty;
     }
@@ -358,7 +353,7 @@ bool leastBox(const TileMap& map, Vec2<T> a, Vec2<T> b, const std::int64_t bound
     box.y1 = std::max(box.y1, hi);
     // Testing the bound first also bounds the tiles looked at.
     if (box.x0 < bound[0] || box.x1 > bound[1] || box.y0 < bound[2] || box.y1 > bound[3]) return false;
-    if (!tilesEmpty(map, box.x0, box.y0, box.x1, box.y1)) return false;
+    if (!map.emptyRect(box.x0, box.y0, box.x1, box.y1)) return false;
     // A box on one grid line has no area (a crack could lie along it): give it one strip.
     if (box.x0 == box.x1 && !box.grow(map, 1, bound) && !box.grow(map, 0, bound)) return false;
     if (box.y0 == box.y1 && !box.grow(map, 3, bound) && !box.grow(map, 2, bound)) return false;
@@ -380,7 +375,7 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
         // of the map, is what the strips below would reach when all their tiles are empty.
         GridBox box{std::max(least.x0 - tiles, bound[0]), std::max(least.y0 - tiles, bound[2]),
                     std::min(least.x1 + tiles, bound[1]), std::min(least.y1 + tiles, bound[3])};
-        if (tilesEmpty(map, box.x0, box.y0, box.x1, box.y1)) return box;
+        if (map.emptyRect(box.x0, box.y0, box.x1, box.y1)) return box;
         box = least;
         for (std::int64_t i = 0; i < tiles; ++i) {
             bool grew = false;
