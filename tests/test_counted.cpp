@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "umirope/fixed.hpp"
@@ -9,10 +11,11 @@ using namespace umirope;
 
 namespace {
 template <class S>
-OpCounts solveCost(Metric m, Divide d, bool lockedA) {
+OpCounts solveCost(Metric m, Divide d, bool lockedA, int inverseMassB = 1) {
     using T = Counted<S>;
     using TS = ScalarTraits<T>;
     RopeDef<T> def;
+    def.inverseMassB = TS::fromInt(inverseMassB);
     def.endA = {TS::fromInt(100), TS::fromInt(40)};
     def.endB = {TS::fromInt(148), TS::fromInt(76)};
     def.length = TS::fromInt(50);
@@ -43,22 +46,50 @@ TEST(Counted, CountsEachKindOfOperation) {
     EXPECT_FLOAT_EQ(r.v, 2.5f);
 }
 
-TEST(Counted, ManhattanWithTableCostsFiveMultipliesAndNoDivisionPerFreeEnd) {
-    // The seed's claim: "5 multiplications plus a bunch of adds/subtracts/shifts, per side".
+TEST(Counted, ManhattanWithTableCostsFourMultipliesAndNoDivisionPerFreeEnd) {
+    // The seed's claim: "5 multiplications plus a bunch of adds/subtracts/shifts, per side". With
+    // equal masses each end's share is 1/2, a shift: 4 per side.
     for (bool fixed : {false, true}) {
         const OpCounts c = fixed ? solveCost<Fixed>(Metric::Manhattan, Divide::Table, false)
                                  : solveCost<float>(Metric::Manhattan, Divide::Table, false);
-        EXPECT_EQ(c.mul, 10u);
+        EXPECT_EQ(c.mul, 8u);
         EXPECT_EQ(c.div, 0u);
         EXPECT_EQ(c.divPow2, 0u);
         EXPECT_EQ(c.sqrt, 0u);
         EXPECT_EQ(c.lookup, 2u);
     }
+    // Masses 1 : 2 give shares 2/3 and 1/3, no power of two: the seed's 5 per side.
+    const OpCounts unequal = solveCost<Fixed>(Metric::Manhattan, Divide::Table, false, 2);
+    EXPECT_EQ(unequal.mul, 10u);
+    EXPECT_EQ(unequal.div, 0u);
     // One end locked: no mass share to apply, so 4 multiplications for the free end.
     const OpCounts locked = solveCost<Fixed>(Metric::Manhattan, Divide::Table, true);
     EXPECT_EQ(locked.mul, 4u);
     EXPECT_EQ(locked.div, 0u);
     EXPECT_EQ(locked.lookup, 1u);
+}
+
+TEST(Counted, AShareThatIsAPowerOfTwoShiftsToTheMultiplicationsBits) {
+    // timesShare must give v * share to the bit, or the table's ropes would change.
+    EXPECT_EQ(shareExponent(Fixed::fromRaw(1 << 15)), -1);
+    EXPECT_EQ(shareExponent(Fixed{1}), 0);
+    EXPECT_EQ(shareExponent(0.25f), -2);
+    EXPECT_EQ(shareExponent(Fixed::fromRaw((1 << 15) + 1)), kNotAPowerOfTwo);
+    EXPECT_EQ(shareExponent(1.0f / 3.0f), kNotAPowerOfTwo);
+    EXPECT_EQ(shareExponent(0.0f), kNotAPowerOfTwo);
+    EXPECT_EQ(shareExponent(2.0f), kNotAPowerOfTwo);
+    std::uint32_t h = 12345;
+    for (int i = 0; i < 20000; ++i) {
+        h = h * 1664525u + 1013904223u; // a plain LCG: any spread of raw values will do
+        const Fixed v = Fixed::fromRaw(static_cast<std::int32_t>(h));
+        const float f = std::ldexp(static_cast<float>(static_cast<std::int32_t>(h)), -20 + i % 40);
+        for (int k = 0; k <= 8; ++k) {
+            const Fixed fs = Fixed::fromRaw(Fixed::kOneRaw >> k);
+            ASSERT_EQ(timesShare(v, fs, shareExponent(fs)).raw(), (v * fs).raw()) << v.raw() << " k " << k;
+            const float s = std::ldexp(1.0f, -k);
+            ASSERT_EQ(timesShare(f, s, shareExponent(s)), f * s) << f << " k " << k;
+        }
+    }
 }
 
 TEST(Counted, ExactDivisionCostsThreeDivisionsPerFreeEnd) {

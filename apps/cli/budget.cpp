@@ -88,13 +88,19 @@ struct Measured {
 };
 
 // The scenery of the per-frame and wrap-test measurements: a 40×30 map of 8 px tiles with a
-// 4×2-tile block (px 144..176 × 80..96), a pillar (px 96..104 × 120..152) and a floor (y 232).
+// 4×2-tile block (px 144..176 × 80..96), a pillar (px 96..104 × 120..152), a floor (y 232) and a
+// wall down each side (x < 8, x >= 312), so that nothing leaves the screen: a rope that slid off
+// the floor's end fell for ever, out of the certificates' range (|px| < 16384 for Q16.16).
 TileMap budgetMap() {
     TileMap m = TileMap::create(40, 30, 8).value();
     for (int x = 18; x < 22; ++x)
         for (int y = 10; y < 12; ++y) m.setSolid(x, y, true);
     for (int y = 15; y < 19; ++y) m.setSolid(12, y, true);
-    for (int x = 0; x < 40; ++x) m.setSolid(x, 29, true); // a floor, so nothing falls for ever
+    for (int x = 0; x < 40; ++x) m.setSolid(x, 29, true);
+    for (int y = 0; y < 30; ++y) {
+        m.setSolid(0, y, true);
+        m.setSolid(39, y, true);
+    }
     return m;
 }
 

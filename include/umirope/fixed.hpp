@@ -207,6 +207,8 @@ struct ScalarTraits<Fixed> {
     static constexpr Fixed fromFloat(float v) { return Fixed::fromFloat(static_cast<double>(v)); }
     static constexpr Fixed fromInt(int v) { return Fixed{v}; }
     static constexpr float toFloat(Fixed v) { return v.toFloat(); }
+    /// v as a double, exactly (host arithmetic that bounds a search, never a result).
+    static constexpr double toDouble(Fixed v) { return v.toDouble(); }
     static constexpr FixedWide toWide(Fixed v) { return FixedWide{v.raw()}; }
     static constexpr Fixed sqrt(Fixed v) { return fixedSqrt(v); }
     static constexpr Fixed floor(Fixed v) { return Fixed::fromRaw(v.raw() & ~(Fixed::kOneRaw - 1)); }

@@ -143,6 +143,23 @@ T tableReciprocal(T len) {
     return TableOps<T>::scale(TableOps<T>::lookup(TableOps<T>::scale(len, -e)), -e);
 }
 
+/// The exponent e of a share that is exactly 2^e (e <= 0: 1, 1/2, 1/4 ...), or kNotAPowerOfTwo.
+/// Equal masses give 1/2: the solver then halves by a shift, as a 65816 would, and the result is
+/// the multiplication's to the bit (Q16.16 rounds both half up; a float product by 2^e is exact).
+inline constexpr int kNotAPowerOfTwo = 1;
+template <class T>
+int shareExponent(T share) {
+    if (!(T{} < share) || ScalarTraits<T>::fromInt(1) < share) return kNotAPowerOfTwo;
+    const int e = TableOps<T>::exponent(share);
+    return TableOps<T>::scale(share, -e) == ScalarTraits<T>::fromInt(1) ? e : kNotAPowerOfTwo;
+}
+
+/// v times a share whose shareExponent is e: a shift when there is one, else a multiplication.
+template <class T>
+T timesShare(T v, T share, int e) {
+    return e == kNotAPowerOfTwo ? v * share : TableOps<T>::scale(v, e);
+}
+
 /// v / len, or zero when len <= 0 or is not finite, dividing as d says: with Divide::Exact two divisions (as
 /// normalizedOrZero(v, m) does), with Divide::Table one look-up and two multiplications. For a
 /// len already known (the solver has the end segments' lengths).

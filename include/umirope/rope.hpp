@@ -190,7 +190,7 @@ private:
     /// it on, and the face it stopped on goes to blocks.
     bool quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap& map, detail::Blocks& blocks);
     /// Builds end e's cone for its pivot state now; false when it cannot or should not.
-    bool makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s);
+    bool makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t);
     /// The chain of bends as one end sees it, for the wrap (detail/wrap.hpp).
     struct EndChain;
     /// A bend store with at most this much room left is copied before each leg of a motion, so
@@ -209,6 +209,8 @@ private:
     Divide divide_ = Divide::Exact;
     T massShareA_{}; // inverseMassA / (inverseMassA + inverseMassB), set once by create()
     T massShareB_{};
+    int shareExpA_ = kNotAPowerOfTwo; // shareExponent(massShareA_): derived, never saved
+    int shareExpB_ = kNotAPowerOfTwo;
     RopeStats stats_{};
     bool certify_ = true;
     std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain

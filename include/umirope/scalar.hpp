@@ -26,6 +26,8 @@ struct ScalarTraits<float> {
     static constexpr float fromFloat(float v) { return v; }
     static constexpr float fromInt(int v) { return static_cast<float>(v); }
     static constexpr float toFloat(float v) { return v; }
+    /// v as a double, exactly (host arithmetic that bounds a search, never a result).
+    static constexpr double toDouble(float v) { return v; }
     static constexpr double toWide(float v) { return v; }
     static float sqrt(float v) { return std::sqrt(v); }
     static float floor(float v) { return std::floor(v); }

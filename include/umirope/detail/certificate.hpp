@@ -109,17 +109,44 @@ bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
     return crossSign(u, w) > 0 && crossSign(w, v) > 0;
 }
 
-// The cone rays u and v from p as doubles, {u's differences, v's, p}: the differences round as
-// exactSignFloat's do, so the double filter decides the same signs.
+// The cone rays u and v from p as doubles, {u's differences, v's, p}: for float the differences
+// round as exactSignFloat's do, so the double filter decides the same signs; for Q16.16 they are
+// exact.
 template <class T>
 void coneRays(Dir<T> u, Dir<T> v, Vec2<T> p, double* ray) {
-    const double r[6] = {double{u.to.x} - u.from.x,
-                         double{u.to.y} - u.from.y,
-                         double{v.to.x} - v.from.x,
-                         double{v.to.y} - v.from.y,
-                         double{p.x},
-                         double{p.y}};
+    using S = ScalarTraits<T>;
+    const double r[6] = {S::toDouble(u.to.x) - S::toDouble(u.from.x),
+                         S::toDouble(u.to.y) - S::toDouble(u.from.y),
+                         S::toDouble(v.to.x) - S::toDouble(v.from.x),
+                         S::toDouble(v.to.y) - S::toDouble(v.from.y),
+                         S::toDouble(p.x),
+                         S::toDouble(p.y)};
     std::copy(r, r + 6, ray);
+}
+
+// The vertex columns [a, b] of row y (px) that can hold a point strictly inside the cone of rays
+// `ray` (coneRays), within [lo, hi]: a search bound, never a sign. A point w = p + (ξ, dy) is
+// inside when u × w > 0 and w × v > 0, each a bound on ξ; the doubles carry relative errors near
+// 2^-52 on spans of a few thousand px, far under the tile of margin kept on each side.
+inline bool coneRowSpan(const double* r, double y, int ts, std::int64_t lo, std::int64_t hi, std::int64_t& a,
+                        std::int64_t& b) {
+    const double dy = y - r[5];
+    const double x0px = static_cast<double>(lo - 1) * ts - r[4], x1px = static_cast<double>(hi + 1) * ts - r[4];
+    double xlo = x0px, xhi = x1px;
+    // u × w = ux·dy − uy·ξ > 0, and w × v = ξ·vy − dy·vx > 0.
+    if (r[1] > 0) xhi = std::min(xhi, r[0] * dy / r[1]);
+    if (r[1] < 0) xlo = std::max(xlo, r[0] * dy / r[1]);
+    if (r[1] == 0 && !(r[0] * dy > 0)) return false;
+    if (r[3] > 0) xlo = std::max(xlo, r[2] * dy / r[3]);
+    if (r[3] < 0) xhi = std::min(xhi, r[2] * dy / r[3]);
+    if (r[3] == 0 && !(r[2] * dy < 0)) return false;
+    // Back inside the row before rounding (a bound may be huge, or cross the other by a rounding
+    // error: the margin covers that).
+    xlo = std::clamp(xlo, x0px, x1px);
+    xhi = std::clamp(xhi, x0px, x1px);
+    a = std::max(lo, static_cast<std::int64_t>(std::floor((r[4] + xlo) / ts)) - 1);
+    b = std::min(hi, static_cast<std::int64_t>(std::floor((r[4] + xhi) / ts)) + 2);
+    return a <= b;
 }
 
 // Whether float point w lies strictly inside the cone of rays `ray` (coneRays), by the double
@@ -186,17 +213,18 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     const Dir<T> d = kCheapSigns<T> || centre == p ? dirOf(s, p) : dirOf(centre, p);
     Dir<T> u, v;
     if (!compassCone(d, u, v)) return false;
-    // float tests each corner by the double filter first (a corner is a float point), keeping
-    // the rays' doubles in step with the cone as it narrows.
+    // The rays' doubles, kept in step with the cone as it narrows, bound the corners each row
+    // scans (coneRowSpan); float also tests each corner by the double filter first (a corner is
+    // a float point).
     double ray[6]{};
-    if constexpr (kCheapSigns<T>) coneRays(u, v, p, ray);
+    coneRays(u, v, p, ray);
     // Narrows the cone to exclude direction b; false when b is the end's own direction.
     auto exclude = [&](Dir<T> b) {
         if (!insideCone(u, v, b)) return true;
         const int side = crossSign(d, b);
         if (side > 0) v = b;
         if (side < 0) u = b;
-        if constexpr (kCheapSigns<T>) coneRays(u, v, p, ray);
+        coneRays(u, v, p, ray);
         return side != 0;
     };
     auto excludeCorner = [&](Vec2<T> corner) {
@@ -220,13 +248,23 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts)) return false;
     const std::int64_t x0 = std::max<std::int64_t>(0, c.gx0), x1 = std::min<std::int64_t>(map.width(), c.gx1);
     const std::int64_t y0 = std::max<std::int64_t>(0, c.gy0), y1 = std::min<std::int64_t>(map.height(), c.gy1);
+    // Rows outward from P: the near corners narrow the cone first, and each row scans only the
+    // columns the cone still crosses. The cone it ends with does not depend on the order: it is
+    // bounded by the corners nearest d's direction on either side.
     bool ok = true;
-    for (std::int64_t vy = y0; vy <= y1 && ok && x0 <= x1; ++vy) {
-        map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(x0), static_cast<int>(x1),
+    auto scanRow = [&](std::int64_t vy) {
+        std::int64_t a = 0, b = 0;
+        if (!coneRowSpan(ray, static_cast<double>(vy) * ts, ts, x0, x1, a, b)) return;
+        map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(a), static_cast<int>(b),
                                      [&](int vx, int cy) {
                                          const Vec2<T> corner{tileCoord<T>(vx, ts), tileCoord<T>(cy, ts)};
                                          if (ok && !(corner == p)) ok = excludeCorner(corner);
                                      });
+    };
+    for (std::int64_t below = std::min(pcy, y1), above = std::max(pcy + 1, y0);
+         ok && x0 <= x1 && (below >= y0 || above <= y1); --below, ++above) {
+        if (below >= y0) scanRow(below);
+        if (ok && above <= y1) scanRow(above);
     }
     if (!ok) return false;
     c.pair = false;
@@ -238,16 +276,17 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     return true;
 }
 
-/// Prepares a pair certificate for an end at s whose pivot is the free other end, somewhere in
-/// [rlo, rhi] px: G is the box of both, grown by kBoxGrow<T> tiles. Boxes built under it must keep
-/// the box around them and the region free of convex corners (pairCornerFree).
+/// Prepares a pair certificate for an end moving from s to t whose pivot is the free other end,
+/// somewhere in [rlo, rhi] px: G is the box of the three, grown by kBoxGrow<T> tiles (a falling
+/// rope's move can be longer than the growth). Boxes built under it must keep the box around
+/// them and the region free of convex corners (pairCornerFree).
 template <class T>
-bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo, Vec2<T> rhi) {
+bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> rlo, Vec2<T> rhi) {
     const int ts = map.tileSize();
-    c.gx0 = std::min(cellOf(rlo.x, ts), cellOf(s.x, ts)) - kBoxGrow<T>;
-    c.gy0 = std::min(cellOf(rlo.y, ts), cellOf(s.y, ts)) - kBoxGrow<T>;
-    c.gx1 = std::max(cellOf(rhi.x, ts), cellOf(s.x, ts)) + 1 + kBoxGrow<T>;
-    c.gy1 = std::max(cellOf(rhi.y, ts), cellOf(s.y, ts)) + 1 + kBoxGrow<T>;
+    c.gx0 = std::min({cellOf(rlo.x, ts), cellOf(s.x, ts), cellOf(t.x, ts)}) - kBoxGrow<T>;
+    c.gy0 = std::min({cellOf(rlo.y, ts), cellOf(s.y, ts), cellOf(t.y, ts)}) - kBoxGrow<T>;
+    c.gx1 = std::max({cellOf(rhi.x, ts), cellOf(s.x, ts), cellOf(t.x, ts)}) + 1 + kBoxGrow<T>;
+    c.gy1 = std::max({cellOf(rhi.y, ts), cellOf(s.y, ts), cellOf(t.y, ts)}) + 1 + kBoxGrow<T>;
     // As wide as a cone's G at most: farther apart, the scans would cost more than the sweeps.
     const std::int64_t widest = 2 * kConeReachMax + 2 + 2 * kBoxGrow<T>;
     if (c.gx1 - c.gx0 > widest || c.gy1 - c.gy0 > widest) return false;

@@ -121,6 +121,8 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     r.certify_ = def.certificates;
     r.massShareA_ = S::divide(def.inverseMassA, def.inverseMassA + def.inverseMassB);
     r.massShareB_ = S::divide(def.inverseMassB, def.inverseMassA + def.inverseMassB);
+    r.shareExpA_ = shareExponent(r.massShareA_);
+    r.shareExpB_ = shareExponent(r.massShareB_);
 
     std::vector<Vec2<T>> pts;
     pts.push_back(def.endA);
@@ -220,7 +222,7 @@ struct BasicRope<T, B>::EndChain {
 };
 
 template <class T, class B>
-bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s) {
+bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
     const std::size_t n = bends_.size();
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
     const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
@@ -231,7 +233,7 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
             c.otherLo = theirs.lo;
             c.otherHi = theirs.hi;
         }
-        if (!detail::buildPair(c, map, s, c.otherLo, c.otherHi)) return false;
+        if (!detail::buildPair(c, map, s, t, c.otherLo, c.otherHi)) return false;
     } else {
         // With one bend the point before it is the other end: a free one moves every frame, and
         // a cone keyed to where it is would not last a move.
@@ -271,7 +273,7 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
         return false;
     }
     c.cone = c.box = false;
-    if (!makeCone(e, c, map, s) || !detail::buildBox(c, map, s, t)) {
+    if (!makeCone(e, c, map, s, t) || !detail::buildBox(c, map, s, t)) {
         c.cooldown = detail::kCertificateCooldown;
         return false;
     }
@@ -398,14 +400,17 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     // already known: normalising divides by them (or multiplies by their table reciprocals).
     const Vec2<T> dirA = a_.locked ? Vec2<T>{} : normalizedByLength(neighbour(RopeEnd::A) - a_.position, lenA, divide_);
     const Vec2<T> dirB = b_.locked ? Vec2<T>{} : normalizedByLength(neighbour(RopeEnd::B) - b_.position, lenB, divide_);
-    // With the table the mass shares come from create(), so a free end needs no division.
+    // With the table the mass shares come from create(), so a free end needs no division, and
+    // equal masses' 1/2 no multiplication (timesShare).
     const bool table = divide_ == Divide::Table;
-    const T shareA =
-        a_.locked ? zero
-                  : (b_.locked ? correction : (table ? correction * massShareA_ : S::divide(correction * wa, wsum)));
-    const T shareB =
-        b_.locked ? zero
-                  : (a_.locked ? correction : (table ? correction * massShareB_ : S::divide(correction * wb, wsum)));
+    const T shareA = a_.locked ? zero
+                               : (b_.locked ? correction
+                                            : (table ? timesShare(correction, massShareA_, shareExpA_)
+                                                     : S::divide(correction * wa, wsum)));
+    const T shareB = b_.locked ? zero
+                               : (a_.locked ? correction
+                                            : (table ? timesShare(correction, massShareB_, shareExpB_)
+                                                     : S::divide(correction * wb, wsum)));
     // An end pulled toward its neighbour stops on it rather than passing through the bend:
     // the rest of the correction is left for the next frame (so a fast reel-in never swings an
     // end through its corner).

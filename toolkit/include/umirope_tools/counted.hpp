@@ -147,6 +147,7 @@ struct ScalarTraits<Counted<S>> {
     static C fromFloat(float v) { return C::of(Base::fromFloat(v)); }
     static C fromInt(int v) { return C::of(Base::fromInt(v)); }
     static float toFloat(C v) { return Base::toFloat(v.v); }
+    static double toDouble(C v) { return Base::toDouble(v.v); }
     static Wide toWide(C v) { return Wide::of(Base::toWide(v.v)); }
     static C sqrt(C v) {
         ++opCounts().sqrt;
