@@ -171,3 +171,29 @@ TEST(TileMap, EmptyRectAgreesWithEveryTileAfterEdits) {
     EXPECT_TRUE(map.emptyRect(-1000000, -5, -1, 80));
     EXPECT_TRUE(map.emptyRect(150, 0, 1 << 30, 70));
 }
+
+TEST(TileMap, AnyConvexCornerInRowAgreesWithEveryVertexAfterEdits) {
+    // The cone builds (detail/certificate.hpp) skip a row on this answer: a corner it missed
+    // would be a corner the certificate never saw.
+    auto made = TileMap::create(150, 40, 8); // vertex rows of 151 cross two 64-bit words
+    ASSERT_TRUE(made);
+    TileMap map = made.value();
+    std::uint64_t seed = 777;
+    auto next = [&](int n) {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<int>((seed >> 33) % static_cast<std::uint64_t>(n));
+    };
+    int some = 0, none = 0;
+    for (int round = 0; round < 4000; ++round) {
+        if (round % 3 == 0)
+            map.setShape(next(150), next(40), static_cast<TileShape>(next(3) == 0 ? 1 + next(kTileShapeCount - 1) : 0));
+        const int vy = next(41), vx0 = next(151);
+        const int vx1 = std::min(150, vx0 + next(90));
+        bool expected = false;
+        for (int vx = vx0; vx <= vx1; ++vx) expected = expected || map.isConvexCorner(vx, vy);
+        ASSERT_EQ(map.anyConvexCornerInRow(vy, vx0, vx1), expected) << "row " << vy << " from " << vx0 << " to " << vx1;
+        (expected ? some : none) += 1;
+    }
+    EXPECT_GT(some, 400);
+    EXPECT_GT(none, 400);
+}

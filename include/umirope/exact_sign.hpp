@@ -48,6 +48,13 @@ inline int filteredSign(double l, double r) {
 /// rare case the filter leaves undecided, kept out of line so that the filter inlines.
 UMIROPE_NOINLINE inline int exactSignFloatExpanded(float a, float b, float c, float d, float e, float f, float g,
                                                    float h) {
+    // Whole px under 2^24 (grid corners, bends, compass rays): the differences are whole numbers
+    // under 2^25, their products under 2^50 and the determinant under 2^51, all exact in double.
+    auto whole = [](float v) { return std::fabs(v) <= 16777216.0f && v == static_cast<float>(static_cast<int>(v)); };
+    if (whole(a) && whole(b) && whole(c) && whole(d) && whole(e) && whole(f) && whole(g) && whole(h)) {
+        const double det = (double{a} - b) * (double{c} - d) - (double{e} - f) * (double{g} - h);
+        return det > 0 ? 1 : (det < 0 ? -1 : 0);
+    }
     // A product of two floats is exact in double; the expanded sum has eight such terms.
     const double t[8] = {double{a} * c,    -(double{a} * d), -(double{b} * c), double{b} * d,
                          -(double{e} * g), double{e} * h,    double{f} * g,    -(double{f} * h)};

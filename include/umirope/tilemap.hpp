@@ -155,6 +155,10 @@ public:
     void forEachConvexCornerInRow(int vy, int vx0, int vx1, F&& f) const {
         scanBits(rowBits_.data() + static_cast<std::size_t>(vy) * rowWords_, vx0, vx1, [&](int vx) { f(vx, vy); });
     }
+    /// True when vertex row vy has a convex corner with vx in [vx0, vx1] (a word per 64 vertices).
+    bool anyConvexCornerInRow(int vy, int vx0, int vx1) const {
+        return anyBits(rowBits_.data() + static_cast<std::size_t>(vy) * rowWords_, vx0, vx1);
+    }
 
     /// True when every tile of columns [cx0, cx1) and rows [cy0, cy1) is empty; tiles outside the
     /// map count as empty. Reads a word per 64 tiles along the rectangle's longer side and one per

@@ -124,30 +124,48 @@ void coneRays(Dir<T> u, Dir<T> v, Vec2<T> p, double* ray) {
     std::copy(r, r + 6, ray);
 }
 
-// The vertex columns [a, b] of row y (px) that can hold a point strictly inside the cone of rays
-// `ray` (coneRays), within [lo, hi]: a search bound, never a sign. A point w = p + (ξ, dy) is
-// inside when u × w > 0 and w × v > 0, each a bound on ξ; the doubles carry relative errors near
-// 2^-52 on spans of a few thousand px, far under the tile of margin kept on each side.
-inline bool coneRowSpan(const double* r, double y, int ts, std::int64_t lo, std::int64_t hi, std::int64_t& a,
-                        std::int64_t& b) {
-    const double dy = y - r[5];
-    const double x0px = static_cast<double>(lo - 1) * ts - r[4], x1px = static_cast<double>(hi + 1) * ts - r[4];
-    double xlo = x0px, xhi = x1px;
-    // u × w = ux·dy − uy·ξ > 0, and w × v = ξ·vy − dy·vx > 0.
-    if (r[1] > 0) xhi = std::min(xhi, r[0] * dy / r[1]);
-    if (r[1] < 0) xlo = std::max(xlo, r[0] * dy / r[1]);
-    if (r[1] == 0 && !(r[0] * dy > 0)) return false;
-    if (r[3] > 0) xlo = std::max(xlo, r[2] * dy / r[3]);
-    if (r[3] < 0) xhi = std::min(xhi, r[2] * dy / r[3]);
-    if (r[3] == 0 && !(r[2] * dy < 0)) return false;
-    // Back inside the row before rounding (a bound may be huge, or cross the other by a rounding
-    // error: the margin covers that).
-    xlo = std::clamp(xlo, x0px, x1px);
-    xhi = std::clamp(xhi, x0px, x1px);
-    a = std::max(lo, static_cast<std::int64_t>(std::floor((r[4] + xlo) / ts)) - 1);
-    b = std::min(hi, static_cast<std::int64_t>(std::floor((r[4] + xhi) / ts)) + 2);
-    return a <= b;
-}
+// Where a cone (coneRays' doubles) crosses the rows of vertices: a search bound for a cone
+// build, never a sign. A point w = p + (ξ, dy) is inside when u × w = ux·dy − uy·ξ > 0 and
+// w × v = ξ·vy − dy·vx > 0: each a bound ξ ≶ k·dy with k = ux / uy (or vx / vy), or, for a
+// horizontal ray, a condition on dy's sign. The doubles carry relative errors of a few 2^-53 on
+// spans of a few thousand px, far under the tile of margin kept on each side.
+struct ConeRows {
+    double px = 0, py = 0; // P, px
+    double ku = 0, kv = 0; // the rays' slopes dx / dy
+    int su = 0, sv = 0;    // the signs of uy and vy
+    double ux = 0, vx = 0; // the rays' dx, for a horizontal ray
+    double perTile = 1;    // 1 / tile size
+
+    ConeRows(const double* r, int ts)
+        : px(r[4]), py(r[5]), su((r[1] > 0) - (r[1] < 0)), sv((r[3] > 0) - (r[3] < 0)), ux(r[0]), vx(r[2]),
+          perTile(1.0 / ts) {
+        if (su != 0) ku = r[0] / r[1];
+        if (sv != 0) kv = r[2] / r[3];
+    }
+
+    // The vertex columns [a, b] of row y (px) that can hold a point strictly inside the cone,
+    // within [lo, hi]; false when there are none.
+    bool span(double y, int ts, std::int64_t lo, std::int64_t hi, std::int64_t& a, std::int64_t& b) const {
+        const double dy = y - py;
+        if ((su == 0 && !(ux * dy > 0)) || (sv == 0 && !(vx * dy < 0))) return false;
+        const double x0px = static_cast<double>(lo - 1) * ts - px, x1px = static_cast<double>(hi + 1) * ts - px;
+        double xlo = x0px, xhi = x1px;
+        if (su > 0) xhi = std::min(xhi, ku * dy);
+        if (su < 0) xlo = std::max(xlo, ku * dy);
+        if (sv > 0) xlo = std::max(xlo, kv * dy);
+        if (sv < 0) xhi = std::min(xhi, kv * dy);
+        // Back inside the row before rounding (a bound may be huge, or cross the other by a
+        // rounding error: the margin covers that).
+        a = std::max(lo, floorOf((px + std::clamp(xlo, x0px, x1px)) * perTile) - 1);
+        b = std::min(hi, floorOf((px + std::clamp(xhi, x0px, x1px)) * perTile) + 2);
+        return a <= b;
+    }
+    // floor(v) for |v| well inside the int64 range, with no libm call.
+    static std::int64_t floorOf(double v) {
+        const auto i = static_cast<std::int64_t>(v);
+        return static_cast<double>(i) > v ? i - 1 : i;
+    }
+};
 
 // Whether float point w lies strictly inside the cone of rays `ray` (coneRays), by the double
 // filter alone: +1 inside, −1 outside, 0 when a sign is undecided (then ask the exact signs).
@@ -214,10 +232,11 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     Dir<T> u, v;
     if (!compassCone(d, u, v)) return false;
     // The rays' doubles, kept in step with the cone as it narrows, bound the corners each row
-    // scans (coneRowSpan); float also tests each corner by the double filter first (a corner is
+    // scans (ConeRows); float also tests each corner by the double filter first (a corner is
     // a float point).
     double ray[6]{};
     coneRays(u, v, p, ray);
+    ConeRows rows(ray, ts);
     // Narrows the cone to exclude direction b; false when b is the end's own direction.
     auto exclude = [&](Dir<T> b) {
         if (!insideCone(u, v, b)) return true;
@@ -225,6 +244,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
         if (side > 0) v = b;
         if (side < 0) u = b;
         coneRays(u, v, p, ray);
+        rows = ConeRows(ray, ts);
         return side != 0;
     };
     auto excludeCorner = [&](Vec2<T> corner) {
@@ -254,7 +274,9 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     bool ok = true;
     auto scanRow = [&](std::int64_t vy) {
         std::int64_t a = 0, b = 0;
-        if (!coneRowSpan(ray, static_cast<double>(vy) * ts, ts, x0, x1, a, b)) return;
+        // An empty row costs a word or two to see; only a row with corners is worth the bound.
+        if (!map.anyConvexCornerInRow(static_cast<int>(vy), static_cast<int>(x0), static_cast<int>(x1))) return;
+        if (!rows.span(static_cast<double>(vy) * ts, ts, x0, x1, a, b)) return;
         map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(a), static_cast<int>(b),
                                      [&](int vx, int cy) {
                                          const Vec2<T> corner{tileCoord<T>(vx, ts), tileCoord<T>(cy, ts)};
