@@ -1381,3 +1381,39 @@ TEST(CertificateSlow, RestingEditedAndSharedRunsMatchExactSweep) {
         runShared<float, FloatDeque>(64, 3 * bench::kSharedFrames, Metric::Magnitude, Divide::Exact, false);
     EXPECT_EQ(many.problem, "");
 }
+
+// A rope thrown free (both ends, no bend) falling through open space at 80 px a frame, ten tiles,
+// more than a box grows: its moves must still be proven quiet (the pair certificate), and give
+// the bits of the exact path.
+template <class T>
+void expectFallQuiet(const char* what) {
+    TileMap map = TileMap::create(40, 1500, 8).value(); // 12 000 px of fall, under Q16.16's range
+    for (int x = 0; x < 40; ++x) map.setSolid(x, 0, true);
+    RopeTwin<T> tw;
+    tw.map = &map;
+    tw.where = what;
+    RopeDef<T> def;
+    def.endA = fromF<T>(Vec2<float>{100.0f, 40.0f});
+    def.endB = fromF<T>(Vec2<float>{180.0f, 50.0f});
+    def.velocityA = fromF<T>(Vec2<float>{0.5f, 0.0f});
+    def.length = fromF<T>(90.0f);
+    def.metric = Metric::Manhattan;
+    def.divide = Divide::Table;
+    ASSERT_TRUE(tw.make(def)) << tw.problem;
+    const Vec2<T> gravity{fromF<T>(0.0f), fromF<T>(kUmiharaGravity)};
+    for (int f = 0; f < 200 && tw.problem.empty(); ++f) tw.step(gravity, "frame " + std::to_string(f));
+    ASSERT_EQ(tw.problem, "");
+    const std::uint64_t before = tw.on->quietMoves();
+    for (int f = 200; f < 280 && tw.problem.empty(); ++f) tw.step(gravity, "frame " + std::to_string(f));
+    ASSERT_EQ(tw.problem, "");
+    const float speed = toF(tw.on->endB().position.y) - toF(tw.on->endB().previous.y);
+    EXPECT_GT(speed, 40.0f) << what << ": the rope should be falling faster than a box grows";
+    // Each end's fall (integrate) is quiet every frame; the solve moves the ends on some frames
+    // only (float often finds no correction to make).
+    EXPECT_GE(tw.on->quietMoves() - before, 80u * 2u) << what;
+}
+
+TEST(Certificate, AFreeRopeFallingFastMovesQuietly) {
+    expectFallQuiet<float>("float");
+    expectFallQuiet<Fixed>("Q16.16");
+}

@@ -38,7 +38,7 @@ TEST(ExactSign, CollinearWholePxPointsGiveZeroAndTheirNeighboursTheRightSign) {
         const std::int64_t dx = r.next(-64, 64), dy = r.next(-64, 64);
         const std::int64_t k = r.next(-8, 8), m = r.next(-8, 8);
         // p, p + k·d and p + m·d are collinear; the sign is that of (q − p) × (s − p).
-        float v[8] = {static_cast<float>(px + k * dx), static_cast<float>(px), static_cast<float>(py + m * dy),
+        float v[8] = {static_cast<float>(px + k * dx), static_cast<float>(px),          static_cast<float>(py + m * dy),
                       static_cast<float>(py),          static_cast<float>(py + k * dy), static_cast<float>(py),
                       static_cast<float>(px + m * dx), static_cast<float>(px)};
         const int nudge = i % 5;

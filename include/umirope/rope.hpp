@@ -190,7 +190,7 @@ private:
     /// it on, and the face it stopped on goes to blocks.
     bool quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap& map, detail::Blocks& blocks);
     /// Builds end e's cone for its pivot state now; false when it cannot or should not.
-    bool makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t);
+    bool makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s);
     /// The chain of bends as one end sees it, for the wrap (detail/wrap.hpp).
     struct EndChain;
     /// A bend store with at most this much room left is copied before each leg of a motion, so

@@ -298,17 +298,16 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     return true;
 }
 
-/// Prepares a pair certificate for an end moving from s to t whose pivot is the free other end,
-/// somewhere in [rlo, rhi] px: G is the box of the three, grown by kBoxGrow<T> tiles (a falling
-/// rope's move can be longer than the growth). Boxes built under it must keep the box around
-/// them and the region free of convex corners (pairCornerFree).
+/// Prepares a pair certificate for an end at s whose pivot is the free other end, somewhere in
+/// [rlo, rhi] px: G is the box of both, grown by kBoxGrow<T> tiles. Boxes built under it must keep
+/// the box around them and the region free of convex corners (pairCornerFree).
 template <class T>
-bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> rlo, Vec2<T> rhi) {
+bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo, Vec2<T> rhi) {
     const int ts = map.tileSize();
-    c.gx0 = std::min({cellOf(rlo.x, ts), cellOf(s.x, ts), cellOf(t.x, ts)}) - kBoxGrow<T>;
-    c.gy0 = std::min({cellOf(rlo.y, ts), cellOf(s.y, ts), cellOf(t.y, ts)}) - kBoxGrow<T>;
-    c.gx1 = std::max({cellOf(rhi.x, ts), cellOf(s.x, ts), cellOf(t.x, ts)}) + 1 + kBoxGrow<T>;
-    c.gy1 = std::max({cellOf(rhi.y, ts), cellOf(s.y, ts), cellOf(t.y, ts)}) + 1 + kBoxGrow<T>;
+    c.gx0 = std::min(cellOf(rlo.x, ts), cellOf(s.x, ts)) - kBoxGrow<T>;
+    c.gy0 = std::min(cellOf(rlo.y, ts), cellOf(s.y, ts)) - kBoxGrow<T>;
+    c.gx1 = std::max(cellOf(rhi.x, ts), cellOf(s.x, ts)) + 1 + kBoxGrow<T>;
+    c.gy1 = std::max(cellOf(rhi.y, ts), cellOf(s.y, ts)) + 1 + kBoxGrow<T>;
     // As wide as a cone's G at most: farther apart, the scans would cost more than the sweeps.
     const std::int64_t widest = 2 * kConeReachMax + 2 + 2 * kBoxGrow<T>;
     if (c.gx1 - c.gx0 > widest || c.gy1 - c.gy0 > widest) return false;

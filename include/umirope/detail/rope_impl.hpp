@@ -222,7 +222,7 @@ struct BasicRope<T, B>::EndChain {
 };
 
 template <class T, class B>
-bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
+bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s) {
     const std::size_t n = bends_.size();
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
     const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
@@ -233,7 +233,7 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
             c.otherLo = theirs.lo;
             c.otherHi = theirs.hi;
         }
-        if (!detail::buildPair(c, map, s, t, c.otherLo, c.otherHi)) return false;
+        if (!detail::buildPair(c, map, s, c.otherLo, c.otherHi)) return false;
     } else {
         // With one bend the point before it is the other end: a free one moves every frame, and
         // a cone keyed to where it is would not last a move.
@@ -273,7 +273,7 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
         return false;
     }
     c.cone = c.box = false;
-    if (!makeCone(e, c, map, s, t) || !detail::buildBox(c, map, s, t)) {
+    if (!makeCone(e, c, map, s) || !detail::buildBox(c, map, s, t)) {
         c.cooldown = detail::kCertificateCooldown;
         return false;
     }
