@@ -68,7 +68,8 @@ struct RopeDef {
     T inverseMassB = ScalarTraits<T>::fromInt(1); ///< 1/mass of end B, > 0
     T friction = ScalarTraits<T>::fromInt(1);     ///< velocity kept per frame, in [0, 1]
     Divide divide = Divide::Exact;                ///< how solve() normalises: a true division, or the reciprocal
-                                                  ///< table (then a free end costs 5 multiplications, no division)
+                                   ///< table (then a free end costs 4 multiplications with equal masses, 5
+                                   ///< with others, no division)
     bool certificates = true; ///< skip the exact sweep on moves proven to have no event (docs/wrapping.md,
                               ///< "Quiet moves"): the rope ends in the same state, bit for bit, only
                               ///< sooner. Off, every move runs the exact sweep (for comparing the two).
