@@ -10,8 +10,9 @@
 //  1. every tile under S is empty and S has area: the segment s→t lies in S, so it enters no solid
 //     interior and clipMotion returns the whole motion as one free leg;
 //  2. S lies strictly inside an open cone at P (from ray u to ray v, under 180°) and inside a grid
-//     box G that holds P, and no convex corner but P lies in the cone ∩ G: the swept triangle
-//     (P, s, t) lies in the cone ∩ G, so the sweep meets no corner;
+//     box G that holds P (float: and inside a disk about P), and no convex corner but P lies in
+//     the cone ∩ G (∩ the disk): the swept triangle (P, s, t) lies in that region, so the sweep
+//     meets no corner;
 //  3. P is not in S and, with a bend at P, the bend's straight continuation P − Q is not inside
 //     the cone: the segment never reaches its unwrap line, and the end never reaches P (a leg
 //     along the line through P stays on one side of P, since S is convex and misses P).
@@ -48,6 +49,8 @@ struct EndCertificate {
     Dir<T> u{};                ///< the cone's first ray from P (it turns + toward v)
     Dir<T> v{};                ///< its last ray
     double ray[6]{};           ///< float only: u's and v's differences and P, in double, for the filter
+    double reach2 = 0;         ///< float only: R², px², of the disk about P that must hold S when
+                               ///< corners beyond it lie in the cone (0: any S in G)
     std::int64_t gx0 = 0;      ///< G, vertex indices: [gx0, gx1] × [gy0, gy1]
     std::int64_t gy0 = 0;
     std::int64_t gx1 = 0;
@@ -75,6 +78,21 @@ inline constexpr std::int64_t kConeReachMin = 2;
 inline constexpr std::int64_t kConeReachMax = 64;
 /// Moves to skip building after a build fails (near a corner or a wall, where events come).
 inline constexpr std::uint8_t kCertificateCooldown = 4;
+/// float also bounds a cone by a disk about P, of radius the end's distance plus this many tiles:
+/// S must lie in it, so corners beyond it are out of every swept triangle and need not narrow
+/// the cone (G's square reaches √2 times as far along its diagonals).
+inline constexpr double kDiskReachTiles = 1.5;
+/// The slack of the disk's two tests in double (a corner counts as outside only beyond R²·(1 +
+/// slack), a box as inside only under R²·(1 − slack)): squared distances of floats carry relative
+/// errors of a few 2^-53, under 10^-15.
+inline constexpr double kDiskSlack = 1.0e-12;
+
+// Squared distance, px², from the point (px, py) to v, in double.
+template <class T>
+double distance2(double px, double py, Vec2<T> v) {
+    const double dx = ScalarTraits<T>::toDouble(v.x) - px, dy = ScalarTraits<T>::toDouble(v.y) - py;
+    return dx * dx + dy * dy;
+}
 
 // True when grid vertex index i (tiles of ts px) has a coordinate the scalar holds exactly, with
 // room to spare; certificates use no vertex beyond it (so Q16.16 never saturates building one).
@@ -247,9 +265,20 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
         rows = ConeRows(ray, ts);
         return side != 0;
     };
+    // float leaves out the corners beyond a disk about P (kDiskReachTiles past the end's
+    // distance), and notes whether any of them lies in the cone: then S must lie in the disk.
+    double reach2 = 0;
+    bool beyond = false;
     auto excludeCorner = [&](Vec2<T> corner) {
-        if constexpr (kCheapSigns<T>)
-            if (coneSideFiltered(ray, corner) < 0) return true;
+        if constexpr (kCheapSigns<T>) {
+            const int side = coneSideFiltered(ray, corner);
+            if (side < 0) return true;
+            if (distance2(ray[4], ray[5], corner) > reach2 * (1.0 + kDiskSlack)) {
+                // The cone only narrows: a corner outside it now is outside it at the end.
+                beyond = beyond || side > 0 || insideCone(u, v, dirOf(corner, p));
+                return true;
+            }
+        }
         return exclude(dirOf(corner, p));
     };
     if (bend && !exclude(dirOf(p, q))) return false;
@@ -258,9 +287,11 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     // out of the end's reach for as long as the rope keeps its length.
     const double dx = double{ScalarTraits<T>::toFloat(s.x)} - ScalarTraits<T>::toFloat(p.x);
     const double dy = double{ScalarTraits<T>::toFloat(s.y)} - ScalarTraits<T>::toFloat(p.y);
-    const double far = std::sqrt(dx * dx + dy * dy) / ts;
+    const double reachPx = std::sqrt(dx * dx + dy * dy);
+    const double tiles = reachPx / ts;
+    reach2 = (reachPx + kDiskReachTiles * ts) * (reachPx + kDiskReachTiles * ts);
     const std::int64_t reach =
-        far < static_cast<double>(kConeReachMax) ? static_cast<std::int64_t>(far) + kConeReachMin : kConeReachMax;
+        tiles < static_cast<double>(kConeReachMax) ? static_cast<std::int64_t>(tiles) + kConeReachMin : kConeReachMax;
     c.gx0 = pcx - reach;
     c.gy0 = pcy - reach;
     c.gx1 = pcx + 1 + reach;
@@ -293,7 +324,8 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     c.pivot = p;
     c.u = u;
     c.v = v;
-    if constexpr (kCheapSigns<T>) std::copy(ray, ray + 6, c.ray);
+    std::copy(ray, ray + 6, c.ray);
+    c.reach2 = kCheapSigns<T> && beyond ? reach2 : 0.0;
     c.proven = false;
     return true;
 }
@@ -313,6 +345,7 @@ bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo,
     if (c.gx1 - c.gx0 > widest || c.gy1 - c.gy0 > widest) return false;
     if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts)) return false;
     c.pair = true;
+    c.reach2 = 0;
     c.proven = false;
     return true;
 }
@@ -349,13 +382,14 @@ struct GridBox {
     std::int64_t x0, y0, x1, y1;
     // Grows side `side` (0 −x, 1 +x, 2 −y, 3 +y) by one strip if its tiles are empty and it stays
     // within bound: {x0, x1, y0, y1}, vertex indices.
-    bool grow(const TileMap& map, int side, const std::int64_t bound[4]) {
+    template <class Accept>
+    bool grow(const TileMap& map, int side, const std::int64_t bound[4], Accept&& accept) {
         GridBox n = *this;
         if (side == 0) n.x0 = x0 - 1;
         if (side == 1) n.x1 = x1 + 1;
         if (side == 2) n.y0 = y0 - 1;
         if (side == 3) n.y1 = y1 + 1;
-        if (n.x0 < bound[0] || n.x1 > bound[1] || n.y0 < bound[2] || n.y1 > bound[3]) return false;
+        if (n.x0 < bound[0] || n.x1 > bound[1] || n.y0 < bound[2] || n.y1 > bound[3] || !accept(n)) return false;
         const bool empty = side == 0   ? map.emptyRect(n.x0, y0, x0, y1)
                            : side == 1 ? map.emptyRect(x1, y0, n.x1, y1)
                            : side == 2 ? map.emptyRect(x0, n.y0, x1, y0)
@@ -415,8 +449,9 @@ bool leastBox(const TileMap& map, Vec2<T> a, Vec2<T> b, const std::int64_t bound
     if (box.x0 < bound[0] || box.x1 > bound[1] || box.y0 < bound[2] || box.y1 > bound[3]) return false;
     if (!map.emptyRect(box.x0, box.y0, box.x1, box.y1)) return false;
     // A box on one grid line has no area (a crack could lie along it): give it one strip.
-    if (box.x0 == box.x1 && !box.grow(map, 1, bound) && !box.grow(map, 0, bound)) return false;
-    if (box.y0 == box.y1 && !box.grow(map, 3, bound) && !box.grow(map, 2, bound)) return false;
+    auto any = [](const GridBox&) { return true; };
+    if (box.x0 == box.x1 && !box.grow(map, 1, bound, any) && !box.grow(map, 0, bound, any)) return false;
+    if (box.y0 == box.y1 && !box.grow(map, 3, bound, any) && !box.grow(map, 2, bound, any)) return false;
     return true;
 }
 
@@ -430,21 +465,32 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     const std::int64_t bound[4] = {c.gx0, c.gx1, c.gy0, c.gy1};
     GridBox least{};
     if (!leastBox(map, a, b, bound, least)) return false;
-    auto grown = [&](std::int64_t tiles) {
+    // A cone with a disk (reach2) holds only there: a box's corners must lie in it.
+    auto inDisk = [&](const GridBox& g) {
+        using S = ScalarTraits<T>;
+        const double px = S::toDouble(c.pivot.x), py = S::toDouble(c.pivot.y), r2 = c.reach2 * (1.0 - kDiskSlack);
+        for (const Vec2<T> k :
+             {boxLo<T>(g, ts), boxHi<T>(g, ts), Vec2<T>{tileCoord<T>(g.x0, ts), tileCoord<T>(g.y1, ts)},
+              Vec2<T>{tileCoord<T>(g.x1, ts), tileCoord<T>(g.y0, ts)}})
+            if (!(distance2(px, py, k) < r2)) return false;
+        return true;
+    };
+    auto grown = [&](std::int64_t tiles, bool disk) {
+        auto accept = [&](const GridBox& g) { return !disk || inDisk(g); };
         // Open space first: the box grown by `tiles` on every side (up to the bound), in one read
         // of the map, is what the strips below would reach when all their tiles are empty.
         GridBox box{std::max(least.x0 - tiles, bound[0]), std::max(least.y0 - tiles, bound[2]),
                     std::min(least.x1 + tiles, bound[1]), std::min(least.y1 + tiles, bound[3])};
-        if (map.emptyRect(box.x0, box.y0, box.x1, box.y1)) return box;
+        if (accept(box) && map.emptyRect(box.x0, box.y0, box.x1, box.y1)) return box;
         box = least;
         for (std::int64_t i = 0; i < tiles; ++i) {
             bool grew = false;
-            for (int side = 0; side < 4; ++side) grew = box.grow(map, side, bound) || grew;
+            for (int side = 0; side < 4; ++side) grew = box.grow(map, side, bound, accept) || grew;
             if (!grew) break;
         }
         return box;
     };
-    GridBox box = grown(kBoxGrow<T>);
+    GridBox box = grown(kBoxGrow<T>, false);
     if (c.pair) {
         // No cone to check by signs: the box must fit, or the least one.
         for (const GridBox& b : {box, least}) {
@@ -455,6 +501,11 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
             return true;
         }
         return false;
+    }
+    // float: a cone that left out corners beyond its disk holds only for a box in the disk.
+    if (c.reach2 > 0 && !inDisk(box)) {
+        if (!inDisk(least)) return false;
+        box = grown(kBoxGrow<T>, true);
     }
     c.lo = boxLo<T>(box, ts);
     c.hi = boxHi<T>(box, ts);
@@ -468,7 +519,7 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     if constexpr (!kCheapSigns<T>) {
         for (std::int64_t tiles = kBoxGrow<T> / 2; !c.boxInCone && tiles >= 0;
              tiles = tiles > 1 ? tiles / 2 : tiles - 1) {
-            const GridBox smaller = grown(tiles);
+            const GridBox smaller = grown(tiles, false);
             if (boxFitsCone(c, boxLo<T>(smaller, ts), boxHi<T>(smaller, ts))) {
                 c.lo = boxLo<T>(smaller, ts);
                 c.hi = boxHi<T>(smaller, ts);
