@@ -48,7 +48,7 @@ struct EndCertificate {
     Vec2<T> pivot{};           ///< P, px
     Dir<T> u{};                ///< the cone's first ray from P (it turns + toward v)
     Dir<T> v{};                ///< its last ray
-    double ray[6]{};           ///< float only: u's and v's differences and P, in double, for the filter
+    double ray[6]{};           ///< u's and v's differences and P, in double (float's filter, the disk)
     double reach2 = 0;         ///< float only: R², px², of the disk about P that must hold S when
                                ///< corners beyond it lie in the cone (0: any S in G)
     std::int64_t gx0 = 0;      ///< G, vertex indices: [gx0, gx1] × [gy0, gy1]
