@@ -4,6 +4,7 @@
 
 #include "umirope/fixed.hpp"
 #include "umirope/rope.hpp"
+#include "umirope_tools/cave.hpp"
 #include "umirope_tools/counted.hpp"
 #include "umirope_tools/hash.hpp"
 
@@ -78,9 +79,9 @@ TEST(Counted, AShareThatIsAPowerOfTwoShiftsToTheMultiplicationsBits) {
     EXPECT_EQ(shareExponent(1.0f / 3.0f), kNotAPowerOfTwo);
     EXPECT_EQ(shareExponent(0.0f), kNotAPowerOfTwo);
     EXPECT_EQ(shareExponent(2.0f), kNotAPowerOfTwo);
-    std::uint32_t h = 12345;
+    Random rng(12345);
     for (int i = 0; i < 20000; ++i) {
-        h = h * 1664525u + 1013904223u; // a plain LCG: any spread of raw values will do
+        const auto h = static_cast<std::uint32_t>(rng.next());
         const Fixed v = Fixed::fromRaw(static_cast<std::int32_t>(h));
         const float f = std::ldexp(static_cast<float>(static_cast<std::int32_t>(h)), -20 + i % 40);
         for (int k = 0; k <= 8; ++k) {

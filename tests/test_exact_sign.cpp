@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "umirope/exact_sign.hpp"
+#include "umirope_tools/cave.hpp"
 
 using umirope::detail::exactSignFloat;
 
@@ -17,26 +18,23 @@ int referenceSign(const float (&v)[8]) {
     return sgn(det);
 }
 
-struct Lcg {
-    std::uint64_t s = 0x9e3779b97f4a7c15ull;
-    std::int64_t next(std::int64_t lo, std::int64_t hi) {
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        return lo + static_cast<std::int64_t>((s >> 33) % static_cast<std::uint64_t>(hi - lo + 1));
-    }
-};
+// A whole number in [lo, hi].
+std::int64_t between(umirope::Random& r, std::int64_t lo, std::int64_t hi) {
+    return lo + static_cast<std::int64_t>(r.below(static_cast<std::uint64_t>(hi - lo + 1)));
+}
 } // namespace
 
 TEST(ExactSign, CollinearWholePxPointsGiveZeroAndTheirNeighboursTheRightSign) {
     // Points on lines through grid vertices, near and at the 2^24 edge of whole px, and one ulp
     // off them (no longer whole, or above 2^24 and even only): the cases the double filter leaves
     // undecided, which the whole-px shortcut and the expansion must both settle exactly.
-    Lcg r;
+    umirope::Random r(20261220);
     int zeros = 0;
     for (int i = 0; i < 20000; ++i) {
         const std::int64_t span = i % 3 == 0 ? 16777216 : (i % 3 == 1 ? 4096 : 64);
-        const std::int64_t px = r.next(-span, span), py = r.next(-span, span);
-        const std::int64_t dx = r.next(-64, 64), dy = r.next(-64, 64);
-        const std::int64_t k = r.next(-8, 8), m = r.next(-8, 8);
+        const std::int64_t px = between(r, -span, span), py = between(r, -span, span);
+        const std::int64_t dx = between(r, -64, 64), dy = between(r, -64, 64);
+        const std::int64_t k = between(r, -8, 8), m = between(r, -8, 8);
         // p, p + k·d and p + m·d are collinear; the sign is that of (q − p) × (s − p).
         float v[8] = {static_cast<float>(px + k * dx), static_cast<float>(px),          static_cast<float>(py + m * dy),
                       static_cast<float>(py),          static_cast<float>(py + k * dy), static_cast<float>(py),
@@ -55,12 +53,12 @@ TEST(ExactSign, CollinearWholePxPointsGiveZeroAndTheirNeighboursTheRightSign) {
 TEST(ExactSign, WholeValuesAbove2To24TakeTheExpansion) {
     // Whole floats from 2^24 to 2^30 (even, then multiples of 4 ...) are beyond the shortcut's
     // range, where products of differences pass 2^53: the answer must still be exact.
-    Lcg r;
+    umirope::Random r(20261220);
     for (int i = 0; i < 20000; ++i) {
         float v[8];
         for (float& x : v) {
-            const std::int64_t shift = r.next(0, 6);
-            x = static_cast<float>(r.next(-(std::int64_t{1} << 24), std::int64_t{1} << 24) << shift);
+            const std::int64_t shift = between(r, 0, 6);
+            x = static_cast<float>(between(r, -(std::int64_t{1} << 24), std::int64_t{1} << 24) << shift);
         }
         // Make it nearly degenerate: the second product copies the first's factors, one off by a step.
         v[4] = v[0];

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "umirope/umirope.hpp"
+#include "umirope_tools/cave.hpp"
 
 using namespace umirope;
 
@@ -178,11 +179,8 @@ TEST(TileMap, AnyConvexCornerInRowAgreesWithEveryVertexAfterEdits) {
     auto made = TileMap::create(150, 40, 8); // vertex rows of 151 cross two 64-bit words
     ASSERT_TRUE(made);
     TileMap map = made.value();
-    std::uint64_t seed = 777;
-    auto next = [&](int n) {
-        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-        return static_cast<int>((seed >> 33) % static_cast<std::uint64_t>(n));
-    };
+    Random rng(777);
+    auto next = [&](int n) { return static_cast<int>(rng.below(static_cast<std::uint64_t>(n))); };
     int some = 0, none = 0;
     for (int round = 0; round < 4000; ++round) {
         if (round % 3 == 0)

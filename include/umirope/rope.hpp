@@ -212,6 +212,13 @@ private:
     T massShareB_{};
     int shareExpA_ = kNotAPowerOfTwo; // shareExponent(massShareA_): derived, never saved
     int shareExpB_ = kNotAPowerOfTwo;
+    // Sets the mass shares and what is derived from them (create(), and a snapshot's load).
+    void setMassShares(T a, T b) {
+        massShareA_ = a;
+        massShareB_ = b;
+        shareExpA_ = shareExponent(a);
+        shareExpB_ = shareExponent(b);
+    }
     RopeStats stats_{};
     bool certify_ = true;
     std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain

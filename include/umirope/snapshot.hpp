@@ -212,10 +212,9 @@ struct RopeSnapshotAccess {
         r.stiffness_ = in.scalar<T>();
         r.friction_ = in.scalar<T>();
         r.inner_ = in.scalar<T>();
-        r.massShareA_ = in.scalar<T>();
-        r.massShareB_ = in.scalar<T>();
-        r.shareExpA_ = shareExponent(r.massShareA_);
-        r.shareExpB_ = shareExponent(r.massShareB_);
+        const T shareA = in.scalar<T>();
+        const T shareB = in.scalar<T>();
+        r.setMassShares(shareA, shareB);
         const std::uint8_t metric = in.u8(), mode = in.u8(), divide = in.u8();
         if (metric > static_cast<std::uint8_t>(Metric::Octagonal)) return Error{where + "unknown metric"};
         if (mode > static_cast<std::uint8_t>(RopeMode::Rope)) return Error{where + "unknown rope mode"};

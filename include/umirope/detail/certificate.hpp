@@ -465,14 +465,14 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     const std::int64_t bound[4] = {c.gx0, c.gx1, c.gy0, c.gy1};
     GridBox least{};
     if (!leastBox(map, a, b, bound, least)) return false;
-    // A cone with a disk (reach2) holds only there: a box's corners must lie in it.
+    // A cone with a disk (reach2) holds only there: a box's corners must lie in it. The disk is
+    // about P, whose doubles the cone keeps (ray[4], ray[5]).
+    const double r2 = c.reach2 * (1.0 - kDiskSlack);
     auto inDisk = [&](const GridBox& g) {
-        using S = ScalarTraits<T>;
-        const double px = S::toDouble(c.pivot.x), py = S::toDouble(c.pivot.y), r2 = c.reach2 * (1.0 - kDiskSlack);
         for (const Vec2<T> k :
              {boxLo<T>(g, ts), boxHi<T>(g, ts), Vec2<T>{tileCoord<T>(g.x0, ts), tileCoord<T>(g.y1, ts)},
               Vec2<T>{tileCoord<T>(g.x1, ts), tileCoord<T>(g.y0, ts)}})
-            if (!(distance2(px, py, k) < r2)) return false;
+            if (!(distance2(c.ray[4], c.ray[5], k) < r2)) return false;
         return true;
     };
     auto grown = [&](std::int64_t tiles, bool disk) {

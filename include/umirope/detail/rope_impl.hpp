@@ -119,10 +119,8 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     r.mode_ = def.mode;
     r.divide_ = def.divide;
     r.certify_ = def.certificates;
-    r.massShareA_ = S::divide(def.inverseMassA, def.inverseMassA + def.inverseMassB);
-    r.massShareB_ = S::divide(def.inverseMassB, def.inverseMassA + def.inverseMassB);
-    r.shareExpA_ = shareExponent(r.massShareA_);
-    r.shareExpB_ = shareExponent(r.massShareB_);
+    r.setMassShares(S::divide(def.inverseMassA, def.inverseMassA + def.inverseMassB),
+                    S::divide(def.inverseMassB, def.inverseMassA + def.inverseMassB));
 
     std::vector<Vec2<T>> pts;
     pts.push_back(def.endA);
