@@ -1417,3 +1417,78 @@ TEST(Certificate, AFreeRopeFallingFastMovesQuietly) {
     expectFallQuiet<float>("float");
     expectFallQuiet<Fixed>("Q16.16");
 }
+
+// A rod wound round a lone tile, its end pressed against the tile's right face, 1.6 px above the
+// last bend (48, 64) and in line with it and the face's far corner (48, 56), as the cave
+// benchmark's ropes come to rest: no open cone about the bend holds the end, but the cone with
+// the face's line as a ray, short of the corner, does. Its moves must be quiet, with the bits of
+// the exact path.
+RopeDef<float> woundRod() {
+    RopeDef<float> def;
+    def.endA = {60.0f, 40.0f};
+    def.lockedA = true;
+    def.bends = {{40.0f, 56.0f}, {40.0f, 64.0f}, {48.0f, 64.0f}};
+    def.endB = {48.0f, 62.4f};
+    def.length = std::sqrt(20.0f * 20.0f + 16.0f * 16.0f) + 8.0f + 8.0f + 1.6f;
+    return def;
+}
+
+TileMap loneTileMap() {
+    TileMap map = TileMap::create(16, 16, 8).value();
+    map.setSolid(5, 7, true); // px 40..48 × 56..64
+    return map;
+}
+
+TEST(Certificate, AnEndOnAFaceInLineWithItsBendAndTheFacesFarCornerMovesQuietly) {
+    TileMap map = loneTileMap();
+    RopeTwin<float> tw;
+    tw.map = &map;
+    tw.where = "end on a face";
+    ASSERT_TRUE(tw.make(woundRod())) << tw.problem;
+    const Vec2<float> gravity{0.0f, kUmiharaGravity};
+    for (int f = 0; f < 20 && tw.problem.empty(); ++f) tw.step(gravity, "frame " + std::to_string(f));
+    ASSERT_EQ(tw.problem, "");
+    const std::uint64_t before = tw.on->quietMoves();
+    const int frames = 100;
+    for (int f = 20; f < 20 + frames && tw.problem.empty(); ++f) tw.step(gravity, "frame " + std::to_string(f));
+    ASSERT_EQ(tw.problem, "");
+    ASSERT_EQ(tw.on->bends().size(), 3u) << "the rod should stay wound";
+    EXPECT_EQ(tw.on->endB().position.x, 48.0f) << "the end should stay on the face";
+    EXPECT_GT(tw.on->endB().position.y, 56.0f);
+    EXPECT_LT(tw.on->endB().position.y, 64.0f);
+    EXPECT_GE(tw.on->quietMoves() - before, std::uint64_t(frames)) << "the end's moves went to the exact code";
+}
+
+// The same rod's end driven along the face's line and a few ulps either side of it, to the
+// bend, to the far corner and past it, exactly and by a few ulps, with frames between: the cone
+// whose ray the face's line is must answer only what the exact path finds quiet.
+TEST(Certificate, MotionsAlongAFaceThroughItsFarCornerMatchExactSweep) {
+    TileMap map = loneTileMap();
+    std::uint64_t quiet = 0;
+    for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+        Random rng(seed);
+        RopeTwin<float> tw;
+        tw.map = &map;
+        tw.where = "seed " + std::to_string(seed);
+        RopeDef<float> def = woundRod();
+        def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+        ASSERT_TRUE(tw.make(def)) << tw.problem;
+        auto ulps = [&](float v) {
+            for (int k = static_cast<int>(rng.below(7)) - 3; k != 0; k += k > 0 ? -1 : 1)
+                v = std::nextafter(v, k > 0 ? 100.0f : 0.0f);
+            return v;
+        };
+        for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
+            static constexpr float kYs[] = {56.0f, 64.0f, 60.0f, 62.4f};
+            const float x = rng.below(3) ? ulps(48.0f) : static_cast<float>(rng.uniform(44.0, 60.0));
+            const float y = rng.below(2) ? ulps(kYs[rng.below(4)]) : static_cast<float>(rng.uniform(46.0, 66.0));
+            if (rng.below(4) == 0)
+                tw.step({0.0f, kUmiharaGravity}, "frame");
+            else
+                tw.drive(RopeEnd::B, {x, y}, "drive to " + vecText(Vec2<float>{x, y}));
+        }
+        ASSERT_EQ(tw.problem, "");
+        quiet += tw.on->quietMoves();
+    }
+    EXPECT_GT(quiet, 1000u) << "the drives should be answered by certificates often";
+}

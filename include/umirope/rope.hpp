@@ -190,8 +190,9 @@ private:
     /// into the face the end lies on is answered too: t becomes the point the exact code stops
     /// it on, and the face it stopped on goes to blocks.
     bool quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap& map, detail::Blocks& blocks);
-    /// Builds end e's cone for its pivot state now; false when it cannot or should not.
-    bool makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s);
+    /// Builds end e's cone for its pivot state now, for an end at s moving to t; false when it
+    /// cannot or should not.
+    bool makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t);
     /// The chain of bends as one end sees it, for the wrap (detail/wrap.hpp).
     struct EndChain;
     /// A bend store with at most this much room left is copied before each leg of a motion, so
@@ -223,7 +224,8 @@ private:
     bool certify_ = true;
     std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain
     std::uint64_t quietMoves_ = 0;
-    detail::EndCertificate<T> certs_[2]{}; // A, B
+    detail::EndCertificate<T> certs_[2]{};  // A, B
+    detail::EndCertificate<T> spares_[2]{}; // the cone each end left last, for a swing back
 
     template <class, class>
     friend struct RopeSnapshotAccess; // snapshot.hpp: saves and restores the private state

@@ -62,6 +62,13 @@ struct EndCertificate {
     Vec2<T> lo{};           ///< S, px: grid vertices
     Vec2<T> hi{};
     std::uint8_t cooldown = 0; ///< moves to wait before building again after a failed build
+    int limitedRay = 0;        ///< float only: 1 (u) or 2 (v) when the cone also holds the points on
+                               ///< that ray nearer P than its nearest corner, at √limit2 px
+    double limit2 = 0;         ///< px²: an end lying on a wall's face, in line with P and the
+                               ///< face's far corner, is then inside its own cone
+    bool built = false;        ///< a cone (not a pair) was built for the key below on map `stamp`
+    bool bent = false;         ///< key: P is a bend (else the other end)
+    Vec2<T> before{};          ///< key: Q, px, the point before the bend at P
 
     bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
         return cone && stamp == mapStamp && chain == chainGen &&
@@ -199,7 +206,13 @@ UMIROPE_INLINE int coneSideFiltered(const double* r, Vec2<float> w) {
 // line so that the filter inlines.
 template <class T>
 UMIROPE_NOINLINE bool insideConeExactly(const EndCertificate<T>& c, Vec2<T> w) {
-    return insideCone(c.u, c.v, dirOf(w, c.pivot));
+    const Dir<T> d = dirOf(w, c.pivot);
+    if (insideCone(c.u, c.v, d)) return true;
+    // On the limited ray, short of its corner: the cone is under 180°, so a point on u's line
+    // that is on v's inner side is on u's ray, not behind P (and the same for v).
+    if (c.limitedRay == 1 && !(crossSign(c.u, d) == 0 && crossSign(d, c.v) > 0)) return false;
+    if (c.limitedRay == 2 && !(crossSign(d, c.v) == 0 && crossSign(c.u, d) > 0)) return false;
+    return c.limitedRay != 0 && distance2(c.ray[4], c.ray[5], w) < c.limit2 * (1.0 - kDiskSlack);
 }
 
 /// True when point w lies strictly inside c's cone. For float the rays' differences are taken
@@ -235,7 +248,8 @@ bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
 /// open cone around the direction of s's cell that no corner within G and no straight
 /// continuation p − q enters. False when none exists (a corner on that direction, out of range).
 template <class T>
-bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, bool bend, Vec2<T> q) {
+bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> p, bool bend, Vec2<T> q) {
+    c.built = false;
     if (s == p) return false;
     // The cone need not hold s: every move it answers is tested against the cone anyway (by its
     // box or its own points). float builds it around s, where its signs are cheap; the other
@@ -255,15 +269,34 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     double ray[6]{};
     coneRays(u, v, p, ray);
     ConeRows rows(ray, ts);
-    // Narrows the cone to exclude direction b; false when b is the end's own direction.
-    auto exclude = [&](Dir<T> b) {
+    // float: a corner on the end's own direction, farther than the end, becomes a ray of the
+    // cone (on the side the move goes to), which holds its points short of the corner. An end
+    // lying on a face in line with P and the face's far corner has no open cone around it.
+    int limited = 0;
+    double limit2 = 0;
+    auto limitRay = [&](Vec2<T> corner) {
+        const double r2 = distance2(ray[4], ray[5], corner);
+        if (limited == 0) {
+            limited = crossSign(d, dirOf(t, p)) >= 0 ? 1 : 2;
+            limit2 = r2;
+        }
+        limit2 = std::min(limit2, r2);
+    };
+    // Narrows the cone to exclude direction b; false when b is the end's own direction (unless
+    // it is a corner's and the ray can be limited, above).
+    auto exclude = [&](Dir<T> b, const Vec2<T>* corner) {
         if (!insideCone(u, v, b)) return true;
         const int side = crossSign(d, b);
         if (side > 0) v = b;
         if (side < 0) u = b;
+        if (side == 0) {
+            if (!kCheapSigns<T> || !corner || limited != 0) return false;
+            limitRay(*corner);
+            (limited == 1 ? u : v) = b;
+        }
         coneRays(u, v, p, ray);
         rows = ConeRows(ray, ts);
-        return side != 0;
+        return true;
     };
     // float leaves out the corners beyond a disk about P (kDiskReachTiles past the end's
     // distance), and notes whether any of them lies in the cone: then S must lie in the disk.
@@ -273,15 +306,19 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
         if constexpr (kCheapSigns<T>) {
             const int side = coneSideFiltered(ray, corner);
             if (side < 0) return true;
+            // Another corner on the limited ray (on the cone's boundary, so undecided).
+            const Dir<T> b = dirOf(corner, p);
+            if (side == 0 && limited == 1 && crossSign(u, b) == 0 && crossSign(b, v) > 0) return limitRay(corner), true;
+            if (side == 0 && limited == 2 && crossSign(b, v) == 0 && crossSign(u, b) > 0) return limitRay(corner), true;
             if (distance2(ray[4], ray[5], corner) > reach2 * (1.0 + kDiskSlack)) {
                 // The cone only narrows: a corner outside it now is outside it at the end.
                 beyond = beyond || side > 0 || insideCone(u, v, dirOf(corner, p));
                 return true;
             }
         }
-        return exclude(dirOf(corner, p));
+        return exclude(dirOf(corner, p), &corner);
     };
-    if (bend && !exclude(dirOf(p, q))) return false;
+    if (bend && !exclude(dirOf(p, q), nullptr)) return false;
     const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
     // G holds the circle the end swings on about P, and a little more: corners beyond it are
     // out of the end's reach for as long as the rope keeps its length.
@@ -320,6 +357,10 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
         if (ok && above <= y1) scanRow(above);
     }
     if (!ok) return false;
+    // A limited ray short of the end holds no point of the end's: the corner is in the way.
+    if (limited != 0 && !(distance2(ray[4], ray[5], s) < limit2 * (1.0 - kDiskSlack))) return false;
+    c.limitedRay = limited;
+    c.limit2 = limit2;
     c.pair = false;
     c.pivot = p;
     c.u = u;
@@ -327,7 +368,26 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
     std::copy(ray, ray + 6, c.ray);
     c.reach2 = kCheapSigns<T> && beyond ? reach2 : 0.0;
     c.proven = false;
+    c.built = true;
+    c.bent = bend;
+    c.before = q;
     return true;
+}
+
+/// True when c, a cone built for pivot p (a bend when `bend`, after q) on the map as it is now,
+/// serves an end at s: it holds s strictly inside, in G and in its disk. A cone holds for its key
+/// whatever direction it was built around, so one left for another pivot serves again when the
+/// end swings back to that pivot.
+template <class T>
+bool coneServes(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, bool bend, Vec2<T> q) {
+    const int ts = map.tileSize();
+    if (!c.built || c.stamp != map.stamp() || !(c.pivot == p) || c.bent != bend || (bend && !(c.before == q)))
+        return false;
+    if (s.x < tileCoord<T>(c.gx0, ts) || s.y < tileCoord<T>(c.gy0, ts) || tileCoord<T>(c.gx1, ts) < s.x ||
+        tileCoord<T>(c.gy1, ts) < s.y)
+        return false;
+    if (c.reach2 > 0 && !(distance2(c.ray[4], c.ray[5], s) < c.reach2 * (1.0 - kDiskSlack))) return false;
+    return insideConeOf(c, s);
 }
 
 /// Prepares a pair certificate for an end at s whose pivot is the free other end, somewhere in
@@ -335,6 +395,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, b
 /// the box around them and the region free of convex corners (pairCornerFree).
 template <class T>
 bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo, Vec2<T> rhi) {
+    c.built = false;
     const int ts = map.tileSize();
     c.gx0 = std::min(cellOf(rlo.x, ts), cellOf(s.x, ts)) - kBoxGrow<T>;
     c.gy0 = std::min(cellOf(rlo.y, ts), cellOf(s.y, ts)) - kBoxGrow<T>;
@@ -538,6 +599,29 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
             c.boxInCone = true;
         }
     }
+    return true;
+}
+
+/// Keeps the box [lo, hi] (px, grid vertices, its tiles empty on the map the new cone c was
+/// built on) for c when it still serves: it holds the move s→t, lies in c's G and, for a cone with
+/// a disk, in the disk. Then the new cone costs no box build. Scalars with costly signs keep it
+/// only when it fits the cone, where buildBox would look for a box that does.
+template <class T>
+bool keepBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> lo, Vec2<T> hi, Vec2<T> s, Vec2<T> t) {
+    const int ts = map.tileSize();
+    c.lo = lo;
+    c.hi = hi;
+    if (c.pair || !c.inBox(s) || !c.inBox(t)) return false;
+    if (lo.x < tileCoord<T>(c.gx0, ts) || lo.y < tileCoord<T>(c.gy0, ts) || tileCoord<T>(c.gx1, ts) < hi.x ||
+        tileCoord<T>(c.gy1, ts) < hi.y)
+        return false;
+    const double r2 = c.reach2 * (1.0 - kDiskSlack);
+    if (c.reach2 > 0)
+        for (const Vec2<T> k : {lo, hi, Vec2<T>{lo.x, hi.y}, Vec2<T>{hi.x, lo.y}})
+            if (!(distance2(c.ray[4], c.ray[5], k) < r2)) return false;
+    c.boxInCone = boxFitsCone(c, lo, hi);
+    if (!kCheapSigns<T> && !c.boxInCone) return false;
+    c.box = true;
     return true;
 }
 

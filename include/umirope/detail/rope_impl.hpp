@@ -220,7 +220,7 @@ struct BasicRope<T, B>::EndChain {
 };
 
 template <class T, class B>
-bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s) {
+bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
     const std::size_t n = bends_.size();
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
     const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
@@ -237,7 +237,16 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
         // a cone keyed to where it is would not last a move.
         if (n == 1 && !other.locked) return false;
         const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
-        if (!detail::buildCone(c, map, s, neighbour(e), n > 0, q)) return false;
+        // The cone last left serves again on a swing back to its pivot; the one left now waits
+        // in its place for the swing after.
+        detail::EndCertificate<T>& spare = spares_[e == RopeEnd::A ? 0 : 1];
+        if (detail::coneServes(spare, map, s, neighbour(e), n > 0, q)) {
+            std::swap(c, spare);
+        } else {
+            if (c.built) spare = c;
+            if (!detail::buildCone(c, map, s, t, neighbour(e), n > 0, q)) return false;
+        }
+        c.otherLo = c.otherHi = other.position;
     }
     c.stamp = map.stamp();
     c.chain = chainGen_;
@@ -270,8 +279,12 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
         --c.cooldown;
         return false;
     }
+    // The old box's tiles are still empty while the map is the same: the new cone may keep it.
+    const bool hadBox = c.box && c.stamp == map.stamp();
+    const Vec2<T> lo = c.lo, hi = c.hi;
     c.cone = c.box = false;
-    if (!makeCone(e, c, map, s) || !detail::buildBox(c, map, s, t)) {
+    if (!makeCone(e, c, map, s, t) ||
+        !((hadBox && detail::keepBox(c, map, lo, hi, s, t)) || detail::buildBox(c, map, s, t))) {
         c.cooldown = detail::kCertificateCooldown;
         return false;
     }
