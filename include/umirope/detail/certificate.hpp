@@ -83,8 +83,11 @@ struct EndCertificate {
 /// distance from P (at most kConeReachMax), so a pendulum keeps one cone for its whole swing.
 inline constexpr std::int64_t kConeReachMin = 2;
 inline constexpr std::int64_t kConeReachMax = 64;
-/// Moves to skip building after a build fails (near a corner or a wall, where events come).
-inline constexpr std::uint8_t kCertificateCooldown = 4;
+/// Moves to skip building after a build fails (near a corner or a wall, where events come). One:
+/// most failures pass with the move that caused them (a rope released along a face, through the
+/// corner at its hook's side), and the cave benchmark makes 2 % fewer instructions than with 4;
+/// an end that stays where no cone holds still tries only every other move.
+inline constexpr std::uint8_t kCertificateCooldown = 1;
 /// float also bounds a cone by a disk about P, of radius the end's distance plus this many tiles:
 /// S must lie in it, so corners beyond it are out of every swept triangle and need not narrow
 /// the cone (G's square reaches √2 times as far along its diagonals).
