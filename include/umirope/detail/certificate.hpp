@@ -237,7 +237,17 @@ template <class T>
 bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
     static constexpr int kCompass[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
     auto ray = [](int i) { return axisDir<T>(kCompass[(i + 8) % 8][0], kCompass[(i + 8) % 8][1]); };
-    for (int k = 0; k < 8; ++k) {
+    // The sectors [ray k, ray k + 1) part the directions, so the sector the doubles point to,
+    // once the exact signs confirm it, is the one the scan below would find.
+    using S = ScalarTraits<T>;
+    const double dx = S::toDouble(d.to.x) - S::toDouble(d.from.x), dy = S::toDouble(d.to.y) - S::toDouble(d.from.y);
+    const double ax = std::fabs(dx);
+    const int half = dy > 0 || (dy == 0 && dx > 0) ? 0 : 4; // sectors 0..3 turn from +x through +y
+    const double along = half == 0 ? dx : -dx, across = half == 0 ? dy : -dy;
+    const int guess = half + (along > 0 ? (across < ax ? 0 : 1) : (across > ax ? 2 : 3));
+    for (int i = 0; i < 9; ++i) {
+        const int k = i == 0 ? guess : i - 1;
+        if (i > 0 && k == guess) continue;
         if (crossSign(ray(k), d) >= 0 && crossSign(d, ray(k + 1)) > 0) {
             u = ray(k - 1);
             v = ray(k + 2);
@@ -287,8 +297,8 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     };
     // Narrows the cone to exclude direction b; false when b is the end's own direction (unless
     // it is a corner's and the ray can be limited, above).
-    auto exclude = [&](Dir<T> b, const Vec2<T>* corner) {
-        if (!insideCone(u, v, b)) return true;
+    auto exclude = [&](Dir<T> b, const Vec2<T>* corner, bool inside = false) {
+        if (!inside && !insideCone(u, v, b)) return true;
         const int side = crossSign(d, b);
         if (side > 0) v = b;
         if (side < 0) u = b;
@@ -306,6 +316,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     double reach2 = 0;
     bool beyond = false;
     auto excludeCorner = [&](Vec2<T> corner) {
+        bool inside = false; // decided strictly inside by the filter, whose signs are exact ones
         if constexpr (kCheapSigns<T>) {
             const int side = coneSideFiltered(ray, corner);
             if (side < 0) return true;
@@ -318,8 +329,9 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
                 beyond = beyond || side > 0 || insideCone(u, v, dirOf(corner, p));
                 return true;
             }
+            inside = side > 0;
         }
-        return exclude(dirOf(corner, p), &corner);
+        return exclude(dirOf(corner, p), &corner, inside);
     };
     if (bend && !exclude(dirOf(p, q), nullptr)) return false;
     const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
@@ -554,7 +566,11 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
         }
         return box;
     };
-    GridBox box = grown(kBoxGrow<T>, false);
+    // float: a cone that left out corners beyond its disk holds only for a box in the disk. A
+    // box grown in open space that stays in the disk is the one grown within it, so one growth
+    // serves both.
+    if (c.reach2 > 0 && !inDisk(least)) return false;
+    GridBox box = grown(kBoxGrow<T>, c.reach2 > 0);
     if (c.pair) {
         // No cone to check by signs: the box must fit, or the least one.
         for (const GridBox& b : {box, least}) {
@@ -565,11 +581,6 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
             return true;
         }
         return false;
-    }
-    // float: a cone that left out corners beyond its disk holds only for a box in the disk.
-    if (c.reach2 > 0 && !inDisk(box)) {
-        if (!inDisk(least)) return false;
-        box = grown(kBoxGrow<T>, true);
     }
     c.lo = boxLo<T>(box, ts);
     c.hi = boxHi<T>(box, ts);
