@@ -80,9 +80,9 @@ struct Measured {
     Averages perWrapTest;
     Averages perFrame;
     double snesCycles = 0;
-    bool shared = false; ///< measured in the benchmarks' shared scene too (one locked end)
-    Averages perShared;  ///< one step of that scene (mean of 600)
+    Averages perShared; ///< one step of the benchmarks' shared scene (mean of sharedFrames)
     double sharedCycles = 0;
+    int sharedFrames = 0;        ///< 600 with end A locked; free, the frames until the rope leaves its cell
     std::uint64_t wraps = 0;     ///< wraps made in the wrap-test and frame scenes (they must wrap)
     std::uint64_t overflows = 0; ///< saturated Fixed results during the measurement
 };
@@ -196,9 +196,10 @@ Measured measure(const Config& c, const TileMap& map) {
         out.wraps += rope.stats().wraps;
     }
     // 4. The benchmarks' shared scene (shared_scene.hpp): a rope hooked under the ceiling tile,
-    //    released horizontally, swinging past the column; 600 frames. Only with a locked end: with
-    //    both free the rope falls off its cell and out of Q16.16's range.
-    if (c.locked) {
+    //    released horizontally, swinging past the column; 600 frames. With both ends free the
+    //    rope drapes over the column, slides off it and falls out of its cell (and, in a few
+    //    hundred frames, out of Q16.16's range): those frames are measured until it leaves.
+    {
         const shared_scene::SharedLayout layout = shared_scene::makeSharedLayout(1);
         const Vec2<float> hook = layout.hooks[0];
         RopeDef<T> def;
@@ -207,14 +208,17 @@ Measured measure(const Config& c, const TileMap& map) {
         def.endA = at(hook.x, hook.y);
         def.endB = at(hook.x + shared_scene::kRopeLength, hook.y);
         def.length = px(shared_scene::kRopeLength);
-        def.lockedA = true;
+        def.lockedA = c.locked;
         auto rope = made(BasicRope<T>::create(def, &layout.map), "shared scene");
         const StepContext<T> ctx{Vec2<T>{px(0), px(kUmiharaGravity)}, &layout.map};
+        const T bottom = px(static_cast<float>(layout.map.height() * layout.map.tileSize()));
+        auto inCell = [&] { return rope.endA().position.y < bottom && rope.endB().position.y < bottom; };
         const OpCounts start = opCounts();
-        for (int f = 0; f < shared_scene::kSharedFrames; ++f) rope.step(ctx);
-        out.perShared = average(opCounts() - start, shared_scene::kSharedFrames);
+        int f = 0;
+        for (; f < shared_scene::kSharedFrames && inCell(); ++f) rope.step(ctx);
+        out.sharedFrames = f;
+        out.perShared = average(opCounts() - start, f);
         out.sharedCycles = cycles(out.perShared, costs);
-        out.shared = true;
     }
     out.snesCycles = cycles(out.perFrame, costs);
     out.overflows = fixedOverflowCount() - overflowsBefore;
@@ -258,23 +262,22 @@ nlohmann::ordered_json jsonOps(const Averages& a) {
 nlohmann::ordered_json budgetJson(const std::vector<Measured>& rows, std::uint64_t overflows) {
     nlohmann::ordered_json configs = nlohmann::ordered_json::array();
     for (const Measured& r : rows)
-        configs.push_back(
-            {{"metric", metricName(r.config.metric)},
-             {"scalar", r.config.fixed ? "fixed" : "float"},
-             {"divide", divideName(r.config.divide)},
-             {"ends", r.config.locked ? "locked" : "free"},
-             {"per_end", jsonOps(r.perEnd)},
-             {"per_solve", jsonOps(r.perSolve)},
-             {"per_wrap_test", jsonOps(r.perWrapTest)},
-             {"per_frame", jsonOps(r.perFrame)},
-             {"wraps", r.wraps},
-             {"fixed_overflows", r.overflows},
-             {"snes_cycles", jsonCount(std::round(r.snesCycles))},
-             {"frame_share", jsonCount(r.snesCycles / kCyclesPerFrame)},
-             {"per_shared_frame", r.shared ? jsonOps(r.perShared) : nlohmann::ordered_json()},
-             {"shared_snes_cycles", r.shared ? jsonCount(std::round(r.sharedCycles)) : nlohmann::ordered_json()},
-             {"shared_frame_share",
-              r.shared ? jsonCount(r.sharedCycles / kCyclesPerFrame) : nlohmann::ordered_json()}});
+        configs.push_back({{"metric", metricName(r.config.metric)},
+                           {"scalar", r.config.fixed ? "fixed" : "float"},
+                           {"divide", divideName(r.config.divide)},
+                           {"ends", r.config.locked ? "locked" : "free"},
+                           {"per_end", jsonOps(r.perEnd)},
+                           {"per_solve", jsonOps(r.perSolve)},
+                           {"per_wrap_test", jsonOps(r.perWrapTest)},
+                           {"per_frame", jsonOps(r.perFrame)},
+                           {"wraps", r.wraps},
+                           {"fixed_overflows", r.overflows},
+                           {"snes_cycles", jsonCount(std::round(r.snesCycles))},
+                           {"frame_share", jsonCount(r.snesCycles / kCyclesPerFrame)},
+                           {"per_shared_frame", jsonOps(r.perShared)},
+                           {"shared_frames", r.sharedFrames},
+                           {"shared_snes_cycles", jsonCount(std::round(r.sharedCycles))},
+                           {"shared_frame_share", jsonCount(r.sharedCycles / kCyclesPerFrame)}});
     return {{"cycles_per_frame", jsonCount(std::round(kCyclesPerFrame))},
             {"fixed_overflows", overflows},
             {"configs", std::move(configs)}};
@@ -337,15 +340,14 @@ int runBudget(bool json) {
                     textNarrow(r.perFrame).c_str(), r.snesCycles, 100.0 * r.snesCycles / kCyclesPerFrame,
                     static_cast<unsigned long long>(r.wraps), static_cast<unsigned long long>(r.overflows));
     }
-    std::printf("\nthe benchmarks' shared scene (one rope hooked under the ceiling tile, swinging past the column, "
-                "600 frames), per frame:\n");
+    std::printf("\nthe benchmarks' shared scene (a rope hooked under the ceiling tile, swinging past the column, "
+                "600 frames; both ends free, the frames until it falls out of its cell), per frame:\n");
     for (const Measured& r : rows)
-        if (r.shared)
-            std::printf("%-9s %-5s %-5s %-6s | %s %s %s | %8.0f %5.1f%%\n",
-                        std::string(metricName(r.config.metric)).c_str(), r.config.fixed ? "fixed" : "float",
-                        std::string(divideName(r.config.divide)).c_str(), "locked", textOps(r.perShared).c_str(),
-                        textWide(r.perShared).c_str(), textNarrow(r.perShared).c_str(), r.sharedCycles,
-                        100.0 * r.sharedCycles / kCyclesPerFrame);
+        std::printf("%-9s %-5s %-5s %-6s | %s %s %s | %8.0f %5.1f%% | %d frames\n",
+                    std::string(metricName(r.config.metric)).c_str(), r.config.fixed ? "fixed" : "float",
+                    std::string(divideName(r.config.divide)).c_str(), r.config.locked ? "locked" : "free",
+                    textOps(r.perShared).c_str(), textWide(r.perShared).c_str(), textNarrow(r.perShared).c_str(),
+                    r.sharedCycles, 100.0 * r.sharedCycles / kCyclesPerFrame, r.sharedFrames);
     for (const Measured& r : rows)
         if (r.config.metric == Metric::Manhattan && r.config.fixed && r.config.divide == Divide::Table &&
             !r.config.locked)
