@@ -531,6 +531,16 @@ bool leastBox(const TileMap& map, Vec2<T> a, Vec2<T> b, const std::int64_t bound
     return true;
 }
 
+// A cone with a disk (reach2) holds only there: the box [lo, hi] (px) must have its corners in
+// it. The disk is about P, whose doubles the cone keeps (ray[4], ray[5]).
+template <class T>
+bool boxInDisk(const EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi) {
+    const double r2 = c.reach2 * (1.0 - kDiskSlack);
+    for (const Vec2<T> k : {lo, hi, Vec2<T>{lo.x, hi.y}, Vec2<T>{hi.x, lo.y}})
+        if (!(distance2(c.ray[4], c.ray[5], k) < r2)) return false;
+    return true;
+}
+
 /// Builds the box for a move from a to b under c's cone (which must hold): the move's least box
 /// of empty tiles, grown while its tiles stay empty and it stays within G, so that later moves
 /// stay inside it. Notes whether it lies strictly inside the cone: then a move within it is
@@ -541,16 +551,7 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     const std::int64_t bound[4] = {c.gx0, c.gx1, c.gy0, c.gy1};
     GridBox least{};
     if (!leastBox(map, a, b, bound, least)) return false;
-    // A cone with a disk (reach2) holds only there: a box's corners must lie in it. The disk is
-    // about P, whose doubles the cone keeps (ray[4], ray[5]).
-    const double r2 = c.reach2 * (1.0 - kDiskSlack);
-    auto inDisk = [&](const GridBox& g) {
-        for (const Vec2<T> k :
-             {boxLo<T>(g, ts), boxHi<T>(g, ts), Vec2<T>{tileCoord<T>(g.x0, ts), tileCoord<T>(g.y1, ts)},
-              Vec2<T>{tileCoord<T>(g.x1, ts), tileCoord<T>(g.y0, ts)}})
-            if (!(distance2(c.ray[4], c.ray[5], k) < r2)) return false;
-        return true;
-    };
+    auto inDisk = [&](const GridBox& g) { return boxInDisk(c, boxLo<T>(g, ts), boxHi<T>(g, ts)); };
     auto grown = [&](std::int64_t tiles, bool disk) {
         auto accept = [&](const GridBox& g) { return !disk || inDisk(g); };
         // Open space first: the box grown by `tiles` on every side (up to the bound), in one read
@@ -629,10 +630,7 @@ bool keepBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> lo, Vec2<T> hi, V
     if (lo.x < tileCoord<T>(c.gx0, ts) || lo.y < tileCoord<T>(c.gy0, ts) || tileCoord<T>(c.gx1, ts) < hi.x ||
         tileCoord<T>(c.gy1, ts) < hi.y)
         return false;
-    const double r2 = c.reach2 * (1.0 - kDiskSlack);
-    if (c.reach2 > 0)
-        for (const Vec2<T> k : {lo, hi, Vec2<T>{lo.x, hi.y}, Vec2<T>{hi.x, lo.y}})
-            if (!(distance2(c.ray[4], c.ray[5], k) < r2)) return false;
+    if (c.reach2 > 0 && !boxInDisk(c, lo, hi)) return false;
     c.boxInCone = boxFitsCone(c, lo, hi);
     if (!kCheapSigns<T> && !c.boxInCone) return false;
     c.box = true;
