@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <type_traits>
 
 #include "umirope/detail/collide.hpp"
@@ -137,19 +138,29 @@ bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
     return crossSign(u, w) > 0 && crossSign(w, v) > 0;
 }
 
-// The cone rays u and v from p as doubles, {u's differences, v's, p}: for float the differences
-// round as exactSignFloat's do, so the double filter decides the same signs; for Q16.16 they are
-// exact.
+// A direction's differences as doubles: for float they round as exactSignFloat's do, so a double
+// filter decides the same signs; for Q16.16 they are exact.
+template <class T>
+Vec2<double> dirDoubles(Dir<T> d) {
+    using S = ScalarTraits<T>;
+    return {S::toDouble(d.to.x) - S::toDouble(d.from.x), S::toDouble(d.to.y) - S::toDouble(d.from.y)};
+}
+
+// The cone rays u and v from p as doubles, {u's differences, v's, p}.
 template <class T>
 void coneRays(Dir<T> u, Dir<T> v, Vec2<T> p, double* ray) {
-    using S = ScalarTraits<T>;
-    const double r[6] = {S::toDouble(u.to.x) - S::toDouble(u.from.x),
-                         S::toDouble(u.to.y) - S::toDouble(u.from.y),
-                         S::toDouble(v.to.x) - S::toDouble(v.from.x),
-                         S::toDouble(v.to.y) - S::toDouble(v.from.y),
-                         S::toDouble(p.x),
-                         S::toDouble(p.y)};
+    const Vec2<double> du = dirDoubles(u), dv = dirDoubles(v);
+    const double r[6] = {du.x, du.y, dv.x, dv.y, ScalarTraits<T>::toDouble(p.x), ScalarTraits<T>::toDouble(p.y)};
     std::copy(r, r + 6, ray);
+}
+
+// True when direction b lies on the cone's limited ray (1: u, 2: v; 0: none), not behind P: the
+// cone is under 180°, so a point on u's line on v's inner side is on u's ray (and the same for v).
+template <class T>
+bool onLimitedRay(int limited, Dir<T> u, Dir<T> v, Dir<T> b) {
+    if (limited == 1) return crossSign(u, b) == 0 && crossSign(b, v) > 0;
+    if (limited == 2) return crossSign(b, v) == 0 && crossSign(u, b) > 0;
+    return false;
 }
 
 // Where a cone (coneRays' doubles) crosses the rows of vertices: a search bound for a cone
@@ -211,11 +222,8 @@ template <class T>
 UMIROPE_NOINLINE bool insideConeExactly(const EndCertificate<T>& c, Vec2<T> w) {
     const Dir<T> d = dirOf(w, c.pivot);
     if (insideCone(c.u, c.v, d)) return true;
-    // On the limited ray, short of its corner: the cone is under 180°, so a point on u's line
-    // that is on v's inner side is on u's ray, not behind P (and the same for v).
-    if (c.limitedRay == 1 && !(crossSign(c.u, d) == 0 && crossSign(d, c.v) > 0)) return false;
-    if (c.limitedRay == 2 && !(crossSign(d, c.v) == 0 && crossSign(c.u, d) > 0)) return false;
-    return c.limitedRay != 0 && distance2(c.ray[4], c.ray[5], w) < c.limit2 * (1.0 - kDiskSlack);
+    // On the limited ray, short of its corner.
+    return onLimitedRay(c.limitedRay, c.u, c.v, d) && distance2(c.ray[4], c.ray[5], w) < c.limit2 * (1.0 - kDiskSlack);
 }
 
 /// True when point w lies strictly inside c's cone. For float the rays' differences are taken
@@ -239,11 +247,9 @@ bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
     auto ray = [](int i) { return axisDir<T>(kCompass[(i + 8) % 8][0], kCompass[(i + 8) % 8][1]); };
     // The sectors [ray k, ray k + 1) part the directions, so the sector the doubles point to,
     // once the exact signs confirm it, is the one the scan below would find.
-    using S = ScalarTraits<T>;
-    const double dx = S::toDouble(d.to.x) - S::toDouble(d.from.x), dy = S::toDouble(d.to.y) - S::toDouble(d.from.y);
-    const double ax = std::fabs(dx);
-    const int half = dy > 0 || (dy == 0 && dx > 0) ? 0 : 4; // sectors 0..3 turn from +x through +y
-    const double along = half == 0 ? dx : -dx, across = half == 0 ? dy : -dy;
+    const Vec2<double> dd = dirDoubles(d);
+    const int half = dd.y > 0 || (dd.y == 0 && dd.x > 0) ? 0 : 4; // sectors 0..3 turn from +x through +y
+    const double along = half == 0 ? dd.x : -dd.x, across = half == 0 ? dd.y : -dd.y, ax = std::fabs(dd.x);
     const int guess = half + (along > 0 ? (across < ax ? 0 : 1) : (across > ax ? 2 : 3));
     for (int i = 0; i < 9; ++i) {
         const int k = i == 0 ? guess : i - 1;
@@ -286,14 +292,10 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     // cone (on the side the move goes to), which holds its points short of the corner. An end
     // lying on a face in line with P and the face's far corner has no open cone around it.
     int limited = 0;
-    double limit2 = 0;
+    double limit2 = std::numeric_limits<double>::infinity();
     auto limitRay = [&](Vec2<T> corner) {
-        const double r2 = distance2(ray[4], ray[5], corner);
-        if (limited == 0) {
-            limited = crossSign(d, dirOf(t, p)) >= 0 ? 1 : 2;
-            limit2 = r2;
-        }
-        limit2 = std::min(limit2, r2);
+        if (limited == 0) limited = crossSign(d, dirOf(t, p)) >= 0 ? 1 : 2;
+        limit2 = std::min(limit2, distance2(ray[4], ray[5], corner));
     };
     // Narrows the cone to exclude direction b; false when b is the end's own direction (unless
     // it is a corner's and the ray can be limited, above).
@@ -316,22 +318,21 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     double reach2 = 0;
     bool beyond = false;
     auto excludeCorner = [&](Vec2<T> corner) {
+        const Dir<T> b = dirOf(corner, p);
         bool inside = false; // decided strictly inside by the filter, whose signs are exact ones
         if constexpr (kCheapSigns<T>) {
             const int side = coneSideFiltered(ray, corner);
             if (side < 0) return true;
             // Another corner on the limited ray (on the cone's boundary, so undecided).
-            const Dir<T> b = dirOf(corner, p);
-            if (side == 0 && limited == 1 && crossSign(u, b) == 0 && crossSign(b, v) > 0) return limitRay(corner), true;
-            if (side == 0 && limited == 2 && crossSign(b, v) == 0 && crossSign(u, b) > 0) return limitRay(corner), true;
+            if (side == 0 && onLimitedRay(limited, u, v, b)) return limitRay(corner), true;
             if (distance2(ray[4], ray[5], corner) > reach2 * (1.0 + kDiskSlack)) {
                 // The cone only narrows: a corner outside it now is outside it at the end.
-                beyond = beyond || side > 0 || insideCone(u, v, dirOf(corner, p));
+                beyond = beyond || side > 0 || insideCone(u, v, b);
                 return true;
             }
             inside = side > 0;
         }
-        return exclude(dirOf(corner, p), &corner, inside);
+        return exclude(b, &corner, inside);
     };
     if (bend && !exclude(dirOf(p, q), nullptr)) return false;
     const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
@@ -375,7 +376,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     // A limited ray short of the end holds no point of the end's: the corner is in the way.
     if (limited != 0 && !(distance2(ray[4], ray[5], s) < limit2 * (1.0 - kDiskSlack))) return false;
     c.limitedRay = limited;
-    c.limit2 = limit2;
+    c.limit2 = limited != 0 ? limit2 : 0.0;
     c.pair = false;
     c.pivot = p;
     c.u = u;
@@ -389,6 +390,13 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     return true;
 }
 
+// True when the box [lo, hi] (px) lies in c's G.
+template <class T>
+bool inGrid(const EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi, int ts) {
+    return !(lo.x < tileCoord<T>(c.gx0, ts)) && !(lo.y < tileCoord<T>(c.gy0, ts)) &&
+           !(tileCoord<T>(c.gx1, ts) < hi.x) && !(tileCoord<T>(c.gy1, ts) < hi.y);
+}
+
 /// True when c, a cone built for pivot p (a bend when `bend`, after q) on the map as it is now,
 /// serves an end at s: it holds s strictly inside, in G and in its disk. A cone holds for its key
 /// whatever direction it was built around, so one left for another pivot serves again when the
@@ -398,9 +406,7 @@ bool coneServes(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<
     const int ts = map.tileSize();
     if (!c.built || c.stamp != map.stamp() || !(c.pivot == p) || c.bent != bend || (bend && !(c.before == q)))
         return false;
-    if (s.x < tileCoord<T>(c.gx0, ts) || s.y < tileCoord<T>(c.gy0, ts) || tileCoord<T>(c.gx1, ts) < s.x ||
-        tileCoord<T>(c.gy1, ts) < s.y)
-        return false;
+    if (!inGrid(c, s, s, ts)) return false;
     if (c.reach2 > 0 && !(distance2(c.ray[4], c.ray[5], s) < c.reach2 * (1.0 - kDiskSlack))) return false;
     return insideConeOf(c, s);
 }
@@ -627,9 +633,7 @@ bool keepBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> lo, Vec2<T> hi, V
     c.lo = lo;
     c.hi = hi;
     if (c.pair || !c.inBox(s) || !c.inBox(t)) return false;
-    if (lo.x < tileCoord<T>(c.gx0, ts) || lo.y < tileCoord<T>(c.gy0, ts) || tileCoord<T>(c.gx1, ts) < hi.x ||
-        tileCoord<T>(c.gy1, ts) < hi.y)
-        return false;
+    if (!inGrid(c, lo, hi, ts)) return false;
     if (c.reach2 > 0 && !boxInDisk(c, lo, hi)) return false;
     c.boxInCone = boxFitsCone(c, lo, hi);
     if (!kCheapSigns<T> && !c.boxInCone) return false;

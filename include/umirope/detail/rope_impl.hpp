@@ -224,8 +224,8 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
     const std::size_t n = bends_.size();
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
     const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
-    c.otherLo = c.otherHi = other.position;
     if (n == 0 && !other.locked) {
+        c.otherLo = c.otherHi = other.position;
         // Both ends free, no bend: the pivot is the other end, anywhere in its box (or its cell).
         if (theirs.box && theirs.inBox(other.position)) {
             c.otherLo = theirs.lo;
