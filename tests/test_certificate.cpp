@@ -1492,3 +1492,112 @@ TEST(Certificate, MotionsAlongAFaceThroughItsFarCornerMatchExactSweep) {
     }
     EXPECT_GT(quiet, 1000u) << "the drives should be answered by certificates often";
 }
+
+// A rod over one corner with both ends free, swinging with no gravity: each end's pivot is the
+// bend, and the point before it the other end, which moves every move. The cones are built for
+// a region of the other end (its box, or the px around its motion) and hold while it stays
+// there: most moves are quiet, with the bits of the exact path, in float and Q16.16.
+template <class T>
+void expectOneBendFreeQuiet(const char* scalar) {
+    TileMap map = TileMap::create(40, 30, 8).value();
+    map.setSolid(10, 10, true); // px 80..88 × 80..88: the bend is its top-left corner
+    std::uint64_t quiet = 0, moves = 0;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        Random rng(seed);
+        RopeTwin<T> tw;
+        tw.map = &map;
+        tw.where = std::string(scalar) + " seed " + std::to_string(seed);
+        RopeDef<T> def;
+        def.mode = RopeMode::Rod;
+        def.endA = {fromF<T>(static_cast<float>(rng.uniform(30.0, 50.0))),
+                    fromF<T>(static_cast<float>(rng.uniform(98.0, 110.0)))};
+        def.bends = {{fromF<T>(80.0f), fromF<T>(80.0f)}};
+        def.endB = {fromF<T>(static_cast<float>(rng.uniform(115.0, 130.0))),
+                    fromF<T>(static_cast<float>(rng.uniform(72.0, 78.0)))};
+        def.velocityA = {fromF<T>(static_cast<float>(rng.uniform(-1.5, 1.5))),
+                         fromF<T>(static_cast<float>(rng.uniform(0.0, 1.5)))};
+        def.velocityB = {fromF<T>(static_cast<float>(rng.uniform(-1.5, 0.0))),
+                         fromF<T>(static_cast<float>(rng.uniform(-1.5, 1.5)))};
+        auto span = [](Vec2<T> a, Vec2<T> b) { return std::hypot(toF(a.x) - toF(b.x), toF(a.y) - toF(b.y)); };
+        def.length = fromF<T>(span(def.endA, def.bends[0]) + span(def.bends[0], def.endB));
+        ASSERT_TRUE(tw.make(def)) << tw.where << ": " << tw.problem;
+        for (int f = 0; f < 60 && tw.problem.empty() && tw.on->bends().size() == 1; ++f) {
+            const std::uint64_t q = tw.on->quietMoves();
+            tw.step({fromF<T>(0.0f), fromF<T>(0.0f)}, "frame " + std::to_string(f));
+            if (tw.on->bends().size() != 1) break;
+            quiet += tw.on->quietMoves() - q;
+            moves += 4;
+        }
+        ASSERT_EQ(tw.problem, "") << tw.where;
+    }
+    EXPECT_GT(moves, 1000u) << scalar << ": the rods should keep their bend";
+    EXPECT_GT(quiet * 2, moves) << scalar << ": " << quiet << " of " << moves << " moves quiet";
+}
+
+TEST(Certificate, OneBendWithBothEndsFreeMovesQuietly) {
+    expectOneBendFreeQuiet<float>("float");
+    expectOneBendFreeQuiet<Fixed>("Q16.16");
+}
+
+// The same rods' ends driven onto the unwrap line the other end makes through the bend, onto the
+// bend, onto where the other end stands, and a few ulps off each, with frames between (and
+// with gravity, so that the other end leaves its region): every answer must be the exact path's.
+template <class T>
+std::uint64_t oneBendFreeSweep(std::uint64_t first, std::uint64_t seeds) {
+    TileMap map = TileMap::create(40, 30, 8).value();
+    map.setSolid(10, 10, true);
+    std::uint64_t quiet = 0;
+    for (std::uint64_t seed = first; seed < first + seeds; ++seed) {
+        Random rng(seed);
+        RopeTwin<T> tw;
+        tw.map = &map;
+        tw.where = "seed " + std::to_string(seed);
+        RopeDef<T> def;
+        def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+        def.endA = {fromF<T>(static_cast<float>(rng.uniform(30.0, 50.0))),
+                    fromF<T>(static_cast<float>(rng.uniform(98.0, 110.0)))};
+        def.bends = {{fromF<T>(80.0f), fromF<T>(80.0f)}};
+        def.endB = {fromF<T>(static_cast<float>(rng.uniform(115.0, 130.0))),
+                    fromF<T>(static_cast<float>(rng.uniform(72.0, 78.0)))};
+        auto span = [](Vec2<T> a, Vec2<T> b) { return std::hypot(toF(a.x) - toF(b.x), toF(a.y) - toF(b.y)); };
+        def.length = fromF<T>(span(def.endA, def.bends[0]) + span(def.bends[0], def.endB));
+        if (!tw.make(def)) continue;
+        auto ulps = [&](float v) {
+            for (int k = static_cast<int>(rng.below(7)) - 3; k != 0; k += k > 0 ? -1 : 1)
+                v = std::nextafter(v, k > 0 ? 1e4f : -1e4f);
+            return v;
+        };
+        for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
+            if (tw.on->bends().size() != 1 || rng.below(4) == 0) {
+                tw.step({fromF<T>(0.0f), fromF<T>(rng.below(2) ? kUmiharaGravity : 0.0f)}, "frame");
+                continue;
+            }
+            const RopeEnd e = rng.below(2) ? RopeEnd::A : RopeEnd::B;
+            const Vec2<T> p = tw.on->bends()[0].point,
+                          o = tw.on->end(e == RopeEnd::A ? RopeEnd::B : RopeEnd::A).position;
+            const Vec2<T> at = tw.on->end(e).position;
+            const float px = toF(p.x), py = toF(p.y);
+            float x = toF(at.x) + static_cast<float>(rng.uniform(-6.0, 6.0)),
+                  y = toF(at.y) + static_cast<float>(rng.uniform(-6.0, 6.0));
+            const int kind = static_cast<int>(rng.below(4));
+            if (kind == 0) { // on the unwrap line: P + λ (P − other)
+                const float l = static_cast<float>(rng.uniform(0.2, 3.0));
+                x = px + l * (px - toF(o.x));
+                y = py + l * (py - toF(o.y));
+            }
+            if (kind == 1) x = px, y = py;             // onto the bend
+            if (kind == 2) x = toF(o.x), y = toF(o.y); // onto the other end
+            const Vec2<float> target{ulps(x), ulps(y)};
+            tw.drive(e, {fromF<T>(target.x), fromF<T>(target.y)}, "drive to " + vecText(target));
+        }
+        EXPECT_EQ(tw.problem, "");
+        if (!tw.problem.empty()) break;
+        quiet += tw.on->quietMoves();
+    }
+    return quiet;
+}
+
+TEST(Certificate, OneBendFreeDrivesOntoUnwrapLinesMatchExactSweep) {
+    EXPECT_GT(oneBendFreeSweep<float>(1, 300), 1000u) << "the drives should be answered by certificates often";
+    EXPECT_GT(oneBendFreeSweep<Fixed>(1001, 150), 500u) << "the drives should be answered by certificates often";
+}

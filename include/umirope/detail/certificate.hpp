@@ -69,7 +69,8 @@ struct EndCertificate {
                                ///< face's far corner, is then inside its own cone
     bool built = false;        ///< a cone (not a pair) was built for the key below on map `stamp`
     bool bent = false;         ///< key: P is a bend (else the other end)
-    Vec2<T> before{};          ///< key: Q, px, the point before the bend at P
+    Vec2<T> beforeLo{};        ///< key: the region [beforeLo, beforeHi], px, that holds Q, the point
+    Vec2<T> beforeHi{};        ///< before the bend at P (one point, or the free other end's box)
 
     bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
         return cone && stamp == mapStamp && chain == chainGen &&
@@ -132,10 +133,19 @@ inline constexpr bool kCheapSigns = std::is_same_v<T, float>;
 template <class T>
 inline constexpr std::int64_t kBoxGrow = kCheapSigns<T> ? 4 : 6;
 
+// sign(u × w) for a cone's ray u, by comparisons alone when u lies on an axis (the compass's rays,
+// a face's line): u × w = ux·wy when uy = 0, and −uy·wx when ux = 0.
+template <class T>
+int rayCrossSign(Dir<T> u, Dir<T> w) {
+    if (u.to.y == u.from.y) return compareOf(u.to.x, u.from.x) * compareOf(w.to.y, w.from.y);
+    if (u.to.x == u.from.x) return -compareOf(u.to.y, u.from.y) * compareOf(w.to.x, w.from.x);
+    return crossSign(u, w);
+}
+
 /// True when w lies strictly inside the open cone from u to v (turning +).
 template <class T>
 bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
-    return crossSign(u, w) > 0 && crossSign(w, v) > 0;
+    return rayCrossSign(u, w) > 0 && rayCrossSign(v, w) < 0;
 }
 
 // A direction's differences as doubles: for float they round as exactSignFloat's do, so a double
@@ -263,11 +273,13 @@ bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
     return false;
 }
 
-/// Builds the cone of an end at s about pivot p (with q the point before a bend at p): the widest
-/// open cone around the direction of s's cell that no corner within G and no straight
-/// continuation p − q enters. False when none exists (a corner on that direction, out of range).
+/// Builds the cone of an end at s about pivot p (with q anywhere in [qlo, qhi] the point before a
+/// bend at p): the widest open cone around the direction of s's cell that no corner within G and
+/// no straight continuation p − q enters. False when none exists (a corner on that direction, the
+/// region around P or across that direction's line, out of range).
 template <class T>
-bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> p, bool bend, Vec2<T> q) {
+bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> p, bool bend, Vec2<T> qlo,
+               Vec2<T> qhi) {
     c.built = false;
     if (s == p) return false;
     // The cone need not hold s: every move it answers is tested against the cone anyway (by its
@@ -334,7 +346,18 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
         }
         return exclude(b, &corner, inside);
     };
-    if (bend && !exclude(dirOf(p, q), nullptr)) return false;
+    // The continuations p − q of a region's points fill the cone W spanned by its corners'. With
+    // all four strictly on one side of d's line, W misses the cone's other half, and excluding
+    // them leaves the cone from u to the ray of W nearest d: no continuation enters it.
+    auto excludeBefore = [&] {
+        if (qlo == qhi) return exclude(dirOf(p, qlo), nullptr);
+        const Vec2<T> k[4] = {qlo, qhi, Vec2<T>{qlo.x, qhi.y}, Vec2<T>{qhi.x, qlo.y}};
+        const int side = crossSign(d, dirOf(p, k[0]));
+        for (const Vec2<T>& q : k)
+            if (side == 0 || crossSign(d, dirOf(p, q)) != side || !exclude(dirOf(p, q), nullptr)) return false;
+        return true;
+    };
+    if (bend && !excludeBefore()) return false;
     const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
     // G holds the circle the end swings on about P, and a little more: corners beyond it are
     // out of the end's reach for as long as the rope keeps its length.
@@ -386,7 +409,8 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     c.proven = false;
     c.built = true;
     c.bent = bend;
-    c.before = q;
+    c.beforeLo = qlo;
+    c.beforeHi = qhi;
     return true;
 }
 
@@ -397,15 +421,16 @@ bool inGrid(const EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi, int ts) {
            !(tileCoord<T>(c.gx1, ts) < hi.x) && !(tileCoord<T>(c.gy1, ts) < hi.y);
 }
 
-/// True when c, a cone built for pivot p (a bend when `bend`, after q) on the map as it is now,
-/// serves an end at s: it holds s strictly inside, in G and in its disk. A cone holds for its key
-/// whatever direction it was built around, so one left for another pivot serves again when the
-/// end swings back to that pivot.
+/// True when c, a cone built on the map as it is now for pivot p (a bend when `bend`, after a Q
+/// region that holds q), serves an end at s: it holds s strictly inside, in G and in its disk. A
+/// cone holds for its key whatever direction it was built around, so one left for another pivot
+/// serves again when the end swings back to that pivot.
 template <class T>
 bool coneServes(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p, bool bend, Vec2<T> q) {
     const int ts = map.tileSize();
-    if (!c.built || c.stamp != map.stamp() || !(c.pivot == p) || c.bent != bend || (bend && !(c.before == q)))
-        return false;
+    const bool inRegion =
+        !(q.x < c.beforeLo.x) && !(c.beforeHi.x < q.x) && !(q.y < c.beforeLo.y) && !(c.beforeHi.y < q.y);
+    if (!c.built || c.stamp != map.stamp() || !(c.pivot == p) || c.bent != bend || (bend && !inRegion)) return false;
     if (!inGrid(c, s, s, ts)) return false;
     if (c.reach2 > 0 && !(distance2(c.ray[4], c.ray[5], s) < c.reach2 * (1.0 - kDiskSlack))) return false;
     return insideConeOf(c, s);
@@ -487,6 +512,15 @@ template <class T>
 bool boxFitsCone(const EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi) {
     const Vec2<T> p = c.pivot;
     if (!(p.x < lo.x) && !(hi.x < p.x) && !(p.y < lo.y) && !(hi.y < p.y)) return false;
+    if constexpr (!kCheapSigns<T>) {
+        // The cone, under 180°, is the two open half-planes left of u and right of v; the box
+        // lies in a half-plane when its corner deepest on the other side does. u × (k − P) =
+        // ux·(ky − Py) − uy·(kx − Px) is least at ky low when ux > 0 and kx high when uy > 0; v's
+        // cross is greatest at the opposite corner. Two signs, where four corners take eight.
+        const Vec2<T> ku{c.u.from.y < c.u.to.y ? hi.x : lo.x, c.u.from.x < c.u.to.x ? lo.y : hi.y};
+        const Vec2<T> kv{c.v.from.y < c.v.to.y ? lo.x : hi.x, c.v.from.x < c.v.to.x ? hi.y : lo.y};
+        return rayCrossSign(c.u, dirOf(ku, p)) > 0 && rayCrossSign(c.v, dirOf(kv, p)) < 0;
+    }
     for (const Vec2<T> k : {lo, hi, Vec2<T>{lo.x, hi.y}, Vec2<T>{hi.x, lo.y}})
         if (!insideConeOf(c, k)) return false;
     return true;
@@ -506,11 +540,29 @@ Vec2<T> boxHi(const GridBox& b, int ts) {
 template <class T>
 void pxSpan(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::int64_t& x1) {
     using S = ScalarTraits<T>;
-    const T ahead = b + (b - a) + (b - a);
+    const T step = b - a;
+    const T ahead = b + step + step;
     x0 = std::max(lo, S::floorToInt(minOf(a, minOf(b, ahead))));
     x1 = std::min(hi, -S::floorToInt(-maxOf(a, maxOf(b, ahead))));
     if (x1 <= x0) x1 = x0 + 1;
     if (x1 > hi) x0 = (x1 = hi) - 1;
+}
+
+// The largest whole px a certificate uses: narrow values (counted.hpp) and Q16.16 both hold it.
+inline constexpr std::int64_t kCertificatePx = (std::int64_t{1} << 14) - 1;
+
+/// A region for an end last moved from a to b: the whole px around that move and two more like
+/// it (a frame's integrate and solve). A cone keyed to it holds while the end stays inside. (In
+/// the shared scene, regions of 4 to 10 moves cost more: their continuations spread too wide to
+/// miss the end's cone.)
+template <class T>
+void motionRegion(Vec2<T> a, Vec2<T> b, Vec2<T>& lo, Vec2<T>& hi) {
+    using S = ScalarTraits<T>;
+    std::int64_t x0, x1, y0, y1;
+    pxSpan(a.x, b.x, -kCertificatePx, kCertificatePx, x0, x1);
+    pxSpan(a.y, b.y, -kCertificatePx, kCertificatePx, y0, y1);
+    lo = {S::fromInt(static_cast<int>(x0)), S::fromInt(static_cast<int>(y0))};
+    hi = {S::fromInt(static_cast<int>(x1)), S::fromInt(static_cast<int>(y1))};
 }
 
 // The least box of empty tiles that holds the move from a to b: the cells around both points,

@@ -219,6 +219,21 @@ struct BasicRope<T, B>::EndChain {
     void pop() { rope.popBend(e); }
 };
 
+// One bend, and the free other end before it: it moves every frame, so the cone is built for
+// anywhere in a region around it and holds while it stays there. Its box, when that keeps its
+// straight continuations off one side of the end (the box of a rope end sliding round the bend
+// holds the bend), else the whole px around its motion.
+template <class T, class B>
+bool BasicRope<T, B>::buildConeAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
+                                         const Particle<T>& other, const detail::EndCertificate<T>& theirs) {
+    const Vec2<T> p = bends_.front().point;
+    if (theirs.box && theirs.inBox(other.position) && detail::buildCone(c, map, s, t, p, true, theirs.lo, theirs.hi))
+        return true;
+    Vec2<T> lo, hi;
+    detail::motionRegion(other.previous, other.position, lo, hi);
+    return detail::buildCone(c, map, s, t, p, true, lo, hi);
+}
+
 template <class T, class B>
 bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
     const std::size_t n = bends_.size();
@@ -233,9 +248,7 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
         }
         if (!detail::buildPair(c, map, s, c.otherLo, c.otherHi)) return false;
     } else {
-        // With one bend the point before it is the other end: a free one moves every frame, and
-        // a cone keyed to where it is would not last a move.
-        if (n == 1 && !other.locked) return false;
+        // Q, the point before the bend: a bend, or the other end.
         const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
         // The cone last left serves again on a swing back to its pivot; the one left now waits
         // in its place for the swing after.
@@ -244,9 +257,12 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
             std::swap(c, spare);
         } else {
             if (c.built) spare = c;
-            if (!detail::buildCone(c, map, s, t, neighbour(e), n > 0, q)) return false;
+            if (!(n == 1 && !other.locked ? buildConeAfterFree(c, map, s, t, other, theirs)
+                                          : detail::buildCone(c, map, s, t, neighbour(e), n > 0, q, q)))
+                return false;
         }
-        c.otherLo = c.otherHi = other.position;
+        c.otherLo = n == 1 ? c.beforeLo : other.position;
+        c.otherHi = n == 1 ? c.beforeHi : other.position;
     }
     c.stamp = map.stamp();
     c.chain = chainGen_;
