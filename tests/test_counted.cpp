@@ -47,6 +47,30 @@ TEST(Counted, CountsEachKindOfOperation) {
     EXPECT_FLOAT_EQ(r.v, 2.5f);
 }
 
+// A factor under 1 in magnitude is a Q16.16 value of 16 magnitude bits: its product is 16 × 32
+// bits on a 65816, which `umirope budget` costs as such. 1 itself has 17.
+TEST(Counted, AProductWithAFactorUnderOneIsCountedShort) {
+    using C = Counted<Fixed>;
+    using TS = ScalarTraits<C>;
+    auto shortOf = [](C a, C b) {
+        const OpCounts before = opCounts();
+        (void)(a * b);
+        const OpCounts d = opCounts() - before;
+        EXPECT_EQ(d.mul, 1u);
+        return d.shortMul;
+    };
+    EXPECT_EQ(shortOf(TS::fromFloat(0.5f), TS::fromInt(300)), 1u);
+    EXPECT_EQ(shortOf(TS::fromInt(-300), TS::fromFloat(-0.99998f)), 1u);
+    EXPECT_EQ(shortOf(TS::fromInt(2), TS::fromInt(300)), 0u);
+    EXPECT_EQ(shortOf(TS::fromInt(1), TS::fromInt(7)), 0u);
+    EXPECT_EQ(shortOf(TS::fromInt(-1), TS::fromInt(7)), 0u);
+    // The solve's products: each end's direction (its offset times a table mantissa's
+    // reciprocal, under 1 unless the length is a power of two) and the direction times the share
+    // (a Manhattan direction's components are under 1 off the axes).
+    const OpCounts c = solveCost<Fixed>(Metric::Manhattan, Divide::Table, false);
+    EXPECT_EQ(c.shortMul, c.mul);
+}
+
 TEST(Counted, ManhattanWithTableCostsFourMultipliesAndNoDivisionPerFreeEnd) {
     // The seed's claim: "5 multiplications plus a bunch of adds/subtracts/shifts, per side". With
     // equal masses each end's share is 1/2, a shift: 4 per side.

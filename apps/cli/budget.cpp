@@ -25,7 +25,7 @@ namespace {
 
 /// 65816 cycles per counted operation, by scalar. Estimates, stated in docs/retro.md.
 struct CycleCosts {
-    double add, mul, div, divPow2, sqrt, lookup, wideAdd, wideMul, wideDiv, narrowAdd, narrowMul, mixedMul;
+    double add, mul, div, divPow2, sqrt, lookup, wideAdd, wideMul, wideDiv, narrowAdd, narrowMul, mixedMul, shortMul;
 };
 
 // Q16.16 in 32 bits on the 5A22. A 32-bit add is two 16-bit ADCs with loads and stores (~16).
@@ -40,10 +40,13 @@ struct CycleCosts {
 // vertices, bends, the certificates' rays) works on 16-bit integers: an add ~12, a 16×16-bit
 // product 4 hardware multiplies with their sums (~120); a product of a narrow difference and a
 // wide one (a ray of whole px times an end's Q16.16 offset) is 16 × 32 bits: twice that (~240).
-constexpr CycleCosts kFixedCosts{16, 420, 1000, 24, 1000, 80, 40, 700, 1500, 12, 120, 240};
+// So is a Q16.16 product with a factor under 1 in magnitude (a direction's component, a table
+// reciprocal's mantissa, a friction), whose 16 fraction bits are its whole magnitude (~240).
+constexpr CycleCosts kFixedCosts{16, 420, 1000, 24, 1000, 80, 40, 700, 1500, 12, 120, 240, 240};
 // IEEE single in software on the same CPU (no FPU): typical soft-float routines. A narrow
 // predicate gets no discount here: the values are floats, and their products need the wide type.
-constexpr CycleCosts kFloatCosts{250, 450, 1100, 40, 1400, 80, 400, 1200, 2500, 400, 1200, 1200};
+// A soft-float product costs the same whatever its factors.
+constexpr CycleCosts kFloatCosts{250, 450, 1100, 40, 1400, 80, 400, 1200, 2500, 400, 1200, 1200, 450};
 // (float divides by a power of two by subtracting from the exponent: ~40)
 
 /// CPU cycles per frame at 3.58 MHz (3 579 545 Hz / 60).
@@ -52,18 +55,21 @@ constexpr double kCyclesPerFrame = 3579545.0 / 60.0;
 struct Averages {
     double add = 0, mul = 0, div = 0, divPow2 = 0, sqrt = 0, lookup = 0, wideAdd = 0, wideMul = 0, wideDiv = 0;
     double narrowAdd = 0, narrowMul = 0, mixedMul = 0;
+    double shortMul = 0; ///< of mul
 };
 
 Averages average(const OpCounts& c, double n) {
     if (n <= 0) return {};
-    return {c.add / n,     c.mul / n,     c.div / n,     c.divPow2 / n,   c.sqrt / n,      c.lookup / n,
-            c.wideAdd / n, c.wideMul / n, c.wideDiv / n, c.narrowAdd / n, c.narrowMul / n, c.mixedMul / n};
+    return {c.add / n,       c.mul / n,      c.div / n,     c.divPow2 / n, c.sqrt / n,
+            c.lookup / n,    c.wideAdd / n,  c.wideMul / n, c.wideDiv / n, c.narrowAdd / n,
+            c.narrowMul / n, c.mixedMul / n, c.shortMul / n};
 }
 
 double cycles(const Averages& a, const CycleCosts& k) {
-    return a.add * k.add + a.mul * k.mul + a.div * k.div + a.divPow2 * k.divPow2 + a.sqrt * k.sqrt +
-           a.lookup * k.lookup + a.wideAdd * k.wideAdd + a.wideMul * k.wideMul + a.wideDiv * k.wideDiv +
-           a.narrowAdd * k.narrowAdd + a.narrowMul * k.narrowMul + a.mixedMul * k.mixedMul;
+    return a.add * k.add + (a.mul - a.shortMul) * k.mul + a.shortMul * k.shortMul + a.div * k.div +
+           a.divPow2 * k.divPow2 + a.sqrt * k.sqrt + a.lookup * k.lookup + a.wideAdd * k.wideAdd +
+           a.wideMul * k.wideMul + a.wideDiv * k.wideDiv + a.narrowAdd * k.narrowAdd + a.narrowMul * k.narrowMul +
+           a.mixedMul * k.mixedMul;
 }
 
 struct Config {
@@ -256,7 +262,8 @@ nlohmann::ordered_json jsonOps(const Averages& a) {
             {"wide_div", jsonCount(a.wideDiv)},
             {"narrow_add", jsonCount(a.narrowAdd)},
             {"narrow_mul", jsonCount(a.narrowMul)},
-            {"mixed_mul", jsonCount(a.mixedMul)}};
+            {"mixed_mul", jsonCount(a.mixedMul)},
+            {"short_mul", jsonCount(a.shortMul)}};
 }
 
 nlohmann::ordered_json budgetJson(const std::vector<Measured>& rows, std::uint64_t overflows) {
@@ -299,8 +306,8 @@ std::string textWide(const Averages& a) {
 
 std::string textNarrow(const Averages& a) {
     char buf[80];
-    std::snprintf(buf, sizeof buf, "%6s %6s %6s", fmt(a.narrowAdd).c_str(), fmt(a.narrowMul).c_str(),
-                  fmt(a.mixedMul).c_str());
+    std::snprintf(buf, sizeof buf, "%6s %6s %6s %6s", fmt(a.narrowAdd).c_str(), fmt(a.narrowMul).c_str(),
+                  fmt(a.mixedMul).c_str(), fmt(a.shortMul).c_str());
     return buf;
 }
 
@@ -326,10 +333,11 @@ int runBudget(bool json) {
                 "stretched rope; wrap test = one swept end move with collision (mean of 720); frame = one\n"
                 "step in a map with wraps (mean of 600). Columns: mul div div/2^k sqrt lookup add;\n"
                 "wide: the wrap predicates' 128-bit (fixed) or double (float) add mul div; narrow: predicates\n"
-                "on whole px under 2^14 (16-bit on a 65816) add mul, and mixed (16 x 32-bit) mul.\n\n");
-    std::printf("%-9s %-5s %-5s %-6s | %-35s | %-35s | %-35s %-19s | %-35s %-19s %-13s | %8s %6s\n", "metric", "scal",
+                "on whole px under 2^14 (16-bit on a 65816) add mul, and mixed (16 x 32-bit) mul; short: of\n"
+                "the muls, those with a factor under 1 in magnitude (16 x 32-bit in Q16.16).\n\n");
+    std::printf("%-9s %-5s %-5s %-6s | %-35s | %-35s | %-35s %-19s | %-35s %-19s %-20s | %8s %6s\n", "metric", "scal",
                 "div", "ends", "per end", "per solve", "per wrap test", "(wide add mul div)", "per frame",
-                "(wide add mul div)", "(narrow)", "cycles", "frame");
+                "(wide add mul div)", "(narrow, short)", "cycles", "frame");
     // (wraps and overflows follow each row)
     for (const Measured& r : rows) {
         std::printf("%-9s %-5s %-5s %-6s | %s | %s | %s %s | %s %s %s | %8.0f %5.1f%% | %llu wraps, %llu overflows\n",

@@ -14,11 +14,12 @@
 //     the cone ∩ G (∩ the disk): the swept triangle (P, s, t) lies in that region, so the sweep
 //     meets no corner;
 //  3. P is not in S and, with a bend at P, the bend's straight continuation P − Q is not inside
-//     the cone: the segment never reaches its unwrap line, and the end never reaches P (a leg
-//     along the line through P stays on one side of P, since S is convex and misses P).
+//     the cone (for every Q in the region the cone was built for, when Q is the free other end):
+//     the segment never reaches its unwrap line, and the end never reaches P (a leg along the
+//     line through P stays on one side of P, since S is convex and misses P).
 // The cone is built with exact predicates (predicates.hpp) and holds for one pivot state: the
 // map's stamp, the rope's chain generation, and, while P or Q is the other end, that end's
-// position. The box is rebuilt, with a few more exact signs, when the end leaves it.
+// position (or region). The box is rebuilt, with a few more exact signs, when the end leaves it.
 
 #include <algorithm>
 #include <cmath>

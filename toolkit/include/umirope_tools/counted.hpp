@@ -20,6 +20,8 @@ namespace umirope {
 struct OpCounts {
     std::uint64_t add = 0;       ///< scalar additions, subtractions, negations
     std::uint64_t mul = 0;       ///< scalar multiplications
+    std::uint64_t shortMul = 0;  ///< of mul, those with a factor under 1 in magnitude (a direction's
+                                 ///< component, a table reciprocal, a friction): 16 × 32 bits in Q16.16
     std::uint64_t div = 0;       ///< scalar divisions by anything but a power of two
     std::uint64_t divPow2 = 0;   ///< divisions by a power of two (a tile size): shifts on a 65816
     std::uint64_t sqrt = 0;      ///< square roots
@@ -32,31 +34,15 @@ struct OpCounts {
     std::uint64_t mixedMul = 0;  ///< predicate products of a narrow difference and a wide one
 
     friend constexpr OpCounts operator-(OpCounts a, OpCounts b) {
-        return {a.add - b.add,
-                a.mul - b.mul,
-                a.div - b.div,
-                a.divPow2 - b.divPow2,
-                a.sqrt - b.sqrt,
-                a.lookup - b.lookup,
-                a.wideAdd - b.wideAdd,
-                a.wideMul - b.wideMul,
-                a.wideDiv - b.wideDiv,
-                a.narrowAdd - b.narrowAdd,
-                a.narrowMul - b.narrowMul,
+        return {a.add - b.add,          a.mul - b.mul,         a.shortMul - b.shortMul,   a.div - b.div,
+                a.divPow2 - b.divPow2,  a.sqrt - b.sqrt,       a.lookup - b.lookup,       a.wideAdd - b.wideAdd,
+                a.wideMul - b.wideMul,  a.wideDiv - b.wideDiv, a.narrowAdd - b.narrowAdd, a.narrowMul - b.narrowMul,
                 a.mixedMul - b.mixedMul};
     }
     friend constexpr OpCounts operator+(OpCounts a, OpCounts b) {
-        return {a.add + b.add,
-                a.mul + b.mul,
-                a.div + b.div,
-                a.divPow2 + b.divPow2,
-                a.sqrt + b.sqrt,
-                a.lookup + b.lookup,
-                a.wideAdd + b.wideAdd,
-                a.wideMul + b.wideMul,
-                a.wideDiv + b.wideDiv,
-                a.narrowAdd + b.narrowAdd,
-                a.narrowMul + b.narrowMul,
+        return {a.add + b.add,          a.mul + b.mul,         a.shortMul + b.shortMul,   a.div + b.div,
+                a.divPow2 + b.divPow2,  a.sqrt + b.sqrt,       a.lookup + b.lookup,       a.wideAdd + b.wideAdd,
+                a.wideMul + b.wideMul,  a.wideDiv + b.wideDiv, a.narrowAdd + b.narrowAdd, a.narrowMul + b.narrowMul,
                 a.mixedMul + b.mixedMul};
     }
     friend constexpr bool operator==(const OpCounts&, const OpCounts&) = default;
@@ -126,9 +112,14 @@ struct Counted {
         return of(-a.v);
     }
     friend Counted operator*(Counted a, Counted b) {
-        ++opCounts().mul;
+        OpCounts& k = opCounts();
+        ++k.mul;
+        if (fraction(a.v) || fraction(b.v)) ++k.shortMul;
         return of(a.v * b.v);
     }
+    /// |v| < 1: a Q16.16 value whose magnitude fits the 16 fraction bits, so that a 65816
+    /// multiplies it by another in 8 of its 8 × 8-bit products, not 16 (docs/retro.md).
+    static bool fraction(S v) { return ScalarTraits<S>::fromInt(-1) < v && v < ScalarTraits<S>::fromInt(1); }
     friend constexpr bool operator==(Counted a, Counted b) { return a.v == b.v; }
     friend constexpr bool operator!=(Counted a, Counted b) { return !(a.v == b.v); }
     friend constexpr bool operator<(Counted a, Counted b) { return a.v < b.v; }
