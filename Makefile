@@ -122,13 +122,14 @@ format:
 	clang-format -i $(FORMAT_FILES)
 
 # What CI runs (.ci/run): the README's test command, then the sanitizer job, then every fuzzer
-# for 60 s, then the web page in headless Chromium. About 15 minutes on a 2-core machine.
+# for 30 s, then the web page in headless Chromium. About 28 minutes on a 2-core machine, under
+# CI's 30 (docs/reliability.md): at 60 s a fuzzer, a run took 29.9.
 ci:
 	@start=$$(date +%s); \
 	$(MAKE) --no-print-directory format-check && \
 	$(MAKE) --no-print-directory test && t1=$$(date +%s) && \
 	$(MAKE) --no-print-directory sanitize && t2=$$(date +%s) && \
-	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=60 && t3=$$(date +%s) && \
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=30 && t3=$$(date +%s) && \
 	$(MAKE) --no-print-directory web-test && t4=$$(date +%s) && \
 	echo "ci: test $$((t1 - start)) s, sanitize $$((t2 - t1)) s, fuzz $$((t3 - t2)) s, web $$((t4 - t3)) s, total $$((t4 - start)) s"
 

@@ -1493,33 +1493,47 @@ TEST(Certificate, MotionsAlongAFaceThroughItsFarCornerMatchExactSweep) {
     EXPECT_GT(quiet, 1000u) << "the drives should be answered by certificates often";
 }
 
+// Both ends free, hung over the top-left corner (80, 80) of the tile px 80..88 × 80..88: A below
+// it to the left, B right of it a little higher, so that the straight line between them crosses
+// the tile; taut.
+template <class T>
+RopeDef<T> ropeOverCorner(Random& rng) {
+    RopeDef<T> def;
+    def.endA = {fromF<T>(static_cast<float>(rng.uniform(30.0, 50.0))),
+                fromF<T>(static_cast<float>(rng.uniform(98.0, 110.0)))};
+    def.bends = {{fromF<T>(80.0f), fromF<T>(80.0f)}};
+    def.endB = {fromF<T>(static_cast<float>(rng.uniform(115.0, 130.0))),
+                fromF<T>(static_cast<float>(rng.uniform(72.0, 78.0)))};
+    auto span = [](Vec2<T> a, Vec2<T> b) { return std::hypot(toF(a.x) - toF(b.x), toF(a.y) - toF(b.y)); };
+    def.length = fromF<T>(span(def.endA, def.bends[0]) + span(def.bends[0], def.endB));
+    return def;
+}
+
+TileMap oneTileMap() {
+    TileMap map = TileMap::create(40, 30, 8).value();
+    map.setSolid(10, 10, true); // px 80..88 × 80..88
+    return map;
+}
+
 // A rod over one corner with both ends free, swinging with no gravity: each end's pivot is the
 // bend, and the point before it the other end, which moves every move. The cones are built for
 // a region of the other end (its box, or the px around its motion) and hold while it stays
 // there: most moves are quiet, with the bits of the exact path, in float and Q16.16.
 template <class T>
 void expectOneBendFreeQuiet(const char* scalar) {
-    TileMap map = TileMap::create(40, 30, 8).value();
-    map.setSolid(10, 10, true); // px 80..88 × 80..88: the bend is its top-left corner
+    TileMap map = oneTileMap();
     std::uint64_t quiet = 0, moves = 0;
     for (std::uint64_t seed = 1; seed <= 40; ++seed) {
         Random rng(seed);
         RopeTwin<T> tw;
         tw.map = &map;
         tw.where = std::string(scalar) + " seed " + std::to_string(seed);
-        RopeDef<T> def;
+        RopeDef<T> def = ropeOverCorner<T>(rng);
         def.mode = RopeMode::Rod;
-        def.endA = {fromF<T>(static_cast<float>(rng.uniform(30.0, 50.0))),
-                    fromF<T>(static_cast<float>(rng.uniform(98.0, 110.0)))};
-        def.bends = {{fromF<T>(80.0f), fromF<T>(80.0f)}};
-        def.endB = {fromF<T>(static_cast<float>(rng.uniform(115.0, 130.0))),
-                    fromF<T>(static_cast<float>(rng.uniform(72.0, 78.0)))};
         def.velocityA = {fromF<T>(static_cast<float>(rng.uniform(-1.5, 1.5))),
                          fromF<T>(static_cast<float>(rng.uniform(0.0, 1.5)))};
         def.velocityB = {fromF<T>(static_cast<float>(rng.uniform(-1.5, 0.0))),
                          fromF<T>(static_cast<float>(rng.uniform(-1.5, 1.5)))};
-        auto span = [](Vec2<T> a, Vec2<T> b) { return std::hypot(toF(a.x) - toF(b.x), toF(a.y) - toF(b.y)); };
-        def.length = fromF<T>(span(def.endA, def.bends[0]) + span(def.bends[0], def.endB));
         ASSERT_TRUE(tw.make(def)) << tw.where << ": " << tw.problem;
         for (int f = 0; f < 60 && tw.problem.empty() && tw.on->bends().size() == 1; ++f) {
             const std::uint64_t q = tw.on->quietMoves();
@@ -1544,24 +1558,19 @@ TEST(Certificate, OneBendWithBothEndsFreeMovesQuietly) {
 // with gravity, so that the other end leaves its region): every answer must be the exact path's.
 template <class T>
 std::uint64_t oneBendFreeSweep(std::uint64_t first, std::uint64_t seeds) {
-    TileMap map = TileMap::create(40, 30, 8).value();
-    map.setSolid(10, 10, true);
+    TileMap map = oneTileMap();
     std::uint64_t quiet = 0;
     for (std::uint64_t seed = first; seed < first + seeds; ++seed) {
         Random rng(seed);
         RopeTwin<T> tw;
         tw.map = &map;
         tw.where = "seed " + std::to_string(seed);
-        RopeDef<T> def;
+        RopeDef<T> def = ropeOverCorner<T>(rng);
         def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
-        def.endA = {fromF<T>(static_cast<float>(rng.uniform(30.0, 50.0))),
-                    fromF<T>(static_cast<float>(rng.uniform(98.0, 110.0)))};
-        def.bends = {{fromF<T>(80.0f), fromF<T>(80.0f)}};
-        def.endB = {fromF<T>(static_cast<float>(rng.uniform(115.0, 130.0))),
-                    fromF<T>(static_cast<float>(rng.uniform(72.0, 78.0)))};
-        auto span = [](Vec2<T> a, Vec2<T> b) { return std::hypot(toF(a.x) - toF(b.x), toF(a.y) - toF(b.y)); };
-        def.length = fromF<T>(span(def.endA, def.bends[0]) + span(def.bends[0], def.endB));
-        if (!tw.make(def)) continue;
+        if (!tw.make(def)) {
+            ADD_FAILURE() << tw.where << ": refused: " << tw.problem;
+            break;
+        }
         auto ulps = [&](float v) {
             for (int k = static_cast<int>(rng.below(7)) - 3; k != 0; k += k > 0 ? -1 : 1)
                 v = std::nextafter(v, k > 0 ? 1e4f : -1e4f);
