@@ -1610,3 +1610,146 @@ TEST(Certificate, OneBendFreeDrivesOntoUnwrapLinesMatchExactSweep) {
     EXPECT_GT(oneBendFreeSweep<float>(1, 300), 1000u) << "the drives should be answered by certificates often";
     EXPECT_GT(oneBendFreeSweep<Fixed>(1001, 150), 500u) << "the drives should be answered by certificates often";
 }
+
+// ---------------------------------------------------------------------------------------------
+// Bendless pairs beside corners
+
+// A two-tile column and a lone ceiling tile, as in the benchmarks' shared scene: convex corners at
+// (176, 8), (184, 8), (240, 40), (256, 40), (240, 80) and (256, 80).
+TileMap columnMap() {
+    TileMap map = TileMap::create(44, 24, 8).value();
+    map.setSolid(22, 0, true);
+    for (int y = 5; y < 10; ++y) {
+        map.setSolid(30, y, true);
+        map.setSolid(31, y, true);
+    }
+    return map;
+}
+
+constexpr Vec2<float> kColumnCorners[] = {{176, 8}, {184, 8}, {240, 40}, {256, 40}, {240, 80}, {256, 80}};
+
+// A bendless rope with both ends free, pulled taut or a little slack, by a scene `kind`: 0 hangs
+// under the ceiling tile's face, 1 runs from above the column's corner down past it, 2 at random.
+template <class T>
+RopeDef<T> pairBeside(Random& rng, int kind) {
+    RopeDef<T> def;
+    const float y = 8.0f + static_cast<float>(rng.uniform(0.01, 1.0));
+    Vec2<float> a{static_cast<float>(rng.uniform(177.0, 183.0)), y},
+        b{static_cast<float>(rng.uniform(300.0, 340.0)), y};
+    if (kind == 1) {
+        a = {static_cast<float>(rng.uniform(250.0, 262.0)), static_cast<float>(rng.uniform(30.0, 39.0))};
+        b = {static_cast<float>(rng.uniform(300.0, 330.0)), static_cast<float>(rng.uniform(90.0, 130.0))};
+    }
+    if (kind == 2) {
+        a = {static_cast<float>(rng.uniform(200.0, 300.0)), static_cast<float>(rng.uniform(10.0, 38.0))};
+        b = {static_cast<float>(rng.uniform(260.0, 340.0)), static_cast<float>(rng.uniform(20.0, 150.0))};
+    }
+    def.endA = fromF<T>(a);
+    def.endB = fromF<T>(b);
+    def.length = fromF<T>(std::hypot(a.x - b.x, a.y - b.y) * static_cast<float>(rng.uniform(1.0, 1.05)));
+    def.metric = Metric::Manhattan;
+    def.divide = Divide::Table;
+    return def;
+}
+
+// Both ends free and no bend: each end's pivot is the other end, anywhere in its region, and
+// the certificate holds while no convex corner lies in the hull of the end's box and that
+// region; corners on the hull's boundary only while both ends stay strictly inside. Drives onto
+// the corners, onto the lines from the other end through them (short of and past the corner),
+// onto grid lines and whole px, a few ulps off each, with frames between: every answer must be
+// the exact path's, and the exact checker must find the rope clear of every tile.
+template <class T>
+std::uint64_t pairBesideSweep(std::uint64_t first, std::uint64_t seeds) {
+    TileMap map = columnMap();
+    std::uint64_t quiet = 0;
+    for (std::uint64_t seed = first; seed < first + seeds; ++seed) {
+        Random rng(seed);
+        RopeTwin<T> tw;
+        tw.map = &map;
+        tw.where = "seed " + std::to_string(seed);
+        // A random rope may run through the column, and is refused: draw again.
+        const int kind = static_cast<int>(rng.below(3));
+        bool made = false;
+        for (int draw = 0; draw < 20 && !made; ++draw) {
+            RopeDef<T> def = pairBeside<T>(rng, kind);
+            def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+            made = tw.make(def);
+        }
+        if (!made) {
+            ADD_FAILURE() << tw.where << ": 20 ropes refused: " << tw.problem;
+            break;
+        }
+        auto ulps = [&](float v) {
+            for (int k = static_cast<int>(rng.below(7)) - 3; k != 0; k += k > 0 ? -1 : 1)
+                v = std::nextafter(v, k > 0 ? 1e4f : -1e4f);
+            return v;
+        };
+        for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
+            if (!tw.on->bends().empty() || rng.below(3) == 0) {
+                tw.step({fromF<T>(0.0f), fromF<T>(rng.below(2) ? kUmiharaGravity : 0.0f)}, "frame");
+                continue;
+            }
+            const RopeEnd e = rng.below(2) ? RopeEnd::A : RopeEnd::B;
+            const Vec2<T> o = tw.on->end(e == RopeEnd::A ? RopeEnd::B : RopeEnd::A).position;
+            const Vec2<T> at = tw.on->end(e).position;
+            const Vec2<float> k = kColumnCorners[rng.below(6)];
+            float x = toF(at.x) + static_cast<float>(rng.uniform(-4.0, 4.0)),
+                  y = toF(at.y) + static_cast<float>(rng.uniform(-4.0, 4.0));
+            const int kind = static_cast<int>(rng.below(5));
+            if (kind == 0) x = k.x, y = k.y; // onto a corner
+            if (kind == 1) {                 // onto the line from the other end through a corner
+                const float l = static_cast<float>(rng.uniform(-0.5, 0.5));
+                x = k.x + l * (k.x - toF(o.x));
+                y = k.y + l * (k.y - toF(o.y));
+            }
+            if (kind == 2) (rng.below(2) ? x : y) = 8.0f * std::round((rng.below(2) ? x : y) / 8.0f); // a grid line
+            if (kind == 3) x = std::round(x), y = std::round(y);                                      // whole px
+            const Vec2<float> target{ulps(x), ulps(y)};
+            tw.drive(e, {fromF<T>(target.x), fromF<T>(target.y)}, "drive to " + vecText(target));
+        }
+        EXPECT_EQ(tw.problem, "");
+        if (!tw.problem.empty()) break;
+        quiet += tw.on->quietMoves();
+    }
+    return quiet;
+}
+
+TEST(Certificate, BendlessPairsBesideCornersMatchExactSweep) {
+    EXPECT_GT(pairBesideSweep<float>(1, 300), 1000u) << "the moves should be answered by certificates often";
+    EXPECT_GT(pairBesideSweep<Fixed>(2001, 150), 500u) << "the moves should be answered by certificates often";
+}
+
+// The benchmarks' shared scene with both ends free, in lockstep with certificates off. It has
+// two stretches where the rope is bendless by corners: frames 1-13 fall from just under the
+// ceiling tile's face, its corners on the boundary of the ends' boxes; in frames 88-93 one end
+// is past the column's corner and the other far below, the corner inside the boxes' bounding box
+// but out of their hull. Most of those moves must be quiet.
+template <class T>
+void expectPairBesideQuiet(const char* scalar, std::uint64_t minFall, std::uint64_t minPast) {
+    const bench::SharedLayout layout = bench::makeSharedLayout(1);
+    TileMap map = layout.map;
+    RopeTwin<T> tw;
+    tw.map = &map;
+    tw.where = scalar;
+    RopeDef<T> def = sharedRope<T>(layout.hooks[0], Metric::Manhattan, Divide::Table);
+    def.lockedA = false;
+    ASSERT_TRUE(tw.make(def)) << tw.where << ": " << tw.problem;
+    std::uint64_t fall = 0, past = 0, bendless[2] = {0, 0};
+    for (int f = 0; f < 94 && tw.problem.empty(); ++f) {
+        const std::uint64_t q = tw.on->quietMoves();
+        tw.step({fromF<T>(0.0f), fromF<T>(bench::kGravity)}, "frame " + std::to_string(f));
+        const bool inFall = f >= 1 && f <= 13, inPast = f >= 88;
+        (inFall ? fall : past) += inFall || inPast ? tw.on->quietMoves() - q : 0;
+        if ((inFall || inPast) && tw.on->bends().empty()) ++bendless[inFall ? 0 : 1];
+    }
+    ASSERT_EQ(tw.problem, "") << tw.where;
+    EXPECT_EQ(bendless[0], 13u) << scalar << ": the rope should fall bendless in frames 1-13";
+    EXPECT_EQ(bendless[1], 6u) << scalar << ": the rope should be bendless in frames 88-93";
+    EXPECT_GE(fall, minFall) << scalar << ": quiet moves in frames 1-13";
+    EXPECT_GE(past, minPast) << scalar << ": quiet moves in frames 88-93";
+}
+
+TEST(Certificate, BendlessPairsBesideCornersMoveQuietly) {
+    expectPairBesideQuiet<float>("float", 20, 16);
+    expectPairBesideQuiet<Fixed>("Q16.16", 20, 16);
+}

@@ -196,6 +196,10 @@ private:
     /// makeCone's build with one bend and the free other end before it, keyed to a region of it.
     bool buildConeAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
                             const Particle<T>& other, const detail::EndCertificate<T>& theirs);
+    /// makeCone's pair, with no bend and the other end free, keyed to a region of it; builds the
+    /// box too.
+    bool buildPairAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
+                            const Particle<T>& other, const detail::EndCertificate<T>& theirs);
     /// The chain of bends as one end sees it, for the wrap (detail/wrap.hpp).
     struct EndChain;
     /// A bend store with at most this much room left is copied before each leg of a motion, so

@@ -45,8 +45,10 @@ struct EndCertificate {
     bool keyedToOther = false; ///< P or Q is the other end: valid only while it stays in the region
     Vec2<T> otherLo{};         ///< px, the region [otherLo, otherHi] (a point for a pivot or Q that
     Vec2<T> otherHi{};         ///< must stay put, the other end's box while it is free)
-    bool pair = false;         ///< no bend, the other end free: no cone; S and the region together
-                               ///< must hold no convex corner (the swept triangle lies in their box)
+    bool pair = false;         ///< no bend, the other end free: no cone; the hull of S and the region
+                               ///< must hold no convex corner (the swept triangle lies in it)
+    bool strict = false;       ///< pair: corners lie on the hull's boundary, so the end must stay
+                               ///< strictly inside S and the other end strictly inside the region
     Vec2<T> pivot{};           ///< P, px
     Dir<T> u{};                ///< the cone's first ray from P (it turns + toward v)
     Dir<T> v{};                ///< its last ray
@@ -74,9 +76,14 @@ struct EndCertificate {
     Vec2<T> beforeHi{};        ///< before the bend at P (one point, or the free other end's box)
 
     bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
-        return cone && stamp == mapStamp && chain == chainGen &&
-               (!keyedToOther || (!(otherEnd.x < otherLo.x) && !(otherHi.x < otherEnd.x) && !(otherEnd.y < otherLo.y) &&
-                                  !(otherHi.y < otherEnd.y)));
+        return cone && stamp == mapStamp && chain == chainGen && (!keyedToOther || inRegion(otherEnd));
+    }
+    /// The other end at q keeps the key: in the region, strictly inside it for a strict pair (a
+    /// region that is one point must hold q exactly).
+    bool inRegion(Vec2<T> q) const {
+        if (strict && !(otherLo == otherHi))
+            return otherLo.x < q.x && q.x < otherHi.x && otherLo.y < q.y && q.y < otherHi.y;
+        return !(q.x < otherLo.x) && !(otherHi.x < q.x) && !(q.y < otherLo.y) && !(otherHi.y < q.y);
     }
     bool inBox(Vec2<T> p) const { return !(p.x < lo.x) && !(hi.x < p.x) && !(p.y < lo.y) && !(hi.y < p.y); }
     bool inOpenBox(Vec2<T> p) const { return lo.x < p.x && p.x < hi.x && lo.y < p.y && p.y < hi.y; }
@@ -401,7 +408,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     if (limited != 0 && !(distance2(ray[4], ray[5], s) < limit2 * (1.0 - kDiskSlack))) return false;
     c.limitedRay = limited;
     c.limit2 = limited != 0 ? limit2 : 0.0;
-    c.pair = false;
+    c.pair = c.strict = false;
     c.pivot = p;
     c.u = u;
     c.v = v;
@@ -438,8 +445,8 @@ bool coneServes(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<
 }
 
 /// Prepares a pair certificate for an end at s whose pivot is the free other end, somewhere in
-/// [rlo, rhi] px: G is the box of both, grown by kBoxGrow<T> tiles. Boxes built under it must keep
-/// the box around them and the region free of convex corners (pairCornerFree).
+/// [rlo, rhi] px: G is the box of both, grown by kBoxGrow<T> tiles. Boxes built under it must
+/// leave the convex corners out of their hull with the region (pairFit).
 template <class T>
 bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo, Vec2<T> rhi) {
     c.built = false;
@@ -453,28 +460,75 @@ bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo,
     if (c.gx1 - c.gx0 > widest || c.gy1 - c.gy0 > widest) return false;
     if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts)) return false;
     c.pair = true;
+    c.strict = false;
+    c.otherLo = rlo;
+    c.otherHi = rhi;
     c.reach2 = 0;
     c.proven = false;
     return true;
 }
 
-// True when no convex corner lies in the box around [lo, hi] and c's region (px): every triangle
-// with its corners in the two lies in that box.
+/// Where the convex corners lie against the hull H of a pair's box [lo, hi] and its region
+/// [c.otherLo, c.otherHi] (px), which holds every swept triangle with its corners in the two.
+enum class PairFit {
+    None,   ///< a corner lies inside H
+    Closed, ///< every corner lies out of H
+    Open,   ///< some lie on H's boundary: out of every triangle whose corners lie strictly inside
+            ///< the box and the region (or at the region's one point), which is then required
+};
+
+// The hull of two boxes is their bounding box X less a triangle at each corner κ of X that
+// neither box reaches: cut off by the bridge from the box that reaches κ's row to the one that
+// reaches κ's column. +1 when k (in X) lies strictly beyond a bridge, so out of H; 0 when on
+// one; −1 when inside them all.
 template <class T>
-bool pairCornerFree(const EndCertificate<T>& c, const TileMap& map, Vec2<T> lo, Vec2<T> hi) {
+int bridgeSide(Vec2<T> lo, Vec2<T> hi, Vec2<T> rlo, Vec2<T> rhi, Vec2<T> xlo, Vec2<T> xhi, Vec2<T> k) {
+    int side = -1;
+    for (const int sx : {-1, 1}) {
+        for (const int sy : {-1, 1}) {
+            const Vec2<T> kappa{sx < 0 ? xlo.x : xhi.x, sy < 0 ? xlo.y : xhi.y};
+            const Vec2<T> b{sx < 0 ? lo.x : hi.x, sy < 0 ? lo.y : hi.y};     // the box's corner toward κ
+            const Vec2<T> r{sx < 0 ? rlo.x : rhi.x, sy < 0 ? rlo.y : rhi.y}; // the region's
+            if (b == kappa || r == kappa) continue;
+            // One reaches κ's row, the other its column (one that reached both would reach κ).
+            const bool boxRow = b.y == kappa.y;
+            const Vec2<T> from{boxRow ? b.x : r.x, kappa.y}, to{kappa.x, boxRow ? r.y : b.y};
+            // κ itself lies on the side of sign sx·sy: cross(to − from, κ − from) =
+            // −(to.y − κy)(κx − from.x), and κ is X's extreme in both.
+            const int o = orientSign(from, to, k) * sx * sy;
+            if (o > 0) return 1;
+            if (o == 0) side = 0;
+        }
+    }
+    return side;
+}
+
+template <class T>
+PairFit pairFit(const EndCertificate<T>& c, const TileMap& map, Vec2<T> lo, Vec2<T> hi) {
     const int ts = map.tileSize();
-    // The vertex lines inside the box: from the first at or after its low side to the last at or
+    const Vec2<T> rlo = c.otherLo, rhi = c.otherHi;
+    const Vec2<T> xlo{minOf(lo.x, rlo.x), minOf(lo.y, rlo.y)}, xhi{maxOf(hi.x, rhi.x), maxOf(hi.y, rhi.y)};
+    // The vertex lines inside X: from the first at or after its low side to the last at or
     // before its high side.
     auto first = [&](T v) { return cellOf(v, ts) + (v == tileCoord<T>(cellOf(v, ts), ts) ? 0 : 1); };
-    const std::int64_t x0 = std::max<std::int64_t>(0, first(minOf(lo.x, c.otherLo.x)));
-    const std::int64_t y0 = std::max<std::int64_t>(0, first(minOf(lo.y, c.otherLo.y)));
-    const std::int64_t x1 = std::min<std::int64_t>(map.width(), cellOf(maxOf(hi.x, c.otherHi.x), ts));
-    const std::int64_t y1 = std::min<std::int64_t>(map.height(), cellOf(maxOf(hi.y, c.otherHi.y), ts));
-    bool any = false;
-    for (std::int64_t vy = y0; vy <= y1 && !any && x0 <= x1; ++vy)
+    const std::int64_t x0 = std::max<std::int64_t>(0, first(xlo.x));
+    const std::int64_t y0 = std::max<std::int64_t>(0, first(xlo.y));
+    const std::int64_t x1 = std::min<std::int64_t>(map.width(), cellOf(xhi.x, ts));
+    const std::int64_t y1 = std::min<std::int64_t>(map.height(), cellOf(xhi.y, ts));
+    PairFit fit = PairFit::Closed;
+    for (std::int64_t vy = y0; vy <= y1 && fit != PairFit::None && x0 <= x1; ++vy)
         map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(x0), static_cast<int>(x1),
-                                     [&](int, int) { any = true; });
-    return !any;
+                                     [&](int vx, int) {
+                                         const Vec2<T> k{tileCoord<T>(vx, ts), tileCoord<T>(vy, ts)};
+                                         if (fit == PairFit::None) return;
+                                         // On X's boundary a corner is out of H or on its boundary: no sign tells which
+                                         // is needed (as a box's corner, it is out of the open box anyway).
+                                         const bool edge = k.x == xlo.x || k.x == xhi.x || k.y == xlo.y || k.y == xhi.y;
+                                         const int side = edge ? 0 : bridgeSide(lo, hi, rlo, rhi, xlo, xhi, k);
+                                         if (side > 0) return;
+                                         fit = side == 0 && !(rlo == rhi && k == rlo) ? PairFit::Open : PairFit::None;
+                                     });
+    return fit;
 }
 
 // The vertex interval [lo, hi] of the cells holding coordinate x, px: one grid line when x is on
@@ -549,6 +603,17 @@ void pxSpan(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::i
     if (x1 > hi) x0 = (x1 = hi) - 1;
 }
 
+// The same move's whole px with its coordinates strictly inside (one on a whole px is not an
+// end), clipped to [lo, hi] px (whole, lo < hi; a and b in it): for a pair's open box.
+template <class T>
+void pxAround(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::int64_t& x1) {
+    using S = ScalarTraits<T>;
+    const T step = b - a;
+    const T ahead = b + step + step;
+    x0 = std::max(lo, -S::floorToInt(-minOf(a, minOf(b, ahead))) - 1);
+    x1 = std::min(hi, S::floorToInt(maxOf(a, maxOf(b, ahead))) + 1);
+}
+
 // The largest whole px a certificate uses: narrow values (counted.hpp) and Q16.16 both hold it.
 inline constexpr std::int64_t kCertificatePx = (std::int64_t{1} << 14) - 1;
 
@@ -600,6 +665,34 @@ bool boxInDisk(const EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi) {
     return true;
 }
 
+// A pair has no cone to check by signs: its box must leave the corners out of its hull with
+// the region (pairFit). The least box, else the whole px around the move and two more like it
+// (within the grown box), which passes beside a corner the tiles' box would hull. A grown box
+// is tried first no more: its hull holds more corners, and their signs cost more than it saves
+// (`umirope budget`'s free shared scene: 5,503 cycles with it, 5,380 without).
+template <class T>
+bool pairBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b, const GridBox& box, const GridBox& least) {
+    using S = ScalarTraits<T>;
+    const int ts = map.tileSize();
+    std::int64_t x0, x1, y0, y1;
+    pxAround(a.x, b.x, box.x0 * ts, box.x1 * ts, x0, x1);
+    pxAround(a.y, b.y, box.y0 * ts, box.y1 * ts, y0, y1);
+    const Vec2<T> pxLo{S::fromInt(static_cast<int>(x0)), S::fromInt(static_cast<int>(y0))};
+    const Vec2<T> pxHi{S::fromInt(static_cast<int>(x1)), S::fromInt(static_cast<int>(y1))};
+    const Vec2<T> candidates[2][2] = {{boxLo<T>(least, ts), boxHi<T>(least, ts)}, {pxLo, pxHi}};
+    for (const auto& [lo, hi] : candidates) {
+        const PairFit fit = pairFit(c, map, lo, hi);
+        if (fit == PairFit::None) continue;
+        c.lo = lo;
+        c.hi = hi;
+        if (fit == PairFit::Open && !(c.inOpenBox(a) && c.inOpenBox(b))) continue;
+        c.strict = fit == PairFit::Open;
+        c.box = c.boxInCone = true;
+        return true;
+    }
+    return false;
+}
+
 /// Builds the box for a move from a to b under c's cone (which must hold): the move's least box
 /// of empty tiles, grown while its tiles stay empty and it stays within G, so that later moves
 /// stay inside it. Notes whether it lies strictly inside the cone: then a move within it is
@@ -631,17 +724,8 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     // serves both.
     if (c.reach2 > 0 && !inDisk(least)) return false;
     GridBox box = grown(kBoxGrow<T>, c.reach2 > 0);
-    if (c.pair) {
-        // No cone to check by signs: the box must fit, or the least one.
-        for (const GridBox& b : {box, least}) {
-            if (!pairCornerFree(c, map, boxLo<T>(b, ts), boxHi<T>(b, ts))) continue;
-            c.lo = boxLo<T>(b, ts);
-            c.hi = boxHi<T>(b, ts);
-            c.box = c.boxInCone = true;
-            return true;
-        }
-        return false;
-    }
+    if (c.pair) return pairBox(c, map, a, b, box, least);
+    c.strict = false;
     c.lo = boxLo<T>(box, ts);
     c.hi = boxHi<T>(box, ts);
     c.box = true;
@@ -698,7 +782,7 @@ bool keepBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> lo, Vec2<T> hi, V
 /// the cone is remembered: the next move usually starts there, and needs only its end tested.
 template <class T>
 UMIROPE_INLINE bool quietWithin(EndCertificate<T>& c, Vec2<T> a, Vec2<T> b) {
-    if (c.boxInCone) return true;
+    if (c.boxInCone) return !c.strict || (c.inOpenBox(a) && c.inOpenBox(b));
     if (!(c.proven && c.provenAt == a) && !insideConeOf(c, a)) return false;
     if (!insideConeOf(c, b)) return false;
     c.proven = true;

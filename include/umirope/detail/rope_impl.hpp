@@ -235,18 +235,27 @@ bool BasicRope<T, B>::buildConeAfterFree(detail::EndCertificate<T>& c, const Til
 }
 
 template <class T, class B>
+bool BasicRope<T, B>::buildPairAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
+                                         const Particle<T>& other, const detail::EndCertificate<T>& theirs) {
+    // Both ends free, no bend: the pivot is the other end, anywhere in a region: its box when
+    // that holds it, else the px around its last move and two more like it. The box is built
+    // here, for each region in turn.
+    auto within = [&](Vec2<T> lo, Vec2<T> hi) {
+        return detail::buildPair(c, map, s, lo, hi) && detail::buildBox(c, map, s, t);
+    };
+    if (theirs.box && theirs.inBox(other.position) && within(theirs.lo, theirs.hi)) return true;
+    Vec2<T> lo, hi;
+    detail::motionRegion(other.previous, other.position, lo, hi);
+    return within(lo, hi);
+}
+
+template <class T, class B>
 bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
     const std::size_t n = bends_.size();
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
     const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
     if (n == 0 && !other.locked) {
-        c.otherLo = c.otherHi = other.position;
-        // Both ends free, no bend: the pivot is the other end, anywhere in its box (or its cell).
-        if (theirs.box && theirs.inBox(other.position)) {
-            c.otherLo = theirs.lo;
-            c.otherHi = theirs.hi;
-        }
-        if (!detail::buildPair(c, map, s, c.otherLo, c.otherHi)) return false;
+        if (!buildPairAfterFree(c, map, s, t, other, theirs)) return false;
     } else {
         // Q, the point before the bend: a bend, or the other end.
         const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
@@ -299,8 +308,9 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
     const bool hadBox = c.box && c.stamp == map.stamp();
     const Vec2<T> lo = c.lo, hi = c.hi;
     c.cone = c.box = false;
+    // A pair's box comes with it (buildPairAfterFree).
     if (!makeCone(e, c, map, s, t) ||
-        !((hadBox && detail::keepBox(c, map, lo, hi, s, t)) || detail::buildBox(c, map, s, t))) {
+        !(c.pair || (hadBox && detail::keepBox(c, map, lo, hi, s, t)) || detail::buildBox(c, map, s, t))) {
         c.cooldown = detail::kCertificateCooldown;
         return false;
     }
