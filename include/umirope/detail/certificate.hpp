@@ -100,10 +100,17 @@ inline constexpr double kDiskReachTiles = 1.5;
 /// errors of a few 2^-53, under 10^-15.
 inline constexpr double kDiskSlack = 1.0e-12;
 
+// A point as doubles: exact for float and Q16.16.
+template <class T>
+Vec2<double> doublesOf(Vec2<T> v) {
+    return {ScalarTraits<T>::toDouble(v.x), ScalarTraits<T>::toDouble(v.y)};
+}
+
 // Squared distance, px², from the point (px, py) to v, in double.
 template <class T>
 double distance2(double px, double py, Vec2<T> v) {
-    const double dx = ScalarTraits<T>::toDouble(v.x) - px, dy = ScalarTraits<T>::toDouble(v.y) - py;
+    const Vec2<double> w = doublesOf(v);
+    const double dx = w.x - px, dy = w.y - py;
     return dx * dx + dy * dy;
 }
 
@@ -153,16 +160,16 @@ bool insideCone(Dir<T> u, Dir<T> v, Dir<T> w) {
 // filter decides the same signs; for Q16.16 they are exact.
 template <class T>
 Vec2<double> dirDoubles(Dir<T> d) {
-    using S = ScalarTraits<T>;
-    return {S::toDouble(d.to.x) - S::toDouble(d.from.x), S::toDouble(d.to.y) - S::toDouble(d.from.y)};
+    return doublesOf(d.to) - doublesOf(d.from);
 }
 
-// The cone rays u and v from p as doubles, {u's differences, v's, p}.
+// The cone rays u and v as doubles, into ray[0..3] (u's differences, v's); ray[4..5] hold P's
+// doubles, which stay while the cone narrows.
 template <class T>
-void coneRays(Dir<T> u, Dir<T> v, Vec2<T> p, double* ray) {
+void coneRays(Dir<T> u, Dir<T> v, double* ray) {
     const Vec2<double> du = dirDoubles(u), dv = dirDoubles(v);
-    const double r[6] = {du.x, du.y, dv.x, dv.y, ScalarTraits<T>::toDouble(p.x), ScalarTraits<T>::toDouble(p.y)};
-    std::copy(r, r + 6, ray);
+    const double r[4] = {du.x, du.y, dv.x, dv.y};
+    std::copy(r, r + 4, ray);
 }
 
 // True when direction b lies on the cone's limited ray (1: u, 2: v; 0: none), not behind P: the
@@ -185,20 +192,38 @@ struct ConeRows {
     int su = 0, sv = 0;    // the signs of uy and vy
     double ux = 0, vx = 0; // the rays' dx, for a horizontal ray
     double perTile = 1;    // 1 / tile size
+    std::int64_t lo = 0;   // the vertex columns [lo, hi] a row is scanned over
+    std::int64_t hi = 0;
+    double x0px = 0; // px from P: a column of margin past lo, and past hi
+    double x1px = 0;
 
-    ConeRows(const double* r, int ts)
-        : px(r[4]), py(r[5]), su((r[1] > 0) - (r[1] < 0)), sv((r[3] > 0) - (r[3] < 0)), ux(r[0]), vx(r[2]),
-          perTile(1.0 / ts) {
-        if (su != 0) ku = r[0] / r[1];
-        if (sv != 0) kv = r[2] / r[3];
+    ConeRows(const double* r, int ts) : px(r[4]), py(r[5]), perTile(1.0 / ts) { aim(r); }
+    // Sets the columns [columnLo, columnHi] that every row is scanned over.
+    void columns(std::int64_t columnLo, std::int64_t columnHi, int ts) {
+        lo = columnLo;
+        hi = columnHi;
+        x0px = static_cast<double>(columnLo - 1) * ts - px;
+        x1px = static_cast<double>(columnHi + 1) * ts - px;
+    }
+    // Takes the rays of a narrowed cone (ray[0..3]); P and the columns stay.
+    void aim(const double* r) {
+        su = (r[1] > 0) - (r[1] < 0);
+        sv = (r[3] > 0) - (r[3] < 0);
+        ux = r[0];
+        vx = r[2];
+        ku = su != 0 ? r[0] / r[1] : 0.0;
+        kv = sv != 0 ? r[2] / r[3] : 0.0;
     }
 
     // The vertex columns [a, b] of row y (px) that can hold a point strictly inside the cone,
     // within [lo, hi]; false when there are none.
-    bool span(double y, int ts, std::int64_t lo, std::int64_t hi, std::int64_t& a, std::int64_t& b) const {
+    bool span(double y, std::int64_t& a, std::int64_t& b) const {
         const double dy = y - py;
         if ((su == 0 && !(ux * dy > 0)) || (sv == 0 && !(vx * dy < 0))) return false;
-        const double x0px = static_cast<double>(lo - 1) * ts - px, x1px = static_cast<double>(hi + 1) * ts - px;
+        // Both rays on one side of P's row (the signs of their exact differences): so is the
+        // whole cone, under 180°, rays included, and a row through P or beyond it holds none of
+        // its points. The bounds below would leave it a few columns of margin.
+        if (su == sv && su != 0 && !(su * dy > 0)) return false;
         double xlo = x0px, xhi = x1px;
         if (su > 0) xhi = std::min(xhi, ku * dy);
         if (su < 0) xlo = std::max(xlo, ku * dy);
@@ -299,7 +324,10 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     // scans (ConeRows); float also tests each corner by the double filter first (a corner is
     // a float point).
     double ray[6]{};
-    coneRays(u, v, p, ray);
+    coneRays(u, v, ray);
+    const Vec2<double> pd = doublesOf(p);
+    ray[4] = pd.x;
+    ray[5] = pd.y;
     ConeRows rows(ray, ts);
     // float: a corner on the end's own direction, farther than the end, becomes a ray of the
     // cone (on the side the move goes to), which holds its points short of the corner. An end
@@ -322,8 +350,8 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
             limitRay(*corner);
             (limited == 1 ? u : v) = b;
         }
-        coneRays(u, v, p, ray);
-        rows = ConeRows(ray, ts);
+        coneRays(u, v, ray);
+        rows.aim(ray);
         return true;
     };
     // float leaves out the corners beyond a disk about P (kDiskReachTiles past the end's
@@ -380,11 +408,13 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     // columns the cone still crosses. The cone it ends with does not depend on the order: it is
     // bounded by the corners nearest d's direction on either side.
     bool ok = true;
+    rows.columns(x0, x1, ts);
     auto scanRow = [&](std::int64_t vy) {
         std::int64_t a = 0, b = 0;
-        // An empty row costs a word or two to see; only a row with corners is worth the bound.
-        if (!map.anyConvexCornerInRow(static_cast<int>(vy), static_cast<int>(x0), static_cast<int>(x1))) return;
-        if (!rows.span(static_cast<double>(vy) * ts, ts, x0, x1, a, b)) return;
+        // The bound first, then the corner bits of its columns alone: most rows of G hold a
+        // corner somewhere (the cave benchmark's 86 %), so a look along the whole row first
+        // would cost more than it saves.
+        if (!rows.span(static_cast<double>(vy) * ts, a, b)) return;
         map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(a), static_cast<int>(b),
                                      [&](int vx, int cy) {
                                          const Vec2<T> corner{tileCoord<T>(vx, ts), tileCoord<T>(cy, ts)};
@@ -619,9 +649,15 @@ bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
                     std::min(least.x1 + tiles, bound[1]), std::min(least.y1 + tiles, bound[3])};
         if (accept(box) && map.emptyRect(box.x0, box.y0, box.x1, box.y1)) return box;
         box = least;
+        // A side that fails to grow fails again later: its strip only lengthens as the other
+        // sides grow (keeping the solid tile it met), and a box past the bound, or with a
+        // corner out of the disk, only grows farther out (the rounded distances grow with the
+        // exact ones). So it is not tried again.
+        bool open[4] = {true, true, true, true};
         for (std::int64_t i = 0; i < tiles; ++i) {
             bool grew = false;
-            for (int side = 0; side < 4; ++side) grew = box.grow(map, side, bound, accept) || grew;
+            for (int side = 0; side < 4; ++side)
+                if (open[side]) grew = (open[side] = box.grow(map, side, bound, accept)) || grew;
             if (!grew) break;
         }
         return box;
