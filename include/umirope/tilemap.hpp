@@ -178,6 +178,16 @@ public:
         return true;
     }
 
+    /// emptyRect for a strip one tile wide: tile column cx, rows [cy0, cy1). Reads a word per 64
+    /// tiles along it, with none of the rectangle's choices (a box grows a strip at a time).
+    bool emptyColumn(std::int64_t cx, std::int64_t cy0, std::int64_t cy1) const {
+        return emptyLine(solidColumns_.data(), solidColWords_, width_, height_, cx, cy0, cy1);
+    }
+    /// emptyRect for tile row cy, columns [cx0, cx1).
+    bool emptyRow(std::int64_t cy, std::int64_t cx0, std::int64_t cx1) const {
+        return emptyLine(solidRows_.data(), solidRowWords_, height_, width_, cy, cx0, cx1);
+    }
+
     /// Number of tiles with a solid part.
     std::int64_t solidCount() const;
 
@@ -210,6 +220,17 @@ private:
         for (int w = lo >> 6; w <= (hi >> 6); ++w)
             if (wordIn(words, w, lo, hi)) return true;
         return false;
+    }
+
+    // True when line `line` (of `lines`) of the bit strings at bits, `words` words a line, has no
+    // bit set in [lo, hi) (clipped to [0, length)); a line outside counts as empty.
+    static bool emptyLine(const std::uint64_t* bits, std::size_t words, int lines, int length, std::int64_t line,
+                          std::int64_t lo, std::int64_t hi) {
+        if (line < 0 || line >= lines) return true;
+        lo = std::max<std::int64_t>(lo, 0);
+        hi = std::min<std::int64_t>(hi, length);
+        return hi <= lo ||
+               !anyBits(bits + static_cast<std::size_t>(line) * words, static_cast<int>(lo), static_cast<int>(hi) - 1);
     }
 
     /// A fresh stamp: a process-wide counter, so two maps never share one by chance.

@@ -528,10 +528,10 @@ struct GridBox {
         if (side == 2) n.y0 = y0 - 1;
         if (side == 3) n.y1 = y1 + 1;
         if (n.x0 < bound[0] || n.x1 > bound[1] || n.y0 < bound[2] || n.y1 > bound[3] || !accept(n)) return false;
-        const bool empty = side == 0   ? map.emptyRect(n.x0, y0, x0, y1)
-                           : side == 1 ? map.emptyRect(x1, y0, n.x1, y1)
-                           : side == 2 ? map.emptyRect(x0, n.y0, x1, y0)
-                                       : map.emptyRect(x0, y1, x1, n.y1);
+        const bool empty = side == 0   ? map.emptyColumn(n.x0, y0, y1)
+                           : side == 1 ? map.emptyColumn(x1, y0, y1)
+                           : side == 2 ? map.emptyRow(n.y0, x0, x1)
+                                       : map.emptyRow(y1, x0, x1);
         if (empty) *this = n;
         return empty;
     }
