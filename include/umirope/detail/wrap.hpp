@@ -110,11 +110,13 @@ void forEachCornerNear(const TileMap& map, Vec2<T> p, Vec2<T> a, Vec2<T> b, F&& 
     const double ax = S::toFloat(a.x), ay = S::toFloat(a.y);
     const double bx = S::toFloat(b.x), by = S::toFloat(b.y);
     const double ts = map.tileSize();
-    const double pad =
-        1.0e-6 *
-        (1.0 + std::max({std::fabs(px), std::fabs(py), std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by)}));
-    const double minx = std::min({px, ax, bx}), maxx = std::max({px, ax, bx});
-    const double miny = std::min({py, ay, by}), maxy = std::max({py, ay, by});
+    // Pairwise, not std::min({...}): the list forms run as loops, on every sweep.
+    auto min3 = [](double l, double m, double r) { return std::min(std::min(l, m), r); };
+    auto max3 = [](double l, double m, double r) { return std::max(std::max(l, m), r); };
+    const double pad = 1.0e-6 * (1.0 + std::max(max3(std::fabs(px), std::fabs(py), std::fabs(ax)),
+                                                max3(std::fabs(ay), std::fabs(bx), std::fabs(by))));
+    const double minx = min3(px, ax, bx), maxx = max3(px, ax, bx);
+    const double miny = min3(py, ay, by), maxy = max3(py, ay, by);
     const bool byColumn = (maxx - minx) <= (maxy - miny);
     // In the scan frame: u indexes the scanned vertex lines, v runs along them.
     const double u[3] = {byColumn ? px : py, byColumn ? ax : ay, byColumn ? bx : by};
@@ -122,9 +124,9 @@ void forEachCornerNear(const TileMap& map, Vec2<T> p, Vec2<T> a, Vec2<T> b, F&& 
     const std::int64_t uMax = byColumn ? map.width() : map.height();
     const std::int64_t vMax = byColumn ? map.height() : map.width();
     const std::int64_t u0 =
-        std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil((std::min({u[0], u[1], u[2]}) - pad) / ts)));
+        std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil(((byColumn ? minx : miny) - pad) / ts)));
     const std::int64_t u1 =
-        std::min<std::int64_t>(uMax, static_cast<std::int64_t>(std::floor((std::max({u[0], u[1], u[2]}) + pad) / ts)));
+        std::min<std::int64_t>(uMax, static_cast<std::int64_t>(std::floor(((byColumn ? maxx : maxy) + pad) / ts)));
     for (std::int64_t lu = u0; lu <= u1; ++lu) {
         const double at = static_cast<double>(lu) * ts;
         double lo = 1e300, hi = -1e300;
@@ -133,8 +135,8 @@ void forEachCornerNear(const TileMap& map, Vec2<T> p, Vec2<T> a, Vec2<T> b, F&& 
             const double ua = std::min(u[i], u[j]), ub = std::max(u[i], u[j]);
             if (at < ua - pad || at > ub + pad) continue;
             if (ub - ua <= pad) {
-                lo = std::min({lo, v[i], v[j]});
-                hi = std::max({hi, v[i], v[j]});
+                lo = min3(lo, v[i], v[j]);
+                hi = max3(hi, v[i], v[j]);
                 continue;
             }
             const double t = (std::clamp(at, ua, ub) - u[i]) / (u[j] - u[i]);
@@ -164,11 +166,15 @@ WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw,
     const int pathSideOfPivot = orientSign(sw.start, sw.end, p);
     const Dir<T> m = dirOf(sw.end, sw.start);
     WrapCorner<T> best;
-    auto consider = [&](Vec2<T> c, std::uint8_t sectors) {
+    // sectorsAt() gives the corner's solid sectors, or 0 when it is no convex corner: looked up
+    // only for a corner ahead of the sweep (the tests are pure, so their order is free), since
+    // most corners near the sweep are not.
+    auto consider = [&](Vec2<T> c, auto&& sectorsAt) {
         if (c == p) return;
         bool onPath = false;
         if (!ahead(p, sw, c, pathSideOfPivot, onPath)) return;
-        if (!blocksAt(sectors, dirOf(c, p), sw.side, onPath, dirOf(p, c), m)) return;
+        const std::uint8_t sectors = sectorsAt();
+        if (sectors == 0 || !blocksAt(sectors, dirOf(c, p), sw.side, onPath, dirOf(p, c), m)) return;
         if (best.found) {
             const int order = crossSign(dirOf(best.point, p), dirOf(c, p));
             if (order == sw.side) return; // c comes later in the sweep
@@ -179,12 +185,12 @@ WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw,
     const bool withBoxes = !boxes.empty();
     forEachCornerNear(map, p, sw.start, sw.end, [&](int vx, int vy) {
         const Vec2<T> c{tileCoord<T>(vx, ts), tileCoord<T>(vy, ts)};
-        std::uint8_t sectors = map.sectorMask(vx, vy);
-        if (withBoxes) {
-            sectors = static_cast<std::uint8_t>(sectors | boxSectorsAt(boxes, c));
-            if (!TileMap::convexSectors(sectors)) return;
-        }
-        consider(c, sectors);
+        consider(c, [&]() -> std::uint8_t {
+            const std::uint8_t sectors = map.sectorMask(vx, vy);
+            if (!withBoxes) return sectors;
+            const auto both = static_cast<std::uint8_t>(sectors | boxSectorsAt(boxes, c));
+            return TileMap::convexSectors(both) ? both : 0;
+        });
     });
     // A handful of boxes in a game: each corner is tested (ahead() rejects those off the sweep).
     boxes.forEach([&](const Box<T>& b) {
@@ -193,7 +199,7 @@ WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw,
         for (const Vec2<T>& c : cs) {
             if (c == p || touchesTiles(map, c)) continue;
             const std::uint8_t sectors = boxSectorsAt(boxes, c);
-            if (TileMap::convexSectors(sectors)) consider(c, sectors);
+            if (TileMap::convexSectors(sectors)) consider(c, [&] { return sectors; });
         }
     });
     return best;
