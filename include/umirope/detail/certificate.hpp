@@ -256,10 +256,17 @@ UMIROPE_INLINE int coneSideFiltered(const double* r, Vec2<float> w) {
 // line so that the filter inlines.
 template <class T>
 UMIROPE_NOINLINE bool insideConeExactly(const EndCertificate<T>& c, Vec2<T> w) {
+    // insideCone, then onLimitedRay, with each sign taken once: an undecided one is a zero that
+    // only the expansion proves (a point on a ray), and both tests would ask for it.
+    // (crossSign(b, v) > 0 is crossSign(v, b) < 0.)
     const Dir<T> d = dirOf(w, c.pivot);
-    if (insideCone(c.u, c.v, d)) return true;
+    const int fromU = rayCrossSign(c.u, d);
+    if (fromU < 0 || (fromU == 0 && c.limitedRay != 1)) return false;
+    const int fromV = rayCrossSign(c.v, d);
+    if (fromU > 0 && fromV < 0) return true;
     // On the limited ray, short of its corner.
-    return onLimitedRay(c.limitedRay, c.u, c.v, d) && distance2(c.ray[4], c.ray[5], w) < c.limit2 * (1.0 - kDiskSlack);
+    const bool onRay = (c.limitedRay == 1 && fromU == 0 && fromV < 0) || (c.limitedRay == 2 && fromU > 0 && fromV == 0);
+    return onRay && distance2(c.ray[4], c.ray[5], w) < c.limit2 * (1.0 - kDiskSlack);
 }
 
 /// True when point w lies strictly inside c's cone. For float the rays' differences are taken
