@@ -75,12 +75,12 @@ struct EndCertificate {
     Vec2<T> beforeLo{};        ///< key: the region [beforeLo, beforeHi], px, that holds Q, the point
     Vec2<T> beforeHi{};        ///< before the bend at P (one point, or the free other end's box)
 
-    bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
+    UMIROPE_INLINE bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
         return cone && stamp == mapStamp && chain == chainGen && (!keyedToOther || inRegion(otherEnd));
     }
     /// The other end at q keeps the key: in the region, strictly inside it for a strict pair (a
     /// region that is one point must hold q exactly).
-    bool inRegion(Vec2<T> q) const {
+    UMIROPE_INLINE bool inRegion(Vec2<T> q) const {
         if (strict && !(otherLo == otherHi))
             return otherLo.x < q.x && q.x < otherHi.x && otherLo.y < q.y && q.y < otherHi.y;
         return !(q.x < otherLo.x) && !(otherHi.x < q.x) && !(q.y < otherLo.y) && !(otherHi.y < q.y);
