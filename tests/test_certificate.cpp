@@ -1418,6 +1418,13 @@ TEST(Certificate, AFreeRopeFallingFastMovesQuietly) {
     expectFallQuiet<Fixed>("Q16.16");
 }
 
+// v moved by −3 to +3 ulps, at random (v under 10^4 px in magnitude).
+float ulpsOff(Random& rng, float v) {
+    for (int k = static_cast<int>(rng.below(7)) - 3; k != 0; k += k > 0 ? -1 : 1)
+        v = std::nextafter(v, k > 0 ? 1e4f : -1e4f);
+    return v;
+}
+
 // A rod wound round a lone tile, its end pressed against the tile's right face, 1.6 px above the
 // last bend (48, 64) and in line with it and the face's far corner (48, 56), as the cave
 // benchmark's ropes come to rest: no open cone about the bend holds the end, but the cone with
@@ -1473,11 +1480,7 @@ TEST(Certificate, MotionsAlongAFaceThroughItsFarCornerMatchExactSweep) {
         RopeDef<float> def = woundRod();
         def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
         ASSERT_TRUE(tw.make(def)) << tw.problem;
-        auto ulps = [&](float v) {
-            for (int k = static_cast<int>(rng.below(7)) - 3; k != 0; k += k > 0 ? -1 : 1)
-                v = std::nextafter(v, k > 0 ? 100.0f : 0.0f);
-            return v;
-        };
+        auto ulps = [&](float v) { return ulpsOff(rng, v); };
         for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
             static constexpr float kYs[] = {56.0f, 64.0f, 60.0f, 62.4f};
             const float x = rng.below(3) ? ulps(48.0f) : static_cast<float>(rng.uniform(44.0, 60.0));
@@ -1571,11 +1574,7 @@ std::uint64_t oneBendFreeSweep(std::uint64_t first, std::uint64_t seeds) {
             ADD_FAILURE() << tw.where << ": refused: " << tw.problem;
             break;
         }
-        auto ulps = [&](float v) {
-            for (int k = static_cast<int>(rng.below(7)) - 3; k != 0; k += k > 0 ? -1 : 1)
-                v = std::nextafter(v, k > 0 ? 1e4f : -1e4f);
-            return v;
-        };
+        auto ulps = [&](float v) { return ulpsOff(rng, v); };
         for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
             if (tw.on->bends().size() != 1 || rng.below(4) == 0) {
                 tw.step({fromF<T>(0.0f), fromF<T>(rng.below(2) ? kUmiharaGravity : 0.0f)}, "frame");
@@ -1679,11 +1678,7 @@ std::uint64_t pairBesideSweep(std::uint64_t first, std::uint64_t seeds) {
             ADD_FAILURE() << tw.where << ": 20 ropes refused: " << tw.problem;
             break;
         }
-        auto ulps = [&](float v) {
-            for (int k = static_cast<int>(rng.below(7)) - 3; k != 0; k += k > 0 ? -1 : 1)
-                v = std::nextafter(v, k > 0 ? 1e4f : -1e4f);
-            return v;
-        };
+        auto ulps = [&](float v) { return ulpsOff(rng, v); };
         for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
             if (!tw.on->bends().empty() || rng.below(3) == 0) {
                 tw.step({fromF<T>(0.0f), fromF<T>(rng.below(2) ? kUmiharaGravity : 0.0f)}, "frame");
@@ -1702,8 +1697,11 @@ std::uint64_t pairBesideSweep(std::uint64_t first, std::uint64_t seeds) {
                 x = k.x + l * (k.x - toF(o.x));
                 y = k.y + l * (k.y - toF(o.y));
             }
-            if (kind == 2) (rng.below(2) ? x : y) = 8.0f * std::round((rng.below(2) ? x : y) / 8.0f); // a grid line
-            if (kind == 3) x = std::round(x), y = std::round(y);                                      // whole px
+            if (kind == 2) { // onto a grid line
+                float& c = rng.below(2) ? x : y;
+                c = 8.0f * std::round(c / 8.0f);
+            }
+            if (kind == 3) x = std::round(x), y = std::round(y); // whole px
             const Vec2<float> target{ulps(x), ulps(y)};
             tw.drive(e, {fromF<T>(target.x), fromF<T>(target.y)}, "drive to " + vecText(target));
         }
