@@ -1425,6 +1425,22 @@ float ulpsOff(Random& rng, float v) {
     return v;
 }
 
+// Drives end e to (x, y), each a few ulps off (ulpsOff).
+template <class T>
+void driveOff(RopeTwin<T>& tw, Random& rng, RopeEnd e, float x, float y) {
+    const Vec2<float> target{ulpsOff(rng, x), ulpsOff(rng, y)};
+    tw.drive(e, {fromF<T>(target.x), fromF<T>(target.y)}, "drive to " + vecText(target));
+}
+
+// Adds a finished seed's quiet moves to quiet; false (and a failure) when it found a problem.
+template <class T>
+bool tallyQuiet(const RopeTwin<T>& tw, std::uint64_t& quiet) {
+    EXPECT_EQ(tw.problem, "");
+    if (!tw.problem.empty()) return false;
+    quiet += tw.on->quietMoves();
+    return true;
+}
+
 // A rod wound round a lone tile, its end pressed against the tile's right face, 1.6 px above the
 // last bend (48, 64) and in line with it and the face's far corner (48, 56), as the cave
 // benchmark's ropes come to rest: no open cone about the bend holds the end, but the cone with
@@ -1574,7 +1590,6 @@ std::uint64_t oneBendFreeSweep(std::uint64_t first, std::uint64_t seeds) {
             ADD_FAILURE() << tw.where << ": refused: " << tw.problem;
             break;
         }
-        auto ulps = [&](float v) { return ulpsOff(rng, v); };
         for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
             if (tw.on->bends().size() != 1 || rng.below(4) == 0) {
                 tw.step({fromF<T>(0.0f), fromF<T>(rng.below(2) ? kUmiharaGravity : 0.0f)}, "frame");
@@ -1595,12 +1610,9 @@ std::uint64_t oneBendFreeSweep(std::uint64_t first, std::uint64_t seeds) {
             }
             if (kind == 1) x = px, y = py;             // onto the bend
             if (kind == 2) x = toF(o.x), y = toF(o.y); // onto the other end
-            const Vec2<float> target{ulps(x), ulps(y)};
-            tw.drive(e, {fromF<T>(target.x), fromF<T>(target.y)}, "drive to " + vecText(target));
+            driveOff(tw, rng, e, x, y);
         }
-        EXPECT_EQ(tw.problem, "");
-        if (!tw.problem.empty()) break;
-        quiet += tw.on->quietMoves();
+        if (!tallyQuiet(tw, quiet)) break;
     }
     return quiet;
 }
@@ -1678,7 +1690,6 @@ std::uint64_t pairBesideSweep(std::uint64_t first, std::uint64_t seeds) {
             ADD_FAILURE() << tw.where << ": 20 ropes refused: " << tw.problem;
             break;
         }
-        auto ulps = [&](float v) { return ulpsOff(rng, v); };
         for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
             if (!tw.on->bends().empty() || rng.below(3) == 0) {
                 tw.step({fromF<T>(0.0f), fromF<T>(rng.below(2) ? kUmiharaGravity : 0.0f)}, "frame");
@@ -1702,12 +1713,9 @@ std::uint64_t pairBesideSweep(std::uint64_t first, std::uint64_t seeds) {
                 c = 8.0f * std::round(c / 8.0f);
             }
             if (kind == 3) x = std::round(x), y = std::round(y); // whole px
-            const Vec2<float> target{ulps(x), ulps(y)};
-            tw.drive(e, {fromF<T>(target.x), fromF<T>(target.y)}, "drive to " + vecText(target));
+            driveOff(tw, rng, e, x, y);
         }
-        EXPECT_EQ(tw.problem, "");
-        if (!tw.problem.empty()) break;
-        quiet += tw.on->quietMoves();
+        if (!tallyQuiet(tw, quiet)) break;
     }
     return quiet;
 }

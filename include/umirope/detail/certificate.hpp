@@ -627,15 +627,24 @@ Vec2<T> boxHi(const GridBox& b, int ts) {
     return {tileCoord<T>(b.x1, ts), tileCoord<T>(b.y1, ts)};
 }
 
+// The least and the greatest coordinate of a move a→b and two more like it ahead.
+template <class T>
+void aheadExtent(T a, T b, T& least, T& most) {
+    const T step = b - a;
+    const T ahead = b + step + step;
+    least = minOf(a, minOf(b, ahead));
+    most = maxOf(a, maxOf(b, ahead));
+}
+
 // The whole-px interval around the coordinates of a move a→b and two more like it ahead,
 // clipped to [lo, hi] px (whole, lo < hi), with length at least 1 px.
 template <class T>
 void pxSpan(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::int64_t& x1) {
     using S = ScalarTraits<T>;
-    const T step = b - a;
-    const T ahead = b + step + step;
-    x0 = std::max(lo, S::floorToInt(minOf(a, minOf(b, ahead))));
-    x1 = std::min(hi, -S::floorToInt(-maxOf(a, maxOf(b, ahead))));
+    T least, most;
+    aheadExtent(a, b, least, most);
+    x0 = std::max(lo, S::floorToInt(least));
+    x1 = std::min(hi, -S::floorToInt(-most));
     if (x1 <= x0) x1 = x0 + 1;
     if (x1 > hi) x0 = (x1 = hi) - 1;
 }
@@ -645,10 +654,10 @@ void pxSpan(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::i
 template <class T>
 void pxAround(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::int64_t& x1) {
     using S = ScalarTraits<T>;
-    const T step = b - a;
-    const T ahead = b + step + step;
-    x0 = std::max(lo, -S::floorToInt(-minOf(a, minOf(b, ahead))) - 1);
-    x1 = std::min(hi, S::floorToInt(maxOf(a, maxOf(b, ahead))) + 1);
+    T least, most;
+    aheadExtent(a, b, least, most);
+    x0 = std::max(lo, -S::floorToInt(-least) - 1);
+    x1 = std::min(hi, S::floorToInt(most) + 1);
 }
 
 // The largest whole px a certificate uses: narrow values (counted.hpp) and Q16.16 both hold it.
