@@ -196,6 +196,9 @@ private:
     /// makeCone's build with one bend and the free other end before it, keyed to a region of it.
     bool buildConeAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
                             const Particle<T>& other, const detail::EndCertificate<T>& theirs);
+    /// Narrows end e's rekeyable cone (certificate.hpp) for the first region of the free other
+    /// end, widest first, that leaves the point w (px) inside it; false when none does.
+    bool keyCone(RopeEnd e, detail::EndCertificate<T>& c, Vec2<T> w);
     /// makeCone's pair, with no bend and the other end free, keyed to a region of it; builds the
     /// box too.
     bool buildPairAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,

@@ -74,6 +74,12 @@ struct EndCertificate {
     bool bent = false;         ///< key: P is a bend (else the other end)
     Vec2<T> beforeLo{};        ///< key: the region [beforeLo, beforeHi], px, that holds Q, the point
     Vec2<T> beforeHi{};        ///< before the bend at P (one point, or the free other end's box)
+    bool rekeyable = false;    ///< one bend, Q the free other end: u and v are the corners' cone (cu,
+                               ///< cv) narrowed for Q's region [otherLo, otherHi] (narrowForRegion),
+                               ///< so a new region costs a narrowing, not a build
+    Dir<T> cu{};               ///< rekeyable: the cone of the corners alone, from cu to cv
+    Dir<T> cv{};
+    Dir<T> around{}; ///< rekeyable: the direction d the cone was built around
 
     UMIROPE_INLINE bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
         return cone && stamp == mapStamp && chain == chainGen && (!keyedToOther || inRegion(otherEnd));
@@ -106,6 +112,10 @@ inline constexpr double kDiskReachTiles = 1.5;
 /// slack), a box as inside only under R²·(1 − slack)): squared distances of floats carry relative
 /// errors of a few 2^-53, under 10^-15.
 inline constexpr double kDiskSlack = 1.0e-12;
+
+// The largest whole px a certificate uses: narrow values (counted.hpp) and Q16.16 both hold it,
+// and Q16.16 holds the difference of two points within it exactly.
+inline constexpr std::int64_t kCertificatePx = (std::int64_t{1} << 14) - 1;
 
 // A point as doubles: exact for float and Q16.16.
 template <class T>
@@ -289,12 +299,39 @@ UMIROPE_INLINE bool insideConeOf(const EndCertificate<T>& c, Vec2<T> w) {
     }
 }
 
+// The compass sector k of d, [ray k, ray k + 1) (rays at k·45°, turning from +x through +y), by
+// comparisons of its differences: exact in T when both of d's points lie within kCertificatePx
+// of the origin (Q16.16 holds the difference of two such points). −1 when they do not, or d is 0.
+template <class T>
+int compassSector(Dir<T> d) {
+    using S = ScalarTraits<T>;
+    const T limit = S::fromInt(static_cast<int>(kCertificatePx)), least = S::fromInt(-static_cast<int>(kCertificatePx));
+    for (const T c : {d.to.x, d.to.y, d.from.x, d.from.y})
+        if (!(least < c && c < limit)) return -1;
+    const T zero = S::fromInt(0), dx = d.to.x - d.from.x, dy = d.to.y - d.from.y;
+    if (dx == zero && dy == zero) return -1;
+    // Sectors 0..3 hold dy > 0, and dy = 0 with dx > 0; the others are theirs negated. There
+    // ray k × d ≥ 0 and d × ray k + 1 > 0 read: 0: x > y; 1: y ≥ x > 0; 2: x ≤ 0 < x + y; 3: the rest.
+    const bool upper = zero < dy || (dy == zero && zero < dx);
+    const T x = upper ? dx : -dx, y = upper ? dy : -dy;
+    const int k = y < x ? 0 : (zero < x ? 1 : (-x < y ? 2 : 3));
+    return upper ? k : k + 4;
+}
+
 // The compass cone around d: the 135° open cone between the compass rays on either side of the
 // 45° sector that holds d. False for a zero d.
 template <class T>
 bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
     static constexpr int kCompass[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
     auto ray = [](int i) { return axisDir<T>(kCompass[(i + 8) % 8][0], kCompass[(i + 8) % 8][1]); };
+    // Scalars with costly signs take the sector by comparisons (compassSector) where they can.
+    if constexpr (!kCheapSigns<T>) {
+        if (const int k = compassSector(d); k >= 0) {
+            u = ray(k - 1);
+            v = ray(k + 2);
+            return true;
+        }
+    }
     // The sectors [ray k, ray k + 1) part the directions, so the sector the doubles point to,
     // once the exact signs confirm it, is the one the scan below would find.
     const Vec2<double> dd = dirDoubles(d);
@@ -316,10 +353,11 @@ bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
 /// Builds the cone of an end at s about pivot p (with q anywhere in [qlo, qhi] the point before a
 /// bend at p): the widest open cone around the direction of s's cell that no corner within G and
 /// no straight continuation p − q enters. False when none exists (a corner on that direction, the
-/// region around P or across that direction's line, out of range).
+/// region around P or across that direction's line, out of range). A rekeyable one leaves them
+/// out, for narrowForRegion to exclude: its corners' cone holds for any Q.
 template <class T>
 bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> p, bool bend, Vec2<T> qlo,
-               Vec2<T> qhi) {
+               Vec2<T> qhi, bool rekeyable = false) {
     c.built = false;
     if (s == p) return false;
     // The cone need not hold s: every move it answers is tested against the cone anyway (by its
@@ -400,7 +438,7 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
             if (side == 0 || crossSign(d, dirOf(p, q)) != side || !exclude(dirOf(p, q), nullptr)) return false;
         return true;
     };
-    if (bend && !excludeBefore()) return false;
+    if (bend && !rekeyable && !excludeBefore()) return false;
     const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
     // G holds the circle the end swings on about P, and a little more: corners beyond it are
     // out of the end's reach for as long as the rope keeps its length.
@@ -456,6 +494,10 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     c.bent = bend;
     c.beforeLo = qlo;
     c.beforeHi = qhi;
+    c.rekeyable = rekeyable;
+    c.cu = u;
+    c.cv = v;
+    c.around = d;
     return true;
 }
 
@@ -475,10 +517,19 @@ bool coneServes(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<
     const int ts = map.tileSize();
     const bool inRegion =
         !(q.x < c.beforeLo.x) && !(c.beforeHi.x < q.x) && !(q.y < c.beforeLo.y) && !(c.beforeHi.y < q.y);
-    if (!c.built || c.stamp != map.stamp() || !(c.pivot == p) || c.bent != bend || (bend && !inRegion)) return false;
+    if (!c.built || c.stamp != map.stamp() || !(c.pivot == p) || c.bent != bend || (bend && !c.rekeyable && !inRegion))
+        return false;
     if (!inGrid(c, s, s, ts)) return false;
     if (c.reach2 > 0 && !(distance2(c.ray[4], c.ray[5], s) < c.reach2 * (1.0 - kDiskSlack))) return false;
     return insideConeOf(c, s);
+}
+
+/// True when c's rekeyable cone, built on the map as it is now for the bend p, holds an end at s
+/// in its corners' cone and in G: narrowed afresh (narrowForRegion), it serves again.
+template <class T>
+bool cornersServe(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p) {
+    return c.built && c.rekeyable && c.stamp == map.stamp() && c.pivot == p && inGrid(c, s, s, map.tileSize()) &&
+           insideCone(c.cu, c.cv, dirOf(s, p));
 }
 
 /// Prepares a pair certificate for an end at s whose pivot is the free other end, somewhere in
@@ -498,6 +549,7 @@ bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo,
     if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts)) return false;
     c.pair = true;
     c.strict = false;
+    c.rekeyable = false;
     c.otherLo = rlo;
     c.otherHi = rhi;
     c.reach2 = 0;
@@ -598,6 +650,51 @@ struct GridBox {
     }
 };
 
+// The region's two corners that every continuation P − q of its points lies between, seen from
+// P outside it (positive combinations of the two): the far corners of the side P faces, or of
+// the two sides at the corner it faces. False when P lies in the region.
+template <class T>
+bool silhouette(Vec2<T> p, Vec2<T> lo, Vec2<T> hi, Vec2<T>& q1, Vec2<T>& q2) {
+    const int cx = p.x < lo.x ? -1 : (hi.x < p.x ? 1 : 0);
+    const int cy = p.y < lo.y ? -1 : (hi.y < p.y ? 1 : 0);
+    if (cx == 0 && cy == 0) return false;
+    if (cx == 0) { // P above or below: the near side's ends
+        const T y = cy < 0 ? lo.y : hi.y;
+        q1 = {lo.x, y};
+        q2 = {hi.x, y};
+    } else if (cy == 0) {
+        const T x = cx < 0 ? lo.x : hi.x;
+        q1 = {x, lo.y};
+        q2 = {x, hi.y};
+    } else { // P beyond a corner: the two corners beside it
+        q1 = {cx * cy < 0 ? lo.x : hi.x, lo.y};
+        q2 = {cx * cy < 0 ? hi.x : lo.x, hi.y};
+    }
+    return true;
+}
+
+/// Narrows a rekeyable cone's corners' cone for the free other end anywhere in [lo, hi] (px):
+/// as buildCone excludes a region's continuations, by the silhouette's two alone (the nearest
+/// continuation to d is one of them). False when P lies in the region or its continuations reach
+/// d's line. A new region costs two signs and the narrowing, where a build costs a scan of G.
+template <class T>
+bool narrowForRegion(EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi) {
+    Vec2<T> q1, q2;
+    if (!silhouette(c.pivot, lo, hi, q1, q2)) return false;
+    const Dir<T> b1 = dirOf(c.pivot, q1), b2 = dirOf(c.pivot, q2);
+    const int side = crossSign(c.around, b1);
+    if (side == 0 || (!(q1 == q2) && crossSign(c.around, b2) != side)) return false;
+    Dir<T> u = c.cu, v = c.cv;
+    for (const Dir<T>& b : {b1, b2})
+        if (insideCone(u, v, b)) (side > 0 ? v : u) = b;
+    c.u = u;
+    c.v = v;
+    c.otherLo = c.beforeLo = lo;
+    c.otherHi = c.beforeHi = hi;
+    c.proven = false;
+    return true;
+}
+
 // Does the box [lo, hi] (px, inside G) satisfy conditions 2 and 3 under c's cone: strictly
 // inside the cone, and missing P?
 template <class T>
@@ -627,22 +724,27 @@ Vec2<T> boxHi(const GridBox& b, int ts) {
     return {tileCoord<T>(b.x1, ts), tileCoord<T>(b.y1, ts)};
 }
 
-// The least and the greatest coordinate of a move a→b and two more like it ahead.
+/// Moves like an end's last one that the boxes and regions built around it reach ahead: a
+/// frame's integrate and solve (two moves).
+inline constexpr int kMovesAhead = 2;
+
+// The least and the greatest coordinate of a move a→b and `moves` more like it ahead.
 template <class T>
-void aheadExtent(T a, T b, T& least, T& most) {
+void aheadExtent(T a, T b, T& least, T& most, int moves = kMovesAhead) {
     const T step = b - a;
-    const T ahead = b + step + step;
+    T ahead = b;
+    for (int i = 0; i < moves; ++i) ahead = ahead + step;
     least = minOf(a, minOf(b, ahead));
     most = maxOf(a, maxOf(b, ahead));
 }
 
-// The whole-px interval around the coordinates of a move a→b and two more like it ahead,
+// The whole-px interval around the coordinates of a move a→b and `moves` more like it ahead,
 // clipped to [lo, hi] px (whole, lo < hi), with length at least 1 px.
 template <class T>
-void pxSpan(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::int64_t& x1) {
+void pxSpan(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std::int64_t& x1, int moves = kMovesAhead) {
     using S = ScalarTraits<T>;
     T least, most;
-    aheadExtent(a, b, least, most);
+    aheadExtent(a, b, least, most, moves);
     x0 = std::max(lo, S::floorToInt(least));
     x1 = std::min(hi, -S::floorToInt(-most));
     if (x1 <= x0) x1 = x0 + 1;
@@ -660,19 +762,16 @@ void pxAround(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std:
     x1 = std::min(hi, S::floorToInt(most) + 1);
 }
 
-// The largest whole px a certificate uses: narrow values (counted.hpp) and Q16.16 both hold it.
-inline constexpr std::int64_t kCertificatePx = (std::int64_t{1} << 14) - 1;
-
 /// A region for an end last moved from a to b: the whole px around that move and two more like
 /// it (a frame's integrate and solve). A cone keyed to it holds while the end stays inside. (In
 /// the shared scene, regions of 4 to 10 moves cost more: their continuations spread too wide to
 /// miss the end's cone.)
 template <class T>
-void motionRegion(Vec2<T> a, Vec2<T> b, Vec2<T>& lo, Vec2<T>& hi) {
+void motionRegion(Vec2<T> a, Vec2<T> b, Vec2<T>& lo, Vec2<T>& hi, int moves = kMovesAhead) {
     using S = ScalarTraits<T>;
     std::int64_t x0, x1, y0, y1;
-    pxSpan(a.x, b.x, -kCertificatePx, kCertificatePx, x0, x1);
-    pxSpan(a.y, b.y, -kCertificatePx, kCertificatePx, y0, y1);
+    pxSpan(a.x, b.x, -kCertificatePx, kCertificatePx, x0, x1, moves);
+    pxSpan(a.y, b.y, -kCertificatePx, kCertificatePx, y0, y1, moves);
     lo = {S::fromInt(static_cast<int>(x0)), S::fromInt(static_cast<int>(y0))};
     hi = {S::fromInt(static_cast<int>(x1)), S::fromInt(static_cast<int>(y1))};
 }

@@ -227,6 +227,10 @@ template <class T, class B>
 bool BasicRope<T, B>::buildConeAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
                                          const Particle<T>& other, const detail::EndCertificate<T>& theirs) {
     const Vec2<T> p = bends_.front().point;
+    // Scalars with costly signs build the corners' cone alone (rekeyable, certificate.hpp) and
+    // narrow it for a region of the other end (keyCone): when that end leaves the region, a new
+    // one costs a narrowing, not a scan of G.
+    if constexpr (!detail::kCheapSigns<T>) return detail::buildCone(c, map, s, t, p, true, p, p, true);
     if (theirs.box && theirs.inBox(other.position) && detail::buildCone(c, map, s, t, p, true, theirs.lo, theirs.hi))
         return true;
     Vec2<T> lo, hi;
@@ -249,6 +253,27 @@ bool BasicRope<T, B>::buildPairAfterFree(detail::EndCertificate<T>& c, const Til
     return within(lo, hi);
 }
 
+// The regions of the free other end keyCone tries, widest first: its box when that holds it,
+// else the px around its last move and kMovesAhead more like it, else one more. A wider region
+// holds longer, a narrower one narrows the cone less: the first that leaves w inside serves.
+// (Not the point the end is at: its continuation is a wide direction, and signs against it
+// cost as much as the exact sweep.)
+template <class T, class B>
+bool BasicRope<T, B>::keyCone(RopeEnd e, detail::EndCertificate<T>& c, Vec2<T> w) {
+    const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
+    const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
+    auto serves = [&](Vec2<T> lo, Vec2<T> hi) {
+        return detail::narrowForRegion(c, lo, hi) && detail::insideCone(c.u, c.v, detail::dirOf(w, c.pivot));
+    };
+    if (theirs.box && theirs.inBox(other.position) && serves(theirs.lo, theirs.hi)) return true;
+    for (const int moves : {detail::kMovesAhead, 1}) {
+        Vec2<T> lo, hi;
+        detail::motionRegion(other.previous, other.position, lo, hi, moves);
+        if (serves(lo, hi)) return true;
+    }
+    return false;
+}
+
 template <class T, class B>
 bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
     const std::size_t n = bends_.size();
@@ -262,7 +287,9 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
         // The cone last left serves again on a swing back to its pivot; the one left now waits
         // in its place for the swing after.
         detail::EndCertificate<T>& spare = spares_[e == RopeEnd::A ? 0 : 1];
-        if (detail::coneServes(spare, map, s, neighbour(e), n > 0, q)) {
+        if (n == 1 && detail::cornersServe(c, map, s, neighbour(e))) {
+            // Its corners' cone holds for any Q: it serves again while it holds the end.
+        } else if (detail::coneServes(spare, map, s, neighbour(e), n > 0, q)) {
             std::swap(c, spare);
         } else {
             if (c.built) spare = c;
@@ -270,8 +297,14 @@ bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const Ti
                                           : detail::buildCone(c, map, s, t, neighbour(e), n > 0, q, q)))
                 return false;
         }
-        c.otherLo = n == 1 ? c.beforeLo : other.position;
-        c.otherHi = n == 1 ? c.beforeHi : other.position;
+        if (c.rekeyable && n == 1 && !other.locked) {
+            if (!keyCone(e, c, s)) return false;
+        } else if (c.rekeyable) {
+            if (!detail::narrowForRegion(c, q, q)) return false;
+        } else {
+            c.otherLo = n == 1 ? c.beforeLo : other.position;
+            c.otherHi = n == 1 ? c.beforeHi : other.position;
+        }
     }
     c.stamp = map.stamp();
     c.chain = chainGen_;
@@ -284,14 +317,27 @@ template <class T, class B>
 bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap& map, detail::Blocks& blocks) {
     detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
     const Vec2<T> other = (e == RopeEnd::A ? b_ : a_).position;
-    const bool holds = c.holdsFor(map.stamp(), chainGen_, other);
+    bool holds = c.holdsFor(map.stamp(), chainGen_, other);
     // A move into the face the end lies on is stopped on it (faceStop): only the slide along the
     // face is left to prove, and a stop where the end stands has nothing left. Strictly inside a
     // box of empty tiles no tile touches the end, so there is no face to look for.
     if (!(holds && c.box && c.inOpenBox(s)) && detail::faceStop(map, s, t, t, blocks) && t == s) return true;
+    // A rekeyable cone's corners hold wherever the other end goes: when that end has only left
+    // the region the cone was narrowed for, it is narrowed afresh for where the end is now.
+    const bool rekey = c.rekeyable && c.cone && c.stamp == map.stamp() && c.chain == chainGen_ && bends_.size() == 1 &&
+                       !(e == RopeEnd::A ? b_ : a_).locked;
+    if (!holds && rekey && keyCone(e, c, s)) {
+        holds = true;
+        if (c.box) c.boxInCone = detail::boxFitsCone(c, c.lo, c.hi);
+    }
     if (holds) {
         if (!(c.box && c.inBox(s) && c.inBox(t))) c.box = detail::buildBox(c, map, s, t);
         if (c.box && detail::quietWithin(c, s, t)) return true;
+        // Out of the cone narrowed for the other end's region: a narrower region may leave it in.
+        if (c.box && rekey && keyCone(e, c, t)) {
+            c.boxInCone = detail::boxFitsCone(c, c.lo, c.hi);
+            if (detail::quietWithin(c, s, t)) return true;
+        }
         // Out of the cone: it was built around another direction; the next move rebuilds it.
         if (c.box) {
             c.cone = false;
@@ -335,7 +381,9 @@ UMIROPE_INLINE Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const
             return target - start;
         }
         // Out of the cone (quietMove would find the same): it was built around another direction;
-        // the next move rebuilds it, and this one takes the exact path.
+        // the next move rebuilds it, and this one takes the exact path. A rekeyable cone may be
+        // narrowed afresh for it (quietMove).
+        if (c.rekeyable) return moveEndFully(e, target, map, blocked, boxes, true);
         c.cone = false;
         return moveEndFully(e, target, map, blocked, boxes, false);
     }
