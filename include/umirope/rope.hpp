@@ -173,15 +173,16 @@ private:
     static Status validateValues(const RopeDef<T>& def);
     static Status validateShape(const RopeDef<T>& def, const TileMap* map);
     /// Moves one end from where it is to target through the map (when set): clipped at tile
-    /// faces, sliding along them, the rope wrapping on each leg. Returns the motion, px; the
-    /// faces that stopped it go to *blocked (when set), for the velocity the end keeps.
-    /// The boxes of the set collide and are wrapped around like tiles.
-    Vec2<T> moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
-                    const detail::BoxSet<T>& boxes = {});
+    /// faces, sliding along them, the rope wrapping on each leg. The faces that stopped it go
+    /// to *blocked (when set), for the velocity the end keeps. The boxes of the set collide and
+    /// are wrapped around like tiles. (It returns nothing: no caller needs the motion, and a
+    /// 65816 would pay for its two subtractions.)
+    void moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
+                 const detail::BoxSet<T>& boxes = {});
     /// moveEnd for every move its inline quiet check does not answer; without `certificate` the
     /// exact path alone (the inline check has found the move out of the end's cone).
-    Vec2<T> moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
-                         const detail::BoxSet<T>& boxes, bool certificate);
+    void moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
+                      const detail::BoxSet<T>& boxes, bool certificate);
     /// False (and a bendOverflows count) when the bend store is full.
     bool pushBend(RopeEnd e, Vec2<T> corner, int side);
     void popBend(RopeEnd e);

@@ -364,8 +364,8 @@ bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap&
 }
 
 template <class T, class B>
-UMIROPE_INLINE Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
-                                                const detail::BoxSet<T>& boxes) {
+UMIROPE_INLINE void BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
+                                             const detail::BoxSet<T>& boxes) {
     // The common quiet move, inline: a certificate that holds, with s strictly inside its box (no
     // face to stop on) and t in it (nothing to build). Certificates know the tiles only: among
     // moving boxes every move takes the exact path. The rest is moveEndFully's, out of line.
@@ -378,31 +378,31 @@ UMIROPE_INLINE Vec2<T> BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const
             if (blocked) *blocked = {};
             ++quietMoves_;
             end.position = target;
-            return target - start;
+            return;
         }
         // Out of the cone (quietMove would find the same): it was built around another direction;
         // the next move rebuilds it, and this one takes the exact path. A rekeyable cone may be
         // narrowed afresh for it (quietMove).
-        if (c.rekeyable) return moveEndFully(e, target, map, blocked, boxes, true);
-        c.cone = false;
-        return moveEndFully(e, target, map, blocked, boxes, false);
+        if (!c.rekeyable) c.cone = false;
+        moveEndFully(e, target, map, blocked, boxes, c.rekeyable);
+        return;
     }
-    return moveEndFully(e, target, map, blocked, boxes, true);
+    moveEndFully(e, target, map, blocked, boxes, true);
 }
 
 template <class T, class B>
-UMIROPE_NOINLINE Vec2<T> BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map,
-                                                       detail::Blocks* blocked, const detail::BoxSet<T>& boxes,
-                                                       bool certificate) {
+UMIROPE_NOINLINE void BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map,
+                                                    detail::Blocks* blocked, const detail::BoxSet<T>& boxes,
+                                                    bool certificate) {
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> start = end.position;
     if (blocked) *blocked = {};
     if (!map) {
         end.position = target;
-        return target - start;
+        return;
     }
     // A move to its own start (as a value: −0 and +0 are one) does nothing, and stores nothing.
-    if (target == start) return end.position - start;
+    if (target == start) return;
     if (certificate && certify_ && boxes.empty()) {
         Vec2<T> landed = target;
         detail::Blocks faced{};
@@ -412,7 +412,7 @@ UMIROPE_NOINLINE Vec2<T> BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target
             if (faced.x || faced.y) ++stats_.endBlocks;
             if (blocked) *blocked = faced;
             end.position = landed;
-            return end.position - start;
+            return;
         }
     }
     const detail::ClippedMotion<T> motion = detail::clipMotion(*map, start, target, boxes);
@@ -442,7 +442,6 @@ UMIROPE_NOINLINE Vec2<T> BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target
         end.position = motion.legEnd[leg];
     }
     if (blocked) *blocked = blocks;
-    return end.position - start;
 }
 
 template <class T, class B>
@@ -470,9 +469,12 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     const T wb = b_.locked ? zero : b_.inverseMass;
     const T wsum = wa + wb;
     if (!(zero < wsum)) return;
-    // The end segments' lengths (the seed's CalcRopeLength); the inner part is cached.
-    const T lenA = umirope::length(neighbour(RopeEnd::A) - a_.position, metric_);
-    const T lenB = bends_.empty() ? lenA : umirope::length(b_.position - neighbour(RopeEnd::B), metric_);
+    // The end segments' lengths (the seed's CalcRopeLength); the inner part is cached. Each end's
+    // segment toward its neighbour is taken once, for its length and its direction.
+    const Vec2<T> toA = neighbour(RopeEnd::A) - a_.position;
+    const Vec2<T> toB = bends_.empty() ? Vec2<T>{} - toA : neighbour(RopeEnd::B) - b_.position;
+    const T lenA = umirope::length(toA, metric_);
+    const T lenB = bends_.empty() ? lenA : umirope::length(toB, metric_);
     const T total = bends_.empty() ? lenA : lenA + inner_ + lenB;
     const T error = total - length_;
     if (mode_ == RopeMode::Rope && !(zero < error)) return;
@@ -483,8 +485,8 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     // division or by the reciprocal table (reciprocal.hpp).
     // A locked end does not move, so it needs no direction. The end segments' lengths are
     // already known: normalising divides by them (or multiplies by their table reciprocals).
-    const Vec2<T> dirA = a_.locked ? Vec2<T>{} : normalizedByLength(neighbour(RopeEnd::A) - a_.position, lenA, divide_);
-    const Vec2<T> dirB = b_.locked ? Vec2<T>{} : normalizedByLength(neighbour(RopeEnd::B) - b_.position, lenB, divide_);
+    const Vec2<T> dirA = a_.locked ? Vec2<T>{} : normalizedByLength(toA, lenA, divide_);
+    const Vec2<T> dirB = b_.locked ? Vec2<T>{} : normalizedByLength(toB, lenB, divide_);
     // With the table the mass shares come from create(), so a free end needs no division, and
     // equal masses' 1/2 no multiplication (timesShare).
     const bool table = divide_ == Divide::Table;
