@@ -160,10 +160,11 @@ void forEachCornerNear(const TileMap& map, Vec2<T> p, Vec2<T> a, Vec2<T> b, F&& 
 // lying flush along the nearer ones. The candidates are the map's convex corners and the boxes'
 // corners; where boxes touch a point, its solid sectors are the union of the tiles' and theirs
 // (the crossing of a box's face with a tile's is concave, so no other point can be a corner).
+// pathSideOfPivot is orientSign(sw.start, sw.end, p): the caller has it already.
 template <class T>
-WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw, const BoxSet<T>& boxes) {
+WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw, const BoxSet<T>& boxes,
+                              int pathSideOfPivot) {
     const int ts = map.tileSize();
-    const int pathSideOfPivot = orientSign(sw.start, sw.end, p);
     const Dir<T> m = dirOf(sw.end, sw.start);
     WrapCorner<T> best;
     // sectorsAt() gives the corner's solid sectors, or 0 when it is no convex corner: looked up
@@ -206,15 +207,19 @@ WrapCorner<T> firstWrapCorner(const TileMap& map, Vec2<T> p, const Sweep<T>& sw,
 }
 
 // Does the sweep about bend p reach the bend's straight continuation (p − q) before or as the
-// leg ends? Reaching the straight line unwraps, so a rope never stores a straight bend.
+// leg ends? Reaching the straight line unwraps, so a rope never stores a straight bend. toEnd
+// gets sign(straight × (end − p)) when it is taken.
 template <class T>
-bool reachesStraight(const Sweep<T>& sw, Vec2<T> p, Dir<T> straight) {
+bool reachesStraight(const Sweep<T>& sw, Vec2<T> p, Dir<T> straight, int& toEnd) {
     const int fromRay = crossSign(sw.ray, straight);
     if (fromRay != sw.side && !(fromRay == 0 && dotSign(sw.ray, straight) > 0)) return false;
     const Dir<T> pe = dirOf(sw.end, p);
-    const int toEnd = crossSign(straight, pe);
+    toEnd = crossSign(straight, pe);
     return toEnd == sw.side || (toEnd == 0 && dotSign(straight, pe) > 0);
 }
+
+/// A sign the sweep already knows for its next step, or none.
+inline constexpr int kSignUnknown = 2;
 
 /// The sweep of one free leg s→e of an end's motion, over the rope's chain as seen from that end:
 ///   count(), pivot(), beforePivot(), pivotSide() (the turn at the pivot walking toward the end),
@@ -234,12 +239,18 @@ bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e, const BoxS
     // While the ray is still s − p, its turn toward e is the leg's orientation about p (the same
     // determinant, cyclically permuted): computed once.
     bool rayFromStart = !startRay;
+    // An event hands the next step signs it has taken: ray × (e − p) is the same determinant
+    // about the old pivot and the new one when the ray runs from one to the other (c × (e − c) =
+    // c × e), and a wrap's corner, ahead and off the path, lies on the leg's side of it.
+    int knownLeg = kSignUnknown, knownSide = kSignUnknown;
     // Each event moves the sweep on along the leg or changes the pivot, so the loop ends; the
     // bound is a guard only.
     for (int guard = 0; guard < 65536; ++guard) {
         const Vec2<T> p = chain.pivot();
         const bool bend = chain.count() > 0;
-        const int legSide = orientSign(s, e, p);
+        const int legSide = knownLeg != kSignUnknown ? knownLeg : orientSign(s, e, p);
+        const int nextSide = knownSide;
+        knownLeg = knownSide = kSignUnknown;
         if (legSide == 0) {
             // The leg runs along the line through the pivot: no turn. Reaching or passing the
             // pivot bend drops it; the rest of the leg is swept about the point before.
@@ -249,17 +260,19 @@ bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e, const BoxS
             chain.pop();
             continue;
         }
-        sw.side = rayFromStart ? legSide : crossSign(sw.ray, dirOf(e, p));
+        sw.side = rayFromStart ? legSide : (nextSide != kSignUnknown ? nextSide : crossSign(sw.ray, dirOf(e, p)));
         rayFromStart = false;
         if (sw.side == 0) return true; // the last event happened where the leg ends
-        const WrapCorner<T> corner = firstWrapCorner(map, p, sw, boxes);
+        const WrapCorner<T> corner = firstWrapCorner(map, p, sw, boxes, legSide);
         const Dir<T> straight = bend ? dirOf(p, chain.beforePivot()) : Dir<T>{};
-        bool unwrap = bend && chain.pivotSide() == -sw.side && reachesStraight(sw, p, straight);
+        int toEnd = kSignUnknown;
+        bool unwrap = bend && chain.pivotSide() == -sw.side && reachesStraight(sw, p, straight, toEnd);
         // On one ray the unwrap goes first: the sweep about the point before meets the corner.
         if (unwrap && corner.found && crossSign(dirOf(corner.point, p), straight) == sw.side) unwrap = false;
         if (unwrap) {
             sw.ray = straight;
             chain.pop();
+            knownSide = toEnd; // straight × (e − p), about the point before as about p
             continue;
         }
         if (!corner.found) return true;
@@ -267,6 +280,10 @@ bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e, const BoxS
         // Wrapped where the end itself is: the rest of the leg runs straight out of the corner.
         if (corner.onPath) return true;
         sw.ray = dirOf(corner.point, p);
+        // ahead() took both for the corner: it lies on the leg's side, and (c − p) × (e − p)
+        // turns as the sweep does.
+        knownLeg = legSide;
+        knownSide = sw.side;
     }
     return true;
 }
