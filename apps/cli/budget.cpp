@@ -88,9 +88,10 @@ struct Measured {
     double snesCycles = 0;
     Averages perShared; ///< one step of the benchmarks' shared scene (mean of sharedFrames)
     double sharedCycles = 0;
-    int sharedFrames = 0;        ///< 600 with end A locked; free, the frames until the rope leaves its cell
-    std::uint64_t wraps = 0;     ///< wraps made in the wrap-test and frame scenes (they must wrap)
-    std::uint64_t overflows = 0; ///< saturated Fixed results during the measurement
+    double sharedCyclesNoShort = 0; ///< the same with every product priced as a full one (no short_mul price)
+    int sharedFrames = 0;           ///< 600 with end A locked; free, the frames until the rope leaves its cell
+    std::uint64_t wraps = 0;        ///< wraps made in the wrap-test and frame scenes (they must wrap)
+    std::uint64_t overflows = 0;    ///< saturated Fixed results during the measurement
 };
 
 // The scenery of the per-frame and wrap-test measurements: a 40×30 map of 8 px tiles with a
@@ -225,6 +226,9 @@ Measured measure(const Config& c, const TileMap& map) {
         out.sharedFrames = f;
         out.perShared = average(opCounts() - start, f);
         out.sharedCycles = cycles(out.perShared, costs);
+        CycleCosts full = costs;
+        full.shortMul = full.mul;
+        out.sharedCyclesNoShort = cycles(out.perShared, full);
     }
     out.snesCycles = cycles(out.perFrame, costs);
     out.overflows = fixedOverflowCount() - overflowsBefore;
@@ -284,7 +288,9 @@ nlohmann::ordered_json budgetJson(const std::vector<Measured>& rows, std::uint64
                            {"per_shared_frame", jsonOps(r.perShared)},
                            {"shared_frames", r.sharedFrames},
                            {"shared_snes_cycles", jsonCount(std::round(r.sharedCycles))},
-                           {"shared_frame_share", jsonCount(r.sharedCycles / kCyclesPerFrame)}});
+                           {"shared_frame_share", jsonCount(r.sharedCycles / kCyclesPerFrame)},
+                           {"shared_snes_cycles_no_short", jsonCount(std::round(r.sharedCyclesNoShort))},
+                           {"shared_frame_share_no_short", jsonCount(r.sharedCyclesNoShort / kCyclesPerFrame)}});
     return {{"cycles_per_frame", jsonCount(std::round(kCyclesPerFrame))},
             {"fixed_overflows", overflows},
             {"configs", std::move(configs)}};
@@ -349,13 +355,15 @@ int runBudget(bool json) {
                     static_cast<unsigned long long>(r.wraps), static_cast<unsigned long long>(r.overflows));
     }
     std::printf("\nthe benchmarks' shared scene (a rope hooked under the ceiling tile, swinging past the column, "
-                "600 frames; both ends free, the frames until it falls out of its cell), per frame:\n");
+                "600 frames; both ends free, the frames until it falls out of its cell), per frame; then the\n"
+                "cycles with every product priced as a full one (no short price):\n");
     for (const Measured& r : rows)
-        std::printf("%-9s %-5s %-5s %-6s | %s %s %s | %8.0f %5.1f%% | %d frames\n",
+        std::printf("%-9s %-5s %-5s %-6s | %s %s %s | %8.0f %5.1f%% | %d frames | no short: %.0f %.1f%%\n",
                     std::string(metricName(r.config.metric)).c_str(), r.config.fixed ? "fixed" : "float",
                     std::string(divideName(r.config.divide)).c_str(), r.config.locked ? "locked" : "free",
                     textOps(r.perShared).c_str(), textWide(r.perShared).c_str(), textNarrow(r.perShared).c_str(),
-                    r.sharedCycles, 100.0 * r.sharedCycles / kCyclesPerFrame, r.sharedFrames);
+                    r.sharedCycles, 100.0 * r.sharedCycles / kCyclesPerFrame, r.sharedFrames, r.sharedCyclesNoShort,
+                    100.0 * r.sharedCyclesNoShort / kCyclesPerFrame);
     for (const Measured& r : rows)
         if (r.config.metric == Metric::Manhattan && r.config.fixed && r.config.divide == Divide::Table &&
             !r.config.locked)
