@@ -19,8 +19,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <numbers>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -31,6 +33,7 @@
 #include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
 #include "umirope_tools/cave.hpp"
+#include "umirope_tools/counted.hpp"
 
 using namespace umirope;
 using namespace umirope::testing;
@@ -1758,4 +1761,524 @@ void expectPairBesideQuiet(const char* scalar, std::uint64_t minFall, std::uint6
 TEST(Certificate, BendlessPairsBesideCornersMoveQuietly) {
     expectPairBesideQuiet<float>("float", 20, 16);
     expectPairBesideQuiet<Fixed>("Q16.16", 20, 16);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Rekeyable cones (the scalars with costly signs): one bend and the free other end, the cone at
+// the bend built from the corners alone and narrowed for a region of the other end
+// (narrowForRegion, by the region's silhouette), the compass sector by comparisons
+// (compassSector)
+
+// The Q16.16 value raw / 65536 px, as T (Fixed, or the toolkit's Counted<Fixed>).
+template <class T>
+T fromRawAs(std::int64_t raw) {
+    const Fixed f = Fixed::fromRaw(static_cast<Fixed::Raw>(raw));
+    if constexpr (std::is_same_v<T, Fixed>)
+        return f;
+    else
+        return T::of(f);
+}
+
+template <class T>
+std::int64_t rawOfAs(T v) {
+    if constexpr (std::is_same_v<T, Fixed>)
+        return v.raw();
+    else
+        return v.v.raw();
+}
+
+template <class T>
+Vec2<T> rawPoint(std::int64_t x, std::int64_t y) {
+    return {fromRawAs<T>(x), fromRawAs<T>(y)};
+}
+
+// The compass ray k (k·45°, turning from +x through +y), as a direction of exact constants.
+template <class T>
+detail::Dir<T> compassRay(int k) {
+    static constexpr int kCompass[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+    return detail::axisDir<T>(kCompass[(k % 8 + 8) % 8][0], kCompass[(k % 8 + 8) % 8][1]);
+}
+
+// The sector k that holds d by the definition, with exact signs: crossSign(ray k, d) ≥ 0 and
+// crossSign(d, ray k + 1) > 0; −1 for a zero d. The sectors part the directions: a second one
+// that holds d is a failure.
+template <class T>
+int exactSector(detail::Dir<T> d) {
+    int found = -1;
+    for (int k = 0; k < 8; ++k) {
+        if (detail::crossSign(compassRay<T>(k), d) >= 0 && detail::crossSign(d, compassRay<T>(k + 1)) > 0) {
+            EXPECT_EQ(found, -1) << "two sectors hold one direction";
+            found = k;
+        }
+    }
+    return found;
+}
+
+std::string rawText(std::int64_t raw) {
+    return std::to_string(raw) + " (" + std::to_string(static_cast<double>(raw) / 65536.0) + " px)";
+}
+
+// compassSector against the definition, for directions between points given as Q16.16 raw
+// values: on the eight rays, 1 to 3 ulps off them, at random, zero, and with points at and
+// around ±kCertificatePx (where it must answer −1: a point on or beyond the limit is not its).
+template <class T>
+void expectCompassSectorsExact(const char* scalar) {
+    const std::int64_t one = Fixed::kOneRaw, limit = detail::kCertificatePx * one;
+    Random rng(77);
+    int checked = 0, outOfRange = 0, onRays = 0, perSector[8] = {};
+    auto check = [&](std::int64_t fx, std::int64_t fy, std::int64_t tx, std::int64_t ty, const char* what) {
+        for (const std::int64_t c : {fx, fy, tx, ty})
+            if (c < Fixed::kMinRaw || c > Fixed::kMaxRaw) return; // not a Q16.16 value
+        const detail::Dir<T> d = detail::dirOf(rawPoint<T>(tx, ty), rawPoint<T>(fx, fy));
+        const bool inRange = std::max({std::abs(fx), std::abs(fy), std::abs(tx), std::abs(ty)}) < limit;
+        const int expected = inRange ? exactSector(d) : -1;
+        const int got = detail::compassSector(d);
+        ++checked;
+        outOfRange += inRange ? 0 : 1;
+        if (expected >= 0) ++perSector[expected];
+        EXPECT_EQ(got, expected) << scalar << " " << what << ": from (" << rawText(fx) << ", " << rawText(fy)
+                                 << ") to (" << rawText(tx) << ", " << rawText(ty) << ")";
+    };
+    static constexpr int kCompass[8][2] = {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+    // A start anywhere in range: whole px, random raw, next to the limit.
+    auto start = [&](std::int64_t& v) {
+        const int kind = static_cast<int>(rng.below(4));
+        if (kind == 0) v = (static_cast<std::int64_t>(rng.below(2 * 2000 + 1)) - 2000) * one;
+        if (kind == 1) v = static_cast<std::int64_t>(rng.below(2 * limit - 1)) - (limit - 1);
+        if (kind == 2) v = (rng.below(2) ? 1 : -1) * (limit - 1 - static_cast<std::int64_t>(rng.below(4 * one)));
+        if (kind == 3) v = static_cast<std::int64_t>(rng.below(2 * 64 * one + 1)) - 64 * one;
+    };
+    // A length along a ray: 1 ulp, a few, a whole px or a few, anything up to far.
+    auto length = [&]() -> std::int64_t {
+        const int kind = static_cast<int>(rng.below(4));
+        if (kind == 0) return 1 + static_cast<std::int64_t>(rng.below(4));
+        if (kind == 1) return one * (1 + static_cast<std::int64_t>(rng.below(8)));
+        if (kind == 2) return 1 + static_cast<std::int64_t>(rng.below(16 * one));
+        return 1 + static_cast<std::int64_t>(rng.below(limit / 2));
+    };
+    for (int i = 0; i < 4000; ++i) {
+        std::int64_t fx = 0, fy = 0;
+        start(fx);
+        start(fy);
+        for (int k = 0; k < 8; ++k) {
+            const std::int64_t m = length();
+            const std::int64_t tx = fx + m * kCompass[k][0], ty = fy + m * kCompass[k][1];
+            check(fx, fy, tx, ty, "on a ray");
+            ++onRays;
+            // 1 to 3 ulps off the ray, on either side and along it, in the end or the start.
+            const std::int64_t ox = static_cast<std::int64_t>(rng.below(7)) - 3,
+                               oy = static_cast<std::int64_t>(rng.below(7)) - 3;
+            check(fx, fy, tx + ox, ty + oy, "off a ray at its end");
+            check(fx + ox, fy + oy, tx, ty, "off a ray at its start");
+            check(fx, fy, tx + ox, ty, "off a ray in x");
+            check(fx, fy, tx, ty + oy, "off a ray in y");
+        }
+        // At random, and zero.
+        std::int64_t tx = 0, ty = 0;
+        start(tx);
+        start(ty);
+        check(fx, fy, tx, ty, "at random");
+        check(fx, fy, fx, fy, "zero");
+        check(fx, fy, fx + static_cast<std::int64_t>(rng.below(7)) - 3,
+              fy + static_cast<std::int64_t>(rng.below(7)) - 3, "a few ulps long");
+    }
+    // Points at and around the limit: one ulp inside it is in range, on it and beyond it not.
+    for (const std::int64_t edge : {limit - 3, limit - 2, limit - 1, limit, limit + 1, limit + 3, limit + one}) {
+        for (int k = 0; k < 8; ++k) {
+            for (const std::int64_t sign : {1, -1}) {
+                const std::int64_t e = sign * edge;
+                // The end at the edge, the start a ray's length back; then the start at the edge.
+                const std::int64_t m = length();
+                check(e - m * kCompass[k][0], 0, e, m * kCompass[k][1], "an end at the limit in x");
+                check(0, e - m * kCompass[k][1], m * kCompass[k][0], e, "an end at the limit in y");
+                check(e, 0, e + m * kCompass[k][0], m * kCompass[k][1], "a start at the limit in x");
+                check(e, e, e - m * kCompass[k][0] * sign, e - m * kCompass[k][1] * sign, "a start at the corner");
+                // The longest differences in range: from one side of it to the other.
+                check(-e, -e, e, e - static_cast<std::int64_t>(rng.below(4)), "across the whole range");
+            }
+        }
+    }
+    for (int k = 0; k < 8; ++k) EXPECT_GT(perSector[k], 1000) << scalar << ": sector " << k << " seldom seen";
+    EXPECT_GT(outOfRange, 100) << scalar;
+    EXPECT_GT(onRays, 10000) << scalar;
+    EXPECT_GT(checked, 100000) << scalar;
+}
+
+TEST(Certificate, CompassSectorAgreesWithExactSignsForFixed) {
+    expectCompassSectorsExact<Fixed>("Q16.16");
+    expectCompassSectorsExact<Counted<Fixed>>("Counted<Q16.16>");
+}
+
+// w strictly inside the open cone from u to v (under 180°), by crossSign alone (not the
+// certificate's own rayCrossSign).
+template <class T>
+bool strictlyInside(detail::Dir<T> u, detail::Dir<T> v, detail::Dir<T> w) {
+    return detail::crossSign(u, w) > 0 && detail::crossSign(w, v) > 0;
+}
+
+// A direction from p at `angle` radians (x right, y down), `length` px long, rounded to Q16.16.
+template <class T>
+detail::Dir<T> dirAt(Vec2<T> p, double angle, double length) {
+    const double x = ScalarTraits<T>::toDouble(p.x) + length * std::cos(angle),
+                 y = ScalarTraits<T>::toDouble(p.y) + length * std::sin(angle);
+    return detail::dirOf(rawPoint<T>(std::llround(x * 65536.0), std::llround(y * 65536.0)), p);
+}
+
+// narrowForRegion (with silhouette) against the continuations it must keep out: a rekeyable
+// cone's corners' cone [cu, cv] around d, narrowed for the free other end anywhere in [lo, hi],
+// must hold no continuation P − q of any q in the region (its corners, points on its edges, in
+// it, a few Q16.16 ulps from its corners), for P in each of the nine places around the region
+// (beyond each corner, beyond each side, inside), on its boundary and on its sides' lines, a few
+// ulps away or far. It must refuse a P in the region, and leave d inside the narrowed cone.
+template <class T>
+void expectNarrowedConesMissTheRegion(const char* scalar) {
+    const std::int64_t one = Fixed::kOneRaw;
+    Random rng(4242);
+    int narrowedWithin = 0, refused = 0, continuationsChecked = 0, onSideLines = 0;
+    int perPlace[3][3] = {};
+    for (int iter = 0; iter < 12000; ++iter) {
+        // The region: a point, a line, a few ulps, a px or a few, tens of px.
+        const std::int64_t lx = static_cast<std::int64_t>(rng.below(400 * one)) - 200 * one,
+                           ly = static_cast<std::int64_t>(rng.below(400 * one)) - 200 * one;
+        auto size = [&]() -> std::int64_t {
+            const int kind = static_cast<int>(rng.below(6));
+            if (kind == 0) return 0;
+            if (kind == 1) return 1 + static_cast<std::int64_t>(rng.below(3));
+            if (kind == 2) return one * (1 + static_cast<std::int64_t>(rng.below(3)));
+            if (kind == 3) return static_cast<std::int64_t>(rng.below(4 * one)) + 1;
+            return static_cast<std::int64_t>(rng.below(40 * one)) + 1;
+        };
+        const std::int64_t hx = lx + size(), hy = ly + size();
+        const Vec2<T> lo = rawPoint<T>(lx, ly), hi = rawPoint<T>(hx, hy);
+        // P: for each axis below the region (−1), across it (0) or above it (1); a gap of 0 puts
+        // P on the region's boundary or on the line of one of its sides.
+        const int ix = static_cast<int>(rng.below(3)) - 1, iy = static_cast<int>(rng.below(3)) - 1;
+        auto place = [&](int where, std::int64_t l, std::int64_t h) -> std::int64_t {
+            auto gap = [&]() -> std::int64_t {
+                const int kind = static_cast<int>(rng.below(6));
+                if (kind == 0) return 0;
+                if (kind == 1) return 1 + static_cast<std::int64_t>(rng.below(3));
+                if (kind == 2) return static_cast<std::int64_t>(rng.below(one)) + 1;
+                if (kind == 3) return one * (1 + static_cast<std::int64_t>(rng.below(6)));
+                return static_cast<std::int64_t>(rng.below(60 * one)) + 1;
+            };
+            if (where < 0) return l - gap();
+            if (where > 0) return h + gap();
+            const int kind = static_cast<int>(rng.below(4));
+            return kind == 0 ? l : (kind == 1 ? h : l + static_cast<std::int64_t>(rng.below(h - l + 1)));
+        };
+        const std::int64_t px = place(ix, lx, hx), py = place(iy, ly, hy);
+        const Vec2<T> p = rawPoint<T>(px, py);
+        const bool pInRegion = lx <= px && px <= hx && ly <= py && py <= hy;
+        // d: the end's direction, mostly on the side away from the region (where the region's
+        // continuations go), at random otherwise; a length of a few px to tens.
+        const double cxr = 0.5 * static_cast<double>(lx + hx) / one, cyr = 0.5 * static_cast<double>(ly + hy) / one;
+        const double away = std::atan2(static_cast<double>(py) / one - cyr, static_cast<double>(px) / one - cxr);
+        const double dAngle =
+            rng.below(4) ? away + rng.uniform(-1.8, 1.8) : rng.uniform(-std::numbers::pi, std::numbers::pi);
+        const detail::Dir<T> d = dirAt(p, dAngle, rng.uniform(0.5, 40.0));
+        if (d.to == d.from) continue;
+        // The corners' cone: the compass cone around d, or rays on either side of it (as a
+        // cone narrowed by corners), under 180° in all.
+        detail::EndCertificate<T> c;
+        c.pivot = p;
+        c.around = d;
+        c.rekeyable = true;
+        if (rng.below(2)) {
+            if (!detail::compassCone(d, c.cu, c.cv)) ADD_FAILURE() << scalar << ": no compass cone";
+        } else {
+            const double a = rng.uniform(0.01, 1.55), b = rng.uniform(0.01, 1.55);
+            c.cu = dirAt(p, dAngle - a, rng.uniform(1.0, 30.0));
+            c.cv = dirAt(p, dAngle + b, rng.uniform(1.0, 30.0));
+        }
+        if (!strictlyInside(c.cu, c.cv, d)) continue; // rounding put d on a ray
+        // Stale rays and a stale region from an earlier narrowing, which must not matter.
+        c.u = dirAt(p, dAngle - 0.1, 3.0);
+        c.v = dirAt(p, dAngle + 0.1, 3.0);
+        c.otherLo = c.otherHi = rawPoint<T>(lx - 5 * one, ly - 5 * one);
+        // The samples of the region: its corners, points on its edges (next to the corners
+        // too), inside it, and its centre.
+        std::vector<Vec2<T>> qs;
+        auto clampedPoint = [&](std::int64_t x, std::int64_t y) {
+            qs.push_back(rawPoint<T>(std::clamp(x, lx, hx), std::clamp(y, ly, hy)));
+        };
+        for (const std::int64_t x : {lx, hx})
+            for (const std::int64_t y : {ly, hy}) {
+                clampedPoint(x, y);
+                for (std::int64_t k = 1; k <= 3; ++k) {
+                    clampedPoint(x == lx ? x + k : x - k, y);
+                    clampedPoint(x, y == ly ? y + k : y - k);
+                    clampedPoint(x == lx ? x + k : x - k, y == ly ? y + k : y - k);
+                }
+            }
+        for (int k = 0; k < 8; ++k) {
+            const std::int64_t rx = lx + static_cast<std::int64_t>(rng.below(hx - lx + 1)),
+                               ry = ly + static_cast<std::int64_t>(rng.below(hy - ly + 1));
+            clampedPoint(rx, ly);
+            clampedPoint(rx, hy);
+            clampedPoint(lx, ry);
+            clampedPoint(hx, ry);
+            clampedPoint(rx, ry);
+        }
+        clampedPoint((lx + hx) / 2, (ly + hy) / 2);
+        // Was the narrowing needed: did a continuation lie in the corners' cone?
+        bool within = false;
+        for (const Vec2<T>& q : qs) within = within || strictlyInside(c.cu, c.cv, detail::dirOf(p, q));
+        const detail::Dir<T> cu = c.cu, cv = c.cv;
+        const bool ok = detail::narrowForRegion(c, lo, hi);
+        const std::string where = std::string(scalar) + " iteration " + std::to_string(iter) + ": P (" + rawText(px) +
+                                  ", " + rawText(py) + "), region (" + rawText(lx) + ", " + rawText(ly) + ") .. (" +
+                                  rawText(hx) + ", " + rawText(hy) + ")";
+        if (pInRegion) {
+            EXPECT_FALSE(ok) << where << ": P lies in the region";
+            ++refused;
+            continue;
+        }
+        if (!ok) {
+            ++refused;
+            continue;
+        }
+        narrowedWithin += within ? 1 : 0;
+        onSideLines += px == lx || px == hx || py == ly || py == hy ? 1 : 0;
+        ++perPlace[ix + 1][iy + 1];
+        EXPECT_TRUE(c.otherLo == lo && c.otherHi == hi) << where << ": keyed to another region";
+        EXPECT_TRUE(strictlyInside(c.u, c.v, d)) << where << ": d left the narrowed cone";
+        // The narrowed cone lies in the corners' cone: its rays on or inside cu and cv.
+        EXPECT_TRUE(detail::crossSign(cu, c.u) >= 0 && detail::crossSign(c.u, cv) > 0) << where << ": u out";
+        EXPECT_TRUE(detail::crossSign(cu, c.v) > 0 && detail::crossSign(c.v, cv) >= 0) << where << ": v out";
+        for (const Vec2<T>& q : qs) {
+            ++continuationsChecked;
+            const detail::Dir<T> w = detail::dirOf(p, q);
+            EXPECT_FALSE(strictlyInside(c.u, c.v, w))
+                << where << ": the continuation from q (" << rawText(rawOfAs(q.x)) << ", " << rawText(rawOfAs(q.y))
+                << ") is inside the narrowed cone";
+            EXPECT_FALSE(detail::insideCone(c.u, c.v, w)) << where << ": insideCone holds a continuation";
+            if (::testing::Test::HasFailure()) return;
+        }
+    }
+    for (int x = 0; x < 3; ++x)
+        for (int y = 0; y < 3; ++y)
+            if (x != 1 || y != 1) {
+                EXPECT_GT(perPlace[x][y], 300) << scalar << ": P at " << x << ", " << y;
+            }
+    EXPECT_GT(narrowedWithin, 3000) << scalar << ": narrowings that had continuations to keep out";
+    EXPECT_GT(refused, 500) << scalar;
+    EXPECT_GT(continuationsChecked, 100000) << scalar;
+    EXPECT_GT(onSideLines, 1000) << scalar << ": narrowings for a P on the line of a side";
+}
+
+TEST(Certificate, RegionNarrowedConesHoldNoContinuationOfTheRegion) {
+    expectNarrowedConesMissTheRegion<Fixed>("Q16.16");
+    expectNarrowedConesMissTheRegion<Counted<Fixed>>("Counted<Q16.16>");
+}
+
+// v moved by −3 to +3 Q16.16 ulps in each coordinate, at random.
+Vec2<Fixed> rawUlpsOff(Random& rng, Vec2<Fixed> v) {
+    auto off = [&](Fixed c) {
+        return Fixed::fromRaw(static_cast<Fixed::Raw>(c.raw() + static_cast<std::int64_t>(rng.below(7)) - 3));
+    };
+    return {off(v.x), off(v.y)};
+}
+
+// The point p + λ·(p − o) + δ·n px, with n the unit normal of that line (turned + from p − o),
+// rounded to Q16.16: on the unwrap line the other end o makes through the bend p when δ is 0
+// (within half an ulp), δ px to one side of it else.
+Vec2<Fixed> onUnwrapLine(Vec2<Fixed> p, Vec2<Fixed> o, double lambda, double delta) {
+    const double px = p.x.toDouble(), py = p.y.toDouble(), dx = px - o.x.toDouble(), dy = py - o.y.toDouble();
+    const double len = std::hypot(dx, dy);
+    const double nx = len > 0 ? -dy / len : 0.0, ny = len > 0 ? dx / len : 0.0;
+    return {Fixed::fromFloat(px + lambda * dx + delta * nx), Fixed::fromFloat(py + lambda * dy + delta * ny)};
+}
+
+// A rope over the tile's top-left corner P (80, 80) (oneTileMap), end A a few px from P, below it
+// to the left (down to on the tile's left face), B free 15 to 60 px away to the right, above P's
+// row: one px of A turns the continuation B's cone must keep out by tens of degrees.
+RopeDef<Fixed> nearBendRope(Random& rng) {
+    const double kDeg = std::numbers::pi / 180.0;
+    const double r = rng.uniform(0.6, 6.0), theta = rng.below(8) == 0 ? 90.0 * kDeg : rng.uniform(20.0, 89.5) * kDeg;
+    const double big = rng.uniform(15.0, 60.0), phi = rng.uniform(2.0, theta / kDeg - 8.0) * kDeg;
+    RopeDef<Fixed> def;
+    def.endA = {Fixed::fromFloat(80.0 - r * std::cos(theta)), Fixed::fromFloat(80.0 + r * std::sin(theta))};
+    if (theta == 90.0 * kDeg) def.endA.x = Fixed{80}; // on the tile's left face
+    def.bends = {{Fixed{80}, Fixed{80}}};
+    def.endB = {Fixed::fromFloat(80.0 + big * std::cos(phi)), Fixed::fromFloat(80.0 - big * std::sin(phi))};
+    def.length = Fixed::fromFloat((r + big) * rng.uniform(1.0, 1.03));
+    def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+    return def;
+}
+
+// The tile of oneTileMap, and with `ceiling` a ceiling over px 96..320 × 40..48 as well, under
+// which B can be pressed (a move into a face fails its box, then a slide along it is quiet).
+TileMap nearBendMap(bool ceiling) {
+    TileMap map = oneTileMap();
+    if (ceiling)
+        for (int x = 12; x < 40; ++x) map.setSolid(x, 5, true);
+    return map;
+}
+
+struct NearBendTally {
+    std::uint64_t nearLine[2] = {0, 0};          ///< drives of end A (0) or B (1) near its unwrap line, one bend
+    std::uint64_t afterLeaving[2] = {0, 0};      ///< of those, drives right after the other end left its place
+    std::uint64_t quietAfterLeaving[2] = {0, 0}; ///< quiet moves of those (certificates on)
+    std::uint64_t unwraps = 0;
+};
+
+// One end a few px from its bend, the free other end driven out of its region again and again
+// (jumps of a px or more, onto the unwrap line the near end makes, a few ulps off it), and each
+// end driven onto its unwrap line, a few Q16.16 ulps either side of it, up to a px either side,
+// across it, onto the bend and along the tile's face, with frames between (and, with `ceiling`,
+// B pressed into the ceiling): in Q16.16 each of those cones is the corners' cone narrowed for
+// the other end's region, and re-narrowed when that end has left it. Every answer must be the
+// exact path's, and the exact checker must find the rope's bends taut and clear of the tiles.
+std::string nearBendSweep(std::uint64_t first, std::uint64_t seeds, bool ceiling, NearBendTally& tally) {
+    TileMap map = nearBendMap(ceiling);
+    const Vec2<Fixed> p{Fixed{80}, Fixed{80}};
+    for (std::uint64_t seed = first; seed < first + seeds; ++seed) {
+        Random rng(seed);
+        // A rope that loses its bend (or gains one) is done with: the next starts afresh, until
+        // the seed has made its operations.
+        int op = 0;
+        for (int rope = 0; op < 48; ++rope) {
+            RopeTwin<Fixed> tw;
+            tw.map = &map;
+            tw.where = "seed " + std::to_string(seed) + " rope " + std::to_string(rope);
+            // Under the ceiling a rope may run through it, and is refused: draw again.
+            bool made = false;
+            for (int draw = 0; draw < 50 && !made; ++draw) made = tw.make(nearBendRope(rng));
+            if (!made) return tw.where + ": 50 ropes refused: " + tw.problem;
+            auto other = [](RopeEnd e) { return e == RopeEnd::A ? RopeEnd::B : RopeEnd::A; };
+            auto at = [&](RopeEnd e) { return tw.on->end(e).position; };
+            auto drive = [&](RopeEnd e, Vec2<Fixed> t, const char* what) {
+                ++op;
+                std::string text(what);
+                text.append(" ");
+                text.append(vecText(t));
+                tw.drive(e, t, text);
+            };
+            // End e onto its unwrap line, A 0.5 to 6 px from P, B 10 to 60 px, δ px to a side: 0
+            // and a few ulps, 2^-12 to 1 px, up to 1/4 px, or up to 1.5 px (across it, too).
+            auto nearLine = [&](RopeEnd e) {
+                const Vec2<Fixed> o = at(other(e));
+                const double span = std::hypot(p.x.toDouble() - o.x.toDouble(), p.y.toDouble() - o.y.toDouble());
+                const double dist = e == RopeEnd::A ? rng.uniform(0.5, 6.0) : rng.uniform(10.0, 60.0);
+                const int kind = static_cast<int>(rng.below(4));
+                const double sign = rng.below(2) ? 1.0 : -1.0;
+                const double delta = kind == 0   ? 0.0
+                                     : kind == 1 ? sign * std::ldexp(1.0, -static_cast<int>(rng.below(13)))
+                                                 : sign * rng.uniform(0.0, kind == 2 ? 0.25 : 1.5);
+                Vec2<Fixed> t = onUnwrapLine(p, o, span > 0 ? dist / span : 0.0, delta);
+                if (kind <= 1) t = rawUlpsOff(rng, t);
+                drive(e, t, "near its unwrap line to");
+            };
+            // End e out of its place: A by 0.3 to 2.5 px, B by 1 to 10 px or onto its unwrap line.
+            auto leave = [&](RopeEnd e) {
+                if (e == RopeEnd::B && rng.below(3) == 0) return nearLine(RopeEnd::B);
+                const Vec2<Fixed> from = at(e);
+                const double jump = e == RopeEnd::A ? rng.uniform(0.3, 2.5) : rng.uniform(1.0, 10.0);
+                const double angle = rng.uniform(-std::numbers::pi, std::numbers::pi);
+                drive(e,
+                      {Fixed::fromFloat(from.x.toDouble() + jump * std::cos(angle)),
+                       Fixed::fromFloat(from.y.toDouble() + jump * std::sin(angle))},
+                      "jump to");
+            };
+            while (op < 48 && tw.problem.empty() && tw.on->bends().size() == 1) {
+                if (op >= 24 && !tw.copy && seed % 4 == 0) tw.copyNow();
+                const int kind = static_cast<int>(rng.below(10));
+                if (kind == 0) {
+                    ++op;
+                    tw.step({Fixed{0}, rng.below(2) ? Fixed::fromFloat(kUmiharaGravity) : Fixed{0}}, "frame");
+                    continue;
+                }
+                if (kind == 1 && ceiling && rng.below(2)) { // B up into the ceiling (where it is over B)
+                    const Vec2<Fixed> b = at(RopeEnd::B);
+                    drive(RopeEnd::B, {Fixed::fromFloat(b.x.toDouble() + rng.uniform(-3.0, 3.0)), Fixed{47}},
+                          "up into the ceiling to");
+                    continue;
+                }
+                if (kind == 1) { // onto the bend, or along the tile's left face, a few ulps off
+                    const Vec2<Fixed> t{Fixed{80},
+                                        rng.below(2) ? Fixed{80} : Fixed::fromFloat(rng.uniform(80.0, 88.0))};
+                    drive(RopeEnd::A, rawUlpsOff(rng, t), "onto the bend or the face to");
+                    continue;
+                }
+                // The end to drive near its line: mostly the near one, A. Mostly the other end
+                // leaves its place first, so that the region its cone was narrowed for no longer
+                // holds it.
+                const RopeEnd e = kind <= 6 ? RopeEnd::A : RopeEnd::B;
+                const bool left = rng.below(4) != 0;
+                if (left) leave(other(e));
+                if (!tw.problem.empty() || tw.on->bends().size() != 1) break;
+                const std::uint64_t q = tw.on->quietMoves(), unwraps = tw.on->stats().unwraps;
+                nearLine(e);
+                tally.unwraps += tw.on->stats().unwraps - unwraps;
+                if (!tw.problem.empty() || tw.on->bends().size() != 1) break;
+                const int i = e == RopeEnd::A ? 0 : 1;
+                ++tally.nearLine[i];
+                if (left) {
+                    ++tally.afterLeaving[i];
+                    tally.quietAfterLeaving[i] += tw.on->quietMoves() - q;
+                }
+            }
+            if (!tw.problem.empty()) return tw.problem;
+        }
+    }
+    return "";
+}
+
+TEST(Certificate, NearEndAcrossItsUnwrapLineWhileTheOtherLeavesItsRegionMatchesExactSweepFixed) {
+    for (const bool ceiling : {false, true}) {
+        std::uint64_t first = 1;
+        int count = 300;
+        if (!onlySeed(first, count)) return;
+        NearBendTally tally;
+        const std::string problem = nearBendSweep(first, static_cast<std::uint64_t>(count), ceiling, tally);
+        EXPECT_EQ(problem, "") << (ceiling ? "under the ceiling" : "the lone tile");
+        // One seed, a sanitizer's share or a sweep cut short: the counts below are a whole sweep's.
+        if (!problem.empty() || count < 300) continue;
+        // The drives must reach the lines often, and the re-narrowed cones answer some of those
+        // that follow the other end leaving its region: else the path under test never ran.
+        const char* scene = ceiling ? "under the ceiling" : "the lone tile";
+        EXPECT_GT(tally.nearLine[0], 1000u) << scene;
+        EXPECT_GT(tally.nearLine[1], 500u) << scene;
+        EXPECT_GT(tally.unwraps, 1000u) << scene << ": the drives should cross the unwrap lines often";
+        EXPECT_GT(tally.quietAfterLeaving[0], 100u) << scene << ": A's cone, re-narrowed for B's new region";
+        // (Under the ceiling B's cones are narrower: its far corners bound them.)
+        EXPECT_GT(tally.quietAfterLeaving[1], ceiling ? 8u : 40u)
+            << scene << ": B's cone, re-narrowed for A's new region";
+    }
+}
+
+// A rekey that fails while the end waits out a cooldown must not leave the box it had marked as
+// inside the cone (boxInCone) for the narrower cone it leaves behind. B is pressed into the
+// ceiling (its box fails to build: a cooldown), slides along it quietly (a box strictly inside
+// its cone, narrowed for A's region), then A moves 1.5 px, so that its continuation turns
+// about 15° and B lies outside every cone narrowed for A's new regions, though still on the
+// wrapped side of its unwrap line. keyCone narrows the cone (and keys it to A's new region) on
+// each try; its last try fails, the cooldown returns, and the cone still holds with the old
+// box marked inside it: B's next move, within that box and across its unwrap line, is answered
+// quiet, where the exact sweep unwraps. DISABLED: it fails on d05a06e (quietMove's rekey branch
+// does not refresh boxInCone when keyCone fails); enable it with the fix.
+TEST(Certificate, DISABLED_AFailedRekeyInACooldownLeavesNoStaleBoxFixed) {
+    TileMap map = nearBendMap(true);
+    RopeTwin<Fixed> tw;
+    tw.map = &map;
+    tw.where = "the ceiling";
+    RopeDef<Fixed> def;
+    def.endA = {Fixed{77}, Fixed{85}};
+    def.bends = {{Fixed{80}, Fixed{80}}};
+    def.endB = {Fixed::fromFloat(113.5), Fixed{49}};
+    def.length = Fixed{200};
+    def.mode = RopeMode::Rope;
+    ASSERT_TRUE(tw.make(def)) << tw.problem;
+    auto to = [](double x, double y) { return Vec2<Fixed>{Fixed::fromFloat(x), Fixed::fromFloat(y)}; };
+    tw.drive(RopeEnd::B, to(115, 47), "B up into the ceiling (stops at (115, 48))");
+    tw.drive(RopeEnd::B, to(116, 47.5), "B along the ceiling (to (116, 48))");
+    tw.drive(RopeEnd::A, rawPoint<Fixed>(4960024, 5516031), "A to 136 degrees, 6 px from the bend");
+    tw.drive(RopeEnd::B, to(116.5, 48.5), "B off the ceiling");
+    tw.drive(RopeEnd::B, to(106, 53), "B across its unwrap line");
+    EXPECT_EQ(tw.problem, "");
+    EXPECT_TRUE(tw.on->bends().empty()) << "B should have unwrapped";
+    // The sweep under the ceiling finds the same at its seed 11029.
+    NearBendTally tally;
+    EXPECT_EQ(nearBendSweep(11029, 1, true, tally), "");
 }
