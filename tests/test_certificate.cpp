@@ -2256,9 +2256,9 @@ TEST(Certificate, NearEndAcrossItsUnwrapLineWhileTheOtherLeavesItsRegionMatchesE
 // wrapped side of its unwrap line. keyCone narrows the cone (and keys it to A's new region) on
 // each try; its last try fails, the cooldown returns, and the cone still holds with the old
 // box marked inside it: B's next move, within that box and across its unwrap line, is answered
-// quiet, where the exact sweep unwraps. DISABLED: it fails on d05a06e (quietMove's rekey branch
-// does not refresh boxInCone when keyCone fails); enable it with the fix.
-TEST(Certificate, DISABLED_AFailedRekeyInACooldownLeavesNoStaleBoxFixed) {
+// quiet, where the exact sweep unwraps. It failed on d05a06e to ffefa00, where quietMove's
+// rekey branch did not refresh boxInCone when keyCone failed.
+TEST(Certificate, AFailedRekeyInACooldownLeavesNoStaleBoxFixed) {
     TileMap map = nearBendMap(true);
     RopeTwin<Fixed> tw;
     tw.map = &map;

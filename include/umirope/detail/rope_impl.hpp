@@ -262,6 +262,8 @@ template <class T, class B>
 bool BasicRope<T, B>::keyCone(RopeEnd e, detail::EndCertificate<T>& c, Vec2<T> w) {
     const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
     const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
+    // A narrowing changes the cone the box was fitted to: the caller fits it again.
+    c.boxInCone = false;
     auto serves = [&](Vec2<T> lo, Vec2<T> hi) {
         return detail::narrowForRegion(c, lo, hi) && detail::insideCone(c.u, c.v, detail::dirOf(w, c.pivot));
     };
@@ -271,6 +273,9 @@ bool BasicRope<T, B>::keyCone(RopeEnd e, detail::EndCertificate<T>& c, Vec2<T> w
         detail::motionRegion(other.previous, other.position, lo, hi, moves);
         if (serves(lo, hi)) return true;
     }
+    // The last narrowing may have keyed the cone to a region that holds the other end: nothing
+    // holds now (its corners' cone serves again, cornersServe).
+    c.cone = false;
     return false;
 }
 
