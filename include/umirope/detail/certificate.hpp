@@ -689,8 +689,8 @@ bool narrowForRegion(EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi) {
         if (insideCone(u, v, b)) (side > 0 ? v : u) = b;
     c.u = u;
     c.v = v;
-    c.otherLo = c.beforeLo = lo;
-    c.otherHi = c.beforeHi = hi;
+    c.otherLo = lo; // (a rekeyable cone's key is P alone: coneServes reads no beforeLo for it)
+    c.otherHi = hi;
     c.proven = false;
     return true;
 }
