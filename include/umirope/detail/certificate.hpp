@@ -36,9 +36,27 @@
 
 namespace umirope::detail {
 
+/// True for the scalar whose exact signs are cheap (float: a double filter on precomputed rays,
+/// insideConeOf). The others pay wide products per sign, so they build cones of narrow signs and
+/// boxes that fit them (counted.hpp, docs/retro.md).
+template <class T>
+inline constexpr bool kCheapSigns = std::is_same_v<T, float>;
+
+/// The cone of the corners alone that a rekeyable cone (EndCertificate::rekeyable) is narrowed
+/// from. Only scalars with costly signs keep one: float builds its cones afresh, and its
+/// certificates stay 48 bytes smaller (a rope steps faster when it is smaller; docs/benchmarks.md).
+template <class T, bool Kept = !kCheapSigns<T>>
+struct CornersCone {
+    Dir<T> cu{};     ///< rekeyable: the cone of the corners alone, from cu to cv
+    Dir<T> cv{};     ///<
+    Dir<T> around{}; ///< rekeyable: the direction d the cone was built around
+};
+template <class T>
+struct CornersCone<T, false> {};
+
 /// What one end knows about its quiet moves. Plain data: copying a rope copies it.
 template <class T>
-struct EndCertificate {
+struct EndCertificate : CornersCone<T> {
     bool cone = false;         ///< the cone (conditions 2 and 3) holds for the key below
     std::uint64_t stamp = 0;   ///< the map's stamp it was built on
     std::uint64_t chain = 0;   ///< the rope's chain generation it was built for
@@ -75,11 +93,8 @@ struct EndCertificate {
     Vec2<T> beforeLo{};        ///< key: the region [beforeLo, beforeHi], px, that holds Q, the point
     Vec2<T> beforeHi{};        ///< before the bend at P (one point, or the free other end's box)
     bool rekeyable = false;    ///< one bend, Q the free other end: u and v are the corners' cone (cu,
-                               ///< cv) narrowed for Q's region [otherLo, otherHi] (narrowForRegion),
-                               ///< so a new region costs a narrowing, not a build
-    Dir<T> cu{};               ///< rekeyable: the cone of the corners alone, from cu to cv
-    Dir<T> cv{};
-    Dir<T> around{}; ///< rekeyable: the direction d the cone was built around
+                               ///< cv; CornersCone) narrowed for Q's region [otherLo, otherHi]
+                               ///< (narrowForRegion), so a new region costs a narrowing, not a build
 
     UMIROPE_INLINE bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
         return cone && stamp == mapStamp && chain == chainGen && (!keyedToOther || inRegion(otherEnd));
@@ -143,12 +158,6 @@ template <class T>
 bool boxFits(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1, int ts) {
     return vertexFits<T>(x0, ts) && vertexFits<T>(y0, ts) && vertexFits<T>(x1, ts) && vertexFits<T>(y1, ts);
 }
-
-/// True for the scalar whose exact signs are cheap (float: a double filter on precomputed rays,
-/// insideConeOf). The others pay wide products per sign, so they build cones of narrow signs and
-/// boxes that fit them (counted.hpp, docs/retro.md).
-template <class T>
-inline constexpr bool kCheapSigns = std::is_same_v<T, float>;
 
 /// How far a box grows past the move it is built for, tiles a side, and so how long it lasts: a
 /// box 9 tiles across holds a pendulum at 10 px/frame about seven frames, one 13 across ten. float
@@ -495,9 +504,11 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     c.beforeLo = qlo;
     c.beforeHi = qhi;
     c.rekeyable = rekeyable;
-    c.cu = u;
-    c.cv = v;
-    c.around = d;
+    if constexpr (!kCheapSigns<T>) {
+        c.cu = u;
+        c.cv = v;
+        c.around = d;
+    }
     return true;
 }
 
@@ -528,8 +539,11 @@ bool coneServes(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<
 /// in its corners' cone and in G: narrowed afresh (narrowForRegion), it serves again.
 template <class T>
 bool cornersServe(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> p) {
-    return c.built && c.rekeyable && c.stamp == map.stamp() && c.pivot == p && inGrid(c, s, s, map.tileSize()) &&
-           insideCone(c.cu, c.cv, dirOf(s, p));
+    if constexpr (kCheapSigns<T>)
+        return false; // (no corners' cone kept)
+    else
+        return c.built && c.rekeyable && c.stamp == map.stamp() && c.pivot == p && inGrid(c, s, s, map.tileSize()) &&
+               insideCone(c.cu, c.cv, dirOf(s, p));
 }
 
 /// Prepares a pair certificate for an end at s whose pivot is the free other end, somewhere in
@@ -679,20 +693,24 @@ bool silhouette(Vec2<T> p, Vec2<T> lo, Vec2<T> hi, Vec2<T>& q1, Vec2<T>& q2) {
 /// d's line. A new region costs two signs and the narrowing, where a build costs a scan of G.
 template <class T>
 bool narrowForRegion(EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi) {
-    Vec2<T> q1, q2;
-    if (!silhouette(c.pivot, lo, hi, q1, q2)) return false;
-    const Dir<T> b1 = dirOf(c.pivot, q1), b2 = dirOf(c.pivot, q2);
-    const int side = crossSign(c.around, b1);
-    if (side == 0 || (!(q1 == q2) && crossSign(c.around, b2) != side)) return false;
-    Dir<T> u = c.cu, v = c.cv;
-    for (const Dir<T>& b : {b1, b2})
-        if (insideCone(u, v, b)) (side > 0 ? v : u) = b;
-    c.u = u;
-    c.v = v;
-    c.otherLo = lo; // (a rekeyable cone's key is P alone: coneServes reads no beforeLo for it)
-    c.otherHi = hi;
-    c.proven = false;
-    return true;
+    if constexpr (kCheapSigns<T>) {
+        return false; // (no corners' cone kept)
+    } else {
+        Vec2<T> q1, q2;
+        if (!silhouette(c.pivot, lo, hi, q1, q2)) return false;
+        const Dir<T> b1 = dirOf(c.pivot, q1), b2 = dirOf(c.pivot, q2);
+        const int side = crossSign(c.around, b1);
+        if (side == 0 || (!(q1 == q2) && crossSign(c.around, b2) != side)) return false;
+        Dir<T> u = c.cu, v = c.cv;
+        for (const Dir<T>& b : {b1, b2})
+            if (insideCone(u, v, b)) (side > 0 ? v : u) = b;
+        c.u = u;
+        c.v = v;
+        c.otherLo = lo; // (a rekeyable cone's key is P alone: coneServes reads no beforeLo for it)
+        c.otherHi = hi;
+        c.proven = false;
+        return true;
+    }
 }
 
 // Does the box [lo, hi] (px, inside G) satisfy conditions 2 and 3 under c's cone: strictly

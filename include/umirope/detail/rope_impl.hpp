@@ -476,13 +476,12 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     if (!(zero < wsum)) return;
     // The end segments' lengths (the seed's CalcRopeLength); the inner part is cached. Each end's
     // segment toward its neighbour is taken once, for its length and its direction (B's, with no
-    // bend, only when B moves: its length is A's).
-    const bool bent = !bends_.empty();
+    // bend, as A's negated: taken only once B moves, it cost float 3 ns a rope-step; retro.md).
     const Vec2<T> toA = neighbour(RopeEnd::A) - a_.position;
-    const Vec2<T> toB = bent ? neighbour(RopeEnd::B) - b_.position : Vec2<T>{};
+    const Vec2<T> toB = bends_.empty() ? Vec2<T>{} - toA : neighbour(RopeEnd::B) - b_.position;
     const T lenA = umirope::length(toA, metric_);
-    const T lenB = bent ? umirope::length(toB, metric_) : lenA;
-    const T total = bent ? lenA + inner_ + lenB : lenA;
+    const T lenB = bends_.empty() ? lenA : umirope::length(toB, metric_);
+    const T total = bends_.empty() ? lenA : lenA + inner_ + lenB;
     const T error = total - length_;
     if (mode_ == RopeMode::Rope && !(zero < error)) return;
     // A rigid rope (stiffness 1) skips the multiplication; x·1 == x, so the result is the same.
@@ -493,8 +492,7 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     // A locked end does not move, so it needs no direction. The end segments' lengths are
     // already known: normalising divides by them (or multiplies by their table reciprocals).
     const Vec2<T> dirA = a_.locked ? Vec2<T>{} : normalizedByLength(toA, lenA, divide_);
-    const Vec2<T> dirB =
-        b_.locked ? Vec2<T>{} : normalizedByLength(bent ? toB : neighbour(RopeEnd::B) - b_.position, lenB, divide_);
+    const Vec2<T> dirB = b_.locked ? Vec2<T>{} : normalizedByLength(toB, lenB, divide_);
     // With the table the mass shares come from create(), so a free end needs no division, and
     // equal masses' 1/2 no multiplication (timesShare).
     const bool table = divide_ == Divide::Table;
