@@ -44,11 +44,12 @@ inline constexpr bool kCheapSigns = std::is_same_v<T, float>;
 
 /// The cone of the corners alone that a rekeyable cone (EndCertificate::rekeyable) is narrowed
 /// from. Only scalars with costly signs keep one: float builds its cones afresh, and its
-/// certificates stay 48 bytes smaller (a rope steps faster when it is smaller; docs/benchmarks.md).
+/// certificates stay 48 bytes smaller (with those bytes unused, a float rope stepped about 1 ns
+/// slower at N = 1 in the shared scene).
 template <class T, bool Kept = !kCheapSigns<T>>
 struct CornersCone {
     Dir<T> cu{};     ///< rekeyable: the cone of the corners alone, from cu to cv
-    Dir<T> cv{};     ///<
+    Dir<T> cv{};     ///< (its last ray)
     Dir<T> around{}; ///< rekeyable: the direction d the cone was built around
 };
 template <class T>
