@@ -452,9 +452,9 @@ bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, V
     const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
     // G holds the circle the end swings on about P, and a little more: corners beyond it are
     // out of the end's reach for as long as the rope keeps its length.
-    const double dx = double{ScalarTraits<T>::toFloat(s.x)} - ScalarTraits<T>::toFloat(p.x);
-    const double dy = double{ScalarTraits<T>::toFloat(s.y)} - ScalarTraits<T>::toFloat(p.y);
-    const double reachPx = std::sqrt(dx * dx + dy * dy);
+    // (From the points' exact doubles: through float a Q16.16 point loses up to 2^-10 px at
+    // 16 384 px, and G a tile on each side when the distance lies that near a whole tile.)
+    const double reachPx = std::sqrt(distance2(pd.x, pd.y, s));
     const double tiles = reachPx / ts;
     reach2 = (reachPx + kDiskReachTiles * ts) * (reachPx + kDiskReachTiles * ts);
     const std::int64_t reach =
