@@ -1916,12 +1916,19 @@ bool strictlyInside(detail::Dir<T> u, detail::Dir<T> v, detail::Dir<T> w) {
     return detail::crossSign(u, w) > 0 && detail::crossSign(w, v) > 0;
 }
 
-// A direction from p at `angle` radians (x right, y down), `length` px long, rounded to Q16.16.
+// The point `length` px from `from` at `angle` radians (x right, y down), in double.
+Vec2<double> pointAt(Vec2<double> from, double angle, double length) {
+    return {from.x + length * std::cos(angle), from.y + length * std::sin(angle)};
+}
+
+// v rounded to Q16.16 (Fixed::fromFloat, half up).
+Vec2<Fixed> fixedAt(Vec2<double> v) { return {Fixed::fromFloat(v.x), Fixed::fromFloat(v.y)}; }
+
+// A direction from p at `angle` radians, `length` px long, rounded to Q16.16 (half away from 0).
 template <class T>
 detail::Dir<T> dirAt(Vec2<T> p, double angle, double length) {
-    const double x = ScalarTraits<T>::toDouble(p.x) + length * std::cos(angle),
-                 y = ScalarTraits<T>::toDouble(p.y) + length * std::sin(angle);
-    return detail::dirOf(rawPoint<T>(std::llround(x * 65536.0), std::llround(y * 65536.0)), p);
+    const Vec2<double> w = pointAt(detail::doublesOf(p), angle, length);
+    return detail::dirOf(rawPoint<T>(std::llround(w.x * 65536.0), std::llround(w.y * 65536.0)), p);
 }
 
 // narrowForRegion (with silhouette) against the continuations it must keep out: a rekeyable
@@ -2072,22 +2079,21 @@ TEST(Certificate, RegionNarrowedConesHoldNoContinuationOfTheRegion) {
     expectNarrowedConesMissTheRegion<Counted<Fixed>>("Counted<Q16.16>");
 }
 
-// v moved by −3 to +3 Q16.16 ulps in each coordinate, at random.
+// v moved by −3 to +3 Q16.16 ulps in each coordinate, at random (x first: a braced list).
 Vec2<Fixed> rawUlpsOff(Random& rng, Vec2<Fixed> v) {
-    auto off = [&](Fixed c) {
-        return Fixed::fromRaw(static_cast<Fixed::Raw>(c.raw() + static_cast<std::int64_t>(rng.below(7)) - 3));
-    };
-    return {off(v.x), off(v.y)};
+    return {nudge(v.x, static_cast<int>(rng.below(7)) - 3), nudge(v.y, static_cast<int>(rng.below(7)) - 3)};
 }
 
-// The point p + λ·(p − o) + δ·n px, with n the unit normal of that line (turned + from p − o),
-// rounded to Q16.16: on the unwrap line the other end o makes through the bend p when δ is 0
-// (within half an ulp), δ px to one side of it else.
-Vec2<Fixed> onUnwrapLine(Vec2<Fixed> p, Vec2<Fixed> o, double lambda, double delta) {
-    const double px = p.x.toDouble(), py = p.y.toDouble(), dx = px - o.x.toDouble(), dy = py - o.y.toDouble();
+// The point `dist` px beyond the bend p from the other end o, plus δ·n px, with n the unit normal
+// of that line (turned + from p − o), rounded to Q16.16: on the unwrap line o makes through p
+// when δ is 0 (within half an ulp), δ px to one side of it else.
+Vec2<Fixed> onUnwrapLine(Vec2<Fixed> p, Vec2<Fixed> o, double dist, double delta) {
+    const Vec2<double> pd = detail::doublesOf(p), od = detail::doublesOf(o);
+    const double dx = pd.x - od.x, dy = pd.y - od.y;
     const double len = std::hypot(dx, dy);
+    const double lambda = len > 0 ? dist / len : 0.0;
     const double nx = len > 0 ? -dy / len : 0.0, ny = len > 0 ? dx / len : 0.0;
-    return {Fixed::fromFloat(px + lambda * dx + delta * nx), Fixed::fromFloat(py + lambda * dy + delta * ny)};
+    return fixedAt({pd.x + lambda * dx + delta * nx, pd.y + lambda * dy + delta * ny});
 }
 
 // A rope over the tile's top-left corner P (80, 80) (oneTileMap), end A a few px from P, below it
@@ -2159,14 +2165,13 @@ std::string nearBendSweep(std::uint64_t first, std::uint64_t seeds, bool ceiling
             // and a few ulps, 2^-12 to 1 px, up to 1/4 px, or up to 1.5 px (across it, too).
             auto nearLine = [&](RopeEnd e) {
                 const Vec2<Fixed> o = at(other(e));
-                const double span = std::hypot(p.x.toDouble() - o.x.toDouble(), p.y.toDouble() - o.y.toDouble());
                 const double dist = e == RopeEnd::A ? rng.uniform(0.5, 6.0) : rng.uniform(10.0, 60.0);
                 const int kind = static_cast<int>(rng.below(4));
                 const double sign = rng.below(2) ? 1.0 : -1.0;
                 const double delta = kind == 0   ? 0.0
                                      : kind == 1 ? sign * std::ldexp(1.0, -static_cast<int>(rng.below(13)))
                                                  : sign * rng.uniform(0.0, kind == 2 ? 0.25 : 1.5);
-                Vec2<Fixed> t = onUnwrapLine(p, o, span > 0 ? dist / span : 0.0, delta);
+                Vec2<Fixed> t = onUnwrapLine(p, o, dist, delta);
                 if (kind <= 1) t = rawUlpsOff(rng, t);
                 drive(e, t, "near its unwrap line to");
             };
@@ -2176,10 +2181,7 @@ std::string nearBendSweep(std::uint64_t first, std::uint64_t seeds, bool ceiling
                 const Vec2<Fixed> from = at(e);
                 const double jump = e == RopeEnd::A ? rng.uniform(0.3, 2.5) : rng.uniform(1.0, 10.0);
                 const double angle = rng.uniform(-std::numbers::pi, std::numbers::pi);
-                drive(e,
-                      {Fixed::fromFloat(from.x.toDouble() + jump * std::cos(angle)),
-                       Fixed::fromFloat(from.y.toDouble() + jump * std::sin(angle))},
-                      "jump to");
+                drive(e, fixedAt(pointAt(detail::doublesOf(from), angle, jump)), "jump to");
             };
             while (op < 48 && tw.problem.empty() && tw.on->bends().size() == 1) {
                 if (op >= 24 && !tw.copy && seed % 4 == 0) tw.copyNow();
@@ -2270,12 +2272,11 @@ TEST(Certificate, AFailedRekeyInACooldownLeavesNoStaleBoxFixed) {
     def.length = Fixed{200};
     def.mode = RopeMode::Rope;
     ASSERT_TRUE(tw.make(def)) << tw.problem;
-    auto to = [](double x, double y) { return Vec2<Fixed>{Fixed::fromFloat(x), Fixed::fromFloat(y)}; };
-    tw.drive(RopeEnd::B, to(115, 47), "B up into the ceiling (stops at (115, 48))");
-    tw.drive(RopeEnd::B, to(116, 47.5), "B along the ceiling (to (116, 48))");
+    tw.drive(RopeEnd::B, fixedAt({115, 47}), "B up into the ceiling (stops at (115, 48))");
+    tw.drive(RopeEnd::B, fixedAt({116, 47.5}), "B along the ceiling (to (116, 48))");
     tw.drive(RopeEnd::A, rawPoint<Fixed>(4960024, 5516031), "A to 136 degrees, 6 px from the bend");
-    tw.drive(RopeEnd::B, to(116.5, 48.5), "B off the ceiling");
-    tw.drive(RopeEnd::B, to(106, 53), "B across its unwrap line");
+    tw.drive(RopeEnd::B, fixedAt({116.5, 48.5}), "B off the ceiling");
+    tw.drive(RopeEnd::B, fixedAt({106, 53}), "B across its unwrap line");
     EXPECT_EQ(tw.problem, "");
     EXPECT_TRUE(tw.on->bends().empty()) << "B should have unwrapped";
     // The sweep under the ceiling finds the same at its seed 11029.
