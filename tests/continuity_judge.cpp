@@ -15,10 +15,15 @@ namespace {
 int sgnq(const mpq_class& v) { return sgn(v); }
 
 std::string qText(const mpq_class& v) { return std::to_string(v.get_d()); }
-std::string pText(const QPoint& p) { return "(" + qText(p.x) + ", " + qText(p.y) + ")"; }
+// Appended piece by piece: g++ 12 warns (-Wrestrict, falsely) on "(" + std::string at -O3.
+std::string pText(const QPoint& p) {
+    std::string out = "(";
+    out.append(qText(p.x)).append(", ").append(qText(p.y)).append(")");
+    return out;
+}
 std::string lineText(const std::vector<QPoint>& line) {
     std::string out;
-    for (const QPoint& p : line) out += pText(p) + " ";
+    for (const QPoint& p : line) out.append(pText(p)).append(" ");
     return out;
 }
 

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
+#include <fstream>
 #include <optional>
 #include <random>
 #include <string>
@@ -21,6 +23,7 @@
 #include "continuity_judge.hpp"
 #include "exact_check.hpp"
 #include "umirope/umirope.hpp"
+#include "umirope_game/level.hpp"
 
 using namespace umirope;
 using continuity::Observation;
@@ -87,10 +90,8 @@ TEST(ContinuityJudge, APunctureCrossingAnotherRayConjugatesItsLetter) {
     EXPECT_EQ(j.word(high, {{0, i}, {1, from}}, problem), (continuity::Word{2, 1}));
     EXPECT_EQ(j.word(high, {{0, i}, {1, to}}, problem), (continuity::Word{1, 2}));
     // A line that the motion does change, judged as if it had not moved: flagged.
-    const std::vector<QPoint> through{{-3, mpq_class(-41, 20)}, {3, mpq_class(-41, 20)}};
     EXPECT_NE(j.compare(observation({{0, -3}, {0, 3}}, {{1, from}}), observation({{0, -3}, {0, 3}}, {{1, to}})), "");
     EXPECT_EQ(problem, "");
-    (void)through;
 }
 
 TEST(ContinuityJudge, EventRulesAgreeWithTheGeometryOfUntouchedPaths) {
@@ -283,7 +284,11 @@ void sideFace(float speed, float dir) {
         s.move(s.boxes[0], lo);
         if (!s.step()) return;
         ASSERT_FALSE(s.cut()) << s.name << ": cut on frame " << s.frame;
-        EXPECT_EQ(s.w.rope(s.rope).endB().position, want) << s.name << ", frame " << s.frame << ": " << s.line();
+        // On the face exactly; at the height carried, to the scalar's rounding of each move.
+        const Vec2<T> end = s.w.rope(s.rope).endB().position;
+        EXPECT_EQ(end.x, lo.x) << s.name << ", frame " << s.frame << ": off the face: " << s.line();
+        EXPECT_NEAR(ScalarTraits<T>::toFloat(end.y), ScalarTraits<T>::toFloat(want.y), 1.0 / 64)
+            << s.name << ", frame " << s.frame << ": " << s.line();
     }
 }
 
@@ -525,6 +530,44 @@ TEST(BoxContinuity, Level6HookOnTheFerrysTrailingFaceDoesNotSnap) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_GE(j["stats"]["hooks"].get<int>(), 1) << r.out;
     EXPECT_EQ(j["stats"]["snaps"].get<int>(), 0) << r.out;
+}
+
+TEST(ContinuityJudge, PassesLevel6sFerryReplays) {
+    // The shipped wrap replay and the trailing-face one, every frame's line and ferry read back
+    // from --trace-json (9 digits give back the floats): the judge finds nothing to flag.
+    auto level = game::loadLevel(std::string(UMIROPE_SOURCE_DIR) + "/levels/level6.txt");
+    ASSERT_TRUE(level.ok()) << level.error().message;
+    const continuity::Judge judge(level.value().map);
+    for (const char* replay : {"levels/level6.wrap.replay", "tests/data/level6_hook_trailing_face.replay"}) {
+        const std::string out = umirope::testing::tempFilePath("umirope_continuity_", ".jsonl");
+        const auto r = umirope::testing::runUmirope(
+            std::string("play levels/level6.txt --replay ") + replay + " --trace-json " + out, UMIROPE_SOURCE_DIR);
+        ASSERT_EQ(r.code, 0) << r.err;
+        std::ifstream in(out);
+        std::string text;
+        Observation last;
+        int judged = 0;
+        while (std::getline(in, text)) {
+            const auto f = nlohmann::json::parse(text);
+            Observation now;
+            for (const auto& p : f["rope"]) now.line.push_back(continuity::exact(Vec2<float>{p[0], p[1]}));
+            now.alive = !now.line.empty();
+            for (const auto& b : f["platforms"]) {
+                const float x = b[0], y = b[1], w = b[2], h = b[3];
+                now.boxes.push_back(judge.boxPuncture(static_cast<int>(now.boxes.size()),
+                                                      continuity::exact(Vec2<float>{x, y}),
+                                                      continuity::exact(Vec2<float>{x + w, y + h})));
+            }
+            if (last.alive && now.alive) {
+                ++judged;
+                ASSERT_EQ(judge.compare(last, now), "") << replay << ", frame " << f["frame"];
+            }
+            last = std::move(now);
+        }
+        std::remove(out.c_str());
+        EXPECT_GE(judged, 15) << replay; // the trailing-face line snaps on frame 30 today
+        std::printf("[ level6 continuity ] %s: %d frame pairs judged\n", replay, judged);
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
