@@ -44,6 +44,15 @@ struct RopeId {
     friend bool operator==(RopeId, RopeId) = default;
 };
 
+/// A rope a moving box cut, and why (docs/wrapping.md, "Traps").
+template <class T>
+struct RopeCut {
+    RopeId rope{};                       ///< the rope, destroyed by the cut: its id is refused now
+    CutReason reason = CutReason::Unheld; ///< what trapped it
+    BoxId box{};                         ///< the box whose step trapped it (a null id: none alone)
+    Vec2<T> point{};                     ///< where the trap is, px
+};
+
 namespace detail {
 /// A tag no other world made in this process has (never 0). A copy of a world keeps its tag, so
 /// its ids name the same ropes in the copy; a world loaded from a snapshot gets a new one.
@@ -132,6 +141,8 @@ public:
     /// destroyed, like destroyRope: its id is refused from then on. The game decides what a cut
     /// means (Umihara Kawase's line snaps back to the lure).
     [[nodiscard]] const std::vector<RopeId>& cutRopes() const { return cut_; }
+    /// The same cuts with their reasons and places, in the same order.
+    [[nodiscard]] const std::vector<RopeCut<T>>& cuts() const { return cuts_; }
 
     // --- Stepping ----------------------------------------------------------------------------
 
@@ -198,6 +209,11 @@ private:
     std::vector<BoxSlot> boxSlots_;
     std::vector<Vec2<T>> boxSizes_; // boxes_[i]'s width and height, px, as created
     std::vector<RopeId> cut_;
+    std::vector<RopeCut<T>> cuts_;
+    /// Cuts the rope in slot s for the trap, by box i (or none: SIZE_MAX).
+    void cutRope(std::size_t s, const detail::Trap<T>& trap, std::size_t box);
+    /// The first box whose closed extent holds p, or SIZE_MAX.
+    [[nodiscard]] std::size_t boxAt(Vec2<T> p) const;
     std::vector<detail::PolyNode<T>> scratch_;       // a rope's polyline while a box moves it
     std::vector<detail::PolyNode<T>> scratchBefore_; // and as it was before
     Vec2<T> gravity_{};

@@ -2,22 +2,27 @@
 // A moving box's step, for one rope: the box goes from `from` to `to` (a translation) and the
 // rope follows, exactly. docs/wrapping.md, "Moving boxes", says why each part keeps the rope out
 // of the solid. In order:
-//  1. bends on the box's corners move with it; the segments on either side of a run of them
-//     sweep about their fixed neighbours (wrap.hpp's sweep, the bend playing the moving end),
-//     and a bend the rope no longer turns round is released, its two segments swept straight;
-//  2. carry: a locked end on the box's boundary, a free end on its top face, move with it;
-//  3. push: an end the box ran over is pushed out through the face it met it by (an end pinned
-//     against a wall stays in: trapped);
-//  4. wrap: a corner whose path crosses a segment the rope holds becomes a bend, and the two new
+//  1. what the box carries moves with it, as one rigid run per stretch: bends on its corners, a
+//     locked end on any face, a free end on its top face (each kept on its face exactly);
+//  2. the segments from each run's outer nodes to their fixed neighbours sweep about those
+//     neighbours (wrap.hpp's sweep, the node playing the moving end); a run's outer bend is
+//     released where the line leaves it during the motion (the sweep stops on its line), and
+//     the side that lets go first sweeps first;
+//  3. crush: the path of each carried node and the area each carried segment sweeps, while they
+//     hold the line, meet no tile and no other box (else the line or end is crushed: a trap);
+//  4. push: an end the box ran over, and did not carry, is pushed out through the face it met it
+//     by (an end pinned against a wall stays in: trapped);
+//  5. wrap: a corner whose path crosses a segment the rope holds becomes a bend, and the two new
 //     segments sweep from the old one to the corner, about its ends (so they wrap what lies
 //     between, the box itself included);
-//  5. check: no segment enters the box or any solid or lies in the seam where a box's face meets
+//  6. check: no segment enters the box or any solid or lies in the seam where a box's face meets
 //     another solid, every bend on a convex corner turning round it with solid inside the turn.
-//     A rope that fails is trapped: the caller cuts it.
+//     A rope that fails is trapped: the caller cuts it, with the reason (box.hpp's CutReason).
 // The rope is worked on as a small polyline (its ends and bends), copied out and back.
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -128,25 +133,37 @@ struct BoxMotion {
     static constexpr int kWrapBudget = 256;
 
     /// Moves the rope with box `at` of `all` from `from` to where all[at] now stands. False when
-    /// the box traps the rope (the caller cuts it). `nodes` and `before` are scratch space.
+    /// the box traps the rope (the caller cuts it; `trap` says why). `nodes` and `before` are
+    /// scratch space.
     static bool apply(Rope& rope, const TileMap& map, std::span<const Box<T>> all, std::size_t at, const Box<T>& from,
-                      Nodes& nodes, Nodes& before) {
+                      Nodes& nodes, Nodes& before, Trap<T>& trap) {
         const Box<T>& to = all[at];
         if (!near(rope, from, to)) return true;
         const BoxSet<T> others{all, at}, every{all};
         extract(rope, nodes);
+        markCarried(rope, nodes, from);
         before = nodes;
+        const bool carriedA = nodes.front().onBox, carriedB = nodes.back().onBox;
+        const Vec2<T> wasA = rope.a_.position, wasB = rope.b_.position;
         // Wraps one box step may make, over all its sweeps: a real rope needs a handful; more is a
         // rope the box winds round and round in one step, or sides gone inconsistent: trapped.
         int budget = kWrapBudget;
-        if (!moveBends(nodes, map, from, to, others, every, budget)) return false;
+        trap = {CutReason::Wound, to.lo};
+        Cutoffs cutoffs;
+        if (!moveRuns(nodes, map, from, to, others, budget, cutoffs)) return false;
+        if (!pathsClear(before, map, from, to, others, cutoffs, trap)) return false;
+        settleSides(nodes);
+        if (!releaseLoose(nodes, map, every, budget)) return false;
         if (!store(rope, nodes)) return false;
-        // After the bends: an end carried past a bend that stayed behind would pop it.
-        carry(rope, map, from, to, others);
-        if (!push(rope, map, from, to, others)) return false;
+        // A carried end rides: its own velocity is kept.
+        if (carriedA) rope.a_.previous = rope.a_.previous + (rope.a_.position - wasA);
+        if (carriedB) rope.b_.previous = rope.b_.previous + (rope.b_.position - wasB);
+        trap = {CutReason::EndPinned, to.lo};
+        if (!push(rope, map, from, to, others, carriedA, carriedB, trap)) return false;
         extract(rope, nodes);
+        trap = {CutReason::Wound, to.lo};
         if (!wrapCorners(nodes, before, map, from, to, others, budget)) return false;
-        if (!holds(nodes, map, to, every)) return false;
+        if (!holds(nodes, map, every, trap)) return false;
         return store(rope, nodes);
     }
 
@@ -154,12 +171,13 @@ struct BoxMotion {
     /// the invariants near a box (an end slid into the seam between a box and a wall is the case
     /// the collision alone does not see): the caller cuts it. Ropes no box reaches cost a
     /// bounding-box test per box.
-    static bool stillHolds(const Rope& rope, const TileMap& map, std::span<const Box<T>> all, Nodes& nodes) {
+    static bool stillHolds(const Rope& rope, const TileMap& map, std::span<const Box<T>> all, Nodes& nodes,
+                           Trap<T>& trap) {
         bool close = false;
         for (const Box<T>& b : all) close = close || near(rope, b, b);
         if (!close) return true;
         extract(rope, nodes);
-        return holds(nodes, map, all.front(), BoxSet<T>{all});
+        return holds(nodes, map, BoxSet<T>{all}, trap);
     }
 
 private:
@@ -188,6 +206,114 @@ private:
         nodes.push_back({rope.b_.position, 0});
     }
 
+    // What moves with the box: bends on its corners, a locked end on any face, a free end on its
+    // top face (it rests there; a free end on a side face only touches it).
+    static void markCarried(const Rope& rope, Nodes& n, const Box<T>& from) {
+        for (std::size_t i = 1; i + 1 < n.size(); ++i) n[i].onBox = cornerIndex(from, n[i].p) >= 0;
+        n.front().onBox = rope.a_.locked ? onBoundary(from, rope.a_.position) : onTop(from, rope.a_.position);
+        n.back().onBox = rope.b_.locked ? onBoundary(from, rope.b_.position) : onTop(from, rope.b_.position);
+    }
+
+    // Where a carried point goes: a corner to the same corner, a point on a face to the same face
+    // exactly (never a rounding inside it), the coordinate along the face moved and kept on it.
+    static Vec2<T> targetOf(Vec2<T> p, const Box<T>& from, const Box<T>& to) {
+        const int k = cornerIndex(from, p);
+        if (k >= 0) return cornerOf(to, k);
+        auto axis = [](T v, T flo, T fhi, T tlo, T thi) {
+            if (v == flo) return tlo;
+            if (v == fhi) return thi;
+            return maxOf(tlo, minOf(thi, v + (tlo - flo)));
+        };
+        return {axis(p.x, from.lo.x, from.hi.x, to.lo.x, to.hi.x), axis(p.y, from.lo.y, from.hi.y, to.lo.y, to.hi.y)};
+    }
+
+    // Where a carried node let go of the line during the motion: the line then lay on the line
+    // through `pivot` along `ray`, so only what lies strictly on the node's start side of that
+    // line was swept while it held the line (the carried segments move parallel to themselves).
+    struct Cutoff {
+        Vec2<T> node{}; ///< the node's point before the step, px
+        Vec2<T> pivot{};
+        Dir<T> ray{};
+    };
+    struct Cutoffs {
+        static constexpr int kMax = 16; // releases one box step records; more is a rope wound round
+        Cutoff at[kMax];
+        int count = 0;
+        bool add(const Cutoff& c) {
+            if (count == kMax) return false;
+            at[count++] = c;
+            return true;
+        }
+        // Was point c swept while the node at p (before the step) still held the line?
+        bool before(Vec2<T> p, Vec2<T> c) const {
+            for (int k = 0; k < count; ++k)
+                if (at[k].node == p && crossSign(at[k].ray, dirOf(c, at[k].pivot)) !=
+                                           crossSign(at[k].ray, dirOf(p, at[k].pivot)))
+                    return false;
+            return true;
+        }
+    };
+
+    // 1. What the box carries moves rigidly: the path of each carried point and the area each
+    // carried segment (along a face) sweeps, while they hold the line, must meet no other solid,
+    // or the line or the end is crushed between the box and it. `n` is the rope before the step.
+    static bool pathsClear(const Nodes& n, const TileMap& map, const Box<T>& from, const Box<T>& to,
+                           const BoxSet<T>& others, const Cutoffs& cut, Trap<T>& trap) {
+        for (std::size_t u = 0; u < n.size(); ++u) {
+            if (!n[u].onBox) continue;
+            const bool end = u == 0 || u + 1 == n.size();
+            trap = {end ? CutReason::EndCrushed : CutReason::LineCrushed, n[u].p};
+            if (!pathClear(n[u].p, map, from, to, others, cut, trap)) return false;
+            if (u + 1 < n.size() && n[u + 1].onBox && !sweptClear(n[u].p, n[u + 1].p, map, from, to, others, cut, trap))
+                return false;
+        }
+        return true;
+    }
+
+    // Does point a's path, while it holds the line, enter a tile or another box?
+    static bool pathClear(Vec2<T> a, const TileMap& map, const Box<T>& from, const Box<T>& to,
+                          const BoxSet<T>& others, const Cutoffs& cut, Trap<T>& trap) {
+        const Vec2<T> a1 = targetOf(a, from, to);
+        if (segmentMeetsBoxes(a, a1, others)) return false;
+        const Entry<T> entry = firstSolidEntry(map, a, a1);
+        if (!entry.hit || !cut.before(a, entry.stop)) return true;
+        trap.point = entry.stop;
+        return false;
+    }
+
+    // Does the quad a, b, b1, a1 (segment a–b carried to a1–b1) stay clear of the tiles and the
+    // other boxes, up to where either end lets go? The paths are pathClear's; past them a solid
+    // meeting the quad has a convex corner in it, off the edge a–b the rope lies on now.
+    static bool sweptClear(Vec2<T> a, Vec2<T> b, const TileMap& map, const Box<T>& from, const Box<T>& to,
+                           const BoxSet<T>& others, const Cutoffs& cut, Trap<T>& trap) {
+        const Vec2<T> a1 = targetOf(a, from, to), b1 = targetOf(b, from, to);
+        bool hit = false;
+        auto test = [&](Vec2<T> c) {
+            if (hit || orientSign(a, b, c) == 0 || !cut.before(a, c) || !cut.before(b, c)) return;
+            if (inTriangle(a, b, b1, c) || inTriangle(a, b1, a1, c)) {
+                hit = true;
+                trap.point = c;
+            }
+        };
+        const int ts = map.tileSize();
+        auto tile = [&](int vx, int vy) { test(Vec2<T>{tileCoord<T>(vx, ts), tileCoord<T>(vy, ts)}); };
+        forEachCornerNear(map, a, b, b1, tile);
+        forEachCornerNear(map, a, b1, a1, tile);
+        others.forEach([&](const Box<T>& o) {
+            Vec2<T> cs[4];
+            cornersOf(o, cs);
+            for (const Vec2<T>& c : cs) test(c);
+        });
+        return !hit;
+    }
+
+    // Is c in the closed triangle p, q, r (either winding)?
+    static bool inTriangle(Vec2<T> p, Vec2<T> q, Vec2<T> r, Vec2<T> c) {
+        const int s0 = orientSign(p, q, c), s1 = orientSign(q, r, c), s2 = orientSign(r, p, c);
+        const bool neg = s0 < 0 || s1 < 0 || s2 < 0, pos = s0 > 0 || s1 > 0 || s2 > 0;
+        return !(neg && pos) && orientSign(p, q, r) != 0;
+    }
+
     // Writes the polyline back (false when the bends do not fit the rope's store).
     static bool store(Rope& rope, const Nodes& nodes) {
         if (nodes.size() - 2 > rope.bends_.max_size()) return false;
@@ -208,47 +334,144 @@ private:
         return true;
     }
 
-    // 2. Ends the box carries: moved by its displacement through everything but the box itself.
-    static void carry(Rope& rope, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others) {
-        for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
-            Particle<T>& p = e == RopeEnd::A ? rope.a_ : rope.b_;
-            if (!(p.locked ? onBoundary(from, p.position) : onTop(from, p.position))) continue;
-            const Vec2<T> was = p.position;
-            rope.moveEnd(e, p.position + (to.lo - from.lo), &map, nullptr, others);
-            p.previous = p.previous + (p.position - was); // it rides: its own velocity is kept
+    // 2. Each run of carried nodes moves rigidly; the segments from its first and last nodes to
+    // their fixed neighbours sweep about those neighbours, through everything but the box itself
+    // (its other corners catch the rope in step 4, by their own paths, and in boxFrameWraps).
+    static bool moveRuns(Nodes& n, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others,
+                         int& budget, Cutoffs& cut) {
+        for (std::size_t i = 0; i < n.size(); ++i) {
+            if (!n[i].onBox) continue;
+            std::size_t first = i, last = i;
+            while (last + 1 < n.size() && n[last + 1].onBox) ++last;
+            Released released;
+            if (!sweepRun(n, first, last, map, from, to, others, budget, released, cut)) return false;
+            if (last < first) { // every bend of the run was released
+                i = first == 0 ? 0 : first - 1;
+                continue;
+            }
+            const Vec2<T> firstFrom = n[first].p, lastFrom = n[last].p;
+            for (std::size_t k = first; k <= last; ++k) n[k].p = targetOf(n[k].p, from, to);
+            const std::size_t size = n.size();
+            // Seen from the box, an outer segment turns from where it started, or from where it
+            // released the run's bend next to it (then it ran along that bend's line).
+            if (last + 1 < n.size())
+                boxFrameWraps(n, last, true, released.hasB ? released.b : dirOf(n[last + 1].p, lastFrom), from, to);
+            if (first >= 1)
+                boxFrameWraps(n, first, false, released.hasA ? released.a : dirOf(n[first - 1].p, firstFrom), from,
+                              to);
+            i = last + (n.size() - size); // on past the run: its nodes stand where the box put them
         }
+        return true;
     }
 
-    // 1. Bends on the box's corners. A run of them moves rigidly; its first and last bends sweep
-    // the segments to their fixed neighbours, through everything but the box itself (its other
-    // corners catch the rope in step 4, by their own paths). Then loose bends are released.
-    static bool moveBends(Nodes& n, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others,
-                          const BoxSet<T>& every, int& budget) {
-        constexpr std::size_t kRun = 64; // a run longer than this (a rope wound round the box) is trapped
-        Vec2<T> target[kRun];
-        for (std::size_t i = 1; i + 1 < n.size(); ++i) {
-            if (cornerIndex(from, n[i].p) < 0) continue;
-            std::size_t j = i;
-            while (j + 2 < n.size() && cornerIndex(from, n[j + 1].p) >= 0) ++j;
-            if (j - i + 1 > kRun) return false;
-            for (std::size_t k = i; k <= j; ++k) target[k - i] = cornerOf(to, cornerIndex(from, n[k].p));
-            const Vec2<T> firstFrom = n[i].p, lastFrom = n[j].p;
-            // Toward B first: its pushes go after the run, so the run keeps its indices.
-            std::size_t last = j;
-            TowardB<T> right{n, last, budget};
-            if (!sweepLeg(right, map, lastFrom, target[j - i], others)) return false;
-            std::size_t first = i;
-            TowardA<T> left{n, first, budget};
-            if (!sweepLeg(left, map, firstFrom, target[0], others)) return false;
-            for (std::size_t k = 0; k <= j - i; ++k) n[first + k].p = target[k];
-            last = first + (j - i);
-            const std::size_t before = n.size();
-            if (last + 1 < n.size()) boxFrameWraps(n, last, true, dirOf(n[last + 1].p, lastFrom), from, to);
-            if (first >= 1) boxFrameWraps(n, first, false, dirOf(n[first - 1].p, firstFrom), from, to);
-            i = last + (n.size() - before); // on past the run: its bends stand on `to`'s corners now
+    // The sweeps of run first..last's two outer segments. A run's outer bend is released where the
+    // line leaves it during the motion, not where the box ends up: when its segment reaches the
+    // run's next node's direction (both move with the box), or, for a lone bend, when the two
+    // sweeps each reach the line between its two fixed neighbours. On return first..last is what is
+    // left of the run (last < first: none).
+    // The direction, seen from the box, from a run's outer node toward the bend it last released
+    // on each side (the line ran there at the release).
+    struct Released {
+        Dir<T> a{}, b{};
+        bool hasA = false, hasB = false;
+    };
+
+    static bool sweepRun(Nodes& n, std::size_t& first, std::size_t& last, const TileMap& map, const Box<T>& from,
+                         const Box<T>& to, const BoxSet<T>& others, int& budget, Released& released, Cutoffs& cut) {
+        Dir<T> rayB{}, rayA{};
+        bool lonelyB = false, lonelyA = false;
+        // The side whose outer bend lets go first sweeps first: the other then sees the run as it
+        // is after that release (two sides' releases can leave one lone bend between them).
+        const bool bFirst = releaseTime(n, last, true, to.lo - from.lo) <= releaseTime(n, first, false, to.lo - from.lo);
+        for (const bool towardB : {bFirst, !bFirst}) {
+            if (towardB && last + 1 < n.size() &&
+                !sweepOut(n, first, last, true, map, from, to, others, budget, rayB, lonelyB, released.b,
+                          released.hasB, cut))
+                return false;
+            if (!towardB && first >= 1 &&
+                !sweepOut(n, first, last, false, map, from, to, others, budget, rayA, lonelyA, released.a,
+                          released.hasA, cut))
+                return false;
         }
-        settleSides(n);
-        return releaseLoose(n, map, every, budget);
+        if (lonelyA && lonelyB) { // a lone bend both sweeps let go of
+            if (!cut.add(Cutoff{n[first].p, n[first - 1].p, rayA})) return false;
+            n.erase(n.begin() + static_cast<std::ptrdiff_t>(first));
+            last = first - 1;
+            return true;
+        }
+        // Only one sweep reached the line (the other's pivot moved meanwhile): that sweep goes on.
+        if (lonelyB) {
+            TowardB<T> right{n, last, budget};
+            if (!sweepLeg(right, map, n[last].p, targetOf(n[last].p, from, to), others, &rayB)) return false;
+        }
+        if (lonelyA) {
+            const std::size_t size = n.size();
+            TowardA<T> left{n, first, budget};
+            if (!sweepLeg(left, map, n[first].p, targetOf(n[first].p, from, to), others, &rayA)) return false;
+            last = last + n.size() - size;
+        }
+        return true;
+    }
+
+    // When, in [0, 1] of the step, the outer bend at `at` (toward B: the run's last) would let go
+    // about its fixed neighbour as the run moves by d, if no other event came first (infinity:
+    // never). Only orders the two sides' sweeps, so double suffices: each sweep is exact.
+    static double releaseTime(const Nodes& n, std::size_t at, bool towardB, Vec2<T> d) {
+        const double never = std::numeric_limits<double>::infinity();
+        if (at == 0 || at + 1 >= n.size()) return never;
+        const std::size_t in = towardB ? at - 1 : at + 1, out = towardB ? at + 1 : at - 1;
+        if (!n[in].onBox || n[out].onBox) return never;
+        const auto v = [](Vec2<T> p) { return Vec2<double>{ScalarTraits<T>::toFloat(p.x), ScalarTraits<T>::toFloat(p.y)}; };
+        const Vec2<double> m = v(n[at].p), r = v(n[in].p) - m, w = v(n[out].p) - m, dd = v(d);
+        const double den = r.x * dd.y - r.y * dd.x;
+        if (den == 0.0) return never;
+        const double t = (r.x * w.y - r.y * w.x) / den;
+        return t >= 0.0 && t <= 1.0 ? t : never;
+    }
+
+    // One outer segment's sweep (toward B: the run's last node moving about the node after it; else
+    // its first node about the node before), releasing the run's outer bends on the way. `lonely`:
+    // the sweep stopped where a lone bend's line runs straight (sweepRun decides); `ray` is there.
+    static bool sweepOut(Nodes& n, std::size_t& first, std::size_t& last, bool towardB, const TileMap& map,
+                         const Box<T>& from, const Box<T>& to, const BoxSet<T>& others, int& budget, Dir<T>& ray,
+                         bool& lonely, Dir<T>& frameRay, bool& hasFrameRay, Cutoffs& cut) {
+        bool resumed = false;
+        for (;;) {
+            std::size_t& at = towardB ? last : first;
+            const bool bend = at > 0 && at + 1 < n.size();
+            SweepStop<T> stop;
+            Vec2<T> across{};
+            if (bend && first < last) {
+                stop.ray = towardB ? dirOf(n[at - 1].p, n[at].p) : dirOf(n[at + 1].p, n[at].p);
+            } else if (bend) {
+                across = towardB ? n[at - 1].p : n[at + 1].p;
+                stop.point = &across;
+            }
+            const Vec2<T> s = n[at].p, e = targetOf(s, from, to);
+            const Dir<T>* start = resumed ? &ray : nullptr;
+            SweepStop<T>* stopAt = bend ? &stop : nullptr;
+            const std::size_t size = n.size();
+            if (towardB) {
+                TowardB<T> right{n, last, budget};
+                if (!sweepLeg(right, map, s, e, others, start, stopAt)) return false;
+            } else {
+                TowardA<T> left{n, first, budget};
+                if (!sweepLeg(left, map, s, e, others, start, stopAt)) return false;
+                last = last + n.size() - size;
+            }
+            if (!stop.reached) return true;
+            ray = stop.at;
+            if (stop.point) {
+                lonely = true;
+                return true;
+            }
+            if (!cut.add(Cutoff{n[at].p, towardB ? n[at + 1].p : n[at - 1].p, stop.ray})) return false;
+            frameRay = towardB ? dirOf(n[at].p, n[at - 1].p) : dirOf(n[at].p, n[at + 1].p);
+            hasFrameRay = true;
+            n.erase(n.begin() + static_cast<std::ptrdiff_t>(at));
+            --last; // toward B, `at` is `last` itself; toward A, `first` now names the next node
+            resumed = true;
+        }
     }
 
     // A bend the rope no longer turns round, the way it stores, is released: the rope runs
@@ -273,9 +496,12 @@ private:
     // 3. Ends the box ran over (inside the area it swept, not merely where it now stands: a
     // fast box passes over an end in one step): pushed to its leading face along the axis they
     // met it by, moving with the box on that axis. An end pinned against a wall stays in: trapped.
-    static bool push(Rope& rope, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others) {
+    // Ends the box carried are not pushed: they rode on its face.
+    static bool push(Rope& rope, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others,
+                     bool carriedA, bool carriedB, Trap<T>& trap) {
         const Vec2<T> d = to.lo - from.lo;
         for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
+            if (e == RopeEnd::A ? carriedA : carriedB) continue;
             Particle<T>& p = e == RopeEnd::A ? rope.a_ : rope.b_;
             int axis = -1;
             if (segmentMeetsOpenBox(p.position, p.position, to))
@@ -287,6 +513,7 @@ private:
                                              : Vec2<T>{p.position.x, d.y > T{} ? to.hi.y : to.lo.y};
             const Vec2<T> was = p.position;
             rope.moveEnd(e, target, &map, nullptr, others);
+            trap.point = p.position;
             if (segmentMeetsOpenBox(p.position, p.position, to)) return false; // pinned: trapped
             const Vec2<T> v = p.velocity();
             p.previous = p.position - (axis == 0 ? Vec2<T>{d.x, v.y} : Vec2<T>{v.x, d.y});
@@ -355,6 +582,8 @@ private:
     static bool standsStill(const Nodes& n, const Nodes& before, std::size_t u, const Box<T>& to) {
         const Vec2<T> a = n[u].p, b = n[u + 1].p;
         if (cornerIndex(to, a) >= 0 || cornerIndex(to, b) >= 0) return false;
+        // A carried end's segment turns with the box (boxFrameWraps); a pushed end's stands in place.
+        if ((u == 0 && before.front().onBox) || (u + 2 == n.size() && before.back().onBox)) return false;
         if ((u == 0 && !(a == before.front().p)) || (u + 2 == n.size() && !(b == before.back().p))) return true;
         for (std::size_t i = 0; i + 1 < before.size(); ++i)
             if (before[i].p == a && before[i + 1].p == b) return true;
@@ -464,23 +693,27 @@ private:
     // 5. The rope after the box's step: no segment enters the box or any solid (the exact tile
     // test and every box), no end inside, each bend a convex corner of the scene that the rope
     // turns round strictly the way it stores, with the solid inside the turn.
-    static bool holds(const Nodes& n, const TileMap& map, const Box<T>& to, const BoxSet<T>& every) {
+    static bool holds(const Nodes& n, const TileMap& map, const BoxSet<T>& every, Trap<T>& trap) {
         for (std::size_t u = 0; u + 1 < n.size(); ++u) {
+            trap = {CutReason::LineCrushed, n[u].p};
             if (n[u].p == n[u + 1].p) return false;
             if (segmentMeetsBoxes(n[u].p, n[u + 1].p, every) || segmentEntersSolid(map, n[u].p, n[u + 1].p))
                 return false;
+            trap.reason = CutReason::InSeam;
             if (inSeam(n[u].p, n[u + 1].p, map, every)) return false;
         }
-        for (const std::size_t e : {std::size_t{0}, n.size() - 1})
-            if (segmentMeetsBoxes(n[e].p, n[e].p, every) || insideSolid(map, n[e].p) ||
-                inSeam(n[e].p, n[e].p, map, every))
-                return false;
+        for (const std::size_t e : {std::size_t{0}, n.size() - 1}) {
+            trap = {CutReason::EndPinned, n[e].p};
+            if (segmentMeetsBoxes(n[e].p, n[e].p, every) || insideSolid(map, n[e].p)) return false;
+            trap.reason = CutReason::InSeam;
+            if (inSeam(n[e].p, n[e].p, map, every)) return false;
+        }
         for (std::size_t k = 1; k + 1 < n.size(); ++k) {
+            trap = {CutReason::Unheld, n[k].p};
             const int turn = orientSign(n[k - 1].p, n[k].p, n[k + 1].p);
             if (turn == 0 || turn != n[k].side || !convexInScene(map, every, n[k].p)) return false;
             if (!solidInsideTurn(map, every, n[k - 1].p, n[k].p, n[k + 1].p)) return false;
         }
-        (void)to;
         return true;
     }
 

@@ -36,6 +36,14 @@ template <class T>
 struct PolyNode {
     Vec2<T> p{};
     int side = 0;
+    bool onBox = false; ///< moves with the box being stepped (a bend on its corner, an end it carries)
+};
+
+/// Why a box step failed, for the cut it makes.
+template <class T>
+struct Trap {
+    CutReason reason = CutReason::Unheld;
+    Vec2<T> point{}; ///< where, px
 };
 
 /// The four corners of a box: top-left, top-right, bottom-right, bottom-left.

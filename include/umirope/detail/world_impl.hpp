@@ -263,11 +263,32 @@ void BasicWorld<T, B>::moveBoxNow(std::size_t i) {
     for (std::size_t s = 0; s < slots_.size(); ++s) {
         Slot& slot = slots_[s];
         if (!slot.rope) continue;
-        if (detail::BoxMotion<T, B>::apply(*slot.rope, *map_, boxes_, i, from, scratch_, scratchBefore_)) continue;
-        cut_.push_back(RopeId{static_cast<std::uint32_t>(s), slot.generation, tag_});
-        slot.rope.reset();
-        --live_;
+        detail::Trap<T> trap;
+        if (detail::BoxMotion<T, B>::apply(*slot.rope, *map_, boxes_, i, from, scratch_, scratchBefore_, trap)) continue;
+        cutRope(s, trap, i);
     }
+}
+
+template <class T, class B>
+std::size_t BasicWorld<T, B>::boxAt(Vec2<T> p) const {
+    for (std::size_t i = 0; i < boxes_.size(); ++i)
+        if (!(p.x < boxes_[i].lo.x || boxes_[i].hi.x < p.x || p.y < boxes_[i].lo.y || boxes_[i].hi.y < p.y)) return i;
+    return static_cast<std::size_t>(-1);
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::cutRope(std::size_t s, const detail::Trap<T>& trap, std::size_t box) {
+    Slot& slot = slots_[s];
+    const RopeId id{static_cast<std::uint32_t>(s), slot.generation, tag_};
+    BoxId boxId{};
+    if (box < boxes_.size()) {
+        const std::uint32_t at = boxSlotIndex_[box];
+        boxId = BoxId{at, boxSlots_[at].generation, tag_};
+    }
+    cut_.push_back(id);
+    cuts_.push_back(RopeCut<T>{id, trap.reason, boxId, trap.point});
+    slot.rope.reset();
+    --live_;
 }
 
 template <class T, class B>
@@ -283,6 +304,7 @@ void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
 template <class T, class B>
 void BasicWorld<T, B>::step() {
     cut_.clear();
+    cuts_.clear();
     for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
     const StepContext<T> ctx = context();
     const bool belts = map_ && map_->beltCount() != 0;
@@ -291,10 +313,9 @@ void BasicWorld<T, B>::step() {
         if (!s.rope) continue;
         if (belts) carryEndsOnBelts(*s.rope);
         s.rope->step(ctx);
-        if (boxes_.empty() || detail::BoxMotion<T, B>::stillHolds(*s.rope, *map_, boxes_, scratch_)) continue;
-        cut_.push_back(RopeId{static_cast<std::uint32_t>(i), s.generation, tag_});
-        s.rope.reset();
-        --live_;
+        detail::Trap<T> trap;
+        if (boxes_.empty() || detail::BoxMotion<T, B>::stillHolds(*s.rope, *map_, boxes_, scratch_, trap)) continue;
+        cutRope(i, trap, boxAt(trap.point));
     }
     ++frame_;
 }

@@ -221,6 +221,30 @@ bool reachesStraight(const Sweep<T>& sw, Vec2<T> p, Dir<T> straight, int& toEnd)
 /// A sign the sweep already knows for its next step, or none.
 inline constexpr int kSignUnknown = 2;
 
+/// Where a sweep about a moving box's bend stops early: when the end's segment reaches the
+/// direction of `point` from the pivot (a neighbour that stays put), or else `ray` (a direction
+/// that moves with the box). Reaching it, the bend the end plays is released (box_motion.hpp).
+template <class T>
+struct SweepStop {
+    const Vec2<T>* point = nullptr; ///< stop on the line from the pivot through *point, px
+    Dir<T> ray{};                   ///< else on this direction from the pivot
+    bool reached = false;           ///< out: the sweep stopped there, before the leg's end
+    Dir<T> at{};                    ///< out: the segment's direction where the sweep stopped
+};
+
+// Does the sweep stop on `stop` before the next event (ev: the event's direction from p, when
+// there is one) and no later than the leg's end? Ties go to the stop: a released bend's
+// straight line then meets the event itself.
+template <class T>
+bool stopsFirst(const Sweep<T>& sw, Vec2<T> p, const SweepStop<T>& stop, const Dir<T>* ev) {
+    const Dir<T> r = stop.point ? dirOf(*stop.point, p) : stop.ray;
+    const int fromRay = crossSign(sw.ray, r);
+    if (fromRay != sw.side && !(fromRay == 0 && dotSign(sw.ray, r) > 0)) return false;
+    const int toEnd = crossSign(r, dirOf(sw.end, p));
+    if (toEnd != sw.side && !(toEnd == 0 && dotSign(r, dirOf(sw.end, p)) > 0)) return false;
+    return !ev || crossSign(r, *ev) != -sw.side;
+}
+
 /// The sweep of one free leg s→e of an end's motion, over the rope's chain as seen from that end:
 ///   count(), pivot(), beforePivot(), pivotSide() (the turn at the pivot walking toward the end),
 ///   push(corner, side) -> bool (false when the bend store is full), pop().
@@ -228,9 +252,10 @@ inline constexpr int kSignUnknown = 2;
 /// The boxes of the set are solid and wrapped around too. A sweep that starts from a segment
 /// other than s − pivot (a moving box's corner pushed into the segment pivot → q: the sweep about
 /// the pivot starts along that segment) passes it as startRay.
+/// With `stop`, the sweep ends early where the segment reaches it (SweepStop::reached).
 template <class T, class Chain>
 bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e, const BoxSet<T>& boxes = {},
-              const Dir<T>* startRay = nullptr) {
+              const Dir<T>* startRay = nullptr, SweepStop<T>* stop = nullptr) {
     if (s == e) return true;
     // An end sitting on its bend has no turn to judge: the sweep from the bend before decides.
     if (!startRay)
@@ -269,6 +294,14 @@ bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e, const BoxS
         bool unwrap = bend && chain.pivotSide() == -sw.side && reachesStraight(sw, p, straight, toEnd);
         // On one ray the unwrap goes first: the sweep about the point before meets the corner.
         if (unwrap && corner.found && crossSign(dirOf(corner.point, p), straight) == sw.side) unwrap = false;
+        if (stop) {
+            const Dir<T> ev = unwrap ? straight : (corner.found ? dirOf(corner.point, p) : Dir<T>{});
+            if (stopsFirst(sw, p, *stop, unwrap || corner.found ? &ev : nullptr)) {
+                stop->reached = true;
+                stop->at = stop->point ? dirOf(*stop->point, p) : stop->ray;
+                return true;
+            }
+        }
         if (unwrap) {
             sw.ray = straight;
             chain.pop();
