@@ -122,7 +122,9 @@ public:
     /// values, a size not over 0 or past kCoordinateLimit, a box reaching past it, and a box
     /// whose interior meets a rope (a segment or an end). It may overlap tiles.
     [[nodiscard]] Result<BoxId> createBox(const BoxDef<T>& def);
-    /// Removes the box; its id is refused from now on.
+    /// Removes the box; its id is refused from now on. The ropes let go of its corners and
+    /// tighten onto whatever they meet (a rope that would wind past the wrap budget is cut, and
+    /// listed by cutRopes() and cuts() until the next step()).
     [[nodiscard]] Status destroyBox(BoxId id);
     /// Sets where the box's top-left corner is to be after the next step(), px. step() moves it
     /// there in a straight line, at any speed: ropes wrap round its corners and unwrap off them,

@@ -163,8 +163,27 @@ struct BoxMotion {
         extract(rope, nodes);
         trap = {CutReason::Wound, to.lo};
         if (!wrapCorners(nodes, before, map, from, to, others, budget)) return false;
+        if (!sweepMissesStillSegments(nodes, before, from, to, trap)) return false;
         if (!holds(nodes, map, every, trap)) return false;
         return store(rope, nodes);
+    }
+
+    /// The box `gone` was destroyed (all: the boxes left): each bend on one of its corners that is
+    /// no convex corner of what is left lets go, and the line tightens onto whatever it meets, as
+    /// a bend released by a box's motion. False when that wraps past the budget (cut the rope).
+    static bool letGo(Rope& rope, const TileMap& map, std::span<const Box<T>> all, const Box<T>& gone, Nodes& nodes) {
+        if (!near(rope, gone, gone)) return true;
+        extract(rope, nodes);
+        const BoxSet<T> every{all};
+        bool any = false;
+        for (std::size_t k = 1; k + 1 < nodes.size(); ++k)
+            if (cornerIndex(gone, nodes[k].p) >= 0 && !convexInScene(map, every, nodes[k].p)) {
+                nodes[k].side = 0; // turns no way it stores: releaseLoose takes it
+                any = true;
+            }
+        if (!any) return true;
+        int budget = kWrapBudget;
+        return releaseLoose(nodes, map, every, budget) && store(rope, nodes);
     }
 
     /// After the ropes' own step among the boxes standing still: false when the rope now breaks
@@ -574,6 +593,50 @@ private:
             if (!wrapOne(n, map, from, to, corner, seg, others, budget)) return false;
         }
         return false;
+    }
+
+    // No segment the step found in place, between two nodes it did not carry, may lie across the
+    // area the box swept: a corner path exactly through a bend wraps nothing, and the face behind
+    // it would pass through the line (two boxes closing on it). The line is crushed there.
+    static bool sweepMissesStillSegments(const Nodes& n, const Nodes& before, const Box<T>& from, const Box<T>& to,
+                                         Trap<T>& trap) {
+        Vec2<T> hull[8], cf[4], ct[4];
+        cornersOf(from, cf);
+        cornersOf(to, ct);
+        std::copy(cf, cf + 4, hull);
+        std::copy(ct, ct + 4, hull + 4);
+        for (std::size_t u = 0; u + 1 < n.size(); ++u) {
+            bool still = false;
+            for (std::size_t i = 0; i + 1 < before.size() && !still; ++i)
+                still = !before[i].onBox && !before[i + 1].onBox && before[i].p == n[u].p && before[i + 1].p == n[u + 1].p;
+            if (still && meetsOpenHull(n[u].p, n[u + 1].p, hull)) {
+                trap = {CutReason::LineCrushed, n[u].p};
+                return false;
+            }
+        }
+        return true;
+    }
+
+    // Does the closed segment a–b meet the open convex hull of the 8 points? Separating lines of a
+    // segment and a convex polygon: the segment's own line, or a line through two hull points.
+    static bool meetsOpenHull(Vec2<T> a, Vec2<T> b, const Vec2<T> (&h)[8]) {
+        auto oneSide = [&](Vec2<T> p, Vec2<T> q, int& side) {
+            side = 0;
+            for (const Vec2<T>& c : h) {
+                const int o = orientSign(p, q, c);
+                if (o != 0 && side != 0 && o != side) return false;
+                if (o != 0) side = o;
+            }
+            return true;
+        };
+        int side = 0;
+        if (oneSide(a, b, side)) return false;
+        for (int i = 0; i < 8; ++i)
+            for (int j = i + 1; j < 8; ++j) {
+                if (h[i] == h[j] || !oneSide(h[i], h[j], side) || side == 0) continue;
+                if (orientSign(h[i], h[j], a) != side && orientSign(h[i], h[j], b) != side) return false;
+            }
+        return true;
     }
 
     // Is segment u one the box's step found in place: there before it (not made by releasing a

@@ -226,6 +226,8 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
     auto at = boxSlotOf(id);
     if (!at) return Error{"destroyBox: " + at.error().message};
     const std::size_t i = at.value();
+    const Box<T> gone = boxes_[i];
+    const BoxId goneId{id.index, boxSlots_[id.index].generation, tag_};
     boxes_.erase(boxes_.begin() + static_cast<std::ptrdiff_t>(i));
     boxTargets_.erase(boxTargets_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSizes_.erase(boxSizes_.begin() + static_cast<std::ptrdiff_t>(i));
@@ -233,6 +235,12 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
     boxSlots_[id.index].dense = -1;
     for (std::size_t k = i; k < boxSlotIndex_.size(); ++k)
         boxSlots_[boxSlotIndex_[k]].dense = static_cast<std::int64_t>(k);
+    // The line lets go of the corners that are gone.
+    for (std::size_t s = 0; s < slots_.size(); ++s) {
+        if (!slots_[s].rope || detail::BoxMotion<T, B>::letGo(*slots_[s].rope, *map_, boxes_, gone, scratch_)) continue;
+        cutRope(s, detail::Trap<T>{CutReason::Wound, gone.lo}, static_cast<std::size_t>(-1));
+        cuts_.back().box = goneId;
+    }
     return {};
 }
 
