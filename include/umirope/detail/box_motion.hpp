@@ -373,11 +373,14 @@ private:
             const std::size_t size = n.size();
             // Seen from the box, an outer segment turns from where it started, or from where it
             // released the run's bend next to it (then it ran along that bend's line).
-            if (last + 1 < n.size())
-                boxFrameWraps(n, last, true, released.hasB ? released.b : dirOf(n[last + 1].p, lastFrom), from, to);
-            if (first >= 1)
-                boxFrameWraps(n, first, false, released.hasA ? released.a : dirOf(n[first - 1].p, firstFrom), from,
-                              to);
+            if (last + 1 < n.size() &&
+                !boxFrameWraps(n, last, true, released.hasB ? released.b : dirOf(n[last + 1].p, lastFrom), from, to,
+                               map, others, budget))
+                return false;
+            if (first >= 1 &&
+                !boxFrameWraps(n, first, false, released.hasA ? released.a : dirOf(n[first - 1].p, firstFrom), from,
+                               to, map, others, budget))
+                return false;
             i = last + (n.size() - size); // on past the run: its nodes stand where the box put them
         }
         return true;
@@ -696,8 +699,8 @@ private:
         if (!sweepLeg(right, map, c0, c1, others, &towardA)) return false;
         n[at].p = c1;
         std::size_t r = at;
-        boxFrameWraps(n, r, true, towardB, from, to);
-        boxFrameWraps(n, at, false, towardA, from, to);
+        if (!boxFrameWraps(n, r, true, towardB, from, to, map, others, budget)) return false;
+        if (!boxFrameWraps(n, at, false, towardA, from, to, map, others, budget)) return false;
         settleSides(n);
         return true;
     }
@@ -708,18 +711,21 @@ private:
     // path, catches it: the rope lies along the face between them and bends there, and the turn
     // goes on about the new corner; so does a corner on the ray (the rope lying along the face)
     // when the turn is into the box.
-    static void boxFrameWraps(Nodes& n, std::size_t at, bool towardB, Dir<T> ray, const Box<T>& from,
-                              const Box<T>& to) {
+    // The new corner's segment to F then sweeps about F, in the world, from the line it was caught
+    // on (F, the new corner and the old one in a row) to where the box leaves it: false when that
+    // wraps past the budget.
+    static bool boxFrameWraps(Nodes& n, std::size_t at, bool towardB, Dir<T> ray, const Box<T>& from,
+                              const Box<T>& to, const TileMap& map, const BoxSet<T>& others, int& budget) {
         const Dir<T> back = dirOf(from.lo, to.lo); // −d: F's path seen from the box
         for (int guard = 0; guard < 4; ++guard) {
             const int kk = cornerIndex(to, n[at].p);
-            if (kk < 0 || (towardB ? at + 1 >= n.size() : at == 0)) return;
+            if (kk < 0 || (towardB ? at + 1 >= n.size() : at == 0)) return true;
             const Vec2<T> f = n[towardB ? at + 1 : at - 1].p;
-            if (cornerIndex(to, f) >= 0) return; // rigid along the box
+            if (cornerIndex(to, f) >= 0) return true; // rigid along the box
             const Vec2<T> k0 = cornerOf(from, kk);
             const Dir<T> last = dirOf(f, n[at].p);
             const int side = crossSign(ray, last);
-            if (side == 0) return;
+            if (side == 0) return true;
             const int pivotSide = crossSign(back, dirOf(k0, f));
             int best = -1;
             const bool intoBox = crossSign(ray, dirOf(cornerOf(from, (kk + 2) & 3), k0)) == side;
@@ -733,12 +739,23 @@ private:
                 if (best >= 0 && crossSign(dirOf(cornerOf(from, best), k0), kc) == side) continue; // later
                 best = j;
             }
-            if (best < 0) return;
-            const std::size_t ins = towardB ? at + 1 : at;
-            n.insert(n.begin() + static_cast<std::ptrdiff_t>(ins), PolyNode<T>{cornerOf(to, best), 0});
-            ray = dirOf(cornerOf(from, best), k0);
+            if (best < 0) return true;
+            std::size_t ins = towardB ? at + 1 : at;
+            const Vec2<T> j0 = cornerOf(from, best);
+            n.insert(n.begin() + static_cast<std::ptrdiff_t>(ins), PolyNode<T>{j0, 0});
+            const Dir<T> caught = dirOf(k0, j0);
+            if (towardB) {
+                TowardB<T> right{n, ins, budget};
+                if (!sweepLeg(right, map, j0, cornerOf(to, best), others, &caught)) return false;
+            } else {
+                TowardA<T> left{n, ins, budget};
+                if (!sweepLeg(left, map, j0, cornerOf(to, best), others, &caught)) return false;
+            }
+            n[ins].p = cornerOf(to, best);
+            ray = dirOf(j0, k0);
             at = ins;
         }
+        return true;
     }
 
     // Bends made with side 0 take the turn the rope makes there; one with none lies flush and goes.
