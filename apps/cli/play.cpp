@@ -147,6 +147,13 @@ nlohmann::ordered_json resultJson(const PlayOptions& o, const game::Game& g, con
     const auto& st = g.stats();
     j["stats"] = {{"casts", st.casts},       {"hooks", st.hooks}, {"misses", st.misses},
                   {"releases", st.releases}, {"snaps", st.snaps}, {"falls", st.falls}};
+    Json snaps = Json::array();
+    for (const game::Snap& sn : g.snaps())
+        snaps.push_back({{"frame", sn.frame},
+                         {"reason", sn.reason},
+                         {"point", {px(sn.point.x), px(sn.point.y)}},
+                         {"platform", sn.platform >= 0 ? Json(sn.platform) : Json(nullptr)}});
+    j["snaps"] = std::move(snaps);
     if (o.trace > 0) j["trace"] = trace;
     return j;
 }

@@ -393,6 +393,7 @@ void Game::applyRopeTension() {
     const float s = rope()->currentLength() - rope()->length();
     if (s > preset_.ropeBreakStretch) {
         ++stats_.snaps;
+        snaps_.push_back(Snap{stats_.frames + 1, "overstretched", rope()->endB().position, -1});
         dropLine();
         return;
     }
@@ -494,9 +495,13 @@ void Game::stepWorld() {
     // the box's centre, is never on a face); both ends are locked, so the rope's step is a no-op.
     world_.step();
     if (!rope_) return;
-    const auto& cut = world_.cutRopes();
-    if (std::find(cut.begin(), cut.end(), *rope_) != cut.end()) {
-        // A platform trapped the line against a wall: the world cut it. The line snaps.
+    const auto& cuts = world_.cuts();
+    const auto cut = std::find_if(cuts.begin(), cuts.end(), [&](const RopeCut<float>& c) { return c.rope == *rope_; });
+    if (cut != cuts.end()) {
+        // A platform trapped the line (docs/wrapping.md, "Traps"): the world cut it. The line snaps.
+        const auto box = std::find(boxes_.begin(), boxes_.end(), cut->box);
+        const int platform = box == boxes_.end() ? -1 : static_cast<int>(box - boxes_.begin());
+        snaps_.push_back(Snap{stats_.frames + 1, describe(cut->reason), cut->point, platform});
         rope_.reset();
         ++stats_.snaps;
         ++stats_.cuts;

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "umirope/result.hpp"
@@ -86,6 +87,14 @@ struct GameStats {
     std::uint64_t falls = 0;    ///< falls out of the map (respawned at the start)
 };
 
+/// A snap of the line: when, why and where, for the CLI's --json and the tests.
+struct Snap {
+    std::uint64_t frame = 0;      ///< the frame it snapped on, counted from 1
+    std::string reason;           ///< "overstretched", or the world's cut reason (describe(CutReason))
+    Vec2<float> point{};          ///< px: the player's end (overstretched) or the trap's place
+    int platform = -1;            ///< the platform whose box cut it, or −1
+};
+
 /// A running level.
 class Game {
 public:
@@ -97,6 +106,8 @@ public:
     void step(Input in);
 
     const Player& player() const { return player_; }
+    /// Every snap so far, in order (GameStats::snaps of them).
+    const std::vector<Snap>& snaps() const { return snaps_; }
     /// The player's box now, px.
     Rect playerBox() const {
         return {player_.position.x, player_.position.y, preset_.playerSize.x, preset_.playerSize.y};
@@ -179,6 +190,7 @@ private:
     std::vector<Vec2<float>> scratch_;
     Input previous_{};
     GameStats stats_{};
+    std::vector<Snap> snaps_;
     long long goalFrame_ = -1;
     bool hasSlopes_ = false; ///< the map has slope tiles (else the box moves as it always has)
 };

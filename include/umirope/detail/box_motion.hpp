@@ -163,9 +163,11 @@ struct BoxMotion {
         extract(rope, nodes);
         trap = {CutReason::Wound, to.lo};
         if (!wrapCorners(nodes, before, map, from, to, others, budget)) return false;
-        if (!sweepMissesStillSegments(nodes, before, from, to, trap)) return false;
+        if (!sweepMissesStillSegments(nodes, before, map, from, to, trap)) return false;
         if (!holds(nodes, map, every, trap)) return false;
-        return store(rope, nodes);
+        if (!store(rope, nodes)) return false;
+        tally(rope, before, nodes, from, to);
+        return true;
     }
 
     /// The box `gone` was destroyed (all: the boxes left): each bend on one of its corners that is
@@ -183,7 +185,10 @@ struct BoxMotion {
             }
         if (!any) return true;
         int budget = kWrapBudget;
-        return releaseLoose(nodes, map, every, budget) && store(rope, nodes);
+        const Nodes was = nodes;
+        if (!releaseLoose(nodes, map, every, budget) || !store(rope, nodes)) return false;
+        tally(rope, was, nodes, gone, gone);
+        return true;
     }
 
     /// After the ropes' own step among the boxes standing still: false when the rope now breaks
@@ -215,6 +220,25 @@ private:
         grow(rope.b_.position);
         for (std::size_t i = 0; i < rope.bends_.size(); ++i) grow(rope.bends_[i].point);
         return !(hi.x < span.lo.x || span.hi.x < lo.x || hi.y < span.lo.y || span.hi.y < lo.y);
+    }
+
+    // The box's wraps and unwraps in the rope's stats: the bends after the step that no bend
+    // before it became (a carried bend counts where the box took it), and the bends before it
+    // that became none after.
+    static void tally(Rope& rope, const Nodes& before, const Nodes& after, const Box<T>& from, const Box<T>& to) {
+        auto moved = [&](const PolyNode<T>& q) { return q.onBox ? targetOf(q.p, from, to) : q.p; };
+        auto hasBend = [](const Nodes& n, Vec2<T> p) {
+            for (std::size_t k = 1; k + 1 < n.size(); ++k)
+                if (n[k].p == p) return true;
+            return false;
+        };
+        for (std::size_t k = 1; k + 1 < after.size(); ++k) {
+            bool was = false;
+            for (std::size_t i = 1; i + 1 < before.size() && !was; ++i) was = moved(before[i]) == after[k].p;
+            if (!was) ++rope.stats_.wraps;
+        }
+        for (std::size_t i = 1; i + 1 < before.size(); ++i)
+            if (!hasBend(after, moved(before[i]))) ++rope.stats_.unwraps;
     }
 
     static void extract(const Rope& rope, Nodes& nodes) {
@@ -601,19 +625,29 @@ private:
     // No segment the step found in place, between two nodes it did not carry, may lie across the
     // area the box swept: a corner path exactly through a bend wraps nothing, and the face behind
     // it would pass through the line (two boxes closing on it). The line is crushed there.
-    static bool sweepMissesStillSegments(const Nodes& n, const Nodes& before, const Box<T>& from, const Box<T>& to,
+    static bool sweepMissesStillSegments(const Nodes& n, const Nodes& before, const TileMap& map, const Box<T>& from,
+                                         const Box<T>& to,
                                          Trap<T>& trap) {
         Vec2<T> hull[8], cf[4], ct[4];
         cornersOf(from, cf);
         cornersOf(to, ct);
         std::copy(cf, cf + 4, hull);
         std::copy(ct, ct + 4, hull + 4);
+        const Box<T> swept{{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
+                           {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}};
         for (std::size_t u = 0; u + 1 < n.size(); ++u) {
             bool still = false;
             for (std::size_t i = 0; i + 1 < before.size() && !still; ++i)
                 still = !before[i].onBox && !before[i + 1].onBox && before[i].p == n[u].p && before[i + 1].p == n[u + 1].p;
             if (still && meetsOpenHull(n[u].p, n[u + 1].p, hull)) {
                 trap = {CutReason::LineCrushed, n[u].p};
+                return false;
+            }
+            // A box sliding along its own face's line, flush on a wall, passes over a line lying
+            // in that seam however far it goes in one step.
+            if (still && (from.lo.x == to.lo.x || from.lo.y == to.lo.y) &&
+                inSeam(n[u].p, n[u + 1].p, map, BoxSet<T>{std::span<const Box<T>>(&swept, 1)})) {
+                trap = {CutReason::InSeam, n[u].p};
                 return false;
             }
         }
