@@ -43,19 +43,46 @@ nlohmann::ordered_json toJson(const StressDef& d, const StressReport& s) {
         j["boxes_placed"] = s.boxes;
         j["cut"] = s.cut;
     }
+    if (d.fairBoxes) {
+        j["fair"] = true;
+        j["reference_sub_steps"] = kReferenceSubSteps;
+        j["reference_rope_frames"] = s.referenceRopeFrames;
+        j["reference_cut"] = s.referenceCut;
+        j["spurious"] = s.spurious;
+        j["first_spurious"] = s.firstSpurious;
+    }
     j["first_problems"] = s.firstProblems;
     return j;
+}
+
+// The fair run's cuts: its rate, the reference's, and the cuts the reference does not make.
+void printFairCuts(const StressDef& d, const StressReport& s) {
+    const double ropes = d.ropes;
+    std::printf("cut: %llu of %d ropes (%.1f %%), by the trap rule, not broken; %llu boxes placed in free lanes\n",
+                static_cast<unsigned long long>(s.cut), d.ropes, 100.0 * double(s.cut) / ropes,
+                static_cast<unsigned long long>(s.boxes));
+    std::printf("reference (every box move in %d sub-steps, %llu rope-frames checked, in broken above): cut %llu of "
+                "%d ropes (%.1f %%)\n",
+                kReferenceSubSteps, static_cast<unsigned long long>(s.referenceRopeFrames),
+                static_cast<unsigned long long>(s.referenceCut), d.ropes, 100.0 * double(s.referenceCut) / ropes);
+    std::printf("spurious: %llu (cuts the reference does not make on the same frame or earlier)\n",
+                static_cast<unsigned long long>(s.spurious));
+    for (const auto& p : s.firstSpurious) std::printf("  %s\n", p.c_str());
 }
 
 int runStressCommand(const StressOptions& o) {
     const StressDef& d = o.def;
     const int caves = (d.ropes + d.ropesPerMap - 1) / d.ropesPerMap;
+    if (d.fairBoxes && d.boxes == 0) return fail("stress: --fair needs boxes to judge (--boxes N, N above 0)");
     if (!o.json) {
         // The header first, flushed, so a long run redirected to a file says what it is doing.
         char slopes[48] = "";
         if (d.slopes > 0.0) std::snprintf(slopes, sizeof slopes, ", slopes %g", d.slopes);
         char boxes[96] = "";
-        if (d.boxes > 0 || d.fixedPoint)
+        if (d.fairBoxes)
+            std::snprintf(boxes, sizeof boxes, ", %d boxes a cave in free lanes at %g px/frame%s", d.boxes,
+                          double(d.boxSpeed), d.fixedPoint ? ", Q16.16" : "");
+        else if (d.boxes > 0 || d.fixedPoint)
             std::snprintf(boxes, sizeof boxes, ", %d moving boxes a cave at up to %g px/frame%s", d.boxes,
                           double(d.boxSpeed), d.fixedPoint ? ", Q16.16" : "");
         std::printf("stress: seed %llu, %d ropes in %d caves, %d frames, speed up to %g px/frame%s%s\n",
@@ -82,7 +109,9 @@ int runStressCommand(const StressOptions& o) {
                 static_cast<unsigned long long>(s.broken()), static_cast<unsigned long long>(s.violations[1]),
                 static_cast<unsigned long long>(s.violations[2]), static_cast<unsigned long long>(s.violations[3]),
                 static_cast<unsigned long long>(s.endsInSolid), static_cast<unsigned long long>(s.violations[0]));
-    if (d.boxes > 0 || d.fixedPoint)
+    if (d.fairBoxes)
+        printFairCuts(d, s);
+    else if (d.boxes > 0 || d.fixedPoint)
         std::printf("cut: %llu (ropes a moving box trapped, cut by the trap rule; not broken; %llu boxes placed)\n",
                     static_cast<unsigned long long>(s.cut), static_cast<unsigned long long>(s.boxes));
     for (const auto& p : s.firstProblems) std::printf("  %s\n", p.c_str());
@@ -107,6 +136,10 @@ const Registrar reg{
         addNumber(sub, "--box-speed", d.boxSpeed, "fastest a moving box goes",
                   NumberRange{0.0, 100000.0, true, "px/frame"});
         sub.add_flag("--fixed", d.fixedPoint, "run the world in Q16.16 (BasicWorld<Fixed>); goes the moving-box way");
+        sub.add_flag("--fair", d.fairBoxes,
+                     "with --boxes: boxes only in free lanes (1 px clear of every tile and other lane), each at "
+                     "--box-speed, every cave also run with each box move in 64 sub-steps; counts the cuts that "
+                     "reference does not make (spurious)");
         sub.add_flag("--json", o->json, "print one JSON object instead of the text (schema: docs/cli.md)");
         return [o] { return runStressCommand(*o); };
     }};

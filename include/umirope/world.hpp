@@ -142,6 +142,12 @@ public:
     /// belt's end stays there; then the rope steps. A free end is not carried (it has no
     /// friction). Maps without belts skip this.
     void step();
+    /// The first phase of step() alone: each box goes to where moveBox put it, carrying, pushing
+    /// and wrapping the ropes as step() does, but the ropes do not step and frame() does not
+    /// count. cutRopes() then lists the ropes it cut (until the next stepBoxes() or step()). For
+    /// tools that split a box's move into sub-steps (moveBox to points on the way, stepBoxes()
+    /// after each, step() after the last): the fair stress's reference (umirope_tools/stress.hpp).
+    void stepBoxes();
     /// Advances by n frames.
     void step(int frames) {
         for (int i = 0; i < frames; ++i) step();

@@ -281,9 +281,14 @@ void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
 }
 
 template <class T, class B>
-void BasicWorld<T, B>::step() {
+void BasicWorld<T, B>::stepBoxes() {
     cut_.clear();
     for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::step() {
+    stepBoxes();
     const StepContext<T> ctx = context();
     const bool belts = map_ && map_->beltCount() != 0;
     for (std::size_t i = 0; i < slots_.size(); ++i) {

@@ -5,6 +5,11 @@
 /// the independent checker (check.hpp). With boxes, each cave also holds kinematic boxes moved
 /// every frame along random paths (World::moveBox), and every rope is checked against the tiles
 /// and the boxes; ropes the trap rule cuts (World::cutRopes) are counted apart, not as broken.
+/// With fair boxes (StressDef::fairBoxes), each box goes back and forth or round a triangle in a
+/// lane of free space that keeps 1 px from every tile and every other lane, so no cut is a real
+/// trap; each cave is run twice from the same start, as asked and as a reference with every box
+/// move split into kReferenceSubSteps (World::stepBoxes), and a cut the reference does not make
+/// by the same frame is counted as spurious.
 
 #include <cstdint>
 #include <functional>
@@ -33,6 +38,10 @@ struct StressDef {
     float boxSpeed = 100.0f; ///< px/frame, fastest a box moves, (0, 100000]; each leg of a box's path
                              ///< gets a speed up to it
     bool fixedPoint = false; ///< with boxes: the world in Q16.16 (BasicWorld<Fixed>) instead of float
+    /// The boxes (boxes > 0 needed) go only through free space, in lanes 1 px clear of every tile
+    /// and every other lane, each at exactly boxSpeed px/frame, and every cave is also run as the
+    /// reference (kReferenceSubSteps); the ropes are those of the boxed run, the boxes differ.
+    bool fairBoxes = false;
     /// A second judge of the boxed run (tests hang the exact checker here), called on every live
     /// rope after every frame with the map and the boxes; returns the problems it finds in words
     /// (empty: none), each counted in StressReport::judged. Unset: none.
@@ -55,11 +64,21 @@ struct StressReport {
     std::uint64_t boxes = 0;                    ///< boxes placed (a cave may have no room for one)
     std::uint64_t cut = 0;                      ///< ropes the trap rule cut (World::cutRopes): not broken
     std::uint64_t judged = 0;                   ///< problems StressDef's judge found
+    /// Fair boxes: rope-frames the reference checked (its broken checks are in the counts above,
+    /// its problems marked "reference: "), ropes it cut, and the run's cuts it did not make on the
+    /// same frame or earlier (spurious), with up to 10 of those in words.
+    std::uint64_t referenceRopeFrames = 0;
+    std::uint64_t referenceCut = 0;         ///< ropes the reference cut
+    std::uint64_t spurious = 0;             ///< the run's cuts the reference does not make by that frame
+    std::vector<std::string> firstSpurious; ///< up to 10, for people
     /// Total broken checks.
     std::uint64_t broken() const {
         return violations[0] + violations[1] + violations[2] + violations[3] + endsInSolid + judged;
     }
 };
+
+/// Equal parts the fair stress's reference splits every box move into (StressDef::fairBoxes).
+inline constexpr int kReferenceSubSteps = 64;
 
 /// Runs the stress test. Refuses out-of-range settings.
 Result<StressReport> runStress(const StressDef& def);
