@@ -74,3 +74,23 @@ TEST(StressCli, BoxesReportCutRopesApart) {
     EXPECT_NE(json.out.find("\"box_speed\":1000.0"), std::string::npos) << json.out;
     EXPECT_NE(json.out.find("\"cut\":"), std::string::npos) << json.out;
 }
+
+// The fair box stress (issue 32): boxes in free lanes, the reference's cut rate and the spurious
+// cuts on lines of their own; --fair without boxes is refused before the run.
+TEST(StressCli, FairPrintsBothCutRatesAndTheSpuriousCuts) {
+    const CliRun r = runUmirope("stress --seed 2 --ropes 16 --frames 200 --boxes 4 --fair --box-speed 10");
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("4 boxes a cave in free lanes at 10 px/frame"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("broken: 0 "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\ncut: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nreference (every box move in 64 sub-steps, "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\nspurious: "), std::string::npos) << r.out;
+    const CliRun json = runUmirope("stress --seed 2 --ropes 8 --frames 30 --boxes 2 --fair --json");
+    EXPECT_EQ(json.code, 0) << json.out << json.err;
+    for (const char* k : {"\"fair\":true", "\"reference_sub_steps\":64", "\"reference_cut\":", "\"spurious\":"})
+        EXPECT_NE(json.out.find(k), std::string::npos) << k << " in " << json.out;
+    const CliRun refused = runUmirope("stress --fair");
+    EXPECT_EQ(refused.code, 2);
+    EXPECT_NE(refused.err.find("--fair needs boxes"), std::string::npos) << refused.err;
+    EXPECT_EQ(refused.out, "");
+}

@@ -133,7 +133,7 @@ const Registrar reg{
         addWhole(sub, "--boxes", d.boxes,
                  "moving boxes per cave on random paths (8-48 px, through tiles too), moved every frame; 0: none", 0,
                  64);
-        addNumber(sub, "--box-speed", d.boxSpeed, "fastest a moving box goes",
+        addNumber(sub, "--box-speed", d.boxSpeed, "fastest a moving box goes (--fair: the speed of every box)",
                   NumberRange{0.0, 100000.0, true, "px/frame"});
         sub.add_flag("--fixed", d.fixedPoint, "run the world in Q16.16 (BasicWorld<Fixed>); goes the moving-box way");
         sub.add_flag("--fair", d.fairBoxes,

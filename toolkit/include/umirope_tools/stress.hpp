@@ -36,7 +36,7 @@ struct StressDef {
     double slopes = 0.0;     ///< chance a surface tile of a cave becomes a 45° slope (CaveDef::slopes), [0, 1]
     int boxes = 0;           ///< moving boxes per cave, [0, 64]; 0: the run as before boxes existed
     float boxSpeed = 100.0f; ///< px/frame, fastest a box moves, (0, 100000]; each leg of a box's path
-                             ///< gets a speed up to it
+                             ///< gets a speed up to it (fairBoxes: every box goes at it)
     bool fixedPoint = false; ///< with boxes: the world in Q16.16 (BasicWorld<Fixed>) instead of float
     /// The boxes (boxes > 0 needed) go only through free space, in lanes 1 px clear of every tile
     /// and every other lane, each at exactly boxSpeed px/frame, and every cave is also run as the
