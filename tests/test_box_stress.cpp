@@ -264,7 +264,13 @@ TEST(FairBoxStress, RefusesFairWithoutBoxes) {
 }
 
 // The sweep of issue 32 ("a fair box stress"): `umirope stress --boxes 4 --fair` with the
-// defaults (64 ropes, 600 frames), seeds 1-100.
-TEST(FairBoxStressSlow, Seeds1To100At1PxPerFrameNoSpuriousCut) { fairSweep(1, 100, false, 64, 600, {1.0f}, true); }
-TEST(FairBoxStressSlow, Seeds1To100At10PxPerFrameNoSpuriousCut) { fairSweep(1, 100, false, 64, 600, {10.0f}, true); }
-TEST(FairBoxStressSlow, Seeds1To100At100PxPerFrameNoSpuriousCut) { fairSweep(1, 100, false, 64, 600, {100.0f}, true); }
+// defaults (64 ropes, 600 frames), seeds 1-100, in halves of 50 seeds (about 6 min each on an
+// idle core at 1 px/frame, 7 s a seed) to stay inside ctest's timeout.
+TEST(FairBoxStressSlow, Seeds1To50At1PxPerFrameNoSpuriousCut) { fairSweep(1, 50, false, 64, 600, {1.0f}, true); }
+TEST(FairBoxStressSlow, Seeds51To100At1PxPerFrameNoSpuriousCut) { fairSweep(51, 100, false, 64, 600, {1.0f}, true); }
+TEST(FairBoxStressSlow, Seeds1To50At10PxPerFrameNoSpuriousCut) { fairSweep(1, 50, false, 64, 600, {10.0f}, true); }
+TEST(FairBoxStressSlow, Seeds51To100At10PxPerFrameNoSpuriousCut) { fairSweep(51, 100, false, 64, 600, {10.0f}, true); }
+TEST(FairBoxStressSlow, Seeds1To50At100PxPerFrameNoSpuriousCut) { fairSweep(1, 50, false, 64, 600, {100.0f}, true); }
+TEST(FairBoxStressSlow, Seeds51To100At100PxPerFrameNoSpuriousCut) {
+    fairSweep(51, 100, false, 64, 600, {100.0f}, true);
+}
