@@ -121,6 +121,38 @@ TEST(MovingBox, SweepingIntoAHangingRopeWrapsItAtEverySpeed) {
     }
 }
 
+// World::stepBoxes is step()'s box phase alone (the fair stress splits a box's move with it): the
+// box goes, the line wraps on it, the ropes do not step and no frame is counted; step() after it
+// is the rest of the one step() it splits.
+TEST(MovingBox, StepBoxesMovesTheBoxesAndLeavesTheRopesUnstepped) {
+    HangingRope split, whole;
+    std::vector<BoxId> boxes;
+    for (HangingRope* s : {&split, &whole}) {
+        ASSERT_TRUE(s->world.setVelocity(s->rope, RopeEnd::B, Vec2<float>{3.0f, 0.0f}));
+        boxes.push_back(s->world.createBox(BoxDef<float>{{200.0f, 150.0f}, {32.0f, 24.0f}}).value());
+        ASSERT_TRUE(s->world.moveBox(boxes.back(), Vec2<float>{280.0f, 150.0f})); // through the line
+    }
+    const Vec2<float> endB = split.world.rope(split.rope).endB().position;
+    split.world.stepBoxes();
+    EXPECT_EQ(split.world.box(boxes[0]).value().lo, (Vec2<float>{280.0f, 150.0f}));
+    EXPECT_EQ(split.world.frame(), 0u);
+    EXPECT_TRUE(split.world.cutRopes().empty());
+    const Rope& r = split.world.rope(split.rope);
+    EXPECT_EQ(r.endB().position, endB); // not stepped: its velocity is not applied yet
+    ASSERT_EQ(r.bends().size(), 2u);    // but wrapped on the box's leading corners
+    EXPECT_EQ(r.bends()[0].point, (Vec2<float>{312.0f, 150.0f}));
+    EXPECT_EQ(r.bends()[1].point, (Vec2<float>{312.0f, 174.0f}));
+    checkWorld(split.world, 0);
+    split.world.step();
+    whole.world.step();
+    EXPECT_EQ(split.world.frame(), 1u);
+    std::vector<Vec2<float>> a, b;
+    split.world.rope(split.rope).points(a);
+    whole.world.rope(whole.rope).points(b);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a.back(), endB);
+}
+
 TEST(MovingBox, ABendOnACornerMovesWithTheBox) {
     HangingRope s;
     const BoxId box = s.world.createBox(BoxDef<float>{{200.0f, 150.0f}, {32.0f, 24.0f}}).value();
