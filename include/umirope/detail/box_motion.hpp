@@ -398,12 +398,12 @@ private:
             // Seen from the box, an outer segment turns from where it started, or from where it
             // released the run's bend next to it (then it ran along that bend's line).
             if (last + 1 < n.size() &&
-                !boxFrameWraps(n, last, true, released.hasB ? released.b : dirOf(n[last + 1].p, lastFrom), from, to,
-                               map, others, budget))
+                !boxFrameWraps(n, last, true, released.hasB ? released.b : dirOf(n[last + 1].p, lastFrom), lastFrom,
+                               from, to, map, others, budget))
                 return false;
             if (first >= 1 &&
-                !boxFrameWraps(n, first, false, released.hasA ? released.a : dirOf(n[first - 1].p, firstFrom), from,
-                               to, map, others, budget))
+                !boxFrameWraps(n, first, false, released.hasA ? released.a : dirOf(n[first - 1].p, firstFrom),
+                               firstFrom, from, to, map, others, budget))
                 return false;
             i = last + (n.size() - size); // on past the run: its nodes stand where the box put them
         }
@@ -733,8 +733,8 @@ private:
         if (!sweepLeg(right, map, c0, c1, others, &towardA)) return false;
         n[at].p = c1;
         std::size_t r = at;
-        if (!boxFrameWraps(n, r, true, towardB, from, to, map, others, budget)) return false;
-        if (!boxFrameWraps(n, at, false, towardA, from, to, map, others, budget)) return false;
+        if (!boxFrameWraps(n, r, true, towardB, c0, from, to, map, others, budget)) return false;
+        if (!boxFrameWraps(n, at, false, towardA, c0, from, to, map, others, budget)) return false;
         settleSides(n);
         return true;
     }
@@ -748,22 +748,26 @@ private:
     // The new corner's segment to F then sweeps about F, in the world, from the line it was caught
     // on (F, the new corner and the old one in a row) to where the box leaves it: false when that
     // wraps past the budget.
-    static bool boxFrameWraps(Nodes& n, std::size_t at, bool towardB, Dir<T> ray, const Box<T>& from,
+    static bool boxFrameWraps(Nodes& n, std::size_t at, bool towardB, Dir<T> ray, Vec2<T> was, const Box<T>& from,
                               const Box<T>& to, const TileMap& map, const BoxSet<T>& others, int& budget) {
         const Dir<T> back = dirOf(from.lo, to.lo); // −d: F's path seen from the box
         for (int guard = 0; guard < 4; ++guard) {
-            const int kk = cornerIndex(to, n[at].p);
-            if (kk < 0 || (towardB ? at + 1 >= n.size() : at == 0)) return true;
+            if (towardB ? at + 1 >= n.size() : at == 0) return true;
+            // The node's corner, or the face a carried end lies on: its point before the step,
+            // the two corners that may catch its segment, and one across the box.
+            Vec2<T> k0{};
+            int near[2] = {-1, -1}, across = -1;
+            if (!frameOf(n[at].p, towardB ? at == 0 : at + 1 == n.size(), was, from, to, k0, near, across))
+                return true;
             const Vec2<T> f = n[towardB ? at + 1 : at - 1].p;
             if (cornerIndex(to, f) >= 0) return true; // rigid along the box
-            const Vec2<T> k0 = cornerOf(from, kk);
             const Dir<T> last = dirOf(f, n[at].p);
             const int side = crossSign(ray, last);
             if (side == 0) return true;
             const int pivotSide = crossSign(back, dirOf(k0, f));
             int best = -1;
-            const bool intoBox = crossSign(ray, dirOf(cornerOf(from, (kk + 2) & 3), k0)) == side;
-            for (const int j : {(kk + 1) & 3, (kk + 3) & 3}) {
+            const bool intoBox = crossSign(ray, dirOf(cornerOf(from, across), k0)) == side;
+            for (const int j : near) {
                 const Dir<T> kc = dirOf(cornerOf(from, j), k0);
                 const int fromRay = crossSign(ray, kc);
                 // Ahead in the turn, or on the ray (the rope along the face) turning into the box.
@@ -789,6 +793,31 @@ private:
             ray = dirOf(j0, k0);
             at = ins;
         }
+        return true;
+    }
+
+    // What boxFrameWraps needs of node p on `to`: a corner k (its point before, its two neighbours
+    // and the corner across), or, for an end, the face it lies on (the end's point before, the
+    // face's two corners, a corner of the face across). False for neither.
+    static bool frameOf(Vec2<T> p, bool end, Vec2<T> was, const Box<T>& from, const Box<T>& to, Vec2<T>& k0,
+                        int (&near)[2], int& across) {
+        const int k = cornerIndex(to, p);
+        if (k >= 0) {
+            k0 = cornerOf(from, k);
+            near[0] = (k + 1) & 3;
+            near[1] = (k + 3) & 3;
+            across = (k + 2) & 3;
+            return true;
+        }
+        if (!end || !onBoundary(to, p)) return false;
+        // Faces by their corners (cornersOf's order): left 0-3, right 1-2, top 0-1, bottom 3-2.
+        const int face = p.x == to.lo.x ? 0 : p.x == to.hi.x ? 1 : p.y == to.lo.y ? 2 : 3;
+        static constexpr int kNear[4][2] = {{0, 3}, {1, 2}, {0, 1}, {3, 2}};
+        static constexpr int kAcross[4] = {1, 0, 3, 0};
+        near[0] = kNear[face][0];
+        near[1] = kNear[face][1];
+        across = kAcross[face];
+        k0 = was; // where the end stood, on the same face of `from`
         return true;
     }
 
