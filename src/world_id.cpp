@@ -6,11 +6,21 @@
 
 namespace umirope {
 
+namespace {
+std::atomic<std::uint32_t> nextTag{1}; // the tag newWorldTag tries next
+} // namespace
+
 std::uint32_t detail::newWorldTag() {
-    static std::atomic<std::uint32_t> next{1};
-    std::uint32_t tag = next.fetch_add(1, std::memory_order_relaxed);
-    while (tag == 0) tag = next.fetch_add(1, std::memory_order_relaxed); // after 2^32 worlds
+    std::uint32_t tag = nextTag.fetch_add(1, std::memory_order_relaxed);
+    while (tag == 0) tag = nextTag.fetch_add(1, std::memory_order_relaxed); // after 2^32 worlds
     return tag;
+}
+
+void detail::claimWorldTag(std::uint32_t tag) {
+    // Raise the counter past tag (the top tag cannot be passed without wrapping to 0: left as is).
+    std::uint32_t next = nextTag.load(std::memory_order_relaxed);
+    while (next <= tag && tag != 0xffffffffu &&
+           !nextTag.compare_exchange_weak(next, tag + 1, std::memory_order_relaxed)) {}
 }
 
 std::string detail::describe(RopeId id) {

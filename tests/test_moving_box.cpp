@@ -237,12 +237,13 @@ TEST(MovingBox, BadBoxesAreRefusedWithAReason) {
     ASSERT_TRUE(s.world.destroyBox(b));
     EXPECT_FALSE(s.world.moveBox(b, Vec2<float>{1.0f, 1.0f}));
     EXPECT_FALSE(s.world.box(b));
-    // Snapshots do not hold boxes yet: saving says so instead of dropping them.
+    // Snapshots hold boxes (version 3): the box comes back, under the same id.
     const BoxId kept = s.world.createBox(BoxDef<float>{{0.0f, 0.0f}, {8.0f, 8.0f}}).value();
-    EXPECT_THROW((void)saveSnapshot(s.world), std::invalid_argument);
+    const World back = loadSnapshot<float>(saveSnapshot(s.world)).value();
+    EXPECT_EQ(back.box(kept).value(), s.world.box(kept).value());
     const Status saved = saveSnapshotFile(s.world, "/nonexistent-dir/x.snap");
     ASSERT_FALSE(saved);
-    EXPECT_NE(saved.error().message.find("moving boxes"), std::string::npos);
+    EXPECT_NE(saved.error().message.find("/nonexistent-dir/x.snap"), std::string::npos);
     ASSERT_TRUE(s.world.destroyBox(kept));
     World noMap = World::create(WorldDef<float>{}).value();
     EXPECT_FALSE(noMap.createBox(BoxDef<float>{{0.0f, 0.0f}, {8.0f, 8.0f}}));

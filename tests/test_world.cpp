@@ -189,3 +189,87 @@ TEST(World, StateStaysFiniteOverALongRun) {
         }
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Invariant 3 at the door: a bend lies on a convex corner and the rope turns there with solid
+// inside the turn (issue 32, point 7).
+
+namespace {
+
+template <class T>
+Vec2<T> pt(float x, float y) {
+    return {ScalarTraits<T>::fromFloat(x), ScalarTraits<T>::fromFloat(y)};
+}
+
+// One solid tile [80, 88]² in a 20×20 map of 8 px tiles, and a rope bent on its corner (80, 80).
+template <class T>
+std::string createOnCorner(Vec2<T> a, Vec2<T> b) {
+    TileMap map = TileMap::create(20, 20, 8).value();
+    map.setSolid(10, 10, true);
+    BasicWorld<T> w = BasicWorld<T>::create(WorldDef<T>{}, map).value();
+    RopeDef<T> def;
+    def.endA = a;
+    def.endB = b;
+    def.bends = {pt<T>(80, 80)};
+    def.length = ScalarTraits<T>::fromInt(100);
+    const auto id = w.createRope(def);
+    const auto rope = BasicRope<T>::create(def, w.map());
+    EXPECT_EQ(id.ok(), rope.ok()); // the world and the rope refuse alike
+    if (!rope.ok()) {
+        EXPECT_EQ(id.error().message, rope.error().message);
+    }
+    return id.ok() ? std::string("(created)") : id.error().message;
+}
+
+template <class T>
+void expectBendsTurningAwayRefused() {
+    // The issue's case: A and B both up-left of the corner, the tile down-right of it. The line
+    // turns there with nothing inside the turn: held on air.
+    EXPECT_EQ(createOnCorner<T>(pt<T>(40, 60), pt<T>(60, 40)),
+              "rope bend 0 at (80, 80) turns away from the solid there: no solid lies inside its turn");
+    // Round the corner the other way, over the tile's top-left: the tile is inside the turn.
+    EXPECT_EQ(createOnCorner<T>(pt<T>(70, 100), pt<T>(100, 70)), "(created)");
+    // Straight through the corner: no turn at all.
+    EXPECT_EQ(createOnCorner<T>(pt<T>(60, 60), pt<T>(70, 70)).find("rope bend 0 at (80, 80) does not turn"), 0u);
+}
+
+} // namespace
+
+TEST(World, CreateRopeRefusesABendWithNoSolidInsideItsTurn) {
+    expectBendsTurningAwayRefused<float>();
+    expectBendsTurningAwayRefused<Fixed>();
+}
+
+TEST(World, CreateRopeTakesABendOnABoxCornerThatTurnsRoundTheBox) {
+    World w = World::create(WorldDef<float>{}, TileMap::create(40, 30, 8).value()).value();
+    ASSERT_TRUE(w.createBox(BoxDef<float>{{120.0f, 80.0f}, {32.0f, 16.0f}}).ok());
+    RopeDef<float> def;
+    def.endA = {100.0f, 100.0f};
+    def.bends = {{120.0f, 80.0f}, {152.0f, 80.0f}}; // over the box's two top corners
+    def.endB = {180.0f, 110.0f};
+    def.length = 110.0f;
+    const auto draped = w.createRope(def);
+    ASSERT_TRUE(draped.ok()) << draped.error().message;
+    // Without the box, the same corners are air.
+    const auto alone = Rope::create(def, w.map());
+    ASSERT_FALSE(alone.ok());
+    EXPECT_EQ(alone.error().message, "rope bend 0 at (120, 80) is not on a convex corner of the tiles");
+    // Over the top-left corner from above: the box is not inside the turn.
+    def.endA = {100.0f, 60.0f};
+    const auto away = w.createRope(def);
+    ASSERT_FALSE(away.ok());
+    EXPECT_EQ(away.error().message,
+              "rope bend 0 at (120, 80) turns away from the solid there: no solid lies inside its turn");
+    // A point on the box's top face is no corner.
+    def.bends = {{130.0f, 80.0f}, {152.0f, 80.0f}};
+    const auto face = w.createRope(def);
+    ASSERT_FALSE(face.ok());
+    EXPECT_EQ(face.error().message, "rope bend 0 at (130, 80) is not on a convex corner of the tiles and boxes");
+    // Through the box: refused by the same validator.
+    def.endA = {100.0f, 100.0f};
+    def.bends = {};
+    def.endB = {160.0f, 90.0f};
+    const auto through = w.createRope(def);
+    ASSERT_FALSE(through.ok());
+    EXPECT_EQ(through.error().message, "the starting rope runs through moving box 0 (segment 0)");
+}

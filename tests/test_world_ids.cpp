@@ -137,9 +137,12 @@ TEST(WorldIds, SnapshotKeepsHolesAndGenerations) {
     EXPECT_EQ(back.ropeCount(), 2u);
     EXPECT_EQ(stateHash(back), stateHash(w));
     EXPECT_EQ(saveSnapshot(back), bytes);
-    // A loaded world is a new world: the saved world's ids are foreign to it; its own ids keep
-    // the slots and generations.
-    EXPECT_EQ(back.findRope(a), nullptr);
+    // A loaded world has the saved world's tag (snapshot version 3): the ids the game held name
+    // the same ropes, and its own ids keep the slots and generations.
+    ASSERT_NE(back.findRope(a), nullptr);
+    EXPECT_EQ(stateHash(*back.findRope(a)), stateHash(w.rope(a)));
+    EXPECT_EQ(back.findRope(b), nullptr); // destroyed before the save: still refused
+    EXPECT_EQ(back.ropeIds(), w.ropeIds());
     const std::vector<RopeId> ids = back.ropeIds();
     ASSERT_EQ(ids.size(), 2u);
     EXPECT_EQ(ids[0].index, a.index);

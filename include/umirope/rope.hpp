@@ -106,12 +106,18 @@ public:
     /// Makes a rope from def. Refuses non-finite values, length <= 0, stiffness or friction
     /// outside [0, 1], inverse masses <= 0 or > 65536, positions and lengths over 16777216 px (and
     /// velocities over 16777216 px/frame), unknown enum values, and more bends than the bend
-    /// store holds. With a map, also refuses ends inside solid tiles, bends
-    /// that are not convex corners, and a starting rope that passes through a solid tile.
-    [[nodiscard]] static Result<BasicRope> create(const RopeDef<T>& def, const TileMap* map = nullptr);
-    /// What create checks, without making a rope: the one validator, used by create and by
-    /// loadSnapshot (which describes each loaded rope as a RopeDef).
-    [[nodiscard]] static Status validate(const RopeDef<T>& def, const TileMap* map = nullptr);
+    /// store holds. With a map, also refuses ends inside solid tiles, a starting rope that
+    /// passes through a solid tile, and a bend that breaks invariant 3: not on a convex corner,
+    /// not turning, or turning with no solid inside the turn (held on air); each message names
+    /// the bend, its index and point. With boxes (a world's moving boxes, px), the solid is the
+    /// union of the tiles and the boxes: an end or a segment in a box's interior is refused, and
+    /// a bend may lie on a box's corner.
+    [[nodiscard]] static Result<BasicRope> create(const RopeDef<T>& def, const TileMap* map = nullptr,
+                                                  std::span<const Box<T>> boxes = {});
+    /// What create checks, without making a rope: the one validator, used by create, by
+    /// World::createRope and by loadSnapshot (which describes each loaded rope as a RopeDef).
+    [[nodiscard]] static Status validate(const RopeDef<T>& def, const TileMap* map = nullptr,
+                                         std::span<const Box<T>> boxes = {});
 
     /// One frame: Verlet-integrate the free ends (colliding when ctx.map is set), then solve.
     void step(const StepContext<T>& ctx);
@@ -169,9 +175,16 @@ public:
 
 private:
     BasicRope() = default;
-    /// validate()'s two halves: the values and ranges, and the shape against the map.
+    /// validate()'s two halves: the values and ranges, and the shape against the map and the
+    /// boxes. `sides` empty: each bend's side is the turn, as create stores it; else bend i's
+    /// stored side (a loaded rope's), which must be the turn.
     static Status validateValues(const RopeDef<T>& def);
-    static Status validateShape(const RopeDef<T>& def, const TileMap* map);
+    static Status validateShape(const RopeDef<T>& def, const TileMap* map, std::span<const Box<T>> boxes,
+                                std::span<const std::int8_t> sides = {});
+    /// Invariant 3 at bend `index` (point p between a and b), against the tiles and the boxes;
+    /// `stored` is its stored side, or null for the turn itself.
+    static Status validateBend(std::size_t index, Vec2<T> a, Vec2<T> p, Vec2<T> b, const std::int8_t* stored,
+                               const TileMap& map, const detail::BoxSet<T>& boxes);
     /// Moves one end from where it is to target through the map (when set): clipped at tile
     /// faces, sliding along them, the rope wrapping on each leg. The faces that stopped it go
     /// to *blocked (when set), for the velocity the end keeps. The boxes of the set collide and

@@ -5,23 +5,38 @@
 ///
 /// Format (little-endian): magic "UMIRSNAP" (8 bytes) · version u32 (kSnapshotVersion) · scalar
 /// u8 (0 float, 1 fixed) · bend capacity u32 (0 for std::deque) · payload size u64 · payload ·
-/// FNV-1a 64 of the payload u64. The payload holds the frame count, gravity, the tile map (a
-/// TileShape byte a tile, or 6 and the speed's float bits for a belt), the
-/// slot count and, per slot, its generation u32, a live flag u8 and, when live, the rope's
-/// private state (ends, bends, lengths, settings, mass shares, stats), each scalar as its exact
-/// bits (encode.hpp's scalarBits). Version 1 (read, not written) had a rope count and the live ropes
-/// alone. A loaded world is a new world (a new tag): ids of the saved world are foreign to it,
-/// and its own come from ropeIds(). A snapshot loads only into the same scalar and bend
-/// store type; anything damaged, truncated or inconsistent is refused with an Error saying what,
-/// and so is a rope BasicRope::create would refuse (BasicRope::validate, the same validator:
-/// a value out of its range, an end inside a solid tile, a bend off a convex corner, a segment
-/// through a tile), checksum or not.
+/// FNV-1a 64 of the payload u64. The payload holds the world's tag u32, the frame count,
+/// gravity, the tile map (a TileShape byte a tile, or 6 and the speed's float bits for a belt),
+/// the moving boxes, and the rope slot count and, per slot, its generation u32, a live flag u8
+/// and, when live, the rope's private state (ends, bends with their stored sides, lengths,
+/// settings, mass shares, stats). The boxes: the box slot count u32 and, per slot, its
+/// generation u32, a live flag u8 and, when live, its index u32 in creation order; then each
+/// live box in that order: its extent lo, hi, its size as created and the top-left moveBox set
+/// for the next step. Every scalar is its exact bits (encode.hpp's scalarBits).
+/// Older versions (read, not written): version 2 had no tag and no boxes; version 1 had, instead
+/// of the slots, a rope count and the live ropes alone.
+///
+/// Ids: a world loaded from a version 3 snapshot has the saved world's tag, as a copy of it
+/// would, so every RopeId and BoxId the game held when it saved names the same rope and box
+/// after the load (in a rollback, and in a later run that kept its ids in the save). The cost:
+/// two worlds built alike save the same bytes but for the tag (stateHash compares states), and
+/// a snapshot loaded in a later process may carry the tag of a world made there before it (tags
+/// count from 1 in each process): ids of those two are not told apart. Worlds made after the
+/// load never take the tag (claimWorldTag). A world loaded from version 1 or 2 gets a new tag.
+///
+/// A snapshot loads only into the same scalar and bend store type; anything damaged,
+/// truncated or inconsistent is refused with an Error saying what, checksum or not: a box that
+/// is not finite, not over 0 px, past kCoordinateLimit, whose hi is not lo + size, or whose slot
+/// table is not a permutation of the live boxes; and a rope BasicRope::create would refuse in
+/// this world (BasicRope::validate, the same validator, against the tiles and the boxes: a value
+/// out of its range, an end inside a solid, a segment through one, a bend that breaks invariant
+/// 3), or whose stored bend side is not the way it turns.
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <deque>
-#include <stdexcept>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -34,9 +49,9 @@
 
 namespace umirope {
 
-/// Version of the snapshot format written by saveSnapshot: 2 adds the world's slots (a
-/// generation and a live flag each), so that a world with destroyed ropes round-trips.
-inline constexpr std::uint32_t kSnapshotVersion = 2;
+/// Version of the snapshot format written by saveSnapshot: 3 adds the world's tag and its
+/// moving boxes (2 added the rope slots, a generation and a live flag each).
+inline constexpr std::uint32_t kSnapshotVersion = 3;
 /// The oldest version loadSnapshot reads (version 1: every slot live, generation 1).
 inline constexpr std::uint32_t kOldestSnapshotVersion = 1;
 
@@ -107,14 +122,15 @@ struct StoreCapacity<BendRing<V, N>> {
     static constexpr std::uint32_t value = static_cast<std::uint32_t>(N);
 };
 
-/// A whole snapshot from a payload: the header for world type <T, B>, the payload, its checksum.
-/// saveSnapshot uses it; the fuzzer and the tests use it to reach the payload checks with
-/// crafted payloads.
+/// A whole snapshot from a payload: the header for world type <T, B> and `version`, the payload,
+/// its checksum. saveSnapshot uses it; the fuzzer and the tests use it to reach the payload
+/// checks with crafted payloads (of older versions too).
 template <class T, class B>
-std::vector<std::uint8_t> sealSnapshot(const std::uint8_t* payload, std::size_t size) {
+std::vector<std::uint8_t> sealSnapshot(const std::uint8_t* payload, std::size_t size,
+                                       std::uint32_t version = kSnapshotVersion) {
     SnapshotWriter out;
     for (char c : std::string("UMIRSNAP")) out.u8(static_cast<std::uint8_t>(c));
-    out.u32(kSnapshotVersion);
+    out.u32(version);
     out.u8(snapshotScalarTag<T>());
     out.u32(StoreCapacity<B>::value);
     out.u64(size);
@@ -157,12 +173,13 @@ struct RopeSnapshotAccess {
 
     // A loaded rope, checked as create() would check its definition, and then what only a saved
     // state has.
-    static Status validateLoaded(const BasicRope<T, B>& r, const std::string& where, const TileMap* map) {
+    static Status validateLoaded(const BasicRope<T, B>& r, const std::string& where, const TileMap* map,
+                                 std::span<const Box<T>> boxes) {
         using S = ScalarTraits<T>;
         const std::size_t n = r.bends_.size();
-        // What BasicRope::create would refuse (a value out of its range, an end inside a solid
-        // tile, a bend off a convex corner, a segment through a tile) is refused by the same
-        // validator, on the rope described as a definition.
+        // What World::createRope would refuse (a value out of its range, an end inside a solid,
+        // a segment through one, a bend that breaks invariant 3) is refused by the same
+        // validator, on the rope described as a definition, with the sides it stores.
         RopeDef<T> def;
         def.endA = r.a_.position;
         def.endB = r.b_.position;
@@ -179,7 +196,11 @@ struct RopeSnapshotAccess {
         def.lockedB = r.b_.locked;
         def.inverseMassA = r.a_.inverseMass;
         def.inverseMassB = r.b_.inverseMass;
-        if (Status valid = BasicRope<T, B>::validate(def, map); !valid) return Error{where + valid.error().message};
+        std::vector<std::int8_t> sides;
+        for (std::size_t i = 0; i < n; ++i) sides.push_back(r.bends_[i].side);
+        if (Status valid = BasicRope<T, B>::validateValues(def); !valid) return Error{where + valid.error().message};
+        if (Status valid = BasicRope<T, B>::validateShape(def, map, boxes, sides); !valid)
+            return Error{where + valid.error().message};
         // What only a saved state has: previous positions, the mass shares and the cached inner
         // length, each within what a running rope reaches.
         const T zero = S::fromInt(0), one = S::fromInt(1);
@@ -196,7 +217,8 @@ struct RopeSnapshotAccess {
         return {};
     }
 
-    static Result<BasicRope<T, B>> load(detail::SnapshotReader& in, std::size_t index, const TileMap* map) {
+    static Result<BasicRope<T, B>> load(detail::SnapshotReader& in, std::size_t index, const TileMap* map,
+                                        std::span<const Box<T>> boxes) {
         using S = ScalarTraits<T>;
         const std::string where = "snapshot rope " + std::to_string(index) + ": ";
         BasicRope<T, B> r;
@@ -243,7 +265,7 @@ struct RopeSnapshotAccess {
                           r.b_.position.y, r.b_.previous.x, r.b_.previous.y, r.length_, r.stiffness_, r.friction_,
                           r.inner_, r.a_.inverseMass, r.b_.inverseMass, r.massShareA_, r.massShareB_})
             if (!S::isFinite(v)) return Error{where + "holds a value that is not finite"};
-        if (Status valid = validateLoaded(r, where, map); !valid) return valid.error();
+        if (Status valid = validateLoaded(r, where, map, boxes); !valid) return valid.error();
         return r;
     }
 };
@@ -253,6 +275,7 @@ template <class T, class B>
 struct WorldSnapshotAccess {
     static std::vector<std::uint8_t> save(const BasicWorld<T, B>& world) {
         detail::SnapshotWriter p;
+        p.u32(world.tag_);
         p.u64(world.frame_);
         p.vec(world.gravity_);
         p.u8(world.map_ ? 1 : 0);
@@ -268,6 +291,7 @@ struct WorldSnapshotAccess {
                     if (belt != 0.0f) p.u32(std::bit_cast<std::uint32_t>(belt));
                 }
         }
+        saveBoxes(p, world);
         p.u32(static_cast<std::uint32_t>(world.slots_.size()));
         for (const auto& slot : world.slots_) {
             p.u32(slot.generation);
@@ -357,6 +381,83 @@ struct WorldSnapshotAccess {
         return {};
     }
 
+    // The boxes: the slots (a generation, a live flag and, when live, the box's index in
+    // creation order), then the live boxes in that order (extent, size as created, target).
+    static void saveBoxes(detail::SnapshotWriter& p, const BasicWorld<T, B>& world) {
+        p.u32(static_cast<std::uint32_t>(world.boxSlots_.size()));
+        for (const auto& slot : world.boxSlots_) {
+            p.u32(slot.generation);
+            p.u8(slot.dense >= 0 ? 1 : 0);
+            if (slot.dense >= 0) p.u32(static_cast<std::uint32_t>(slot.dense));
+        }
+        for (std::size_t i = 0; i < world.boxes_.size(); ++i) {
+            p.vec(world.boxes_[i].lo);
+            p.vec(world.boxes_[i].hi);
+            p.vec(world.boxSizes_[i]);
+            p.vec(world.boxTargets_[i]);
+        }
+    }
+
+    // The box slots; each live one's index in creation order must be one of 0..live-1, once.
+    static Status readBoxSlots(detail::SnapshotReader& in, BasicWorld<T, B>& world) {
+        const std::uint32_t slots = in.u32();
+        if (!in.ok) return Error{"snapshot is truncated before its boxes"};
+        if (slots > (in.size - in.at) / 5)
+            return Error{"snapshot claims " + std::to_string(slots) + " box slots, more than the data holds"};
+        if (slots != 0 && !world.map_) return Error{"snapshot has box slots but no map (boxes live in its scenery)"};
+        std::size_t live = 0;
+        for (std::uint32_t i = 0; i < slots; ++i) {
+            const std::string where = "snapshot box slot " + std::to_string(i);
+            auto& slot = world.boxSlots_.emplace_back();
+            slot.generation = in.u32();
+            const std::uint8_t flag = in.u8();
+            if (flag == 1) slot.dense = in.u32();
+            if (!in.ok) return Error{where + " is truncated"};
+            if (flag > 1) return Error{where + " live flag is " + std::to_string(flag) + ", expected 0 or 1"};
+            if (flag == 1 && slot.generation == 0) return Error{where + " holds a box of generation 0"};
+            live += flag;
+        }
+        world.boxSlotIndex_.assign(live, 0xffffffffu);
+        for (std::uint32_t i = 0; i < slots; ++i) {
+            const std::int64_t d = world.boxSlots_[i].dense;
+            if (d < 0) continue;
+            const std::string where = "snapshot box slot " + std::to_string(i) + " has index " + std::to_string(d);
+            if (static_cast<std::size_t>(d) >= live)
+                return Error{where + ", out of range for " + std::to_string(live) + " live boxes"};
+            std::uint32_t& owner = world.boxSlotIndex_[static_cast<std::size_t>(d)];
+            if (owner != 0xffffffffu) return Error{where + ", which slot " + std::to_string(owner) + " has too"};
+            owner = i;
+        }
+        return {};
+    }
+
+    // The live boxes in creation order, each checked as createBox and moveBox check theirs.
+    static Status readBoxes(detail::SnapshotReader& in, BasicWorld<T, B>& world) {
+        if (Status slots = readBoxSlots(in, world); !slots) return slots;
+        const std::size_t live = world.boxSlotIndex_.size();
+        if (live > (in.size - in.at) / 32)
+            return Error{"snapshot claims " + std::to_string(live) + " boxes, more than the data holds"};
+        for (std::size_t i = 0; i < live; ++i) {
+            const std::string where =
+                "snapshot box " + std::to_string(i) + " (slot " + std::to_string(world.boxSlotIndex_[i]) + ")";
+            Box<T> b;
+            b.lo = in.vec<T>();
+            b.hi = in.vec<T>();
+            const Vec2<T> size = in.vec<T>(), target = in.vec<T>();
+            if (!in.ok) return Error{where + " is truncated"};
+            if (Status ok = detail::checkBoxPlace(b.lo, size, (where + " extent").c_str()); !ok) return ok;
+            if (!(b.hi == b.lo + size)) return Error{where + " extent: its hi is not lo plus its size"};
+            if (!(b.lo.x < b.hi.x) || !(b.lo.y < b.hi.y)) return Error{where + " extent: its size rounds to 0 px"};
+            if (Status ok = detail::checkBoxPlace(target, size, (where + " target").c_str()); !ok) return ok;
+            const Box<T> to{target, target + size};
+            if (!(to.lo.x < to.hi.x) || !(to.lo.y < to.hi.y)) return Error{where + " target: its size rounds to 0 px"};
+            world.boxes_.push_back(b);
+            world.boxSizes_.push_back(size);
+            world.boxTargets_.push_back(target);
+        }
+        return {};
+    }
+
     static Status readSlots(detail::SnapshotReader& in, std::uint32_t version, BasicWorld<T, B>& world) {
         // Version 1 holds the live ropes alone (no slots were ever freed); version 2 each slot's
         // generation, a live flag and, when live, its rope.
@@ -380,7 +481,7 @@ struct WorldSnapshotAccess {
             auto& slot = world.slots_.emplace_back();
             slot.generation = generation;
             if (!live) continue;
-            auto r = RopeSnapshotAccess<T, B>::load(in, i, map);
+            auto r = RopeSnapshotAccess<T, B>::load(in, i, map, world.boxes_);
             if (!r) return r.error();
             slot.rope.emplace(std::move(r).value());
             ++world.live_;
@@ -396,7 +497,14 @@ struct WorldSnapshotAccess {
         if (Status header = readHeader(data, size, version, body, bodyBytes); !header) return header.error();
         detail::SnapshotReader in{body, bodyBytes};
         BasicWorld<T, B> world;
-        world.tag_ = detail::newWorldTag();
+        if (version >= 3) {
+            world.tag_ = in.u32(); // the saved world's: the ids the game held stay valid
+            if (!in.ok) return Error{"snapshot is truncated before its world tag"};
+            if (world.tag_ == 0) return Error{"snapshot world tag is 0, which names no world"};
+            detail::claimWorldTag(world.tag_);
+        } else {
+            world.tag_ = detail::newWorldTag(); // no tag saved: a new world, its ids from ropeIds()
+        }
         world.frame_ = in.u64();
         world.gravity_ = in.vec<T>();
         if (!S::isFinite(world.gravity_.x) || !S::isFinite(world.gravity_.y))
@@ -405,19 +513,18 @@ struct WorldSnapshotAccess {
             !(std::abs(S::toFloat(world.gravity_.y)) <= kMaxGravity))
             return Error{"snapshot gravity is over 4096 px/frame²"};
         if (Status m = readMap(in, world); !m) return m.error();
+        if (version >= 3)
+            if (Status b = readBoxes(in, world); !b) return b.error();
         if (Status r = readSlots(in, version, world); !r) return r.error();
         if (in.at != in.size) return Error{"snapshot has " + std::to_string(in.size - in.at) + " unread payload bytes"};
         return world;
     }
 };
 
-/// The world's full state as bytes (see the file comment for the format). The format does not
-/// hold moving boxes yet: a world with boxes throws std::invalid_argument saying so (a program
-/// error, as World::rope's bad id), rather than saving a world that would load without them.
+/// The world's full state as bytes (see the file comment for the format), its moving boxes
+/// included.
 template <class T, class B>
 std::vector<std::uint8_t> saveSnapshot(const BasicWorld<T, B>& world) {
-    if (!world.boxes().empty())
-        throw std::invalid_argument("saveSnapshot: the world has moving boxes, which snapshots do not hold yet");
     return WorldSnapshotAccess<T, B>::save(world);
 }
 
@@ -432,10 +539,9 @@ Status writeSnapshotFile(const std::string& path, const std::vector<std::uint8_t
 /// Reads a whole file (up to 256 MiB). The error names the file.
 Result<std::vector<std::uint8_t>> readSnapshotFile(const std::string& path);
 
-/// Saves world to the file at path. Refuses a world with moving boxes (see saveSnapshot).
+/// Saves world to the file at path. The error names the file.
 template <class T, class B>
 Status saveSnapshotFile(const BasicWorld<T, B>& world, const std::string& path) {
-    if (!world.boxes().empty()) return Error{path + ": the world has moving boxes, which snapshots do not hold yet"};
     return writeSnapshotFile(path, saveSnapshot(world));
 }
 

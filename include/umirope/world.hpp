@@ -8,7 +8,9 @@
 /// The world owns its scenery and its ropes; a game names a rope by the RopeId createRope gave
 /// and never passes the map by hand. An id carries its slot, a generation and its world's tag:
 /// once its rope is destroyed, or in another world, the id is refused with a message (findRope
-/// gives nullptr), and it never names the rope that later takes its slot.
+/// gives nullptr), and it never names the rope that later takes its slot. A copy of a world, and
+/// a world loaded from its snapshot, keep its tag: the ids the game held name the same ropes and
+/// boxes there.
 
 #include <cstddef>
 #include <cstdint>
@@ -45,9 +47,14 @@ struct RopeId {
 };
 
 namespace detail {
-/// A tag no other world made in this process has (never 0). A copy of a world keeps its tag, so
-/// its ids name the same ropes in the copy; a world loaded from a snapshot gets a new one.
+/// A tag no other world made in this process has (never 0), unless a snapshot brought it back
+/// (claimWorldTag). A copy of a world keeps its tag, so its ids name the same ropes in the copy;
+/// so does a world loaded from a snapshot of version 3 or later (snapshot.hpp), the saved
+/// world's tag; one loaded from an older snapshot gets a new tag.
 std::uint32_t newWorldTag();
+/// Marks `tag` as in use again (a loaded snapshot's): newWorldTag hands out only tags above it
+/// from now on, so no world made later in this process takes it (until the 2^32 tags wrap).
+void claimWorldTag(std::uint32_t tag);
 /// "rope id {index 3, generation 2}" for messages.
 std::string describe(RopeId id);
 } // namespace detail

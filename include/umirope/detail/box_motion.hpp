@@ -97,30 +97,6 @@ bool onTop(const Box<T>& b, Vec2<T> p) {
     return p.y == b.lo.y && !(p.x < b.lo.x) && !(b.hi.x < p.x);
 }
 
-/// The solid 45° sectors around p of the union of the tiles and the boxes: the map's sectors at a
-/// grid vertex with the boxes'. False when p lies on a tile's face or inside one away from a
-/// vertex (no corner there, whatever the boxes).
-template <class T>
-bool sceneSectors(const TileMap& map, const BoxSet<T>& boxes, Vec2<T> p, std::uint8_t& sectors) {
-    const int ts = map.tileSize();
-    const std::int64_t vx = cellOf(p.x, ts), vy = cellOf(p.y, ts);
-    sectors = boxSectorsAt(boxes, p);
-    if (p.x == tileCoord<T>(vx, ts) && p.y == tileCoord<T>(vy, ts) && vx >= 0 && vy >= 0 && vx <= map.width() &&
-        vy <= map.height()) {
-        sectors = static_cast<std::uint8_t>(sectors | map.sectorMask(static_cast<int>(vx), static_cast<int>(vy)));
-        return true;
-    }
-    return !touchesTiles(map, p);
-}
-
-/// True when p is a convex corner of the union of the tiles and the boxes: a grid vertex whose
-/// sectors (tiles' and boxes') span under 180° in each run, or a box corner no tile touches.
-template <class T>
-bool convexInScene(const TileMap& map, const BoxSet<T>& boxes, Vec2<T> p) {
-    std::uint8_t sectors = 0;
-    return sceneSectors(map, boxes, p, sectors) && TileMap::convexSectors(sectors);
-}
-
 template <class T, class B>
 struct BoxMotion {
     using Rope = BasicRope<T, B>;
@@ -482,17 +458,6 @@ private:
         }
         (void)to;
         return true;
-    }
-
-    // Does some solid sector at bend p (the union's, as convexInScene) lie inside the turn
-    // a → p → b? A bend with nothing inside its turn holds the rope on air.
-    static bool solidInsideTurn(const TileMap& map, const BoxSet<T>& boxes, Vec2<T> a, Vec2<T> p, Vec2<T> b) {
-        std::uint8_t sectors = 0;
-        if (!sceneSectors(map, boxes, p, sectors)) return false;
-        for (int k = 0; k < 8; ++k)
-            if ((sectors >> k) & 1u)
-                if (openConesMeet(dirOf(a, p), dirOf(b, p), sectorEdge<T>(k), sectorEdge<T>(k + 1))) return true;
-        return false;
     }
 
     // Does the segment a–b lie along a box's face with solid right across it (a tile or another

@@ -4,14 +4,18 @@
 // exact comparison or an exact sign (predicates.hpp) of stored coordinates: a box's lo and hi are
 // stored values, like a rope's points.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string>
 
 #include "umirope/box.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
+#include "umirope/limits.hpp"
+#include "umirope/result.hpp"
 #include "umirope/tilemap.hpp"
 
 namespace umirope::detail {
@@ -38,6 +42,22 @@ struct PolyNode {
     int side = 0;
 };
 
+/// A box's values: finite, a size over 0 px, and all of it inside kCoordinateLimit. `what`
+/// starts the message (the call or the field refused).
+template <class T>
+Status checkBoxPlace(Vec2<T> position, Vec2<T> size, const char* what) {
+    using S = ScalarTraits<T>;
+    const std::string w = what;
+    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return Error{w + ": the position is not finite"};
+    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return Error{w + ": the size is not finite"};
+    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return Error{w + ": the size is not over 0 px"};
+    const double limit = kCoordinateLimit;
+    for (const double v :
+         {double{S::toFloat(position.x)}, double{S::toFloat(position.y)},
+          double{S::toFloat(position.x)} + S::toFloat(size.x), double{S::toFloat(position.y)} + S::toFloat(size.y)})
+        if (!(std::abs(v) < limit)) return Error{w + ": the box reaches past 16777216 px from the origin"};
+    return {};
+}
 /// The four corners of a box: top-left, top-right, bottom-right, bottom-left.
 template <class T>
 void cornersOf(const Box<T>& b, Vec2<T> (&c)[4]) {

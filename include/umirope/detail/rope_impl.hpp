@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <span>
 #include <string>
 
 #include "umirope/detail/clip.hpp"
@@ -63,8 +65,20 @@ Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
     return {};
 }
 
+namespace detail {
+// "(80, 8.5)": a point for messages, each coordinate with the digits a float round-trips.
+template <class T>
+std::string pointText(Vec2<T> p) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "(%.9g, %.9g)", double{ScalarTraits<T>::toFloat(p.x)},
+                  double{ScalarTraits<T>::toFloat(p.y)});
+    return buf;
+}
+} // namespace detail
+
 template <class T, class B>
-Status BasicRope<T, B>::validateShape(const RopeDef<T>& def, const TileMap* map) {
+Status BasicRope<T, B>::validateShape(const RopeDef<T>& def, const TileMap* map, std::span<const Box<T>> boxes,
+                                      std::span<const std::int8_t> sides) {
     std::vector<Vec2<T>> pts;
     pts.push_back(def.endA);
     for (const auto& p : def.bends) pts.push_back(p);
@@ -78,30 +92,52 @@ Status BasicRope<T, B>::validateShape(const RopeDef<T>& def, const TileMap* map)
                              "); start it straight in open space or give its bends"};
         }
     }
-    for (std::size_t i = 1; i + 1 < pts.size() && map; ++i) {
-        const int side = detail::orientSign(pts[i - 1], pts[i], pts[i + 1]);
-        const int ts = map->tileSize();
-        const std::int64_t vx = detail::cellOf(pts[i].x, ts);
-        const std::int64_t vy = detail::cellOf(pts[i].y, ts);
-        const bool onVertex = pts[i].x == detail::tileCoord<T>(vx, ts) && pts[i].y == detail::tileCoord<T>(vy, ts);
-        if (!onVertex || vx < 0 || vy < 0 || vx > map->width() || vy > map->height() ||
-            !map->isConvexCorner(static_cast<int>(vx), static_cast<int>(vy)))
-            return Error{"rope bend " + std::to_string(i - 1) + " is not on a convex tile corner"};
-        if (side == 0) return Error{"rope bend " + std::to_string(i - 1) + " does not turn"};
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+        const std::string box = "moving box " + std::to_string(k);
+        if (detail::segmentMeetsOpenBox(def.endA, def.endA, boxes[k])) return Error{"rope end A starts inside " + box};
+        if (detail::segmentMeetsOpenBox(def.endB, def.endB, boxes[k])) return Error{"rope end B starts inside " + box};
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+            if (detail::segmentMeetsOpenBox(pts[i], pts[i + 1], boxes[k]))
+                return Error{"the starting rope runs through " + box + " (segment " + std::to_string(i) + ")"};
+    }
+    if (!map) return {}; // no scenery: nothing for a bend to lie on, nothing to check it against
+    const detail::BoxSet<T> set{boxes};
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+        const std::int8_t* stored = sides.empty() ? nullptr : &sides[i - 1];
+        if (Status bend = validateBend(i - 1, pts[i - 1], pts[i], pts[i + 1], stored, *map, set); !bend) return bend;
     }
     return {};
 }
 
 template <class T, class B>
-Status BasicRope<T, B>::validate(const RopeDef<T>& def, const TileMap* map) {
-    if (Status values = validateValues(def); !values) return values;
-    return validateShape(def, map);
+Status BasicRope<T, B>::validateBend(std::size_t index, Vec2<T> a, Vec2<T> p, Vec2<T> b, const std::int8_t* stored,
+                                     const TileMap& map, const detail::BoxSet<T>& boxes) {
+    const std::string bend = "rope bend " + std::to_string(index) + " at " + detail::pointText(p);
+    if (!detail::convexInScene(map, boxes, p))
+        return Error{bend + " is not on a convex corner of the tiles" + (boxes.empty() ? "" : " and boxes")};
+    const int turn = detail::orientSign(a, p, b);
+    if (turn == 0) return Error{bend + " does not turn (its neighbours are in line with it)"};
+    auto sign = [](int v) { return std::string(v > 0 ? "+1" : v < 0 ? "-1" : "0"); };
+    if (stored && *stored != turn)
+        return Error{bend + " stores side " + sign(*stored) + " but the rope turns " + sign(turn) + " there"};
+    // Invariant 3's last part: the turn wraps solid. A convex corner the line turns away from
+    // holds it on air (nothing would ever unwrap it by the corner's rules).
+    if (!detail::solidInsideTurn(map, boxes, a, p, b))
+        return Error{bend + " turns away from the solid there: no solid lies inside its turn"};
+    return {};
 }
 
 template <class T, class B>
-Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const TileMap* map) {
+Status BasicRope<T, B>::validate(const RopeDef<T>& def, const TileMap* map, std::span<const Box<T>> boxes) {
+    if (Status values = validateValues(def); !values) return values;
+    return validateShape(def, map, boxes);
+}
+
+template <class T, class B>
+Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const TileMap* map,
+                                                std::span<const Box<T>> boxes) {
     using S = ScalarTraits<T>;
-    if (Status valid = validate(def, map); !valid) return valid.error();
+    if (Status valid = validate(def, map, boxes); !valid) return valid.error();
 
     BasicRope r;
     r.a_.position = def.endA;

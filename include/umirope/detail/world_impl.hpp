@@ -39,16 +39,9 @@ Result<RopeId> BasicWorld<T, B>::createRope(const RopeDef<T>& def) {
     std::size_t at = 0;
     while (at < slots_.size() && (slots_[at].rope || slots_[at].generation == 0xffffffffu)) ++at;
     if (at == slots_.size() && slots_.size() >= 0xffffffffu) return Error{"too many ropes in one world"};
-    auto made = RopeType::create(def, map());
+    // The solid is the union of the tiles and the boxes: a bend may lie on a box's corner.
+    auto made = RopeType::create(def, map(), boxes_);
     if (!made) return made.error();
-    if (!boxes_.empty()) {
-        std::vector<Vec2<T>> pts;
-        made.value().points(pts);
-        for (std::size_t i = 0; i < boxes_.size(); ++i)
-            for (std::size_t k = 0; k < pts.size(); ++k)
-                if (detail::segmentMeetsOpenBox(pts[k], pts[k + 1 < pts.size() ? k + 1 : k], boxes_[i]))
-                    return Error{"createRope: the rope runs through moving box " + std::to_string(i)};
-    }
     if (at == slots_.size()) slots_.emplace_back();
     Slot& slot = slots_[at];
     slot.rope.emplace(std::move(made).value());
@@ -174,24 +167,6 @@ Result<std::size_t> BasicWorld<T, B>::boxSlotOf(BoxId id) const {
     if (slot.dense < 0 || slot.generation != id.generation) return Error{"box id names a box that was destroyed"};
     return static_cast<std::size_t>(slot.dense);
 }
-
-namespace detail {
-// A box's values: finite, a size over 0, and all of it inside the coordinate limit.
-template <class T>
-Status checkBoxPlace(Vec2<T> position, Vec2<T> size, const char* what) {
-    using S = ScalarTraits<T>;
-    const std::string w = what;
-    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return Error{w + ": the position is not finite"};
-    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return Error{w + ": the size is not finite"};
-    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return Error{w + ": the size is not over 0 px"};
-    const double limit = kCoordinateLimit;
-    for (const double v :
-         {double{S::toFloat(position.x)}, double{S::toFloat(position.y)},
-          double{S::toFloat(position.x)} + S::toFloat(size.x), double{S::toFloat(position.y)} + S::toFloat(size.y)})
-        if (!(std::abs(v) < limit)) return Error{w + ": the box reaches past 16777216 px from the origin"};
-    return {};
-}
-} // namespace detail
 
 template <class T, class B>
 Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {

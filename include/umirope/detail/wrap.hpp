@@ -82,6 +82,43 @@ bool blocksAt(std::uint8_t sectors, Dir<T> d, int side, bool onPath, Dir<T> back
     return false;
 }
 
+/// The solid 45° sectors around p of the union of the tiles and the boxes: the map's sectors at a
+/// grid vertex with the boxes'. False when p lies on a tile's face or inside one away from a
+/// vertex (no corner there, whatever the boxes).
+template <class T>
+bool sceneSectors(const TileMap& map, const BoxSet<T>& boxes, Vec2<T> p, std::uint8_t& sectors) {
+    const int ts = map.tileSize();
+    const std::int64_t vx = cellOf(p.x, ts), vy = cellOf(p.y, ts);
+    sectors = boxSectorsAt(boxes, p);
+    if (p.x == tileCoord<T>(vx, ts) && p.y == tileCoord<T>(vy, ts) && vx >= 0 && vy >= 0 && vx <= map.width() &&
+        vy <= map.height()) {
+        sectors = static_cast<std::uint8_t>(sectors | map.sectorMask(static_cast<int>(vx), static_cast<int>(vy)));
+        return true;
+    }
+    return !touchesTiles(map, p);
+}
+
+/// True when p is a convex corner of the union of the tiles and the boxes: a grid vertex whose
+/// sectors (tiles' and boxes') span under 180° in each run, or a box corner no tile touches.
+template <class T>
+bool convexInScene(const TileMap& map, const BoxSet<T>& boxes, Vec2<T> p) {
+    std::uint8_t sectors = 0;
+    return sceneSectors(map, boxes, p, sectors) && TileMap::convexSectors(sectors);
+}
+
+/// Does some solid sector at bend p (the union's, as convexInScene) lie inside the turn
+/// a → p → b, the open cone between the directions to a and to b? Invariant 3: a bend with
+/// nothing inside its turn holds the rope on air.
+template <class T>
+bool solidInsideTurn(const TileMap& map, const BoxSet<T>& boxes, Vec2<T> a, Vec2<T> p, Vec2<T> b) {
+    std::uint8_t sectors = 0;
+    if (!sceneSectors(map, boxes, p, sectors)) return false;
+    for (int k = 0; k < 8; ++k)
+        if ((sectors >> k) & 1u)
+            if (openConesMeet(dirOf(a, p), dirOf(b, p), sectorEdge<T>(k), sectorEdge<T>(k + 1))) return true;
+    return false;
+}
+
 // Is corner c inside the part of the sweep still to come, about pivot p? From the current ray
 // (included, in front of p) to the end's last direction (excluded), and on p's side of the
 // end's path or on the path itself.
