@@ -1,7 +1,8 @@
 // Writes the seed corpus of fuzz_snapshot (fuzz/corpus/snapshot/): small float and retro worlds,
-// with and without a map, saved after some frames. Each seed is the fuzzer's mode byte (bit 0:
-// retro world, bit 1: payload only, the target adds header and checksum) and the bytes.
-// Build and run from the repository root with the library of any Release build, e.g.:
+// with and without a map, and with moving boxes (one destroyed, one moving, one still), saved
+// after some frames. (The v2_* seeds are version 2 files kept from before version 3.) Each seed is the fuzzer's mode
+// byte (bit 0: retro world, bit 1: payload only, the target adds header and checksum) and the bytes. Build and run from
+// the repository root with the library of any Release build, e.g.:
 //   g++ -std=c++20 -Iinclude fuzz/make_snapshot_seeds.cpp build-harden/lib/libumirope.a -o /tmp/seeds && /tmp/seeds
 #include <cstdio>
 #include <cstdlib>
@@ -27,7 +28,7 @@ void write(const std::string& name, std::uint8_t mode, const std::vector<std::ui
 }
 
 template <class W>
-W world(bool withMap) {
+W world(bool withMap, bool withBoxes = false) {
     using T = typename W::RopeType::Scalar;
     using S = umirope::ScalarTraits<T>;
     auto cave = umirope::TileMap::create(12, 10).value(); // a floor and one block
@@ -57,7 +58,30 @@ W world(bool withMap) {
         std::fprintf(stderr, "%s\n", id.error().message.c_str());
         std::exit(1);
     }
-    w.step(90);
+    if (!withBoxes) {
+        w.step(90);
+        return w;
+    }
+    // A box made and destroyed (a free slot), a lift the first rope lies across moving back and
+    // forth, and a still box the lift's slot order passes.
+    auto box = [&](float x, float y, float wd, float ht) {
+        auto id = w.createBox({{S::fromFloat(x), S::fromFloat(y)}, {S::fromFloat(wd), S::fromFloat(ht)}});
+        if (!id) {
+            std::fprintf(stderr, "%s\n", id.error().message.c_str());
+            std::exit(1);
+        }
+        return id.value();
+    };
+    const umirope::BoxId gone = box(8, 56, 8, 8);
+    const umirope::BoxId lift = box(30, 30, 16, 8);
+    if (!w.destroyBox(gone)) std::exit(1);
+    (void)box(80, 8, 8, 8);
+    for (int f = 0; f < 90; ++f) {
+        const int t = f % 16;
+        if (!w.moveBox(lift, {S::fromFloat(30.0f + static_cast<float>(t < 8 ? t : 16 - t)), S::fromInt(30)}))
+            std::exit(1);
+        w.step();
+    }
     return w;
 }
 
@@ -74,6 +98,12 @@ int main() {
         write("retro" + tag, 1, r);
         write("retro" + tag + "_payload", 3, r);
     }
-    std::puts("wrote fuzz/corpus/snapshot/{float,retro}_{open,map}[_payload]");
+    const auto f = umirope::saveSnapshot(world<umirope::World>(true, true));
+    const auto r = umirope::saveSnapshot(world<Retro>(true, true));
+    write("float_boxes", 0, f);
+    write("float_boxes_payload", 2, f);
+    write("retro_boxes", 1, r);
+    write("retro_boxes_payload", 3, r);
+    std::puts("wrote fuzz/corpus/snapshot/{float,retro}_{open,map,boxes}[_payload]");
     return 0;
 }

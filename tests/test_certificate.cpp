@@ -176,10 +176,21 @@ bool onlySeed(std::uint64_t& first, int& count) {
 // ---------------------------------------------------------------------------------------------
 // Worlds in lockstep: two worlds built alike, one with certificates on and one off
 
-/// "" when the worlds' snapshots are the same bytes; else the first rope that differs.
+/// A world's snapshot less what names the world rather than its state: its tag (the payload's
+/// first 4 bytes, snapshot.hpp; twins built apart have their own) and the checksum over it.
+template <class W>
+std::vector<std::uint8_t> stateBytes(const W& w) {
+    std::vector<std::uint8_t> b = saveSnapshot(w);
+    std::fill(b.begin() + 25, b.begin() + 29, std::uint8_t{0});
+    b.resize(b.size() - 8);
+    return b;
+}
+
+/// "" when the worlds' snapshots are the same bytes but for the tag; else the first rope that
+/// differs.
 template <class W>
 std::string worldDiff(const W& on, const W& off) {
-    if (saveSnapshot(on) == saveSnapshot(off)) return "";
+    if (stateBytes(on) == stateBytes(off)) return "";
     auto a = on.ropes().begin();
     auto b = off.ropes().begin();
     std::size_t i = 0;
