@@ -329,7 +329,11 @@ TYPED_TEST(SnapshotWithBoxes, SavedMidWrapContinuesAsTheWorldNeverSaved) {
     for (int f = 0; f < 600; ++f) {
         s.frame();
         BoxScene<T>::frame(back, s.lift, s.far, s.hook); // the ids made before the save
-        ASSERT_EQ(saveSnapshot(back), saveSnapshot(s.world)) << "frame " << s.world.frame();
+        const std::vector<std::uint8_t> now = saveSnapshot(s.world);
+        ASSERT_EQ(saveSnapshot(back), now) << "frame " << s.world.frame();
+        // Every state the world reaches passes the load's validation.
+        const auto again = loadSnapshot<T>(now);
+        ASSERT_TRUE(again.ok()) << "frame " << s.world.frame() << ": " << again.error().message;
         ASSERT_TRUE(s.world.cutRopes().empty()) << "frame " << s.world.frame();
         const Box<T> b = s.world.box(s.lift).value();
         for (const auto& bend : s.world.rope(s.draped).bends()) bentOnLift += cornerOf(b, bend.point) ? 1 : 0;
