@@ -10,6 +10,8 @@ foreach(lib umirope_render umirope_game umirope_render_game)
     target_link_libraries(umirope-tests PRIVATE ${lib})
   endif()
 endforeach()
+# Tests include the shared harness as "support/..." from any folder below tests/.
+target_include_directories(umirope-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(umirope-tests PRIVATE
   UMIROPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   UMIROPE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")

@@ -8,8 +8,8 @@
 // certificate, so that a certificate that silently stops working fails a test too.
 //
 // Each failure names its seed (or scene), the first frame or operation where on and off differ,
-// and both states. UMIROPE_CERT_SEED=n runs only seed n of a sweep. The default run stays small;
-// the suite CertificateSlow (ctest label `slow`) sweeps many more seeds and frames.
+// and both states. UMIROPE_SEED=n runs only seed n of a sweep (support/seeds.hpp). The default
+// run stays small; the suite CertificateSlow (ctest label `slow`) sweeps many more seeds and frames.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,6 +29,8 @@
 #include "../bench/scene.hpp"
 #include "exact_harness.hpp"
 #include "sanitizer.hpp"
+#include "support/scenes.hpp"
+#include "support/twins.hpp"
 #include "umirope/bend_ring.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
@@ -40,91 +42,6 @@ using namespace umirope::testing;
 
 namespace {
 
-// ---------------------------------------------------------------------------------------------
-// The state, as bits
-
-std::uint64_t bitsOf(float v) { return std::bit_cast<std::uint32_t>(v); }
-std::uint64_t bitsOf(Fixed v) { return static_cast<std::uint32_t>(v.raw()); }
-
-std::string num(float v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.9g (%a)", static_cast<double>(v), static_cast<double>(v));
-    return buf;
-}
-std::string num(Fixed v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.9g (raw %d)", static_cast<double>(v.raw()) / 65536.0, v.raw());
-    return buf;
-}
-template <class T>
-std::string vecText(Vec2<T> v) {
-    return "(" + num(v.x) + ", " + num(v.y) + ")";
-}
-
-/// Everything a rope's motion depends on, as raw bits (the certificate flag and quietMoves()
-/// aside: those are what differs on purpose).
-template <class T, class B>
-std::vector<std::uint64_t> ropeState(const BasicRope<T, B>& r) {
-    std::vector<std::uint64_t> s;
-    for (const Particle<T>* p : {&r.endA(), &r.endB()}) {
-        s.push_back(bitsOf(p->position.x));
-        s.push_back(bitsOf(p->position.y));
-        s.push_back(bitsOf(p->previous.x));
-        s.push_back(bitsOf(p->previous.y));
-        s.push_back(p->locked ? 1 : 0);
-    }
-    s.push_back(bitsOf(r.length()));
-    s.push_back(bitsOf(r.innerLength()));
-    s.push_back(bitsOf(r.stiffness()));
-    s.push_back(r.stats().wraps);
-    s.push_back(r.stats().unwraps);
-    s.push_back(r.stats().endBlocks);
-    s.push_back(r.stats().bendOverflows);
-    s.push_back(r.bends().size());
-    for (std::size_t i = 0; i < r.bends().size(); ++i) {
-        s.push_back(bitsOf(r.bends()[i].point.x));
-        s.push_back(bitsOf(r.bends()[i].point.y));
-        s.push_back(static_cast<std::uint64_t>(r.bends()[i].side + 1));
-    }
-    return s;
-}
-
-template <class T, class B>
-std::string stateText(const BasicRope<T, B>& r) {
-    // Appended piece by piece (GCC 12 warns, wrongly, on some chains of operator+).
-    std::string out;
-    for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
-        out.append(e == RopeEnd::A ? "A " : "; B ");
-        out.append(vecText(r.end(e).position));
-        out.append(" prev ");
-        out.append(vecText(r.end(e).previous));
-        if (r.end(e).locked) out.append(" locked");
-    }
-    out.append("; bends");
-    for (std::size_t i = 0; i < r.bends().size(); ++i) {
-        out.append(" ");
-        out.append(vecText(r.bends()[i].point));
-        out.append(r.bends()[i].side > 0 ? "+" : "-");
-    }
-    for (const auto& [name, n] : {std::pair<const char*, std::uint64_t>{"; wraps ", r.stats().wraps},
-                                  {" unwraps ", r.stats().unwraps},
-                                  {" blocks ", r.stats().endBlocks},
-                                  {" overflows ", r.stats().bendOverflows},
-                                  {"; quiet moves ", r.quietMoves()}}) {
-        out.append(name);
-        out.append(std::to_string(n));
-    }
-    return out;
-}
-
-/// "" when the two ropes are in the same state, bit for bit; else both states.
-template <class T, class B>
-std::string ropeDiff(const BasicRope<T, B>& on, const BasicRope<T, B>& off) {
-    if (ropeState(on) == ropeState(off)) return "";
-    return "\n  on:  " + stateText(on) + "\n  off: " + stateText(off);
-}
-
-/// The end's neighbouring point (its pivot) and the point before it, px.
 template <class T, class B>
 void pivotOf(const BasicRope<T, B>& r, RopeEnd e, Vec2<T>& pivot, Vec2<T>& before, bool& bend) {
     std::vector<Vec2<T>> pts;
@@ -138,129 +55,6 @@ void pivotOf(const BasicRope<T, B>& r, RopeEnd e, Vec2<T>& pivot, Vec2<T>& befor
         pivot = pts[n - 2];
         before = n > 2 ? pts[n - 3] : pts[n - 2];
     }
-}
-
-template <class T>
-Vec2<float> toFv(Vec2<T> v) {
-    return {toF(v.x), toF(v.y)};
-}
-
-/// Quiet moves made by the certificate-on ropes of the sweep running now: a sweep whose
-/// certificates never answered would test nothing, so each sweep checks that this grew.
-std::uint64_t& quietTally() {
-    static std::uint64_t n = 0;
-    return n;
-}
-
-/// UMIROPE_CERT_VERBOSE=1 prints every operation of a rope twin (with UMIROPE_CERT_SEED).
-bool verbose() {
-    static const bool on = std::getenv("UMIROPE_CERT_VERBOSE") != nullptr;
-    return on;
-}
-
-/// Seed override for one rerun: UMIROPE_CERT_SEED=n.
-bool onlySeed(std::uint64_t& first, int& count) {
-    const char* one = std::getenv("UMIROPE_CERT_SEED");
-    if (!one) {
-        // A quarter of the seeds under ASan/UBSan (sanitizer.hpp); every one in `make test`.
-        count = umirope::testing::sanitizerScaled(count);
-        return true;
-    }
-    const std::uint64_t seed = std::strtoull(one, nullptr, 10);
-    if (seed < first || seed >= first + static_cast<std::uint64_t>(count)) return false;
-    first = seed;
-    count = 1;
-    return true;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Worlds in lockstep: two worlds built alike, one with certificates on and one off
-
-/// "" when the worlds' snapshots are the same bytes; else the first rope that differs.
-template <class W>
-std::string worldDiff(const W& on, const W& off) {
-    if (saveSnapshot(on) == saveSnapshot(off)) return "";
-    auto a = on.ropes().begin();
-    auto b = off.ropes().begin();
-    std::size_t i = 0;
-    for (; a != on.ropes().end() && b != off.ropes().end(); ++a, ++b, ++i) {
-        const std::string d = ropeDiff(*a, *b);
-        if (!d.empty()) return "rope " + std::to_string(i) + d;
-    }
-    return "snapshots differ, but no rope does (frame " + std::to_string(on.frame()) + " vs " +
-           std::to_string(off.frame()) + ")";
-}
-
-template <class W>
-struct WorldTwin {
-    using T = typename W::RopeType::Scalar;
-    std::optional<W> on, off, copy;
-    std::vector<RopeId> idsOn, idsOff;
-
-    WorldTwin(const WorldDef<T>& wd, const TileMap& map) {
-        on.emplace(W::create(wd, map).value());
-        off.emplace(W::create(wd, map).value());
-    }
-    WorldTwin(const WorldTwin&) = delete;
-    WorldTwin& operator=(const WorldTwin&) = delete;
-    ~WorldTwin() {
-        for (const auto& r : on->ropes()) quietTally() += r.quietMoves();
-    }
-    /// Adds the rope to both; false (nothing added) when create() refuses it.
-    bool add(RopeDef<T> def) {
-        def.certificates = true;
-        auto a = on->createRope(def);
-        if (!a) return false;
-        def.certificates = false;
-        auto b = off->createRope(def);
-        EXPECT_TRUE(b) << "the certificate-off twin was refused: " << b.error().message;
-        if (!b) return false;
-        idsOn.push_back(a.value());
-        idsOff.push_back(b.value());
-        return true;
-    }
-    std::size_t size() const { return idsOn.size(); }
-    typename W::RopeType& ropeOn(std::size_t i) { return on->rope(idsOn[i]); }
-    /// Applies op(world, id) to both worlds; both must give the same success.
-    template <class Op>
-    void both(std::size_t i, Op op) {
-        const bool a = static_cast<bool>(op(*on, idsOn[i]));
-        const bool b = static_cast<bool>(op(*off, idsOff[i]));
-        EXPECT_EQ(a, b) << "an operation succeeded in one twin only";
-        if (copy) (void)op(*copy, idsOn[i]); // a world's copy keeps its tag: the same ids name its ropes
-    }
-    void step() {
-        on->step();
-        off->step();
-        if (copy) copy->step();
-    }
-    /// Copies the certificate-on world now (certificates and all); it goes on like the original.
-    void copyNow() { copy.emplace(*on); }
-    std::string diff() const {
-        std::string d = worldDiff(*on, *off);
-        if (d.empty() && copy) {
-            d = worldDiff(*copy, *off);
-            if (!d.empty()) d = "(the world copied mid-run) " + d;
-        }
-        return d;
-    }
-    std::uint64_t quietOff() const {
-        std::uint64_t q = 0;
-        for (const auto& r : off->ropes()) q += r.quietMoves();
-        return q;
-    }
-};
-
-/// The exact checker on every rope of the world; "" when all hold.
-template <class W>
-std::string exactWorld(const W& w) {
-    std::size_t i = 0;
-    for (const auto& r : w.ropes()) {
-        const auto v = exact::checkRope(*w.map(), r);
-        if (!v.empty()) return "rope " + std::to_string(i) + ": " + exact::describe(v) + " rope " + exact::ropeText(r);
-        ++i;
-    }
-    return "";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -334,26 +128,6 @@ bool isFixed() {
     return std::is_same_v<T, Fixed>;
 }
 
-/// A random free point of the map, px (float coordinates the scalar T holds exactly).
-template <class T>
-bool freeSpot(Random& rng, const TileMap& map, Vec2<float>& out) {
-    const float ts = static_cast<float>(map.tileSize());
-    for (int tries = 0; tries < 100; ++tries) {
-        Vec2<float> p{static_cast<float>(rng.uniform(0.0, map.width() * ts)),
-                      static_cast<float>(rng.uniform(0.0, map.height() * ts))};
-        // A third of the points on a grid line or vertex (resting on faces, in corners).
-        const int snap = static_cast<int>(rng.below(6));
-        if (snap == 0 || snap == 2) p.x = std::round(p.x / ts) * ts;
-        if (snap == 1 || snap == 2) p.y = std::round(p.y / ts) * ts;
-        p = toFv(fromF<T>(p));
-        if (freePoint(map, p)) {
-            out = p;
-            return true;
-        }
-    }
-    return false;
-}
-
 template <class T, class B>
 std::string runCave(std::uint64_t seed, const CaveCase& cc) {
     using W = BasicWorld<T, B>;
@@ -389,7 +163,7 @@ std::string runCave(std::uint64_t seed, const CaveCase& cc) {
     static constexpr Metric kMetrics[] = {Metric::Magnitude, Metric::Manhattan, Metric::Octagonal};
     for (int r = 0, tries = 0; r < cc.ropes && tries < 50 * cc.ropes; ++tries) {
         Vec2<float> a{}, b{};
-        if (!freeSpot<T>(rng, map, a)) break;
+        if (!randomFreeSpot<T>(rng, map, a)) break;
         const double ang = rng.uniform(0.0, 6.283185307179586);
         const float len = static_cast<float>(rng.uniform(2.0, 25.0)) * ts;
         b = toFv(fromF<T>(
@@ -439,7 +213,7 @@ std::string runCave(std::uint64_t seed, const CaveCase& cc) {
             const Vec2<float> at = toFv(rope.end(e).position);
             if (std::fabs(at.x) > farLimit || std::fabs(at.y) > farLimit) {
                 Vec2<float> home{};
-                if (freeSpot<T>(rng, map, home))
+                if (randomFreeSpot<T>(rng, map, home))
                     twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(home)); });
                 continue;
             }
@@ -516,122 +290,8 @@ std::string runCave(std::uint64_t seed, const CaveCase& cc) {
 
 template <class T, class B>
 void caveSweep(std::uint64_t first, int count, const CaveCase& cc) {
-    if (!onlySeed(first, count)) return;
-    quietTally() = 0;
-    int broken = 0;
-    std::string shown;
-    for (int i = 0; i < count; ++i) {
-        const std::string p = runCave<T, B>(first + static_cast<std::uint64_t>(i), cc);
-        if (p.empty()) continue;
-        if (++broken <= 3) shown += p + "\n\n";
-    }
-    EXPECT_GT(quietTally(), 0u) << "no certificate answered a move: the sweep tested nothing";
-    EXPECT_EQ(broken, 0) << broken << " of " << count << " caves diverged; the first:\n" << shown;
+    certificateSweep(first, count, "caves", [&](std::uint64_t seed) { return runCave<T, B>(seed, cc); });
 }
-
-// ---------------------------------------------------------------------------------------------
-// Ropes on a map the test owns (so that it can edit the map): a certificate-on rope, its
-// certificate-off twin, and optionally a copy of the first made mid-run
-
-template <class T, class B = std::deque<Bend<T>>>
-struct RopeTwin {
-    using Rope = BasicRope<T, B>;
-    TileMap* map = nullptr;
-    std::optional<Rope> on, off, copy, assigned;
-    bool exact = true;   ///< run the exact checker on the certificate-on rope after each operation
-    std::string problem; ///< the first problem, with the operation that showed it
-    std::string where;   ///< the scene, for messages
-    int ops = 0;
-
-    RopeTwin() = default;
-    RopeTwin(const RopeTwin&) = delete;
-    RopeTwin& operator=(const RopeTwin&) = delete;
-    ~RopeTwin() {
-        if (on) quietTally() += on->quietMoves();
-    }
-
-    bool make(const RopeDef<T>& def0) {
-        RopeDef<T> def = def0;
-        def.certificates = true;
-        auto a = Rope::create(def, map);
-        if (!a) return false;
-        def.certificates = false;
-        auto b = Rope::create(def, map);
-        if (!b) {
-            problem = "the certificate-off twin was refused: " + b.error().message;
-            return false;
-        }
-        on.emplace(std::move(a).value());
-        off.emplace(std::move(b).value());
-        return true;
-    }
-    /// Copy-constructs the certificate-on rope now, and copy-assigns it over a rope that had a
-    /// history (and certificates) of its own; both must go on like the original.
-    void copyNow() {
-        copy.emplace(*on);
-        assigned.emplace(*off);
-        for (int i = 0; i < 3; ++i) assigned->step(StepContext<T>{{fromF<T>(0.5f), fromF<T>(0.25f)}, map});
-        *assigned = *on;
-    }
-    template <class Op>
-    void apply(const std::string& what, Op op) {
-        if (!problem.empty()) return;
-        ++ops;
-        op(*on);
-        op(*off);
-        if (copy) op(*copy);
-        if (assigned) op(*assigned);
-        check(what);
-    }
-    void check(const std::string& what) {
-        if (!problem.empty()) return;
-        if (verbose()) std::fprintf(stderr, "%d %s: %s\n", ops, what.c_str(), stateText(*on).c_str());
-        std::string d = ropeDiff(*on, *off);
-        if (d.empty() && copy) {
-            d = ropeDiff(*copy, *off);
-            if (!d.empty()) d = " (the rope copied mid-run)" + d;
-        }
-        if (d.empty() && assigned) {
-            d = ropeDiff(*assigned, *off);
-            if (!d.empty()) d = " (the rope copy-assigned mid-run)" + d;
-        }
-        if (!d.empty()) {
-            problem = where + ", operation " + std::to_string(ops) + " (" + what + "): on and off differ:" + d;
-            return;
-        }
-        if (off->quietMoves() != 0) {
-            problem = where + ": a certificate-off rope counted quiet moves";
-            return;
-        }
-        if (exact) {
-            const auto v = exact::checkRope(*map, *on);
-            if (!v.empty())
-                problem = where + ", operation " + std::to_string(ops) + " (" + what +
-                          "): exact checker (certificates on): " + exact::describe(v) + " rope " +
-                          exact::ropeText(*on) +
-                          (exact::checkRope(*map, *off).empty() ? "" : " [certificates off too]");
-        }
-    }
-    void step(Vec2<T> g, const std::string& what = "step") {
-        apply(what, [&](Rope& r) { r.step(StepContext<T>{g, map}); });
-    }
-    void drive(RopeEnd e, Vec2<T> t, const std::string& what) {
-        apply(what, [&](Rope& r) { (void)r.driveEnd(e, t, map); });
-    }
-    /// Drives end e toward target in steps of at most speed px, the last one onto it exactly.
-    void driveStepped(RopeEnd e, Vec2<T> target, float speed, int maxSteps, const std::string& what) {
-        for (int i = 0; i < maxSteps && problem.empty(); ++i) {
-            const Vec2<T> at = on->end(e).position;
-            const float dx = toF(target.x) - toF(at.x), dy = toF(target.y) - toF(at.y);
-            const float len = std::sqrt(dx * dx + dy * dy);
-            const Vec2<T> next =
-                len <= speed ? target
-                             : Vec2<T>{at.x + fromF<T>(dx * (speed / len)), at.y + fromF<T>(dy * (speed / len))};
-            drive(e, next, what + " to " + vecText(next));
-            if (next == target || on->end(e).position == at) return;
-        }
-    }
-};
 
 // ---------------------------------------------------------------------------------------------
 // Adversarial motions on hard maps
@@ -775,17 +435,7 @@ std::string runHard(std::uint64_t seed, const HardScene& hs) {
 
 template <class T, class B>
 void hardSweep(std::uint64_t first, int count, const HardScene& hs) {
-    if (!onlySeed(first, count)) return;
-    quietTally() = 0;
-    int broken = 0;
-    std::string shown;
-    for (int i = 0; i < count; ++i) {
-        const std::string p = runHard<T, B>(first + static_cast<std::uint64_t>(i), hs);
-        if (p.empty()) continue;
-        if (++broken <= 3) shown += p + "\n\n";
-    }
-    EXPECT_GT(quietTally(), 0u) << "no certificate answered a move: the sweep tested nothing";
-    EXPECT_EQ(broken, 0) << broken << " of " << count << " hard scenes failed; the first:\n" << shown;
+    certificateSweep(first, count, "hard scenes", [&](std::uint64_t seed) { return runHard<T, B>(seed, hs); });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -880,7 +530,7 @@ template <class T>
 bool pointOnFace(Random& rng, const TileMap& map, int side, Vec2<T>& out) {
     using S = ScalarTraits<T>;
     Vec2<float> p{};
-    if (!freeSpot<T>(rng, map, p)) return false;
+    if (!randomFreeSpot<T>(rng, map, p)) return false;
     const int dx = side == 2 ? -1 : side == 3 ? 1 : 0, dy = side == 0 ? 1 : side == 1 ? -1 : 0;
     // Walk to the face: the first solid tile that way, the point on its near side.
     int cx = static_cast<int>(std::floor(p.x / 8.0f)), cy = static_cast<int>(std::floor(p.y / 8.0f));
@@ -921,7 +571,7 @@ std::string runFaces(std::uint64_t seed, int frames) {
     RopeDef<T> def;
     if (!pointOnFace<T>(rng, map, side, def.endB)) return "";
     Vec2<float> hook{};
-    if (bothFree ? !pointOnFace<T>(rng, map, side, def.endA) : !freeSpot<T>(rng, map, hook)) return "";
+    if (bothFree ? !pointOnFace<T>(rng, map, side, def.endA) : !randomFreeSpot<T>(rng, map, hook)) return "";
     if (!bothFree) def.endA = fromF<T>(hook);
     const Vec2<float> a = toFv(def.endA), b = toFv(def.endB);
     if (!freeSegment(map, a, b)) return "";
@@ -1060,21 +710,6 @@ std::string runEdits(std::uint64_t seed, const EditCase& ec) {
     return tw.problem;
 }
 
-template <class Run>
-void sweepSeeds(std::uint64_t first, int count, const char* what, Run run) {
-    if (!onlySeed(first, count)) return;
-    quietTally() = 0;
-    int broken = 0;
-    std::string shown;
-    for (int i = 0; i < count; ++i) {
-        const std::string p = run(first + static_cast<std::uint64_t>(i));
-        if (p.empty()) continue;
-        if (++broken <= 3) shown += p + "\n\n";
-    }
-    EXPECT_GT(quietTally(), 0u) << "no certificate answered a move: the sweep tested nothing";
-    EXPECT_EQ(broken, 0) << broken << " of " << count << " " << what << " failed; the first:\n" << shown;
-}
-
 using FloatRing = BendRing<Bend<float>, kRetroBends>;
 using FixedRing = BendRing<Bend<Fixed>, kRetroBends>;
 using FixedDeque = std::deque<Bend<Fixed>>;
@@ -1179,20 +814,20 @@ TEST(Certificate, HardMotionsMatchExactSweepFixed) {
 }
 
 TEST(Certificate, EndsRestingOnFloorsAndHangingAlongWallsMatchExactSweep) {
-    sweepSeeds(20001, 40, "resting ropes", [](std::uint64_t s) { return runResting<float, FloatDeque>(s, 300); });
-    sweepSeeds(21001, 20, "resting ropes (Q16.16)",
-               [](std::uint64_t s) { return runResting<Fixed, FixedRing>(s, 300); });
+    certificateSweep(20001, 40, "resting ropes", [](std::uint64_t s) { return runResting<float, FloatDeque>(s, 300); });
+    certificateSweep(21001, 20, "resting ropes (Q16.16)",
+                     [](std::uint64_t s) { return runResting<Fixed, FixedRing>(s, 300); });
 }
 
 TEST(Certificate, EndsPressedIntoFacesMatchExactSweep) {
-    sweepSeeds(25001, 60, "ends pressed into faces",
-               [](std::uint64_t s) { return runFaces<float, FloatDeque>(s, 240); });
-    sweepSeeds(26001, 30, "ends pressed into faces (Q16.16)",
-               [](std::uint64_t s) { return runFaces<Fixed, FixedRing>(s, 240); });
-    sweepSeeds(27001, 30, "ropes sliding on a floor",
-               [](std::uint64_t s) { return runSliding<float, FloatDeque>(s, 200); });
-    sweepSeeds(28001, 30, "ropes sliding on a floor (Q16.16)",
-               [](std::uint64_t s) { return runSliding<Fixed, FixedRing>(s, 200); });
+    certificateSweep(25001, 60, "ends pressed into faces",
+                     [](std::uint64_t s) { return runFaces<float, FloatDeque>(s, 240); });
+    certificateSweep(26001, 30, "ends pressed into faces (Q16.16)",
+                     [](std::uint64_t s) { return runFaces<Fixed, FixedRing>(s, 240); });
+    certificateSweep(27001, 30, "ropes sliding on a floor",
+                     [](std::uint64_t s) { return runSliding<float, FloatDeque>(s, 200); });
+    certificateSweep(28001, 30, "ropes sliding on a floor (Q16.16)",
+                     [](std::uint64_t s) { return runSliding<Fixed, FixedRing>(s, 200); });
 }
 
 TEST(Certificate, EndRestingOnAFloorMovesQuietly) {
@@ -1223,13 +858,14 @@ TEST(Certificate, EndRestingOnAFloorMovesQuietly) {
 // 1. Map edits mid-run (TileMap::stamp must invalidate the certificates)
 
 TEST(Certificate, TileEditsNextToASwingingEndMatchExactSweep) {
-    sweepSeeds(30001, 30, "edited maps", [](std::uint64_t s) { return runEdits<float, FloatDeque>(s, EditCase{}); });
-    sweepSeeds(31001, 15, "edited maps (Q16.16)",
-               [](std::uint64_t s) { return runEdits<Fixed, FixedRing>(s, EditCase{}); });
+    certificateSweep(30001, 30, "edited maps",
+                     [](std::uint64_t s) { return runEdits<float, FloatDeque>(s, EditCase{}); });
+    certificateSweep(31001, 15, "edited maps (Q16.16)",
+                     [](std::uint64_t s) { return runEdits<Fixed, FixedRing>(s, EditCase{}); });
 }
 
 TEST(Certificate, TilesSetOnTheRopeItselfMatchExactSweep) {
-    sweepSeeds(32001, 30, "edited maps", [](std::uint64_t s) {
+    certificateSweep(32001, 30, "edited maps", [](std::uint64_t s) {
         return runEdits<float, FloatDeque>(s, EditCase{false, 400});
     });
 }
@@ -1364,22 +1000,23 @@ TEST(CertificateSlow, HardMotionsMatchExactSweepAndStayExact) {
 }
 
 TEST(CertificateSlow, RestingEditedAndSharedRunsMatchExactSweep) {
-    sweepSeeds(300001, 300, "resting ropes", [](std::uint64_t s) { return runResting<float, FloatDeque>(s, 900); });
-    sweepSeeds(310001, 150, "resting ropes (Q16.16)",
-               [](std::uint64_t s) { return runResting<Fixed, FixedDeque>(s, 900); });
-    sweepSeeds(320001, 300, "edited maps", [](std::uint64_t s) {
+    certificateSweep(300001, 300, "resting ropes",
+                     [](std::uint64_t s) { return runResting<float, FloatDeque>(s, 900); });
+    certificateSweep(310001, 150, "resting ropes (Q16.16)",
+                     [](std::uint64_t s) { return runResting<Fixed, FixedDeque>(s, 900); });
+    certificateSweep(320001, 300, "edited maps", [](std::uint64_t s) {
         return runEdits<float, FloatDeque>(s, EditCase{true, 900});
     });
-    sweepSeeds(330001, 300, "edited maps (raw)", [](std::uint64_t s) {
+    certificateSweep(330001, 300, "edited maps (raw)", [](std::uint64_t s) {
         return runEdits<float, FloatRing>(s, EditCase{false, 900});
     });
-    sweepSeeds(340001, 150, "edited maps (Q16.16)", [](std::uint64_t s) {
+    certificateSweep(340001, 150, "edited maps (Q16.16)", [](std::uint64_t s) {
         return runEdits<Fixed, FixedRing>(s, EditCase{true, 900});
     });
-    sweepSeeds(350001, 300, "ends pressed into faces",
-               [](std::uint64_t s) { return runFaces<float, FloatDeque>(s, 600); });
-    sweepSeeds(360001, 150, "ends pressed into faces (Q16.16)",
-               [](std::uint64_t s) { return runFaces<Fixed, FixedDeque>(s, 600); });
+    certificateSweep(350001, 300, "ends pressed into faces",
+                     [](std::uint64_t s) { return runFaces<float, FloatDeque>(s, 600); });
+    certificateSweep(360001, 150, "ends pressed into faces (Q16.16)",
+                     [](std::uint64_t s) { return runFaces<Fixed, FixedDeque>(s, 600); });
     const SharedResult many =
         runShared<float, FloatDeque>(64, 3 * bench::kSharedFrames, Metric::Magnitude, Divide::Exact, false);
     EXPECT_EQ(many.problem, "");
@@ -1579,50 +1216,39 @@ TEST(Certificate, OneBendWithBothEndsFreeMovesQuietly) {
 // bend, onto where the other end stands, and a few ulps off each, with frames between (and
 // with gravity, so that the other end leaves its region): every answer must be the exact path's.
 template <class T>
-std::uint64_t oneBendFreeSweep(std::uint64_t first, std::uint64_t seeds) {
+void oneBendFreeSweep(std::uint64_t first, int count, std::uint64_t minQuiet) {
     TileMap map = oneTileMap();
-    std::uint64_t quiet = 0;
-    for (std::uint64_t seed = first; seed < first + seeds; ++seed) {
+    certificateSweep(first, count, "ropes driven onto unwrap lines", [&](std::uint64_t seed) {
         Random rng(seed);
-        RopeTwin<T> tw;
-        tw.map = &map;
-        tw.where = "seed " + std::to_string(seed);
+        RopeTwin<T> tw(map, "seed " + std::to_string(seed));
         RopeDef<T> def = ropeOverCorner<T>(rng);
         def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
-        if (!tw.make(def)) {
-            ADD_FAILURE() << tw.where << ": refused: " << tw.problem;
-            break;
-        }
+        if (!tw.make(def)) return tw.where + ": refused: " + tw.problem;
         for (int op = 0; op < 40 && tw.problem.empty(); ++op) {
             if (tw.on->bends().size() != 1 || rng.below(4) == 0) {
                 tw.step({fromF<T>(0.0f), fromF<T>(rng.below(2) ? kUmiharaGravity : 0.0f)}, "frame");
                 continue;
             }
             const RopeEnd e = rng.below(2) ? RopeEnd::A : RopeEnd::B;
-            const Vec2<T> p = tw.on->bends()[0].point,
-                          o = tw.on->end(e == RopeEnd::A ? RopeEnd::B : RopeEnd::A).position;
-            const Vec2<T> at = tw.on->end(e).position;
-            const float px = toF(p.x), py = toF(p.y);
-            float x = toF(at.x) + static_cast<float>(rng.uniform(-6.0, 6.0)),
-                  y = toF(at.y) + static_cast<float>(rng.uniform(-6.0, 6.0));
+            const Vec2<float> p = toFv(tw.on->bends()[0].point), o = toFv(tw.on->end(otherEnd(e)).position);
+            const Vec2<float> at = toFv(tw.on->end(e).position);
+            float x = at.x + static_cast<float>(rng.uniform(-6.0, 6.0)),
+                  y = at.y + static_cast<float>(rng.uniform(-6.0, 6.0));
             const int kind = static_cast<int>(rng.below(4));
-            if (kind == 0) { // on the unwrap line: P + λ (P − other)
-                const float l = static_cast<float>(rng.uniform(0.2, 3.0));
-                x = px + l * (px - toF(o.x));
-                y = py + l * (py - toF(o.y));
-            }
-            if (kind == 1) x = px, y = py;             // onto the bend
-            if (kind == 2) x = toF(o.x), y = toF(o.y); // onto the other end
+            const float l = kind == 0 ? static_cast<float>(rng.uniform(0.2, 3.0)) : 0.0f;
+            if (kind == 0) x = p.x + l * (p.x - o.x), y = p.y + l * (p.y - o.y); // on the unwrap line
+            if (kind == 1) x = p.x, y = p.y;                                     // onto the bend
+            if (kind == 2) x = o.x, y = o.y;                                     // onto the other end
             driveOff(tw, rng, e, x, y);
         }
-        if (!tallyQuiet(tw, quiet)) break;
-    }
-    return quiet;
+        return tw.problem;
+    });
+    EXPECT_GT(quietTally(), minQuiet / kSanitizerScale) << "the drives should be answered by certificates often";
 }
 
 TEST(Certificate, OneBendFreeDrivesOntoUnwrapLinesMatchExactSweep) {
-    EXPECT_GT(oneBendFreeSweep<float>(1, 300), 1000u) << "the drives should be answered by certificates often";
-    EXPECT_GT(oneBendFreeSweep<Fixed>(1001, 150), 500u) << "the drives should be answered by certificates often";
+    oneBendFreeSweep<float>(1, 300, 1000);
+    oneBendFreeSweep<Fixed>(1001, 150, 500);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -2229,9 +1855,10 @@ std::string nearBendSweep(std::uint64_t first, std::uint64_t seeds, bool ceiling
 
 TEST(Certificate, NearEndAcrossItsUnwrapLineWhileTheOtherLeavesItsRegionMatchesExactSweepFixed) {
     for (const bool ceiling : {false, true}) {
-        std::uint64_t first = 1;
-        int count = 300;
-        if (!onlySeed(first, count)) return;
+        const SeedRange seeds = seedsToRun(1, 300);
+        if (seeds.count == 0) return;
+        const std::uint64_t first = seeds.first;
+        const int count = seeds.count;
         NearBendTally tally;
         const std::string problem = nearBendSweep(first, static_cast<std::uint64_t>(count), ceiling, tally);
         EXPECT_EQ(problem, "") << (ceiling ? "under the ceiling" : "the lone tile");

@@ -8,19 +8,15 @@
 #include <vector>
 
 #include "exact_check.hpp"
+#include "support/scenes.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/rope.hpp"
 
 using namespace umirope;
 using namespace umirope::exact;
+using umirope::testing::mapOf;
 
 namespace {
-
-TileMap mapOf(const char* ascii) {
-    auto m = TileMap::fromAscii(ascii, 8, "test");
-    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
-    return std::move(m).value();
-}
 
 // One tile (2, 2): [16, 24] x [16, 24] px.
 const char* kOne = ".....\n"

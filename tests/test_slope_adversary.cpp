@@ -17,6 +17,8 @@
 
 #include "exact_harness.hpp"
 #include "sanitizer.hpp"
+#include "support/scenes.hpp"
+#include "support/seeds.hpp"
 #include "umirope/detail/world_impl.hpp" // BasicWorld<Fixed> too
 #include "umirope/world.hpp"
 
@@ -24,8 +26,6 @@ using namespace umirope;
 using namespace umirope::testing;
 
 namespace {
-
-TileMap ascii(const char* text) { return TileMap::fromAscii(text).value(); }
 
 // A lone ◢ at (2, 2): face x + y = 40 from tip (24, 16) to tip (16, 24).
 const char* kLoneSlope = "......\n......\n../...\n......\n......\n";
@@ -132,7 +132,7 @@ Result<BasicRope<T>> locked(const TileMap& map, Vec2<float> a, Vec2<float> b) {
 
 template <class T>
 void alongTheFace() {
-    const TileMap map = ascii(kRamp);
+    const TileMap map = mapOf(kRamp);
     for (float speed : kSpeeds) {
         // The end on the face's line above the top tip, driven exactly along it to past the foot.
         auto made = locked<T>(map, {44, 0}, {40, 8});
@@ -152,7 +152,7 @@ void alongTheFace() {
 // Targets on the face's line, and ±1..3 ulps (raw steps for Q16.16) off it on both sides.
 template <class T>
 void ulpsOffTheFace() {
-    const TileMap map = ascii(kRamp);
+    const TileMap map = mapOf(kRamp);
     Random rng(7);
     for (int k = 0; k < sanitizerScaled(400); ++k) { // a quarter under ASan/UBSan (sanitizer.hpp)
         const float speed = kQuickSpeeds[rng.below(std::size(kQuickSpeeds))];
@@ -177,7 +177,7 @@ void ulpsOffTheFace() {
 
 template <class T>
 void throughATip() {
-    const TileMap map = ascii(kLoneSlope);
+    const TileMap map = mapOf(kLoneSlope);
     // Lines through the tip (24, 16) that only touch the triangle there (the triangle's sector at
     // the tip is between straight down and down-left): the end goes straight through.
     const Vec2<float> tip{24, 16};
@@ -232,7 +232,7 @@ namespace {
 template <class T>
 void cornerLines() {
     // Two lone slopes and a block: tips (24, 16), (16, 24), (48, 40), (40, 48); block corners.
-    const TileMap map = ascii("........\n........\n../.....\n........\n.....\\..\n.......#\n........\n");
+    const TileMap map = mapOf("........\n........\n../.....\n........\n.....\\..\n.......#\n........\n");
     const auto corners = convexCorners(map);
     ASSERT_GE(corners.size(), 6u);
     Random rng(23);
@@ -265,7 +265,7 @@ void cornerLines() {
 
 template <class T>
 void intoTheValley() {
-    const TileMap map = ascii(kValley);
+    const TileMap map = mapOf(kValley);
     for (float speed : kSpeeds) {
         // Down the left face (y = x + 8) exactly, on past the bottom: stopped at the bottom (16, 24).
         auto made = locked<T>(map, {4, 0}, {4, 12});
@@ -301,7 +301,7 @@ void intoTheValley() {
 
 template <class T>
 void throughThePinch() {
-    const TileMap map = ascii(kTipPinch);
+    const TileMap map = mapOf(kTipPinch);
     const Vec2<float> pinch{16, 16};
     // Directions that only touch both triangles at the pinch.
     const Vec2<float> dirs[] = {{1, 0}, {1, 1}, {0, 1}, {2, 1}, {1, 2}};
@@ -335,7 +335,7 @@ void throughThePinch() {
 
 template <class T>
 void pulledThroughTheBend() {
-    const TileMap map = ascii(kLoneSlope);
+    const TileMap map = mapOf(kLoneSlope);
     Random rng(17);
     for (float speed : kSpeeds) {
         auto made = locked<T>(map, {40, 12}, {0, 12});
@@ -364,7 +364,7 @@ void pulledThroughTheBend() {
 
 template <class T>
 void flushWhileSwinging() {
-    const TileMap map = ascii(kRamp);
+    const TileMap map = mapOf(kRamp);
     Random rng(29);
     for (int trial = 0; trial < sanitizerScaled(40); ++trial) { // a quarter under ASan/UBSan
         // A on the face's line past the foot, B swept onto the line above the top tip: flush.
@@ -422,7 +422,7 @@ std::string worldSeed(std::uint64_t seed, int frames, bool closed) {
         }
         text += '\n';
     }
-    TileMap map = ascii(text.c_str());
+    TileMap map = mapOf(text.c_str());
     auto wm = BasicWorld<T>::create(WorldDef<T>{}, map);
     if (!wm) return "world refused: " + wm.error().message;
     BasicWorld<T> world = std::move(wm).value();
@@ -472,20 +472,15 @@ std::string worldSeed(std::uint64_t seed, int frames, bool closed) {
 
 template <class T>
 void worldSweep(std::uint64_t first, int count, int frames = 240) {
-    int broken = 0;
-    std::string shown;
-    for (int i = 0; i < count; ++i) {
-        const std::string p = worldSeed<T>(first + static_cast<std::uint64_t>(i), frames, frames > 240);
-        if (!p.empty() && ++broken <= 2) shown += p + "\n";
-    }
-    EXPECT_EQ(broken, 0) << broken << " of " << count << " worlds broke; the first:\n" << shown;
+    sweepSeeds(first, count, "worlds broke",
+               [&](std::uint64_t seed) { return worldSeed<T>(seed, frames, frames > 240); });
 }
 
 // ---- Resting on a ramp for 10,000 frames ---------------------------------------------------
 
 template <class T>
 void restsOnARamp(const char* text, Vec2<float> anchor, Vec2<float> start, bool lockedA) {
-    const TileMap map = ascii(text);
+    const TileMap map = mapOf(text);
     RopeDef<T> def;
     def.endA = fromF<T>(anchor);
     def.endB = fromF<T>(start);
@@ -509,8 +504,8 @@ void restsOnARamp(const char* text, Vec2<float> anchor, Vec2<float> start, bool 
 
 // A quarter of the worlds (and below: of the cases, of the neighbourhoods) under ASan/UBSan
 // (sanitizer.hpp); all of them in `make test`.
-TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFloat) { worldSweep<float>(1, sanitizerScaled(300)); }
-TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFixed) { worldSweep<Fixed>(1001, sanitizerScaled(150)); }
+TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFloat) { worldSweep<float>(1, 300); }
+TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFixed) { worldSweep<Fixed>(1001, 150); }
 TEST(SlopeAdversarySlow, WorldsOnSlopesForAMinuteAndAHalf) {
     worldSweep<float>(5001, 60, 5400);
     worldSweep<Fixed>(6001, 30, 5400);
@@ -569,25 +564,15 @@ std::string oddTileSizeCase(std::uint64_t seed, int tileSize) {
 
 template <class T>
 void oddTileSizes(std::uint64_t first, const std::vector<int>& sizes, int count) {
-    for (int ts : sizes) {
-        int broken = 0;
-        std::string shown;
-        for (int i = 0; i < count; ++i) {
-            const std::string p = oddTileSizeCase<T>(first + static_cast<std::uint64_t>(i), ts);
-            if (!p.empty() && ++broken <= 2) shown += p + "\n";
-        }
-        EXPECT_EQ(broken, 0) << broken << " of " << count << " ropes broke with " << ts << " px tiles:\n" << shown;
-    }
+    for (int ts : sizes)
+        sweepSeeds(first, count, "ropes broke with " + std::to_string(ts) + " px tiles",
+                   [&](std::uint64_t seed) { return oddTileSizeCase<T>(seed, ts); });
 }
 
 } // namespace
 
-TEST(SlopeAdversary, OddTileSizesKeepInvariantsFloat) {
-    oddTileSizes<float>(50000, {1, 3, 5, 7, 13, 4096}, sanitizerScaled(60));
-}
-TEST(SlopeAdversary, OddTileSizesKeepInvariantsFixed) {
-    oddTileSizes<Fixed>(51000, {1, 3, 5, 7, 13, 1000}, sanitizerScaled(60));
-}
+TEST(SlopeAdversary, OddTileSizesKeepInvariantsFloat) { oddTileSizes<float>(50000, {1, 3, 5, 7, 13, 4096}, 60); }
+TEST(SlopeAdversary, OddTileSizesKeepInvariantsFixed) { oddTileSizes<Fixed>(51000, {1, 3, 5, 7, 13, 1000}, 60); }
 
 namespace {
 
@@ -693,7 +678,7 @@ namespace {
 template <class T>
 void crackBesideASlope() {
     // ◢ at (2, 1) against a full tile at (3, 1): the crack x = 24, 8 < y < 16, is solid.
-    const TileMap map = ascii("....\n../#\n....\n");
+    const TileMap map = mapOf("....\n../#\n....\n");
     for (float speed : kSpeeds) {
         auto made = locked<T>(map, {4, 0}, {24, 0});
         ASSERT_TRUE(made.ok()) << made.error().message;

@@ -20,6 +20,7 @@
 
 #include "cli_run.hpp"
 #include "exact_harness.hpp"
+#include "support/scenes.hpp"
 #include "umirope/rope.hpp"
 #include "umirope_tools/check.hpp"
 
@@ -27,8 +28,6 @@ using namespace umirope;
 using namespace umirope::testing;
 
 namespace {
-
-TileMap ascii(const char* text) { return TileMap::fromAscii(text).value(); }
 
 Rope lockedRope(const TileMap& map, Vec2<float> a, Vec2<float> b, Metric metric = Metric::Magnitude) {
     RopeDef<float> def;
@@ -74,7 +73,7 @@ const char* kTipPinch = ".....\n..r..\n./...\n.....\n";
 } // namespace
 
 TEST(SlopeWrap, WrapsExactlyAtASlopesTipOnTheTurningSide) {
-    const TileMap map = ascii(kLoneSlope);
+    const TileMap map = mapOf(kLoneSlope);
     for (float speed : {0.25f, 1.0f, 7.0f, 1000.0f, 100000.0f}) {
         // A right of the tip; B swings down the left side. The segment A -> (0, 36) would cut the
         // triangle (at x = 24 it is at y = 21.6, inside the tile's right edge).
@@ -91,7 +90,7 @@ TEST(SlopeWrap, RopesStartInASlopesEmptyHalf) {
     // The ends collide with the triangle, not the square: a rope may start with end A in the
     // lone ◢'s empty half (x + y < 40 inside its square [16, 24]²), or on its face, and wraps
     // the tip when B swings round.
-    const TileMap map = ascii(kLoneSlope);
+    const TileMap map = mapOf(kLoneSlope);
     for (Vec2<float> a : {Vec2<float>{17, 21}, Vec2<float>{20, 20}, Vec2<float>{23.5f, 16.25f}}) {
         for (float speed : {0.5f, 7.0f, 1000.0f}) {
             Rope rope = lockedRope(map, a, {a.x, 0});
@@ -113,7 +112,7 @@ TEST(SlopeWrap, RopesStartInASlopesEmptyHalf) {
 }
 
 TEST(SlopeWrap, UnwrapsOffATipWhenSwingingBack) {
-    const TileMap map = ascii(kLoneSlope);
+    const TileMap map = mapOf(kLoneSlope);
     for (float speed : {0.5f, 3.0f, 1000.0f}) {
         Rope rope = lockedRope(map, {40, 12}, {0, 12});
         driveB(rope, map, {0, 36}, speed);
@@ -128,7 +127,7 @@ TEST(SlopeWrap, RopeThroughASlopesEmptyHalfTakesNoBend) {
     // The slope's face is x + y = 40; its square's empty half is 32 <= x + y < 40. The rope swings
     // down to A (0, 38) -> B (38, 0), across the empty half and the cut-off corner's side: the
     // swept region stays in x + y <= 38, so no bend (the cut-off corner (16, 16) is no corner).
-    const TileMap map = ascii(kLoneSlope);
+    const TileMap map = mapOf(kLoneSlope);
     EXPECT_FALSE(map.isConvexCorner(2, 2));
     for (float speed : {0.5f, 3.0f, 1000.0f}) {
         Rope rope = lockedRope(map, {0, 38}, {38, -40});
@@ -141,7 +140,7 @@ TEST(SlopeWrap, RopeThroughASlopesEmptyHalfTakesNoBend) {
 }
 
 TEST(SlopeWrap, RopeSweptOntoAStraightRampLiesFlushWithNoBendAtTheJoints) {
-    const TileMap map = ascii(kRamp);
+    const TileMap map = mapOf(kRamp);
     EXPECT_FALSE(map.isConvexCorner(2, 4)); // the joints are flat (180°)
     EXPECT_FALSE(map.isConvexCorner(3, 3));
     for (float speed : {0.125f, 1.0f, 5.0f, 1000.0f, 100000.0f}) {
@@ -163,14 +162,14 @@ TEST(SlopeWrap, RopeSweptOntoAStraightRampLiesFlushWithNoBendAtTheJoints) {
 TEST(SlopeWrap, RopeSweptAcrossARampInOneMotionBendsOnlyAtItsEnds) {
     // One motion from above the ramp to below its foot, at every speed: the sweep meets the top
     // tip, the joints and the foot on one ray; the farthest blocking one takes the bend.
-    const TileMap map = ascii(kRamp);
+    const TileMap map = mapOf(kRamp);
     Rope rope = lockedRope(map, {48, 0}, {0, 8});
     driveB(rope, map, {0, 60}, 1000.0f);
     EXPECT_EQ(bends(rope), (std::vector<Vec2<float>>{{8, 40}})) << exact::ropeText(rope);
 }
 
 TEST(SlopeWrap, TopOfARampMeetingAFlatTopTakesABend) {
-    const TileMap map = ascii(kRampTop);
+    const TileMap map = mapOf(kRampTop);
     EXPECT_TRUE(map.isConvexCorner(3, 1));
     for (float speed : {0.5f, 2.0f, 1000.0f, 100000.0f}) {
         Rope rope = lockedRope(map, {4, 12}, {44, -20});
@@ -184,7 +183,7 @@ TEST(SlopeWrap, TopOfARampMeetingAFlatTopTakesABend) {
 }
 
 TEST(SlopeWrap, PinchBetweenTwoSlopeTipsWrapsFromEitherSide) {
-    const TileMap map = ascii(kTipPinch);
+    const TileMap map = mapOf(kTipPinch);
     for (float speed : {0.5f, 4.0f, 1000.0f}) {
         // Straight through the pinch (16, 16): free.
         Rope rope = lockedRope(map, {0, 16}, {32, 16});
@@ -206,7 +205,7 @@ TEST(SlopeWrap, RopeRestingOverARampIsShorterWithManhattanThanWithMagnitude) {
     // The rope along the ramp's face (45°), A locked past the top tip, B free past the foot,
     // under gravity. Manhattan measures a 45° segment sqrt(2) too long, so holding the same set
     // length it pulls the rope in: its true (Euclidean) length is shorter.
-    const TileMap map = ascii(kRamp);
+    const TileMap map = mapOf(kRamp);
     float trueLength[2] = {0, 0};
     const Metric metrics[2] = {Metric::Magnitude, Metric::Manhattan};
     for (int i = 0; i < 2; ++i) {
@@ -270,9 +269,9 @@ Verdicts judge(const TileMap& map, const std::vector<Vec2<float>>& pts) {
 } // namespace
 
 TEST(SlopeCheck, BothCheckersReadTheSlopesTriangles) {
-    const TileMap lone = ascii(kLoneSlope), ramp = ascii(kRamp), top = ascii(kRampTop), pinch = ascii(kTipPinch);
-    const TileMap crack = ascii("../#.\n.....\n");    // ◢ (2, 0) against a full tile: a crack at x = 24
-    const TileMap notCrack = ascii(".#/..\n.....\n"); // a full tile against ◢'s cut-off side
+    const TileMap lone = mapOf(kLoneSlope), ramp = mapOf(kRamp), top = mapOf(kRampTop), pinch = mapOf(kTipPinch);
+    const TileMap crack = mapOf("../#.\n.....\n");    // ◢ (2, 0) against a full tile: a crack at x = 24
+    const TileMap notCrack = mapOf(".#/..\n.....\n"); // a full tile against ◢'s cut-off side
     const struct {
         const TileMap* map;
         std::vector<Vec2<float>> pts;
@@ -335,7 +334,7 @@ const std::vector<Vec2<float>> kRoundTrip = {{4, 52},  {60, 52},  {124, 52}, {12
 } // namespace
 
 TEST(SlopeWrap, TraceRoundTripAroundSlopeObstaclesEndsStraight) {
-    const TileMap map = ascii(kSlopeObstacles);
+    const TileMap map = mapOf(kSlopeObstacles);
     ASSERT_EQ(map.slopeCount(), 8);
     // In process, every state judged by the exact checker.
     for (float speed : {1.0f, 7.0f, 1000.0f}) {

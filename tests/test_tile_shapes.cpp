@@ -5,20 +5,16 @@
 #include <limits>
 #include <string>
 
+#include "support/scenes.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_tools/cave.hpp"
 
 using namespace umirope;
-
-namespace {
-
-TileMap ascii(const char* text) { return TileMap::fromAscii(text).value(); }
-
-} // namespace
+using umirope::testing::mapOf;
 
 TEST(TileShape, FullTilesKeepTheirConvexCorners) {
     // One full tile: its four corners are convex; two side by side share a flat top midpoint.
-    const TileMap m = ascii("....\n.##.\n....\n");
+    const TileMap m = mapOf("....\n.##.\n....\n");
     EXPECT_TRUE(m.isConvexCorner(1, 1));
     EXPECT_TRUE(m.isConvexCorner(3, 1));
     EXPECT_FALSE(m.isConvexCorner(2, 1)); // a flat face: 180°
@@ -28,7 +24,7 @@ TEST(TileShape, FullTilesKeepTheirConvexCorners) {
 
 TEST(TileShape, SlopeTipsAreConvexAndItsEmptyCornerIsNot) {
     // ◢ at (1, 1): solid corners at top-right (2, 1), bottom-right (2, 2), bottom-left (1, 2).
-    const TileMap m = ascii("....\n./..\n....\n");
+    const TileMap m = mapOf("....\n./..\n....\n");
     EXPECT_EQ(m.shape(1, 1), TileShape::SlopeBR);
     EXPECT_TRUE(m.isConvexCorner(2, 1));  // a 45° tip
     EXPECT_TRUE(m.isConvexCorner(1, 2));  // the other tip
@@ -48,7 +44,7 @@ TEST(TileShape, EachSlopeHasOneEmptyCorner) {
                  {"7", TileShape::SlopeTR, 0, 1},
                  {"r", TileShape::SlopeTL, 1, 1}};
     for (const auto& c : cases) {
-        const TileMap m = ascii(c.row);
+        const TileMap m = mapOf(c.row);
         EXPECT_EQ(m.shape(0, 0), c.shape) << c.row;
         for (int vy = 0; vy <= 1; ++vy)
             for (int vx = 0; vx <= 1; ++vx)
@@ -59,7 +55,7 @@ TEST(TileShape, EachSlopeHasOneEmptyCorner) {
 
 TEST(TileShape, AStraightRampHasNoCornerWhereItsTilesMeet) {
     // A ramp rising to the right, filled below: the joints along the diagonal are flat (180°).
-    const TileMap m = ascii("...../\n..../#\n.../##\n..####\n");
+    const TileMap m = mapOf("...../\n..../#\n.../##\n..####\n");
     EXPECT_FALSE(m.isConvexCorner(4, 2));
     EXPECT_FALSE(m.isConvexCorner(5, 1));
     EXPECT_TRUE(m.isConvexCorner(6, 0)); // the ramp's top tip
@@ -67,7 +63,7 @@ TEST(TileShape, AStraightRampHasNoCornerWhereItsTilesMeet) {
 
 TEST(TileShape, TopOfARampMeetingAFlatTopIsConvex) {
     // ◢ then a full tile: at the ramp's top the solid spans 135°.
-    const TileMap m = ascii("....\n./#.\n.###\n");
+    const TileMap m = mapOf("....\n./#.\n.###\n");
     EXPECT_EQ(m.sectorMask(2, 1), 0x04 | 0x03);
     EXPECT_TRUE(TileMap::convexSectors(m.sectorMask(2, 1)));
     EXPECT_TRUE(m.isConvexCorner(2, 1));
@@ -80,7 +76,7 @@ TEST(TileShape, TopOfARampMeetingAFlatTopIsConvex) {
 
 TEST(TileShape, AsciiRoundTripKeepsShapesAndBelts) {
     const char* text = "r..7\n\\../\n@belt 2.5\n>>.<\n";
-    const TileMap m = ascii(text);
+    const TileMap m = mapOf(text);
     EXPECT_EQ(m.shape(0, 0), TileShape::SlopeTL);
     EXPECT_EQ(m.shape(3, 0), TileShape::SlopeTR);
     EXPECT_EQ(m.shape(0, 1), TileShape::SlopeBL);
@@ -92,7 +88,7 @@ TEST(TileShape, AsciiRoundTripKeepsShapesAndBelts) {
     EXPECT_EQ(m.slopeCount(), 4);
     EXPECT_EQ(m.beltCount(), 3u);
     EXPECT_EQ(m.toAscii(), "r..7\n\\../\n@belt 2.5\n>>.<\n");
-    const TileMap plain = ascii("<>\n");
+    const TileMap plain = mapOf("<>\n");
     EXPECT_EQ(plain.beltSpeed(0, 0), -TileMap::kDefaultBeltSpeed);
     EXPECT_EQ(plain.toAscii(), "<>\n");
 }
@@ -124,13 +120,13 @@ TEST(TileShape, SetBeltRefusesBadSpeedsAndTilesOffTheMap) {
 }
 
 TEST(TileShape, SnapshotsKeepShapesAndBeltsAndOldMapsKeepTheirBytes) {
-    const World plain = World::create({}, ascii("#.\n.#\n")).value();
+    const World plain = World::create({}, mapOf("#.\n.#\n")).value();
     const auto plainBytes = saveSnapshot(plain);
     // Full and empty tiles are still the bytes 1 and 0.
     const World again = loadSnapshot<float>(plainBytes).value();
     EXPECT_EQ(saveSnapshot(again), plainBytes);
 
-    const World shaped = World::create({}, ascii("/\\7r\n@belt 0.75\n<>#.\n")).value();
+    const World shaped = World::create({}, mapOf("/\\7r\n@belt 0.75\n<>#.\n")).value();
     const auto bytes = saveSnapshot(shaped);
     const World loaded = loadSnapshot<float>(bytes).value();
     ASSERT_NE(loaded.map(), nullptr);

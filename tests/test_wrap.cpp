@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "support/scenes.hpp"
 #include "umirope/rope.hpp"
 #include "umirope_tools/check.hpp"
 #include "wrap_harness.hpp"
@@ -13,12 +14,6 @@ using namespace umirope;
 using namespace umirope::testing;
 
 namespace {
-
-TileMap mapOf(const char* ascii) {
-    auto m = TileMap::fromAscii(ascii, 8, "test");
-    EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
-    return std::move(m).value();
-}
 
 Rope kinematicRope(const TileMap& map, Vec2<float> a, Vec2<float> b) {
     RopeDef<float> def;

@@ -2,7 +2,8 @@
 // (exact_check.hpp): anchors a few ulps off lines through two corners, motions exactly through
 // bend points, ends sliding along faces through bends, pinch points, motions along grid lines and
 // 45° diagonals through vertices, both ends driven, 0.01 to 100000 px/frame, float and Q16.16.
-// Each failure names its seed: rerun it with --gtest_filter and the same seed to see it again.
+// Each failure names its seed: rerun it with --gtest_filter and UMIROPE_SEED=n (UMIROPE_VERBOSE=1
+// prints every motion).
 // The default run stays small; the suites ending in Slow (ctest label `slow`) sweep more seeds.
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@
 #include <vector>
 
 #include "exact_harness.hpp"
-#include "sanitizer.hpp"
+#include "support/seeds.hpp"
 
 using namespace umirope;
 using namespace umirope::testing;
@@ -32,12 +33,6 @@ struct HardCase {
     double slopes = 0.0;     ///< chance a solid tile is a 45° slope (hardMap)
     int ramps = 0;           ///< straight ramps of slope tiles stamped in
 };
-
-// UMIROPE_EXACT_VERBOSE=1 prints every motion (with --gtest_filter and one seed, to see a failure).
-bool verbose() {
-    static const bool on = std::getenv("UMIROPE_EXACT_VERBOSE") != nullptr;
-    return on;
-}
 
 template <class T>
 std::vector<Vec2<float>> pointsF(const BasicRope<T>& rope) {
@@ -92,7 +87,7 @@ std::string runHardCase(std::uint64_t seed, const HardCase& hc) {
         const Vec2<float> pivot = end == RopeEnd::A ? pts[1] : pts[pts.size() - 2];
         const Vec2<float> target = hardTarget(rng, map, corners, at, pivot, hc.focus);
         const float speed = hardSpeed(rng);
-        if (verbose())
+        if (verboseRun())
             std::fprintf(stderr, "motion %d: %s to (%.9g, %.9g) at %g px/frame from %s\n", m,
                          end == RopeEnd::A ? "A" : "B", target.x, target.y, speed, exact::ropeText(rope).c_str());
         p = driveChecked(rope, map, end, fromF<T>(target), speed, hc.maxSteps);
@@ -110,7 +105,7 @@ std::string runHardCase(std::uint64_t seed, const HardCase& hc) {
                     rope.step(ctx);
                 else
                     rope.solve(ctx);
-                if (verbose()) std::fprintf(stderr, "  frame %d: %s\n", f, exact::ropeText(rope).c_str());
+                if (verboseRun()) std::fprintf(stderr, "  frame %d: %s\n", f, exact::ropeText(rope).c_str());
                 p = exactProblem(map, rope, "dynamic frame " + std::to_string(f));
                 if (!p.empty()) return where + "after motion " + std::to_string(m) + ": " + p;
             }
@@ -122,27 +117,14 @@ std::string runHardCase(std::uint64_t seed, const HardCase& hc) {
     return "";
 }
 
-// Runs seeds [first, first + count) and reports how many broke, with the first three.
+// Seeds [first, first + count) through the shared sweep (support/seeds.hpp).
 template <class T>
 void sweep(std::uint64_t first, int count, const HardCase& hc) {
-    int broken = 0;
-    std::string shown;
-    if (const char* one = std::getenv("UMIROPE_EXACT_SEED")) {
-        const std::uint64_t seed = std::strtoull(one, nullptr, 10);
-        if (seed < first || seed >= first + static_cast<std::uint64_t>(count)) return;
-        first = seed;
-        count = 1;
-    } else {
-        count = sanitizerScaled(count); // a quarter of the seeds under ASan/UBSan (sanitizer.hpp)
-    }
-    for (int i = 0; i < count; ++i) {
-        const std::string p = runHardCase<T>(first + static_cast<std::uint64_t>(i), hc);
-        if (p.empty()) continue;
-        if (++broken <= 3) shown += p + "\n\n";
-    }
-    EXPECT_EQ(broken, 0) << broken << " of " << count << " ropes broke an invariant; the first:\n" << shown;
+    const SweepTally t = sweepSeeds(first, count, "ropes broke an invariant",
+                                    [&](std::uint64_t seed) { return runHardCase<T>(seed, hc); });
     if (hc.slopes > 0.0)
-        std::printf("slopes: seeds %llu +%d, %d broken\n", static_cast<unsigned long long>(first), count, broken);
+        std::printf("slopes: seeds %llu +%d, %d broken\n", static_cast<unsigned long long>(t.ran.first), t.ran.count,
+                    t.broken);
 }
 
 HardCase focused(int focus) {
@@ -187,7 +169,7 @@ TEST(WrapExactProperty, StepsSolvesAndReelsBetweenDrivesKeepInvariants) {
     sweep<float>(7000, 120, hc);
 }
 
-// UMIROPE_EXACT_SEED=n reruns one seed of every sweep (n, as a failure names it).
+// UMIROPE_SEED=n reruns one seed of every sweep (n, as a failure names it).
 TEST(WrapExactProperty, FixedPointRopesKeepInvariants) {
     HardCase hc;
     hc.bothEnds = true;

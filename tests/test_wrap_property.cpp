@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "sanitizer.hpp"
+#include "support/seeds.hpp"
 #include "umirope/path.hpp"
 #include "wrap_harness.hpp"
 
@@ -104,9 +104,11 @@ void randomWalkRetrace(std::uint64_t seed, int frames, std::int64_t& checkedFram
 
 TEST(WrapProperty, RandomWalksKeepInvariantsAndRetraceExactly) {
     std::int64_t checked = 0;
-    // A quarter of the seeds under ASan/UBSan (sanitizer.hpp), every one in `make test`.
-    const int seeds = umirope::testing::sanitizerScaled(300);
-    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+    // A quarter of the seeds under ASan/UBSan, every one in `make test` (support/seeds.hpp).
+    const SeedRange run = seedsToRun(1, 300);
+    const int seeds = run.count;
+    if (seeds == 0) return; // UMIROPE_SEED names a seed of another sweep
+    for (std::uint64_t seed = run.first; seed < run.first + static_cast<std::uint64_t>(seeds); ++seed) {
         randomWalkRetrace(seed, 120, checked);
         if (::testing::Test::HasFatalFailure()) return;
     }
@@ -117,8 +119,10 @@ TEST(WrapProperty, RandomWalksKeepInvariantsAndRetraceExactly) {
 // The same in caves with slopes (CaveDef::slopes 0.5): tips, ramps and their 135° tops.
 TEST(WrapProperty, RandomWalksRoundSlopesKeepInvariantsAndRetraceExactly) {
     std::int64_t checked = 0;
-    const int seeds = umirope::testing::sanitizerScaled(150);
-    for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+    const SeedRange run = seedsToRun(1, 150);
+    const int seeds = run.count;
+    if (seeds == 0) return; // UMIROPE_SEED names a seed of another sweep
+    for (std::uint64_t seed = run.first; seed < run.first + static_cast<std::uint64_t>(seeds); ++seed) {
         randomWalkRetrace(seed, 120, checked, 0.5);
         if (::testing::Test::HasFatalFailure()) return;
     }

@@ -3,16 +3,18 @@
 // must find nothing on any rope-frame.
 #include <gtest/gtest.h>
 
-#include "sanitizer.hpp"
+#include "support/seeds.hpp"
 #include "umirope_tools/stress.hpp"
 
 using namespace umirope;
 
 TEST(WrapStress, DynamicRopesInRandomCavesKeepEveryInvariant) {
     std::uint64_t frames = 0, wraps = 0, unwraps = 0;
-    // 4 of the 16 seeds under ASan/UBSan (sanitizer.hpp), all of them in `make test`.
-    const std::uint64_t seeds = static_cast<std::uint64_t>(umirope::testing::sanitizerScaled(16));
-    for (std::uint64_t seed = 100; seed < 100 + seeds; ++seed) {
+    // 4 of the 16 seeds under ASan/UBSan, all of them in `make test` (support/seeds.hpp).
+    const umirope::testing::SeedRange run = umirope::testing::seedsToRun(100, 16);
+    if (run.count == 0) return; // UMIROPE_SEED names a seed of another sweep
+    const std::uint64_t seeds = static_cast<std::uint64_t>(run.count);
+    for (std::uint64_t seed = run.first; seed < run.first + seeds; ++seed) {
         StressDef def;
         def.seed = seed;
         def.ropes = 24;
