@@ -85,10 +85,7 @@ TEST(Belt, ALureCarriedByABeltWithTheRopeWrappingOnTheWay) {
     // belt carries A under the block: the line catches on the block's top-left corner (64, 32),
     // then its lower-left one, and A stops at the belt's end, x = 104 px.
     World w = World::create(WorldDef<float>{{0.0f, 0.0f}}, beltUnderABlock()).value();
-    RopeDef<float> def;
-    def.endA = {24.0f, 64.0f};
-    def.endB = {90.0f, 10.0f};
-    def.length = 200.0f;
+    RopeDef<float> def{.endA = {24.0f, 64.0f}, .endB = {90.0f, 10.0f}, .length = 200.0f};
     def.lockedA = def.lockedB = true;
     def.mode = RopeMode::Rope;
     const RopeId id = w.createRope(def).value();
@@ -111,12 +108,8 @@ TEST(Belt, ALureCarriedByABeltWithTheRopeWrappingOnTheWay) {
 
 TEST(Belt, FreeEndsAndMapsWithoutBeltsAreNotCarried) {
     World w = World::create(WorldDef<float>{{0.0f, 0.0f}}, beltUnderABlock()).value();
-    RopeDef<float> def;
-    def.endA = {24.0f, 64.0f};
-    def.endB = {24.0f, 20.0f};
-    def.length = 44.0f;
-    def.lockedA = false;
-    def.lockedB = true;
+    RopeDef<float> def{
+        .endA = {24.0f, 64.0f}, .endB = {24.0f, 20.0f}, .length = 44.0f, .lockedA = false, .lockedB = true};
     const RopeId id = w.createRope(def).value();
     w.step();
     EXPECT_EQ(w.rope(id).endA().position.x, 24.0f); // a free end has no friction with the belt

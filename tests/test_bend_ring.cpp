@@ -71,11 +71,7 @@ TEST(BendRing, FullRingHoldsTheEndBackInsteadOfPassingThroughAWall) {
     TileMap map = TileMap::create(20, 20, 8).value();
     map.setSolid(10, 10, true); // px 80..88
     using SmallRope = BasicRope<float, BendRing<Bend<float>, 2>>;
-    RopeDef<float> def;
-    def.endA = {84, 40};
-    def.endB = {84, 60};
-    def.length = 20;
-    def.lockedA = true;
+    RopeDef<float> def{.endA = {84, 40}, .endB = {84, 60}, .length = 20, .lockedA = true};
     auto rope = SmallRope::create(def, &map).value();
     std::size_t violations = 0;
     bool wasHeld = false;
@@ -109,11 +105,7 @@ TEST(BendRing, FullRingHoldsTheEndBackInsteadOfPassingThroughAWall) {
 }
 
 TEST(BendRing, RopeRefusesMoreStartingBendsThanItsRingHolds) {
-    RopeDef<float> def;
-    def.endA = {0, 0};
-    def.endB = {40, 0};
-    def.bends = {{10, 5}, {20, -5}, {30, 5}};
-    def.length = 60;
+    RopeDef<float> def{.endA = {0, 0}, .endB = {40, 0}, .bends = {{10, 5}, {20, -5}, {30, 5}}, .length = 60};
     auto r = BasicRope<float, BendRing<Bend<float>, 2>>::create(def);
     ASSERT_FALSE(r.ok());
     EXPECT_NE(r.error().message.find("increase"), std::string::npos) << r.error().message;

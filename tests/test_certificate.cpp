@@ -64,14 +64,13 @@ void pivotOf(const BasicRope<T, B>& r, RopeEnd e, Vec2<T>& pivot, Vec2<T>& befor
 template <class T>
 RopeDef<T> sharedRope(Vec2<float> hook, Metric metric, Divide divide) {
     using S = ScalarTraits<T>;
-    RopeDef<T> def;
-    def.endA = {S::fromFloat(hook.x), S::fromFloat(hook.y)};
-    def.endB = {S::fromFloat(hook.x + bench::kRopeLength), S::fromFloat(hook.y)};
-    def.length = S::fromFloat(bench::kRopeLength);
-    def.stiffness = S::fromInt(1);
-    def.metric = metric;
-    def.divide = divide;
-    def.lockedA = true;
+    RopeDef<T> def{.endA = {S::fromFloat(hook.x), S::fromFloat(hook.y)},
+                   .endB = {S::fromFloat(hook.x + bench::kRopeLength), S::fromFloat(hook.y)},
+                   .length = S::fromFloat(bench::kRopeLength),
+                   .stiffness = S::fromInt(1),
+                   .metric = metric,
+                   .lockedA = true,
+                   .divide = divide};
     return def;
 }
 
@@ -835,13 +834,12 @@ TEST(Certificate, EndRestingOnAFloorMovesQuietly) {
     // grid lines: each frame gravity presses both into the floor, and the resting certificate
     // (faceStop) answers those moves, not the exact code.
     TileMap map = facesMap();
-    RopeDef<float> def;
-    def.endA = {201.5f, 88.0f};
-    def.endB = {231.5f, 88.0f};
-    def.velocityA = {0.05f, 0.0f};
-    def.velocityB = {0.05f, 0.0f};
-    def.length = 30.0f;
-    def.mode = RopeMode::Rope;
+    RopeDef<float> def{.endA = {201.5f, 88.0f},
+                       .endB = {231.5f, 88.0f},
+                       .velocityA = {0.05f, 0.0f},
+                       .velocityB = {0.05f, 0.0f},
+                       .length = 30.0f,
+                       .mode = RopeMode::Rope};
     Rope rope = Rope::create(def, &map).value();
     const StepContext<float> ctx{{0.0f, kUmiharaGravity}, &map};
     for (int f = 0; f < 20; ++f) rope.step(ctx);
@@ -878,11 +876,7 @@ TEST(Certificate, TileSetWhereAQuietEndIsGoingStopsIt) {
     RopeTwin<float, FloatDeque> tw;
     tw.map = &map;
     tw.where = "tile in the way";
-    RopeDef<float> def;
-    def.endA = {196.0f, 8.0f};
-    def.endB = {196.0f + 120.0f, 8.0f};
-    def.length = 120.0f;
-    def.lockedA = true;
+    RopeDef<float> def{.endA = {196.0f, 8.0f}, .endB = {196.0f + 120.0f, 8.0f}, .length = 120.0f, .lockedA = true};
     ASSERT_TRUE(tw.make(def));
     const Vec2<float> g{0.0f, kUmiharaGravity};
     for (int f = 0; f < 30; ++f) tw.step(g);
@@ -914,11 +908,7 @@ TEST(Certificate, MapSwappedUnderARopeMatchesExactSweep) {
     RopeTwin<float, FloatDeque> tw;
     tw.map = &first;
     tw.where = "map swap";
-    RopeDef<float> def;
-    def.endA = {196.0f, 8.0f};
-    def.endB = {300.0f, 8.0f};
-    def.length = 104.0f;
-    def.lockedA = true;
+    RopeDef<float> def{.endA = {196.0f, 8.0f}, .endB = {300.0f, 8.0f}, .length = 104.0f, .lockedA = true};
     ASSERT_TRUE(tw.make(def));
     const Vec2<float> g{0.0f, kUmiharaGravity};
     for (int round = 0; round < 40 && tw.problem.empty(); ++round) {
@@ -949,11 +939,7 @@ TEST(Certificate, StillEndKeepsItsNegativeZero) {
     WorldDef<float> wd;
     wd.gravity = {0.0f, 0.0f};
     WorldTwin<World> twin(wd, map);
-    RopeDef<float> def;
-    def.endA = {40.0f, 40.0f};
-    def.endB = {-0.0f, 40.0f};
-    def.length = 40.0f;
-    def.lockedA = true;
+    RopeDef<float> def{.endA = {40.0f, 40.0f}, .endB = {-0.0f, 40.0f}, .length = 40.0f, .lockedA = true};
     ASSERT_TRUE(twin.add(def));
     for (int f = 0; f < 3; ++f) {
         twin.step();
@@ -967,11 +953,7 @@ TEST(Certificate, DriveOntoItsOwnPointWithTheOtherZeroKeepsTheBits) {
     RopeTwin<float, FloatDeque> tw;
     tw.map = &map;
     tw.where = "drive to -0";
-    RopeDef<float> def;
-    def.endA = {40.0f, 40.0f};
-    def.endB = {0.0f, 40.0f};
-    def.length = 40.0f;
-    def.lockedA = true;
+    RopeDef<float> def{.endA = {40.0f, 40.0f}, .endB = {0.0f, 40.0f}, .length = 40.0f, .lockedA = true};
     ASSERT_TRUE(tw.make(def));
     tw.drive(RopeEnd::B, {-0.0f, 40.0f}, "drive B from (+0, 40) to (-0, 40)");
     tw.drive(RopeEnd::B, {0.0f, 40.0f}, "and back to (+0, 40)");
@@ -1032,13 +1014,12 @@ void expectFallQuiet(const char* what) {
     RopeTwin<T> tw;
     tw.map = &map;
     tw.where = what;
-    RopeDef<T> def;
-    def.endA = fromF<T>(Vec2<float>{100.0f, 40.0f});
-    def.endB = fromF<T>(Vec2<float>{180.0f, 50.0f});
-    def.velocityA = fromF<T>(Vec2<float>{0.5f, 0.0f});
-    def.length = fromF<T>(90.0f);
-    def.metric = Metric::Manhattan;
-    def.divide = Divide::Table;
+    RopeDef<T> def{.endA = fromF<T>(Vec2<float>{100.0f, 40.0f}),
+                   .endB = fromF<T>(Vec2<float>{180.0f, 50.0f}),
+                   .velocityA = fromF<T>(Vec2<float>{0.5f, 0.0f}),
+                   .length = fromF<T>(90.0f),
+                   .metric = Metric::Manhattan,
+                   .divide = Divide::Table};
     ASSERT_TRUE(tw.make(def)) << tw.problem;
     const Vec2<T> gravity{fromF<T>(0.0f), fromF<T>(kUmiharaGravity)};
     for (int f = 0; f < 200 && tw.problem.empty(); ++f) tw.step(gravity, "frame " + std::to_string(f));
@@ -1087,12 +1068,11 @@ bool tallyQuiet(const RopeTwin<T>& tw, std::uint64_t& quiet) {
 // the face's line as a ray, short of the corner, does. Its moves must be quiet, with the bits of
 // the exact path.
 RopeDef<float> woundRod() {
-    RopeDef<float> def;
-    def.endA = {60.0f, 40.0f};
-    def.lockedA = true;
-    def.bends = {{40.0f, 56.0f}, {40.0f, 64.0f}, {48.0f, 64.0f}};
-    def.endB = {48.0f, 62.4f};
-    def.length = std::sqrt(20.0f * 20.0f + 16.0f * 16.0f) + 8.0f + 8.0f + 1.6f;
+    RopeDef<float> def{.endA = {60.0f, 40.0f},
+                       .endB = {48.0f, 62.4f},
+                       .bends = {{40.0f, 56.0f}, {40.0f, 64.0f}, {48.0f, 64.0f}},
+                       .length = std::sqrt(20.0f * 20.0f + 16.0f * 16.0f) + 8.0f + 8.0f + 1.6f,
+                       .lockedA = true};
     return def;
 }
 
@@ -1892,12 +1872,11 @@ TEST(Certificate, AFailedRekeyInACooldownLeavesNoStaleBoxFixed) {
     RopeTwin<Fixed> tw;
     tw.map = &map;
     tw.where = "the ceiling";
-    RopeDef<Fixed> def;
-    def.endA = {Fixed{77}, Fixed{85}};
-    def.bends = {{Fixed{80}, Fixed{80}}};
-    def.endB = {Fixed::fromFloat(113.5), Fixed{49}};
-    def.length = Fixed{200};
-    def.mode = RopeMode::Rope;
+    RopeDef<Fixed> def{.endA = {Fixed{77}, Fixed{85}},
+                       .endB = {Fixed::fromFloat(113.5), Fixed{49}},
+                       .bends = {{Fixed{80}, Fixed{80}}},
+                       .length = Fixed{200},
+                       .mode = RopeMode::Rope};
     ASSERT_TRUE(tw.make(def)) << tw.problem;
     tw.drive(RopeEnd::B, fixedAt({115, 47}), "B up into the ceiling (stops at (115, 48))");
     tw.drive(RopeEnd::B, fixedAt({116, 47.5}), "B along the ceiling (to (116, 48))");

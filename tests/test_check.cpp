@@ -172,10 +172,7 @@ TEST(Checker, TwoBoxesFaceToFaceMakeASeam) {
 
 TEST(Checker, RopeOfAWorldIsCheckedAgainstItsBoxes) {
     const TileMap m = oneBlock();
-    RopeDef<float> def;
-    def.endA = {28, 15};
-    def.endB = {44, 15};
-    def.length = 16.0f;
+    RopeDef<float> def{.endA = {28, 15}, .endB = {44, 15}, .length = 16.0f};
     auto rope = Rope::create(def, &m);
     ASSERT_TRUE(rope.ok()) << rope.error().message;
     const std::vector<Box<float>> boxes{{{30.5f, 10.25f}, {40.5f, 20.25f}}};

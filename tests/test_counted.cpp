@@ -15,14 +15,13 @@ template <class S>
 OpCounts solveCost(Metric m, Divide d, bool lockedA, int inverseMassB = 1) {
     using T = Counted<S>;
     using TS = ScalarTraits<T>;
-    RopeDef<T> def;
-    def.inverseMassB = TS::fromInt(inverseMassB);
-    def.endA = {TS::fromInt(100), TS::fromInt(40)};
-    def.endB = {TS::fromInt(148), TS::fromInt(76)};
-    def.length = TS::fromInt(50);
-    def.metric = m;
-    def.divide = d;
-    def.lockedA = lockedA;
+    RopeDef<T> def{.endA = {TS::fromInt(100), TS::fromInt(40)},
+                   .endB = {TS::fromInt(148), TS::fromInt(76)},
+                   .length = TS::fromInt(50),
+                   .metric = m,
+                   .lockedA = lockedA,
+                   .inverseMassB = TS::fromInt(inverseMassB),
+                   .divide = d};
     auto rope = BasicRope<T>::create(def).value();
     const OpCounts before = opCounts();
     rope.solve(StepContext<T>{});
@@ -131,13 +130,12 @@ TEST(Counted, ExactDivisionCostsThreeDivisionsPerFreeEnd) {
 
 TEST(Counted, CountingDoesNotChangeTheResult) {
     // The same rope in Fixed and in Counted<Fixed> ends in the same bits.
-    RopeDef<Fixed> def;
-    def.endA = {Fixed{100}, Fixed{40}};
-    def.endB = {Fixed{40}, Fixed{40}};
-    def.length = Fixed{60};
-    def.lockedA = true;
-    def.metric = Metric::Octagonal;
-    def.divide = Divide::Table;
+    RopeDef<Fixed> def{.endA = {Fixed{100}, Fixed{40}},
+                       .endB = {Fixed{40}, Fixed{40}},
+                       .length = Fixed{60},
+                       .metric = Metric::Octagonal,
+                       .lockedA = true,
+                       .divide = Divide::Table};
     RopeDef<Counted<Fixed>> cdef;
     auto c = [](Vec2<Fixed> v) { return Vec2<Counted<Fixed>>{Counted<Fixed>::of(v.x), Counted<Fixed>::of(v.y)}; };
     cdef.endA = c(def.endA);

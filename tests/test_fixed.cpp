@@ -141,11 +141,10 @@ TEST(Fixed, RopeHangsLikeTheFloatRope) {
     auto run = [](auto zero) {
         using T = decltype(zero);
         using TS = ScalarTraits<T>;
-        RopeDef<T> def;
-        def.endA = {TS::fromInt(100), TS::fromInt(20)};
-        def.endB = {TS::fromInt(160), TS::fromInt(20)};
-        def.length = TS::fromInt(60);
-        def.lockedA = true;
+        RopeDef<T> def{.endA = {TS::fromInt(100), TS::fromInt(20)},
+                       .endB = {TS::fromInt(160), TS::fromInt(20)},
+                       .length = TS::fromInt(60),
+                       .lockedA = true};
         auto world = BasicWorld<T>::create(WorldDef<T>{}).value();
         const RopeId id = world.createRope(def).value();
         std::vector<float> xs;

@@ -389,11 +389,7 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
 }
 
 RopeDef<float> plainDef() {
-    RopeDef<float> d;
-    d.endA = {0, 0};
-    d.endB = {0, 50};
-    d.length = 50;
-    d.lockedA = true;
+    RopeDef<float> d{.endA = {0, 0}, .endB = {0, 50}, .length = 50, .lockedA = true};
     return d;
 }
 

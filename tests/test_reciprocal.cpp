@@ -71,12 +71,11 @@ TEST(ReciprocalTable, NormalizingByTableGivesUnitLengthWithoutDivision) {
 
 TEST(ReciprocalTable, RopeWithTableHoldsItsLengthLikeExactDivision) {
     for (Divide d : {Divide::Exact, Divide::Table}) {
-        RopeDef<Fixed> def;
-        def.endA = {Fixed{0}, Fixed{0}};
-        def.endB = {Fixed{70}, Fixed{-10}};
-        def.length = Fixed{50};
-        def.metric = Metric::Manhattan;
-        def.divide = d;
+        RopeDef<Fixed> def{.endA = {Fixed{0}, Fixed{0}},
+                           .endB = {Fixed{70}, Fixed{-10}},
+                           .length = Fixed{50},
+                           .metric = Metric::Manhattan,
+                           .divide = d};
         auto rope = BasicRope<Fixed>::create(def).value();
         EXPECT_EQ(rope.divide(), d);
         const StepContext<Fixed> ctx{{Fixed{}, Fixed::fromFloat(18.0 / 64.0)}, nullptr};

@@ -227,12 +227,11 @@ TEST(Png, UnwritablePathIsAnErrorNamingIt) {
 }
 
 TEST(SceneDraw, RopeShowsItsEndsBendsAndDimmerInnerPart) {
-    RopeDef<float> def;
-    def.endA = {10.0f, 40.0f};
-    def.bends = {{10.0f, 10.0f}, {50.0f, 10.0f}, {50.0f, 30.0f}};
-    def.endB = {80.0f, 30.0f};
-    def.length = 30.0f + 40.0f + 20.0f + 30.0f;
-    def.lockedA = true;
+    RopeDef<float> def{.endA = {10.0f, 40.0f},
+                       .endB = {80.0f, 30.0f},
+                       .bends = {{10.0f, 10.0f}, {50.0f, 10.0f}, {50.0f, 30.0f}},
+                       .length = 30.0f + 40.0f + 20.0f + 30.0f,
+                       .lockedA = true};
     auto rope = Rope::create(def);
     ASSERT_TRUE(rope.ok());
     Canvas c(100, 60);

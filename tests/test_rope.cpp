@@ -103,15 +103,14 @@ int restFrame(Rope r, const StepContext<float>& ctx, double threshold, int frame
 // A rigid Magnitude rod pendulum: A locked at the pivot, B free, released at rest theta0 rad
 // from the vertical (y down), friction 1.
 RopeDef<float> pendulum(float length, float theta0) {
-    RopeDef<float> d;
-    d.endA = {0.0f, 0.0f};
-    d.endB = {length * std::sin(theta0), length * std::cos(theta0)};
-    d.length = length;
-    d.lockedA = true;
-    d.stiffness = 1.0f;
-    d.friction = 1.0f;
-    d.metric = Metric::Magnitude;
-    d.mode = RopeMode::Rod;
+    RopeDef<float> d{.endA = {0.0f, 0.0f},
+                     .endB = {length * std::sin(theta0), length * std::cos(theta0)},
+                     .length = length,
+                     .stiffness = 1.0f,
+                     .metric = Metric::Magnitude,
+                     .mode = RopeMode::Rod,
+                     .lockedA = true,
+                     .friction = 1.0f};
     return d;
 }
 
@@ -136,12 +135,11 @@ TEST(Rope, RigidSolveWithLockedEndRestoresSetLength) {
     for (int deg = 0; deg < 360; deg += 15) {
         for (float actual : {60.0f, 99.0f, 101.0f, 180.0f}) {
             const double a = deg * kPi / 180.0;
-            RopeDef<float> d;
-            d.endA = {200.0f, 150.0f};
-            d.endB = {200.0f + actual * static_cast<float>(std::cos(a)),
-                      150.0f + actual * static_cast<float>(std::sin(a))};
-            d.length = setLength;
-            d.lockedA = true;
+            RopeDef<float> d{.endA = {200.0f, 150.0f},
+                             .endB = {200.0f + actual * static_cast<float>(std::cos(a)),
+                                      150.0f + actual * static_cast<float>(std::sin(a))},
+                             .length = setLength,
+                             .lockedA = true};
             Rope r = makeRope(d);
             r.solve(gravityOf(0.0f));
             EXPECT_NEAR(euclideanLength(r), setLength, 1e-4) << deg << " deg, from " << actual << " px";
@@ -159,11 +157,10 @@ TEST(Rope, RigidSolveWithLockedEndRestoresSetLengthThroughPulleys) {
     };
     for (const auto& bends : bendSets) {
         for (float off : {-20.0f, -3.0f, 0.5f, 25.0f}) {
-            RopeDef<float> d;
-            d.endA = {10.0f, 10.0f};
-            d.bends = bends;
-            d.endB = bends.back() + Vec2<float>{0.0f, 50.0f};
-            d.lockedA = true;
+            RopeDef<float> d{.endA = {10.0f, 10.0f},
+                             .endB = bends.back() + Vec2<float>{0.0f, 50.0f},
+                             .bends = bends,
+                             .lockedA = true};
             d.length = static_cast<float>(polylineLength(d.endA, d.bends, d.endB)) - off; // B `off` px too far
             Rope r = makeRope(d);
             r.solve(gravityOf(0.0f));
@@ -175,10 +172,7 @@ TEST(Rope, RigidSolveWithLockedEndRestoresSetLengthThroughPulleys) {
 }
 
 TEST(Rope, RigidSolveWithFreeEndsRestoresSetLengthThroughPulleys) {
-    RopeDef<float> d;
-    d.endA = {20.0f, 90.0f};
-    d.bends = {{60.0f, 20.0f}, {160.0f, 20.0f}};
-    d.endB = {210.0f, 110.0f};
+    RopeDef<float> d{.endA = {20.0f, 90.0f}, .endB = {210.0f, 110.0f}, .bends = {{60.0f, 20.0f}, {160.0f, 20.0f}}};
     d.length = 250.0f; // the polyline is about 284.4 px
     Rope r = makeRope(d);
     r.solve(gravityOf(0.0f));
@@ -189,13 +183,12 @@ TEST(Rope, RigidSolveRestoresSetLengthUnderItsOwnMetric) {
     // Every metric is positively homogeneous, so moving an end along its normalised direction by
     // the error fixes the length as that metric measures it, in one solve.
     for (Metric m : {Metric::Magnitude, Metric::Manhattan, Metric::Octagonal}) {
-        RopeDef<float> d;
-        d.endA = {0.0f, 0.0f};
-        d.bends = {{50.0f, 30.0f}};
-        d.endB = {130.0f, 90.0f};
-        d.length = 120.0f;
-        d.lockedA = true;
-        d.metric = m;
+        RopeDef<float> d{.endA = {0.0f, 0.0f},
+                         .endB = {130.0f, 90.0f},
+                         .bends = {{50.0f, 30.0f}},
+                         .length = 120.0f,
+                         .metric = m,
+                         .lockedA = true};
         Rope r = makeRope(d);
         r.solve(gravityOf(0.0f));
         const Vec2<float> bend{50.0f, 30.0f};
@@ -207,12 +200,8 @@ TEST(Rope, RigidSolveRestoresSetLengthUnderItsOwnMetric) {
 
 TEST(Rope, StiffnessFixesThatShareOfTheError) {
     for (float k : {0.0f, 0.2f, 0.5f, 1.0f}) {
-        RopeDef<float> d;
-        d.endA = {0.0f, 0.0f};
-        d.endB = {0.0f, 150.0f};
-        d.length = 100.0f;
-        d.lockedA = true;
-        d.stiffness = k;
+        RopeDef<float> d{
+            .endA = {0.0f, 0.0f}, .endB = {0.0f, 150.0f}, .length = 100.0f, .stiffness = k, .lockedA = true};
         Rope r = makeRope(d);
         r.solve(gravityOf(0.0f));
         EXPECT_NEAR(euclideanLength(r), 150.0 - 50.0 * k, 1e-4) << "stiffness " << k;
@@ -247,10 +236,7 @@ TEST(Rope, FreeEndsReceiveEqualAndOppositeCorrections) {
 }
 
 TEST(Rope, FreeEndsThroughPulleysEachMoveHalfTowardTheirPulley) {
-    RopeDef<float> d;
-    d.endA = {0.0f, 100.0f};
-    d.bends = {{30.0f, 20.0f}, {200.0f, 20.0f}};
-    d.endB = {260.0f, 120.0f};
+    RopeDef<float> d{.endA = {0.0f, 100.0f}, .endB = {260.0f, 120.0f}, .bends = {{30.0f, 20.0f}, {200.0f, 20.0f}}};
     d.length = static_cast<float>(polylineLength(d.endA, d.bends, d.endB) - 30.0); // 30 px too long
     Rope r = makeRope(d);
     r.solve(gravityOf(0.0f));
@@ -302,10 +288,7 @@ TEST(Rope, LockedEndAbsorbsNothingAndFreeEndTakesWholeCorrection) {
 }
 
 TEST(Rope, BothEndsLockedNothingMovesOverManySteps) {
-    RopeDef<float> d;
-    d.endA = {10.0f, 10.0f};
-    d.bends = {{80.0f, 5.0f}};
-    d.endB = {150.0f, 70.0f};
+    RopeDef<float> d{.endA = {10.0f, 10.0f}, .endB = {150.0f, 70.0f}, .bends = {{80.0f, 5.0f}}};
     d.velocityA = {2.0f, -1.0f}; // a locked end ignores a given velocity
     d.velocityB = {-3.0f, 4.0f};
     d.length = 50.0f; // far too short: the constraint wants to move both ends
@@ -338,11 +321,7 @@ TEST(Rope, RodModeCorrectsCompression) {
 }
 
 TEST(Rope, RopeModeLeavesShortRopeSlack) {
-    RopeDef<float> d;
-    d.endA = {0.0f, 0.0f};
-    d.endB = {30.0f, 40.0f};
-    d.length = 100.0f;
-    d.mode = RopeMode::Rope;
+    RopeDef<float> d{.endA = {0.0f, 0.0f}, .endB = {30.0f, 40.0f}, .length = 100.0f, .mode = RopeMode::Rope};
     Rope r = makeRope(d); // both ends free: neither may be pushed apart
     r.solve(gravityOf(0.0f));
     EXPECT_EQ(r.endA().position, d.endA);
@@ -365,12 +344,8 @@ TEST(Rope, SlackRopeEndFallsFreelyUntilTaut) {
     // A slack Rope-mode end is a free particle: y_n = y_0 + g·n(n+1)/2 (Verlet from rest) until
     // the rope is taut, then it hangs at the set length. A Rod would push it out at frame 1.
     const float g = 0.25f;
-    RopeDef<float> d;
-    d.endA = {0.0f, 0.0f};
-    d.endB = {0.0f, 20.0f};
-    d.length = 100.0f;
-    d.lockedA = true;
-    d.mode = RopeMode::Rope;
+    RopeDef<float> d{
+        .endA = {0.0f, 0.0f}, .endB = {0.0f, 20.0f}, .length = 100.0f, .mode = RopeMode::Rope, .lockedA = true};
     Rope r = makeRope(d);
     // y_24 = 20 + 0.25·300 = 95 px (still slack); y_25 would be 101.25 px. All exact in float.
     for (int n = 1; n <= 24; ++n) {
@@ -526,12 +501,11 @@ TEST(Rope, ManhattanRopeAt45DegreesIsShorterBySqrt2) {
         }
     }
     // The worst case, stated plainly: at 45° the true length is set/sqrt(2) = 70.71 px.
-    RopeDef<float> d;
-    d.endA = {0.0f, 0.0f};
-    d.endB = {80.0f, 80.0f};
-    d.length = setLength;
-    d.lockedA = true;
-    d.metric = Metric::Manhattan;
+    RopeDef<float> d{.endA = {0.0f, 0.0f},
+                     .endB = {80.0f, 80.0f},
+                     .length = setLength,
+                     .metric = Metric::Manhattan,
+                     .lockedA = true};
     Rope r = makeRope(d);
     r.solve(gravityOf(0.0f));
     EXPECT_NEAR(r.trueLength(), setLength / std::sqrt(2.0f), 1e-4f);
@@ -581,12 +555,8 @@ TEST(Rope, BouncyStretchOscillationDecaysAsClosedForm) {
     // solution from rest is x_n = x_0 · (1 − k)^(n/2) · cos(n·φ), cos φ = sqrt(1 − k).
     // Rigid (k = 1) gives x_1 = 0: the error is gone in one frame.
     for (float k : {0.2f, 0.5f, 1.0f}) {
-        RopeDef<float> d;
-        d.endA = {0.0f, 0.0f};
-        d.endB = {0.0f, 140.0f};
-        d.length = 100.0f;
-        d.lockedA = true;
-        d.stiffness = k;
+        RopeDef<float> d{
+            .endA = {0.0f, 0.0f}, .endB = {0.0f, 140.0f}, .length = 100.0f, .stiffness = k, .lockedA = true};
         Rope r = makeRope(d);
         const double x0 = 40.0;
         const double phi = std::acos(std::sqrt(1.0 - k));
@@ -603,12 +573,8 @@ TEST(Rope, BouncyRopeHangsStretchedByOneMinusKGOverK) {
     // (1 − k)·g/k px (1 px for k = 0.2, g = 0.25); the rigid one at exactly its set length.
     const float g = 0.25f;
     for (float k : {0.2f, 0.5f, 1.0f}) {
-        RopeDef<float> d;
-        d.endA = {0.0f, 0.0f};
-        d.endB = {0.0f, 100.0f};
-        d.length = 100.0f;
-        d.lockedA = true;
-        d.stiffness = k;
+        RopeDef<float> d{
+            .endA = {0.0f, 0.0f}, .endB = {0.0f, 100.0f}, .length = 100.0f, .stiffness = k, .lockedA = true};
         Rope r = makeRope(d);
         for (int i = 0; i < 2000; ++i) r.step(gravityOf(g));
         EXPECT_NEAR(r.endB().position.y, 100.0 + (1.0 - k) * g / k, 1e-3) << "k " << k;
@@ -619,12 +585,8 @@ TEST(Rope, BouncyTakesMoreFramesToComeToRestThanRigid) {
     // The same data for both: A locked, B released at rest 40 px beyond a 100 px set length,
     // straight below A, g = 0.25 px/frame², friction 1. Rest: kinetic energy of the ends below
     // 1e-6 px²/frame² from that frame to the end of the run.
-    RopeDef<float> d;
-    d.endA = {0.0f, 0.0f};
-    d.endB = {0.0f, 140.0f};
-    d.length = 100.0f;
-    d.lockedA = true;
-    d.stiffness = 1.0f;
+    RopeDef<float> d{
+        .endA = {0.0f, 0.0f}, .endB = {0.0f, 140.0f}, .length = 100.0f, .stiffness = 1.0f, .lockedA = true};
     const StepContext<float> ctx = gravityOf(0.25f);
     const int rigid = restFrame(makeRope(d), ctx, 1e-6, 2000);
     d.stiffness = 0.2f;
@@ -752,11 +714,7 @@ TEST(Rope, StepDoesTheSameWorkWithTwoOrTwoHundredBends) {
 namespace {
 
 RopeDef<float> validDef() {
-    RopeDef<float> d;
-    d.endA = {10.0f, 10.0f};
-    d.bends = {{50.0f, 5.0f}};
-    d.endB = {90.0f, 40.0f};
-    d.length = 96.0f;
+    RopeDef<float> d{.endA = {10.0f, 10.0f}, .endB = {90.0f, 40.0f}, .bends = {{50.0f, 5.0f}}, .length = 96.0f};
     return d;
 }
 

@@ -481,12 +481,11 @@ void worldSweep(std::uint64_t first, int count, int frames = 240) {
 template <class T>
 void restsOnARamp(const char* text, Vec2<float> anchor, Vec2<float> start, bool lockedA) {
     const TileMap map = mapOf(text);
-    RopeDef<T> def;
-    def.endA = fromF<T>(anchor);
-    def.endB = fromF<T>(start);
-    def.lockedA = lockedA;
-    def.mode = RopeMode::Rope;
-    def.length = fromF<T>(length(start - anchor, Metric::Magnitude));
+    RopeDef<T> def{.endA = fromF<T>(anchor),
+                   .endB = fromF<T>(start),
+                   .length = fromF<T>(length(start - anchor, Metric::Magnitude)),
+                   .mode = RopeMode::Rope,
+                   .lockedA = lockedA};
     auto made = BasicRope<T>::create(def, &map);
     ASSERT_TRUE(made.ok()) << made.error().message;
     BasicRope<T> rope = std::move(made).value();

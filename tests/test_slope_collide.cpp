@@ -607,12 +607,11 @@ void settlesInAValley() {
     using S = ScalarTraits<T>;
     // ◣ then ◢ over a floor: a V whose bottom is the vertex (16, 24).
     const TileMap map = TileMap::fromAscii("....\n....\n.\\/.\n####\n").value();
-    RopeDef<T> def;
-    def.endA = vec<T>(16, 1);
-    def.endB = vec<T>(11.5, 4);
-    def.lockedA = true;
-    def.mode = RopeMode::Rope;
-    def.length = S::fromInt(1000);
+    RopeDef<T> def{.endA = vec<T>(16, 1),
+                   .endB = vec<T>(11.5, 4),
+                   .length = S::fromInt(1000),
+                   .mode = RopeMode::Rope,
+                   .lockedA = true};
     auto made = BasicRope<T>::create(def, &map);
     ASSERT_TRUE(made.ok()) << made.error().message;
     BasicRope<T> rope = std::move(made).value();
@@ -658,12 +657,11 @@ TEST(SlopeCollision, DrivenAndSwingingRopesOverSlopesStayOutOfTheSolid) {
             b = {static_cast<float>(rng.uniform(0, 96)), static_cast<float>(rng.uniform(0, 96))};
         } while (checkerInside(map, b) || !checkerSegmentFree(map, a, b));
         const bool swing = trial % 2 == 1;
-        RopeDef<float> def;
-        def.endA = a;
-        def.endB = b;
-        def.lockedA = true;
-        def.lockedB = !swing;
-        def.length = swing ? length(b - a, Metric::Magnitude) + 1.0f : 1000.0f;
+        RopeDef<float> def{.endA = a,
+                           .endB = b,
+                           .length = swing ? length(b - a, Metric::Magnitude) + 1.0f : 1000.0f,
+                           .lockedA = true,
+                           .lockedB = !swing};
         auto made = Rope::create(def, &map);
         ASSERT_TRUE(made.ok()) << made.error().message;
         Rope rope = std::move(made).value();

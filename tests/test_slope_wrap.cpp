@@ -104,10 +104,7 @@ TEST(SlopeWrap, RopesStartInASlopesEmptyHalf) {
         }
     }
     // A start an ulp inside the solid half is refused.
-    RopeDef<float> def;
-    def.endA = {20.0f, std::nextafter(20.0f, 30.0f)};
-    def.endB = {20.0f, 0.0f};
-    def.length = 100.0f;
+    RopeDef<float> def{.endA = {20.0f, std::nextafter(20.0f, 30.0f)}, .endB = {20.0f, 0.0f}, .length = 100.0f};
     EXPECT_FALSE(Rope::create(def, &map).ok());
 }
 

@@ -16,11 +16,7 @@ using namespace umirope;
 namespace {
 
 RopeDef<float> hanging(float x, float length) {
-    RopeDef<float> d;
-    d.endA = {x, 20.0f};
-    d.endB = {x + 30.0f, 40.0f};
-    d.length = length;
-    d.lockedA = true;
+    RopeDef<float> d{.endA = {x, 20.0f}, .endB = {x + 30.0f, 40.0f}, .length = length, .lockedA = true};
     return d;
 }
 

@@ -153,13 +153,12 @@ TEST(Wrap, OneFastStepCatchesSeveralCornersInOrder) {
 TEST(Wrap, EndNeverEntersASolidTileAtAnySpeed) {
     const TileMap map = mapOf(kBlock);
     for (float speed : {30.0f, 40.0f, 1000.0f, 1.0e6f}) {
-        RopeDef<float> def;
-        def.endA = {4, 4};
-        def.endB = {10, 40};
-        def.velocityB = {speed, 0.0f};
-        def.lockedA = true;
-        def.length = 500.0f;
-        def.mode = RopeMode::Rope;
+        RopeDef<float> def{.endA = {4, 4},
+                           .endB = {10, 40},
+                           .velocityB = {speed, 0.0f},
+                           .length = 500.0f,
+                           .mode = RopeMode::Rope,
+                           .lockedA = true};
         auto made = Rope::create(def, &map);
         ASSERT_TRUE(made.ok());
         Rope rope = std::move(made).value();
@@ -173,13 +172,12 @@ TEST(Wrap, EndNeverEntersASolidTileAtAnySpeed) {
 
 TEST(Wrap, StoppingAtAWallKeepsTheSlidingVelocity) {
     const TileMap map = mapOf(kBlock);
-    RopeDef<float> def;
-    def.endA = {4, 4};
-    def.endB = {24, 30};
-    def.velocityB = {20.0f, 6.0f};
-    def.lockedA = true;
-    def.length = 500.0f;
-    def.mode = RopeMode::Rope;
+    RopeDef<float> def{.endA = {4, 4},
+                       .endB = {24, 30},
+                       .velocityB = {20.0f, 6.0f},
+                       .length = 500.0f,
+                       .mode = RopeMode::Rope,
+                       .lockedA = true};
     Rope rope = std::move(Rope::create(def, &map)).value();
     rope.step(StepContext<float>{{0.0f, 0.0f}, &map});
     EXPECT_EQ(rope.endB().position.x, 32.0f);
@@ -194,13 +192,12 @@ TEST(Wrap, EndsDoNotSlideIntoTheCrackBetweenTwoSolidTiles) {
                               "...#..\n"
                               "..##..\n"
                               "......\n");
-    RopeDef<float> def;
-    def.endA = {4, 4};
-    def.endB = {20, 14};
-    def.velocityB = {10.0f, 6.0f};
-    def.lockedA = true;
-    def.length = 500.0f;
-    def.mode = RopeMode::Rope;
+    RopeDef<float> def{.endA = {4, 4},
+                       .endB = {20, 14},
+                       .velocityB = {10.0f, 6.0f},
+                       .length = 500.0f,
+                       .mode = RopeMode::Rope,
+                       .lockedA = true};
     Rope rope = std::move(Rope::create(def, &map)).value();
     rope.step(StepContext<float>{{0.0f, 0.0f}, &map});
     EXPECT_LE(rope.endB().position.x, 24.0f);
@@ -209,12 +206,8 @@ TEST(Wrap, EndsDoNotSlideIntoTheCrackBetweenTwoSolidTiles) {
 
 TEST(Wrap, BothEndsFreeWithNoBendsWrapFromEitherEnd) {
     const TileMap map = mapOf(kBlock);
-    RopeDef<float> def;
-    def.endA = {20, 20};
-    def.endB = {60, 20};
-    def.velocityA = {0.0f, 3.0f};
-    def.velocityB = {0.0f, 3.0f};
-    def.length = 40.0f;
+    RopeDef<float> def{
+        .endA = {20, 20}, .endB = {60, 20}, .velocityA = {0.0f, 3.0f}, .velocityB = {0.0f, 3.0f}, .length = 40.0f};
     auto made = Rope::create(def, &map);
     ASSERT_TRUE(made.ok());
     Rope rope = std::move(made).value();

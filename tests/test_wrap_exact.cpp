@@ -20,10 +20,7 @@ const std::string kRepro = std::string(UMIROPE_SOURCE_DIR) + "/tests/data/repro/
 
 // A rope from def's points (bends given), both ends locked; the test fails if create() refuses.
 Rope ropeThrough(const TileMap& map, Vec2<float> a, std::vector<Vec2<float>> bends, Vec2<float> b) {
-    RopeDef<float> def;
-    def.endA = a;
-    def.endB = b;
-    def.bends = std::move(bends);
+    RopeDef<float> def{.endA = a, .endB = b, .bends = std::move(bends)};
     def.lockedA = def.lockedB = true;
     def.length = 1000.0f;
     auto r = Rope::create(def, &map);
@@ -205,10 +202,7 @@ TEST(WrapExact, SubnormalCoordinatesFallInTheRightCell) {
     const float right = std::numeric_limits<float>::denorm_min() * 3.0f;
     Rope rope = ropeThrough(map, {left, 4.0f}, {}, {left, 12.0f});
     EXPECT_EQ(exactProblem(map, rope, "start"), "");
-    RopeDef<float> inside;
-    inside.endA = {right, 4.0f};
-    inside.endB = {right, 12.0f};
-    inside.length = 8.0f;
+    RopeDef<float> inside{.endA = {right, 4.0f}, .endB = {right, 12.0f}, .length = 8.0f};
     EXPECT_FALSE(Rope::create(inside, &map).ok()) << "an end 3 subnormal ulps inside tile (0, 0)";
     // End B driven from the left straight through tile (0, 0) stops on its left face, x = 0.
     auto moved = rope.driveEnd(RopeEnd::B, {right, 4.0f}, &map);

@@ -56,7 +56,7 @@ struct RopeDef {
     Vec2<T> endB{};                               ///< px, start of end B
     Vec2<T> velocityA{};                          ///< px/frame, initial velocity of end A
     Vec2<T> velocityB{};                          ///< px/frame, initial velocity of end B
-    std::vector<Vec2<T>> bends;                   ///< px, initial bends from A to B (pulleys when no map)
+    std::vector<Vec2<T>> bends{};                 ///< px, initial bends from A to B (pulleys when no map)
     T length = ScalarTraits<T>::fromInt(0);       ///< px, set length; must be > 0
     T stiffness = ScalarTraits<T>::fromInt(1);    ///< share of the length error fixed each frame, in
                                                   ///< [0, 1]: 1 the seed's rigid, 0.2 its bouncy
