@@ -42,6 +42,7 @@ using namespace umirope::testing;
 
 namespace {
 
+/// The end's neighbouring point (its pivot) and the point before it, px.
 template <class T, class B>
 void pivotOf(const BasicRope<T, B>& r, RopeEnd e, Vec2<T>& pivot, Vec2<T>& before, bool& bend) {
     std::vector<Vec2<T>> pts;
@@ -318,9 +319,7 @@ std::string runHard(std::uint64_t seed, const HardScene& hs) {
         placed = !(a == b) && freePoint(map, a) && freePoint(map, b) && freeSegment(map, a, b);
     }
     if (!placed) return "";
-    RopeTwin<T, B> tw;
-    tw.map = &map;
-    tw.where = "seed " + std::to_string(seed) + " map\n" + map.toAscii();
+    RopeTwin<T, B> tw(map, "seed " + std::to_string(seed) + " map\n" + map.toAscii());
     RopeDef<T> def;
     def.endA = fromF<T>(a);
     def.endB = fromF<T>(b);
@@ -612,9 +611,7 @@ std::string runSliding(std::uint64_t seed, int frames) {
     using S = ScalarTraits<T>;
     Random rng(seed);
     TileMap map = facesMap();
-    RopeTwin<T, B> tw;
-    tw.map = &map;
-    tw.where = "sliding seed " + std::to_string(seed);
+    RopeTwin<T, B> tw(map, "sliding seed " + std::to_string(seed));
     RopeDef<T> def;
     const float xa = static_cast<float>(rng.uniform(170.0, 200.0)), xb = static_cast<float>(rng.uniform(205.0, 245.0));
     def.endA = fromF<T>(Vec2<float>{xa, 88.0f});
@@ -873,9 +870,7 @@ TEST(Certificate, TileSetWhereAQuietEndIsGoingStopsIt) {
     // stop it exactly as the certificate-off rope is stopped, on the very next move.
     TileMap map = TileMap::create(48, 36, 8).value();
     map.setSolid(24, 0, true);
-    RopeTwin<float, FloatDeque> tw;
-    tw.map = &map;
-    tw.where = "tile in the way";
+    RopeTwin<float, FloatDeque> tw(map, "tile in the way");
     RopeDef<float> def{.endA = {196.0f, 8.0f}, .endB = {196.0f + 120.0f, 8.0f}, .length = 120.0f, .lockedA = true};
     ASSERT_TRUE(tw.make(def));
     const Vec2<float> g{0.0f, kUmiharaGravity};
@@ -905,9 +900,7 @@ TEST(Certificate, MapSwappedUnderARopeMatchesExactSweep) {
     TileMap first = TileMap::create(48, 36, 8).value();
     first.setSolid(24, 0, true);
     TileMap second = first;
-    RopeTwin<float, FloatDeque> tw;
-    tw.map = &first;
-    tw.where = "map swap";
+    RopeTwin<float, FloatDeque> tw(first, "map swap");
     RopeDef<float> def{.endA = {196.0f, 8.0f}, .endB = {300.0f, 8.0f}, .length = 104.0f, .lockedA = true};
     ASSERT_TRUE(tw.make(def));
     const Vec2<float> g{0.0f, kUmiharaGravity};
@@ -950,9 +943,7 @@ TEST(Certificate, StillEndKeepsItsNegativeZero) {
 TEST(Certificate, DriveOntoItsOwnPointWithTheOtherZeroKeepsTheBits) {
     TileMap map = TileMap::create(20, 20, 8).value();
     map.setSolid(10, 10, true);
-    RopeTwin<float, FloatDeque> tw;
-    tw.map = &map;
-    tw.where = "drive to -0";
+    RopeTwin<float, FloatDeque> tw(map, "drive to -0");
     RopeDef<float> def{.endA = {40.0f, 40.0f}, .endB = {0.0f, 40.0f}, .length = 40.0f, .lockedA = true};
     ASSERT_TRUE(tw.make(def));
     tw.drive(RopeEnd::B, {-0.0f, 40.0f}, "drive B from (+0, 40) to (-0, 40)");
@@ -1011,9 +1002,7 @@ template <class T>
 void expectFallQuiet(const char* what) {
     TileMap map = TileMap::create(40, 1500, 8).value(); // 12 000 px of fall, under Q16.16's range
     for (int x = 0; x < 40; ++x) map.setSolid(x, 0, true);
-    RopeTwin<T> tw;
-    tw.map = &map;
-    tw.where = what;
+    RopeTwin<T> tw(map, what);
     RopeDef<T> def{.endA = fromF<T>(Vec2<float>{100.0f, 40.0f}),
                    .endB = fromF<T>(Vec2<float>{180.0f, 50.0f}),
                    .velocityA = fromF<T>(Vec2<float>{0.5f, 0.0f}),
@@ -1084,9 +1073,7 @@ TileMap loneTileMap() {
 
 TEST(Certificate, AnEndOnAFaceInLineWithItsBendAndTheFacesFarCornerMovesQuietly) {
     TileMap map = loneTileMap();
-    RopeTwin<float> tw;
-    tw.map = &map;
-    tw.where = "end on a face";
+    RopeTwin<float> tw(map, "end on a face");
     ASSERT_TRUE(tw.make(woundRod())) << tw.problem;
     const Vec2<float> gravity{0.0f, kUmiharaGravity};
     for (int f = 0; f < 20 && tw.problem.empty(); ++f) tw.step(gravity, "frame " + std::to_string(f));
@@ -1110,9 +1097,7 @@ TEST(Certificate, MotionsAlongAFaceThroughItsFarCornerMatchExactSweep) {
     std::uint64_t quiet = 0;
     for (std::uint64_t seed = 1; seed <= 300; ++seed) {
         Random rng(seed);
-        RopeTwin<float> tw;
-        tw.map = &map;
-        tw.where = "seed " + std::to_string(seed);
+        RopeTwin<float> tw(map, "seed " + std::to_string(seed));
         RopeDef<float> def = woundRod();
         def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
         ASSERT_TRUE(tw.make(def)) << tw.problem;
@@ -1164,9 +1149,7 @@ void expectOneBendFreeQuiet(const char* scalar) {
     std::uint64_t quiet = 0, moves = 0;
     for (std::uint64_t seed = 1; seed <= 40; ++seed) {
         Random rng(seed);
-        RopeTwin<T> tw;
-        tw.map = &map;
-        tw.where = std::string(scalar) + " seed " + std::to_string(seed);
+        RopeTwin<T> tw(map, std::string(scalar) + " seed " + std::to_string(seed));
         RopeDef<T> def = ropeOverCorner<T>(rng);
         def.mode = RopeMode::Rod;
         def.velocityA = {fromF<T>(static_cast<float>(rng.uniform(-1.5, 1.5))),
@@ -1284,9 +1267,7 @@ std::uint64_t pairBesideSweep(std::uint64_t first, std::uint64_t seeds) {
     std::uint64_t quiet = 0;
     for (std::uint64_t seed = first; seed < first + seeds; ++seed) {
         Random rng(seed);
-        RopeTwin<T> tw;
-        tw.map = &map;
-        tw.where = "seed " + std::to_string(seed);
+        RopeTwin<T> tw(map, "seed " + std::to_string(seed));
         // A random rope may run through the column, and is refused: draw again.
         const int kind = static_cast<int>(rng.below(3));
         bool made = false;
@@ -1343,9 +1324,7 @@ template <class T>
 void expectPairBesideQuiet(const char* scalar, std::uint64_t minFall, std::uint64_t minPast) {
     const bench::SharedLayout layout = bench::makeSharedLayout(1);
     TileMap map = layout.map;
-    RopeTwin<T> tw;
-    tw.map = &map;
-    tw.where = scalar;
+    RopeTwin<T> tw(map, scalar);
     RopeDef<T> def = sharedRope<T>(layout.hooks[0], Metric::Manhattan, Divide::Table);
     def.lockedA = false;
     ASSERT_TRUE(tw.make(def)) << tw.where << ": " << tw.problem;
@@ -1751,9 +1730,7 @@ std::string nearBendSweep(std::uint64_t first, std::uint64_t seeds, bool ceiling
         // the seed has made its operations.
         int op = 0;
         for (int rope = 0; op < 48; ++rope) {
-            RopeTwin<Fixed> tw;
-            tw.map = &map;
-            tw.where = "seed " + std::to_string(seed) + " rope " + std::to_string(rope);
+            RopeTwin<Fixed> tw(map, "seed " + std::to_string(seed) + " rope " + std::to_string(rope));
             // Under the ceiling a rope may run through it, and is refused: draw again.
             bool made = false;
             for (int draw = 0; draw < 50 && !made; ++draw) made = tw.make(nearBendRope(rng));
@@ -1869,9 +1846,7 @@ TEST(Certificate, NearEndAcrossItsUnwrapLineWhileTheOtherLeavesItsRegionMatchesE
 // rekey branch did not refresh boxInCone when keyCone failed.
 TEST(Certificate, AFailedRekeyInACooldownLeavesNoStaleBoxFixed) {
     TileMap map = nearBendMap(true);
-    RopeTwin<Fixed> tw;
-    tw.map = &map;
-    tw.where = "the ceiling";
+    RopeTwin<Fixed> tw(map, "the ceiling");
     RopeDef<Fixed> def{.endA = {Fixed{77}, Fixed{85}},
                        .endB = {Fixed::fromFloat(113.5), Fixed{49}},
                        .bends = {{Fixed{80}, Fixed{80}}},

@@ -32,9 +32,11 @@ namespace umirope::testing {
 // ---------------------------------------------------------------------------------------------
 // 1. The state, as bits
 
+/// A scalar's raw bits, for comparing states exactly.
 inline std::uint64_t bitsOf(float v) { return std::bit_cast<std::uint32_t>(v); }
 inline std::uint64_t bitsOf(Fixed v) { return static_cast<std::uint32_t>(v.raw()); }
 
+/// A scalar as text: its value and its exact bits (hex float, or the Q16.16 raw value).
 inline std::string num(float v) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.9g (%a)", static_cast<double>(v), static_cast<double>(v));
@@ -45,6 +47,7 @@ inline std::string num(Fixed v) {
     std::snprintf(buf, sizeof buf, "%.9g (raw %d)", static_cast<double>(v.raw()) / 65536.0, v.raw());
     return buf;
 }
+/// A point as text, both coordinates as num() gives them.
 template <class T>
 std::string vecText(Vec2<T> v) {
     return "(" + num(v.x) + ", " + num(v.y) + ")";
@@ -78,6 +81,7 @@ std::vector<std::uint64_t> ropeState(const BasicRope<T, B>& r) {
     return s;
 }
 
+/// The state ropeState() compares, as text for a failure message.
 template <class T, class B>
 std::string stateText(const BasicRope<T, B>& r) {
     // Appended piece by piece (GCC 12 warns, wrongly, on some chains of operator+).
@@ -113,11 +117,10 @@ std::string ropeDiff(const BasicRope<T, B>& on, const BasicRope<T, B>& off) {
     return "\n  on:  " + stateText(on) + "\n  off: " + stateText(off);
 }
 
-/// The end's neighbouring point (its pivot) and the point before it, px.
-
 /// The rope's other end.
 constexpr RopeEnd otherEnd(RopeEnd e) { return e == RopeEnd::A ? RopeEnd::B : RopeEnd::A; }
 
+/// A point of either scalar as float, px.
 template <class T>
 Vec2<float> toFv(Vec2<T> v) {
     return {toF(v.x), toF(v.y)};
@@ -148,6 +151,8 @@ std::string worldDiff(const W& on, const W& off) {
            std::to_string(off.frame()) + ")";
 }
 
+/// Two worlds built alike, certificates on and off; every operation is applied to both (and to
+/// the copy of the first, once copyNow() made one).
 template <class W>
 struct WorldTwin {
     using T = typename W::RopeType::Scalar;
@@ -223,6 +228,9 @@ std::string exactWorld(const W& w) {
 // 3. Ropes on a map the test owns (so that it can edit the map): a certificate-on rope, its
 // certificate-off twin, and optionally a copy of the first made mid-run
 
+/// A certificate-on rope and its certificate-off twin on a map the test owns; after every
+/// operation they are compared (and the first judged by the exact checker), and the first
+/// problem is kept in `problem`, naming `where` and the operation.
 template <class T, class B = std::deque<Bend<T>>>
 struct RopeTwin {
     using Rope = BasicRope<T, B>;
