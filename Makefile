@@ -67,7 +67,7 @@ fuzz: deps fuzz-deps
 # The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, at -O1 with asserts
 # on (ASan's recommended level; it builds in less than half the time of -O3). Left out here, to
 # keep CI under 30 minutes: the slowest families under ASan (each 40-80 s), which loop the same
-# code over every speed and direction and run whole in `make test`; tests/sanitizer.hpp scales
+# code over every speed and direction and run whole in `make test`; tests/support/sanitizer.hpp scales
 # the other heavy sweeps down under the sanitizers.
 SANITIZE_SKIP := SlopeAdversary.EndDrivenThroughATip|CliProgress\.|SlopeCollision.ThrownEndNeverEntersAnySlope
 sanitize: deps

@@ -3,7 +3,7 @@
 // valid start (anywhere free, a slope's empty half too), and a sequence of driveEnd / step /
 // solve / reel operations whose targets are mostly snapped onto grid lines, vertices, 45°
 // diagonals, lines through two corners or the rope's own bends, or nudged a few ulps off them.
-// After every operation the exact checker (tests/exact_check.hpp: GMP rationals, no tolerance,
+// After every operation the exact checker (tests/checkers/exact_check.hpp: GMP rationals, no tolerance,
 // no product code) judges the stored rope; any violation prints the case and aborts.
 #include <cmath>
 #include <cstddef>
@@ -12,8 +12,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "exact_check.hpp"
-#include "exact_harness.hpp"
+#include "checkers/exact_check.hpp"
+#include "support/exact_harness.hpp"
 
 namespace {
 

@@ -1,8 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# One test binary; each file holds the tests of one concept. It links the render and game
-# libraries too (both are built whenever the project is top level).
-file(GLOB UMIROPE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# One test binary; each file holds the tests of one concept, in the folder of its area
+# (CONTRIBUTING.md). It links the render and game libraries too (both are built whenever the
+# project is top level). checkers/ holds the exact GMP checker and the checkers' own tests;
+# support/ the shared harness. A new folder is added to this list.
+set(UMIROPE_TEST_DIRS . checkers support wrap collide certificates boxes world numbers game cli render docs)
+set(UMIROPE_TEST_SOURCES "")
+foreach(dir ${UMIROPE_TEST_DIRS})
+  file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  list(APPEND UMIROPE_TEST_SOURCES ${found})
+endforeach()
 add_executable(umirope-tests ${UMIROPE_TEST_SOURCES})
 target_link_libraries(umirope-tests PRIVATE umirope::umirope umirope_tools umirope_warnings GTest::gtest GTest::gtest_main)
 foreach(lib umirope_render umirope_game umirope_render_game)
@@ -15,7 +22,7 @@ target_include_directories(umirope-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(umirope-tests PRIVATE
   UMIROPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   UMIROPE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
-# The exact reference checker (exact_check.cpp) computes with GMP rationals: the test binary
+# The exact reference checker (checkers/exact_check.cpp) computes with GMP rationals: the test binary
 # alone links GMP, never the library.
 find_path(GMPXX_INCLUDE_DIR gmpxx.h REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)

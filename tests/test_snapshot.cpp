@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "determinism_scene.hpp"
+#include "support/determinism_scene.hpp"
 #include "umirope/snapshot.hpp"
 
 using namespace umirope;

@@ -3,7 +3,7 @@
 // -O0 and -O2 (issue 6: fixed point must be identical across compilers and optimisation).
 #include <cstdio>
 
-#include "determinism_scene.hpp"
+#include "support/determinism_scene.hpp"
 
 int main() {
     const std::uint64_t h = umirope::scene::runHash<umirope::Fixed>(umirope::scene::kFrames);

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "../exact_harness.hpp"
+#include "support/exact_harness.hpp"
 #include "umirope/box.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope_tools/cave.hpp"

@@ -17,7 +17,7 @@
 #include <optional>
 #include <string>
 
-#include "../sanitizer.hpp"
+#include "support/sanitizer.hpp"
 
 namespace umirope::testing {
 

@@ -22,8 +22,8 @@
 #include <utility>
 #include <vector>
 
-#include "../exact_harness.hpp"
-#include "seeds.hpp"
+#include "support/exact_harness.hpp"
+#include "support/seeds.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
 

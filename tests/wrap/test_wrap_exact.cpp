@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "cli_run.hpp"
-#include "exact_harness.hpp"
+#include "support/cli_run.hpp"
+#include "support/exact_harness.hpp"
 #include "umirope_tools/stress.hpp"
 
 using namespace umirope;

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "exact_check.hpp"
+#include "checkers/exact_check.hpp"
 #include "umirope_tools/stress.hpp"
 
 using namespace umirope;

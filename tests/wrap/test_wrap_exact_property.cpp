@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "exact_harness.hpp"
+#include "support/exact_harness.hpp"
 #include "support/seeds.hpp"
 
 using namespace umirope;

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "support/scenes.hpp"
+#include "support/wrap_harness.hpp"
 #include "umirope/rope.hpp"
 #include "umirope_tools/check.hpp"
-#include "wrap_harness.hpp"
 
 using namespace umirope;
 using namespace umirope::testing;

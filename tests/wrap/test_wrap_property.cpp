@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "support/seeds.hpp"
+#include "support/wrap_harness.hpp"
 #include "umirope/path.hpp"
-#include "wrap_harness.hpp"
 
 using namespace umirope;
 using namespace umirope::testing;
@@ -100,32 +100,25 @@ void randomWalkRetrace(std::uint64_t seed, int frames, std::int64_t& checkedFram
     EXPECT_TRUE(rope.bends().empty());
 }
 
-} // namespace
-
-TEST(WrapProperty, RandomWalksKeepInvariantsAndRetraceExactly) {
+// Seeds [1, count] (a quarter under ASan/UBSan, one with UMIROPE_SEED: support/seeds.hpp), each
+// a walk of 120 frames in a cave whose solid tiles are slopes with chance `slopes`.
+void walksRetrace(int count, double slopes, const char* where) {
     std::int64_t checked = 0;
-    // A quarter of the seeds under ASan/UBSan, every one in `make test` (support/seeds.hpp).
-    const SeedRange run = seedsToRun(1, 300);
-    const int seeds = run.count;
-    if (seeds == 0) return; // UMIROPE_SEED names a seed of another sweep
-    for (std::uint64_t seed = run.first; seed < run.first + static_cast<std::uint64_t>(seeds); ++seed) {
-        randomWalkRetrace(seed, 120, checked);
+    const SeedRange run = seedsToRun(1, count);
+    if (run.count == 0) return; // UMIROPE_SEED names a seed of another sweep
+    for (int i = 0; i < run.count; ++i) {
+        randomWalkRetrace(run.first + static_cast<std::uint64_t>(i), 120, checked, slopes);
         if (::testing::Test::HasFatalFailure()) return;
     }
-    EXPECT_GT(checked, 100 * seeds);
-    std::printf("checked %lld frames\n", static_cast<long long>(checked));
+    EXPECT_GT(checked, 100 * run.count);
+    std::printf("checked %lld frames%s\n", static_cast<long long>(checked), where);
 }
+
+} // namespace
+
+TEST(WrapProperty, RandomWalksKeepInvariantsAndRetraceExactly) { walksRetrace(300, 0.0, ""); }
 
 // The same in caves with slopes (CaveDef::slopes 0.5): tips, ramps and their 135° tops.
 TEST(WrapProperty, RandomWalksRoundSlopesKeepInvariantsAndRetraceExactly) {
-    std::int64_t checked = 0;
-    const SeedRange run = seedsToRun(1, 150);
-    const int seeds = run.count;
-    if (seeds == 0) return; // UMIROPE_SEED names a seed of another sweep
-    for (std::uint64_t seed = run.first; seed < run.first + static_cast<std::uint64_t>(seeds); ++seed) {
-        randomWalkRetrace(seed, 120, checked, 0.5);
-        if (::testing::Test::HasFatalFailure()) return;
-    }
-    EXPECT_GT(checked, 100 * seeds);
-    std::printf("checked %lld frames in caves with slopes\n", static_cast<long long>(checked));
+    walksRetrace(150, 0.5, " in caves with slopes");
 }

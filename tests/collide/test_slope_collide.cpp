@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "sanitizer.hpp"
+#include "support/sanitizer.hpp"
 #include "umirope/detail/clip.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_tools/cave.hpp"

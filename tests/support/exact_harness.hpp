@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "exact_check.hpp"
+#include "checkers/exact_check.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/path.hpp"
 #include "umirope/rope.hpp"

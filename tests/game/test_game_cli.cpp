@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_run.hpp"
-#include "platform_check.hpp"
+#include "checkers/platform_check.hpp"
+#include "support/cli_run.hpp"
 
 #include "umirope_game/game.hpp"
 #include "umirope_game/input.hpp"

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "exact_harness.hpp"
-#include "sanitizer.hpp"
+#include "support/exact_harness.hpp"
+#include "support/sanitizer.hpp"
 #include "support/scenes.hpp"
 #include "support/seeds.hpp"
 #include "umirope/detail/world_impl.hpp" // BasicWorld<Fixed> too

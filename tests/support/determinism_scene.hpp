@@ -1,5 +1,5 @@
 #pragma once
-// The determinism scene (issue 6), shared by tests/test_determinism.cpp, tests/test_snapshot.cpp
+// The determinism scene (issue 6), shared by tests/world/test_determinism.cpp, tests/test_snapshot.cpp
 // and the cross-compiler program tests/hash/fixed_hash.cpp: a 40×30 map of 8 px tiles with a
 // block, a pillar and a floor; three ropes that wrap, unwrap, reel and swing.
 #include <cstdint>

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "determinism_scene.hpp"
+#include "support/determinism_scene.hpp"
 #include "umirope/bend_ring.hpp"
 #include "umirope_tools/check.hpp"
 
@@ -16,7 +16,7 @@ std::string hex(std::uint64_t v) {
 }
 const char* kUpdateHint =
     "the scene's state after 10000 frames changed; if the rope code changed on purpose, update the "
-    "hash in tests/determinism_scene.hpp in the same commit and say why";
+    "hash in tests/support/determinism_scene.hpp in the same commit and say why";
 } // namespace
 
 TEST(Determinism, FloatRunMatchesCommittedHash) {

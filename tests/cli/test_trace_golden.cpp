@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli_run.hpp"
+#include "support/cli_run.hpp"
 #include "umirope/lines.hpp"
 
 namespace umirope {

@@ -26,9 +26,9 @@
 #include <utility>
 #include <vector>
 
-#include "../bench/scene.hpp"
-#include "exact_harness.hpp"
-#include "sanitizer.hpp"
+#include "../../bench/scene.hpp"
+#include "support/exact_harness.hpp"
+#include "support/sanitizer.hpp"
 #include "support/scenes.hpp"
 #include "support/twins.hpp"
 #include "umirope/bend_ring.hpp"

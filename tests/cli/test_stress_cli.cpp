@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "cli_run.hpp"
-#include "sanitizer.hpp"
+#include "support/cli_run.hpp"
+#include "support/sanitizer.hpp"
 
 using namespace umirope::testing;
 

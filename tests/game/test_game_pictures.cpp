@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 
-#include "cli_run.hpp"
+#include "support/cli_run.hpp"
 #include "umirope_game/game.hpp"
 #include "umirope_game/input.hpp"
 #include "umirope_game/level.hpp"

@@ -18,8 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_run.hpp"
-#include "exact_harness.hpp"
+#include "support/cli_run.hpp"
+#include "support/exact_harness.hpp"
 #include "support/scenes.hpp"
 #include "umirope/rope.hpp"
 #include "umirope_tools/check.hpp"

@@ -1,5 +1,5 @@
 // The exact reference checker (exact_check.hpp): GMP rationals, no tolerance, no product code.
-#include "exact_check.hpp"
+#include "checkers/exact_check.hpp"
 
 #include <algorithm>
 #include <cmath>

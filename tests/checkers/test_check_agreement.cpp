@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "exact_check.hpp"
+#include "checkers/exact_check.hpp"
 #include "support/scenes.hpp"
 #include "umirope_tools/cave.hpp"
 #include "umirope_tools/check.hpp"

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_run.hpp"
+#include "support/cli_run.hpp"
 
 #ifndef UMIROPE_SOURCE_DIR
 #error "UMIROPE_SOURCE_DIR must name the source tree"

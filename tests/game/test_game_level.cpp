@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "platform_check.hpp"
+#include "checkers/platform_check.hpp"
 #include "umirope_game/game.hpp"
 #include "umirope_tools/check.hpp"
 
