@@ -4,7 +4,7 @@ include(GoogleTest)
 # (CONTRIBUTING.md). It links the render and game libraries too (both are built whenever the
 # project is top level). checkers/ holds the exact GMP checker and the checkers' own tests;
 # support/ the shared harness. A new folder is added to this list.
-set(UMIROPE_TEST_DIRS . checkers support wrap collide certificates boxes world numbers game cli render docs)
+set(UMIROPE_TEST_DIRS checkers support wrap collide certificates boxes world numbers game cli render docs)
 set(UMIROPE_TEST_SOURCES "")
 foreach(dir ${UMIROPE_TEST_DIRS})
   file(GLOB found CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)

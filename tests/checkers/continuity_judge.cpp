@@ -1,6 +1,6 @@
 // The continuity judge's exact core (continuity_judge.hpp): punctures, words of crossings with
 // the rays cast up from them, and the events of a straight simultaneous motion, in GMP rationals.
-#include "continuity_judge.hpp"
+#include "checkers/continuity_judge.hpp"
 
 #include <algorithm>
 #include <array>

@@ -19,9 +19,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_run.hpp"
-#include "continuity_judge.hpp"
-#include "exact_check.hpp"
+#include "support/cli_run.hpp"
+#include "checkers/continuity_judge.hpp"
+#include "checkers/exact_check.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_game/level.hpp"
 
