@@ -17,7 +17,7 @@
 
 #include "umirope/box.hpp"
 #include "umirope/detail/boxes.hpp"
-#include "umirope/detail/certificate.hpp"
+#include "umirope/detail/quiet_moves.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/particle.hpp"
 #include "umirope/reciprocal.hpp"
@@ -79,10 +79,13 @@ struct RopeDef {
 /// What a step needs from the world around the rope.
 template <class T>
 struct StepContext {
-    Vec2<T> gravity{};               ///< px/frame², added to each free end every frame
-    const TileMap* map = nullptr;    ///< scenery to collide with and wrap around; null: none
-    std::span<const Box<T>> boxes{}; ///< moving boxes where they stand this frame (box.hpp): solid
-                                     ///< like tiles, wrapped around; used only with a map
+    Vec2<T> gravity{};                           ///< px/frame², added to each free end every frame
+    const TileMap* map = nullptr;                ///< scenery to collide with and wrap around; null: none
+    std::span<const Box<T>> boxes{};             ///< moving boxes where they stand this frame (box.hpp): solid
+                                                 ///< like tiles, wrapped around; used only with a map
+    const detail::BoxGrid<T>* boxGrid = nullptr; ///< the boxes' broad phase, holding `boxes` as they
+                                                 ///< stand (World::step sets it); null: every move
+                                                 ///< among boxes takes the exact path
 };
 
 /// Counts of what the geometry did, for HUDs, tests and benchmarks.
@@ -179,31 +182,22 @@ private:
     /// 65816 would pay for its two subtractions.)
     void moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
                  const detail::BoxSet<T>& boxes = {});
-    /// moveEnd for every move its inline quiet check does not answer; without `certificate` the
-    /// exact path alone (the inline check has found the move out of the end's cone).
-    void moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
-                      const detail::BoxSet<T>& boxes, bool certificate);
+    /// moveEnd's exact path: every move the quiet moves (quiet_moves.hpp) do not answer.
+    void moveExactly(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
+                     const detail::BoxSet<T>& boxes);
+    /// The boxes the sweep of a motion clipped from the end's place must see: none when no box
+    /// meets the bounding box of the rope's points and the motion's legs (the grid tells).
+    detail::BoxSet<T> boxesNearSweep(const detail::ClippedMotion<T>& motion, const detail::BoxSet<T>& boxes) const;
+    /// The boxes of a step, with the world's broad phase when it has one.
+    static detail::BoxSet<T> boxesOf(const StepContext<T>& ctx) {
+        return detail::BoxSet<T>{ctx.boxes, detail::BoxSet<T>::kNoSkip, ctx.boxGrid};
+    }
     /// False (and a bendOverflows count) when the bend store is full.
     bool pushBend(RopeEnd e, Vec2<T> corner, int side);
     void popBend(RopeEnd e);
     Vec2<T> neighbour(RopeEnd e) const;
-    /// True when end e's certificate proves the move s→t quiet (building it when it can). A move
-    /// into the face the end lies on is answered too: t becomes the point the exact code stops
-    /// it on, and the face it stopped on goes to blocks.
-    bool quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap& map, detail::Blocks& blocks);
-    /// Builds end e's cone for its pivot state now, for an end at s moving to t; false when it
-    /// cannot or should not.
-    bool makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t);
-    /// makeCone's build with one bend and the free other end before it, keyed to a region of it.
-    bool buildConeAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
-                            const Particle<T>& other, const detail::EndCertificate<T>& theirs);
-    /// Narrows end e's rekeyable cone (certificate.hpp) for the first region of the free other
-    /// end, widest first, that leaves the point w (px) inside it; false when none does.
-    bool keyCone(RopeEnd e, detail::EndCertificate<T>& c, Vec2<T> w);
-    /// makeCone's pair, with no bend and the other end free, keyed to a region of it; builds the
-    /// box too.
-    bool buildPairAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
-                            const Particle<T>& other, const detail::EndCertificate<T>& theirs);
+    /// The rope's chain as an end's certificate sees it (detail::QuietMoves' Key).
+    struct EndKey;
     /// The chain of bends as one end sees it, for the wrap (detail/wrap.hpp).
     struct EndChain;
     /// A bend store with at most this much room left is copied before each leg of a motion, so
@@ -235,8 +229,7 @@ private:
     bool certify_ = true;
     std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain
     std::uint64_t quietMoves_ = 0;
-    detail::EndCertificate<T> certs_[2]{};  // A, B
-    detail::EndCertificate<T> spares_[2]{}; // the cone each end left last, for a swing back
+    detail::QuietMoves<T> quiet_{}; // the ends' certificates: the quiet-move decision
 
     template <class, class>
     friend struct RopeSnapshotAccess; // snapshot.hpp: saves and restores the private state

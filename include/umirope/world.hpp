@@ -200,6 +200,7 @@ private:
     std::vector<RopeId> cut_;
     std::vector<detail::PolyNode<T>> scratch_;       // a rope's polyline while a box moves it
     std::vector<detail::PolyNode<T>> scratchBefore_; // and as it was before
+    detail::BoxGrid<T> boxGrid_; // the boxes where the ropes' step sees them: the certificates' broad phase
     Vec2<T> gravity_{};
     std::vector<Slot> slots_;
     std::size_t live_ = 0;

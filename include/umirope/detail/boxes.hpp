@@ -10,6 +10,7 @@
 #include <span>
 
 #include "umirope/box.hpp"
+#include "umirope/detail/box_grid.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
 #include "umirope/tilemap.hpp"
@@ -20,9 +21,14 @@ namespace umirope::detail {
 /// that end starts on or in).
 template <class T>
 struct BoxSet {
+    static constexpr std::size_t kNoSkip = std::numeric_limits<std::size_t>::max();
     std::span<const Box<T>> all{};
-    std::size_t skip = std::numeric_limits<std::size_t>::max();
+    std::size_t skip = kNoSkip;
+    const BoxGrid<T>* grid = nullptr; ///< `all` in the world's broad phase (World::step), or none
     bool empty() const { return all.empty() || (all.size() == 1 && skip == 0); }
+    /// True when no box of the set meets the closed box [lo, hi], px, as the grid shows (a
+    /// skipped box counts too); false without a grid, which only an empty set needs none for.
+    bool clearOf(Vec2<T> lo, Vec2<T> hi) const { return empty() || (grid && grid->clearOf(lo, hi)); }
     template <class F>
     void forEach(F&& f) const {
         for (std::size_t i = 0; i < all.size(); ++i)

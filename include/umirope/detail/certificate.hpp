@@ -28,6 +28,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "umirope/detail/box_grid.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
 #include "umirope/inline.hpp"
@@ -96,6 +97,9 @@ struct EndCertificate : CornersCone<T> {
     bool rekeyable = false;    ///< one bend, Q the free other end: u and v are the corners' cone (cu,
                                ///< cv; CornersCone) narrowed for Q's region [otherLo, otherHi]
                                ///< (narrowForRegion), so a new region costs a narrowing, not a build
+    std::uint64_t boxGeneration = kNoBoxGeneration; ///< the boxes' generation (box_grid.hpp) boxClear
+                                                    ///< was found for, with the region as it is now
+    bool boxClear = false; ///< no box meets the region its moves sweep within (quiet_moves.hpp)
 
     UMIROPE_INLINE bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {
         return cone && stamp == mapStamp && chain == chainGen && (!keyedToOther || inRegion(otherEnd));
@@ -224,6 +228,7 @@ struct ConeRows {
     double x0px = 0; // px from P: a column of margin past lo, and past hi
     double x1px = 0;
 
+    ConeRows() = default;
     ConeRows(const double* r, int ts) : px(r[4]), py(r[5]), perTile(1.0 / ts) { aim(r); }
     // Sets the columns [columnLo, columnHi] that every row is scanned over.
     void columns(std::int64_t columnLo, std::int64_t columnHi, int ts) {
@@ -360,6 +365,190 @@ bool compassCone(Dir<T> d, Dir<T>& u, Dir<T>& v) {
     return false;
 }
 
+/// Builds one cone (buildCone, below), in its phases: aim (the compass cone around the end's
+/// direction), excludeBefore (the straight continuations), reachAround (G, and float's disk),
+/// scanCorners (the corners in G, row by row outward from P), store. Each exclusion narrows the
+/// cone; the rays' doubles stay in step with it for the filter and the rows' bounds.
+template <class T>
+class ConeBuilder {
+public:
+    ConeBuilder(const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> p) : map_(map), s_(s), t_(t), p_(p) {}
+
+    /// The compass cone around the end's direction from P. The cone need not hold s: every move
+    /// it answers is tested against the cone anyway (by its box or its own points). float builds
+    /// it around s, where its signs are cheap; the other scalars around the centre of s's cell, a
+    /// whole px like the grid corners and most pivots, so that its signs are narrow (counted.hpp).
+    bool aim() {
+        if (s_ == p_) return false;
+        const std::int64_t scx = cellOf(s_.x, ts_), scy = cellOf(s_.y, ts_);
+        if (!boxFits<T>(scx, scy, scx + 1, scy + 1, ts_)) return false;
+        const Vec2<T> centre{ScalarTraits<T>::fromInt(static_cast<int>(scx * ts_ + ts_ / 2)),
+                             ScalarTraits<T>::fromInt(static_cast<int>(scy * ts_ + ts_ / 2))};
+        d_ = kCheapSigns<T> || centre == p_ ? dirOf(s_, p_) : dirOf(centre, p_);
+        if (!compassCone(d_, u_, v_)) return false;
+        // The rays' doubles bound the corners each row scans (ConeRows); float also tests each
+        // corner by the double filter first (a corner is a float point).
+        coneRays(u_, v_, ray_);
+        pd_ = doublesOf(p_);
+        ray_[4] = pd_.x;
+        ray_[5] = pd_.y;
+        rows_ = ConeRows(ray_, ts_);
+        return true;
+    }
+
+    /// Excludes the continuations p − q of a region's points: they fill the cone W spanned by
+    /// its corners'. With all four strictly on one side of d's line, W misses the cone's other
+    /// half, and excluding them leaves the cone from u to the ray of W nearest d.
+    bool excludeBefore(Vec2<T> qlo, Vec2<T> qhi) {
+        if (qlo == qhi) return exclude(dirOf(p_, qlo), nullptr);
+        const Vec2<T> k[4] = {qlo, qhi, Vec2<T>{qlo.x, qhi.y}, Vec2<T>{qhi.x, qlo.y}};
+        const int side = crossSign(d_, dirOf(p_, k[0]));
+        for (const Vec2<T>& q : k)
+            if (side == 0 || crossSign(d_, dirOf(p_, q)) != side || !exclude(dirOf(p_, q), nullptr)) return false;
+        return true;
+    }
+
+    /// G, into c: the circle the end swings on about P, and a little more (corners beyond it are
+    /// out of the end's reach while the rope keeps its length); float's disk radius too. From the
+    /// points' exact doubles: through float a Q16.16 point loses up to 2^-10 px at 16 384 px, and
+    /// G a tile on each side when the distance lies that near a whole tile.
+    bool reachAround(EndCertificate<T>& c) {
+        const std::int64_t pcx = cellOf(p_.x, ts_), pcy = cellOf(p_.y, ts_);
+        const double reachPx = std::sqrt(distance2(pd_.x, pd_.y, s_));
+        const double tiles = reachPx / ts_;
+        reach2_ = (reachPx + kDiskReachTiles * ts_) * (reachPx + kDiskReachTiles * ts_);
+        const std::int64_t reach = tiles < static_cast<double>(kConeReachMax)
+                                       ? static_cast<std::int64_t>(tiles) + kConeReachMin
+                                       : kConeReachMax;
+        c.gx0 = pcx - reach;
+        c.gy0 = pcy - reach;
+        c.gx1 = pcx + 1 + reach;
+        c.gy1 = pcy + 1 + reach;
+        if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts_)) return false;
+        x0_ = std::max<std::int64_t>(0, c.gx0);
+        x1_ = std::min<std::int64_t>(map_.width(), c.gx1);
+        y0_ = std::max<std::int64_t>(0, c.gy0);
+        y1_ = std::min<std::int64_t>(map_.height(), c.gy1);
+        return true;
+    }
+
+    /// Excludes the corners of G, rows outward from P: the near corners narrow the cone first,
+    /// and each row scans only the columns the cone still crosses. The cone it ends with does not
+    /// depend on the order: it is bounded by the corners nearest d's direction on either side.
+    /// Then a limited ray short of the end holds no point of the end's: the corner is in the way.
+    bool scanCorners() {
+        bool ok = true;
+        rows_.columns(x0_, x1_, ts_);
+        const std::int64_t pcy = cellOf(p_.y, ts_);
+        for (std::int64_t below = std::min(pcy, y1_), above = std::max(pcy + 1, y0_);
+             ok && x0_ <= x1_ && (below >= y0_ || above <= y1_); --below, ++above) {
+            if (below >= y0_) ok = scanRow(below);
+            if (ok && above <= y1_) ok = scanRow(above);
+        }
+        if (!ok) return false;
+        return limited_ == 0 || distance2(ray_[4], ray_[5], s_) < limit2_ * (1.0 - kDiskSlack);
+    }
+
+    /// Writes the cone into c, for its key (a bend at P or not, Q's region, rekeyable).
+    void store(EndCertificate<T>& c, bool bend, Vec2<T> qlo, Vec2<T> qhi, bool rekeyable) const {
+        c.limitedRay = limited_;
+        c.limit2 = limited_ != 0 ? limit2_ : 0.0;
+        c.pair = c.strict = false;
+        c.pivot = p_;
+        c.u = u_;
+        c.v = v_;
+        std::copy(ray_, ray_ + 6, c.ray);
+        c.reach2 = kCheapSigns<T> && beyond_ ? reach2_ : 0.0;
+        c.proven = false;
+        c.built = true;
+        c.bent = bend;
+        c.beforeLo = qlo;
+        c.beforeHi = qhi;
+        c.rekeyable = rekeyable;
+        c.boxGeneration = kNoBoxGeneration;
+        if constexpr (!kCheapSigns<T>) {
+            c.cu = u_;
+            c.cv = v_;
+            c.around = d_;
+        }
+    }
+
+private:
+    // float: a corner on the end's own direction, farther than the end, becomes a ray of the cone
+    // (on the side the move goes to), which holds its points short of the corner. An end lying on
+    // a face in line with P and the face's far corner has no open cone around it.
+    void limitRay(Vec2<T> corner) {
+        if (limited_ == 0) limited_ = crossSign(d_, dirOf(t_, p_)) >= 0 ? 1 : 2;
+        limit2_ = std::min(limit2_, distance2(ray_[4], ray_[5], corner));
+    }
+
+    // Narrows the cone to exclude direction b; false when b is the end's own direction (unless
+    // it is a corner's and the ray can be limited, above).
+    bool exclude(Dir<T> b, const Vec2<T>* corner, bool inside = false) {
+        if (!inside && !insideCone(u_, v_, b)) return true;
+        const int side = crossSign(d_, b);
+        if (side > 0) v_ = b;
+        if (side < 0) u_ = b;
+        if (side == 0) {
+            if (!kCheapSigns<T> || !corner || limited_ != 0) return false;
+            limitRay(*corner);
+            (limited_ == 1 ? u_ : v_) = b;
+        }
+        coneRays(u_, v_, ray_);
+        rows_.aim(ray_);
+        return true;
+    }
+
+    // float leaves out the corners beyond a disk about P (kDiskReachTiles past the end's
+    // distance), and notes whether any of them lies in the cone: then S must lie in the disk.
+    bool excludeCorner(Vec2<T> corner) {
+        const Dir<T> b = dirOf(corner, p_);
+        bool inside = false; // decided strictly inside by the filter, whose signs are exact ones
+        if constexpr (kCheapSigns<T>) {
+            const int side = coneSideFiltered(ray_, corner);
+            if (side < 0) return true;
+            // Another corner on the limited ray (on the cone's boundary, so undecided).
+            if (side == 0 && onLimitedRay(limited_, u_, v_, b)) return limitRay(corner), true;
+            if (distance2(ray_[4], ray_[5], corner) > reach2_ * (1.0 + kDiskSlack)) {
+                // The cone only narrows: a corner outside it now is outside it at the end.
+                beyond_ = beyond_ || side > 0 || insideCone(u_, v_, b);
+                return true;
+            }
+            inside = side > 0;
+        }
+        return exclude(b, &corner, inside);
+    }
+
+    // The bound first, then the corner bits of its columns alone: most rows of G hold a corner
+    // somewhere (the cave benchmark's 86 %), so a look along the whole row first would cost more
+    // than it saves.
+    bool scanRow(std::int64_t vy) {
+        std::int64_t a = 0, b = 0;
+        if (!rows_.span(static_cast<double>(vy) * ts_, a, b)) return true;
+        bool ok = true;
+        map_.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(a), static_cast<int>(b),
+                                      [&](int vx, int cy) {
+                                          const Vec2<T> corner{tileCoord<T>(vx, ts_), tileCoord<T>(cy, ts_)};
+                                          if (ok && !(corner == p_)) ok = excludeCorner(corner);
+                                      });
+        return ok;
+    }
+
+    const TileMap& map_;
+    const Vec2<T> s_, t_, p_; // the end, its target and the pivot, px
+    const int ts_ = map_.tileSize();
+    Dir<T> d_{};                                              // the direction the cone is built around
+    Dir<T> u_{}, v_{};                                        // the cone, from u to v
+    double ray_[6]{};                                         // coneRays' doubles of u and v, and P's
+    Vec2<double> pd_{};                                       // P's doubles
+    ConeRows rows_{};                                         // the columns a row of corners is scanned over
+    int limited_ = 0;                                         // float: the limited ray (1 u, 2 v), or 0
+    double limit2_ = std::numeric_limits<double>::infinity(); // px²: how far the limited ray holds
+    double reach2_ = 0;                                       // px²: float's disk about P
+    bool beyond_ = false;                                     // a corner beyond the disk lies in the cone
+    std::int64_t x0_ = 0, x1_ = 0, y0_ = 0, y1_ = 0;          // G's vertices on the map
+};
+
 /// Builds the cone of an end at s about pivot p (with q anywhere in [qlo, qhi] the point before a
 /// bend at p): the widest open cone around the direction of s's cell that no corner within G and
 /// no straight continuation p − q enters. False when none exists (a corner on that direction, the
@@ -369,147 +558,11 @@ template <class T>
 bool buildCone(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t, Vec2<T> p, bool bend, Vec2<T> qlo,
                Vec2<T> qhi, bool rekeyable = false) {
     c.built = false;
-    if (s == p) return false;
-    // The cone need not hold s: every move it answers is tested against the cone anyway (by its
-    // box or its own points). float builds it around s, where its signs are cheap; the other
-    // scalars around the centre of s's cell, a whole px like the grid corners and most pivots,
-    // so that its signs are narrow ones (counted.hpp).
-    const int ts = map.tileSize();
-    const std::int64_t scx = cellOf(s.x, ts), scy = cellOf(s.y, ts);
-    if (!boxFits<T>(scx, scy, scx + 1, scy + 1, ts)) return false;
-    const Vec2<T> centre{ScalarTraits<T>::fromInt(static_cast<int>(scx * ts + ts / 2)),
-                         ScalarTraits<T>::fromInt(static_cast<int>(scy * ts + ts / 2))};
-    const Dir<T> d = kCheapSigns<T> || centre == p ? dirOf(s, p) : dirOf(centre, p);
-    Dir<T> u, v;
-    if (!compassCone(d, u, v)) return false;
-    // The rays' doubles, kept in step with the cone as it narrows, bound the corners each row
-    // scans (ConeRows); float also tests each corner by the double filter first (a corner is
-    // a float point).
-    double ray[6]{};
-    coneRays(u, v, ray);
-    const Vec2<double> pd = doublesOf(p);
-    ray[4] = pd.x;
-    ray[5] = pd.y;
-    ConeRows rows(ray, ts);
-    // float: a corner on the end's own direction, farther than the end, becomes a ray of the
-    // cone (on the side the move goes to), which holds its points short of the corner. An end
-    // lying on a face in line with P and the face's far corner has no open cone around it.
-    int limited = 0;
-    double limit2 = std::numeric_limits<double>::infinity();
-    auto limitRay = [&](Vec2<T> corner) {
-        if (limited == 0) limited = crossSign(d, dirOf(t, p)) >= 0 ? 1 : 2;
-        limit2 = std::min(limit2, distance2(ray[4], ray[5], corner));
-    };
-    // Narrows the cone to exclude direction b; false when b is the end's own direction (unless
-    // it is a corner's and the ray can be limited, above).
-    auto exclude = [&](Dir<T> b, const Vec2<T>* corner, bool inside = false) {
-        if (!inside && !insideCone(u, v, b)) return true;
-        const int side = crossSign(d, b);
-        if (side > 0) v = b;
-        if (side < 0) u = b;
-        if (side == 0) {
-            if (!kCheapSigns<T> || !corner || limited != 0) return false;
-            limitRay(*corner);
-            (limited == 1 ? u : v) = b;
-        }
-        coneRays(u, v, ray);
-        rows.aim(ray);
-        return true;
-    };
-    // float leaves out the corners beyond a disk about P (kDiskReachTiles past the end's
-    // distance), and notes whether any of them lies in the cone: then S must lie in the disk.
-    double reach2 = 0;
-    bool beyond = false;
-    auto excludeCorner = [&](Vec2<T> corner) {
-        const Dir<T> b = dirOf(corner, p);
-        bool inside = false; // decided strictly inside by the filter, whose signs are exact ones
-        if constexpr (kCheapSigns<T>) {
-            const int side = coneSideFiltered(ray, corner);
-            if (side < 0) return true;
-            // Another corner on the limited ray (on the cone's boundary, so undecided).
-            if (side == 0 && onLimitedRay(limited, u, v, b)) return limitRay(corner), true;
-            if (distance2(ray[4], ray[5], corner) > reach2 * (1.0 + kDiskSlack)) {
-                // The cone only narrows: a corner outside it now is outside it at the end.
-                beyond = beyond || side > 0 || insideCone(u, v, b);
-                return true;
-            }
-            inside = side > 0;
-        }
-        return exclude(b, &corner, inside);
-    };
-    // The continuations p − q of a region's points fill the cone W spanned by its corners'. With
-    // all four strictly on one side of d's line, W misses the cone's other half, and excluding
-    // them leaves the cone from u to the ray of W nearest d: no continuation enters it.
-    auto excludeBefore = [&] {
-        if (qlo == qhi) return exclude(dirOf(p, qlo), nullptr);
-        const Vec2<T> k[4] = {qlo, qhi, Vec2<T>{qlo.x, qhi.y}, Vec2<T>{qhi.x, qlo.y}};
-        const int side = crossSign(d, dirOf(p, k[0]));
-        for (const Vec2<T>& q : k)
-            if (side == 0 || crossSign(d, dirOf(p, q)) != side || !exclude(dirOf(p, q), nullptr)) return false;
-        return true;
-    };
-    if (bend && !rekeyable && !excludeBefore()) return false;
-    const std::int64_t pcx = cellOf(p.x, ts), pcy = cellOf(p.y, ts);
-    // G holds the circle the end swings on about P, and a little more: corners beyond it are
-    // out of the end's reach for as long as the rope keeps its length.
-    // (From the points' exact doubles: through float a Q16.16 point loses up to 2^-10 px at
-    // 16 384 px, and G a tile on each side when the distance lies that near a whole tile.)
-    const double reachPx = std::sqrt(distance2(pd.x, pd.y, s));
-    const double tiles = reachPx / ts;
-    reach2 = (reachPx + kDiskReachTiles * ts) * (reachPx + kDiskReachTiles * ts);
-    const std::int64_t reach =
-        tiles < static_cast<double>(kConeReachMax) ? static_cast<std::int64_t>(tiles) + kConeReachMin : kConeReachMax;
-    c.gx0 = pcx - reach;
-    c.gy0 = pcy - reach;
-    c.gx1 = pcx + 1 + reach;
-    c.gy1 = pcy + 1 + reach;
-    if (!boxFits<T>(c.gx0, c.gy0, c.gx1, c.gy1, ts)) return false;
-    const std::int64_t x0 = std::max<std::int64_t>(0, c.gx0), x1 = std::min<std::int64_t>(map.width(), c.gx1);
-    const std::int64_t y0 = std::max<std::int64_t>(0, c.gy0), y1 = std::min<std::int64_t>(map.height(), c.gy1);
-    // Rows outward from P: the near corners narrow the cone first, and each row scans only the
-    // columns the cone still crosses. The cone it ends with does not depend on the order: it is
-    // bounded by the corners nearest d's direction on either side.
-    bool ok = true;
-    rows.columns(x0, x1, ts);
-    auto scanRow = [&](std::int64_t vy) {
-        std::int64_t a = 0, b = 0;
-        // The bound first, then the corner bits of its columns alone: most rows of G hold a
-        // corner somewhere (the cave benchmark's 86 %), so a look along the whole row first
-        // would cost more than it saves.
-        if (!rows.span(static_cast<double>(vy) * ts, a, b)) return;
-        map.forEachConvexCornerInRow(static_cast<int>(vy), static_cast<int>(a), static_cast<int>(b),
-                                     [&](int vx, int cy) {
-                                         const Vec2<T> corner{tileCoord<T>(vx, ts), tileCoord<T>(cy, ts)};
-                                         if (ok && !(corner == p)) ok = excludeCorner(corner);
-                                     });
-    };
-    for (std::int64_t below = std::min(pcy, y1), above = std::max(pcy + 1, y0);
-         ok && x0 <= x1 && (below >= y0 || above <= y1); --below, ++above) {
-        if (below >= y0) scanRow(below);
-        if (ok && above <= y1) scanRow(above);
-    }
-    if (!ok) return false;
-    // A limited ray short of the end holds no point of the end's: the corner is in the way.
-    if (limited != 0 && !(distance2(ray[4], ray[5], s) < limit2 * (1.0 - kDiskSlack))) return false;
-    c.limitedRay = limited;
-    c.limit2 = limited != 0 ? limit2 : 0.0;
-    c.pair = c.strict = false;
-    c.pivot = p;
-    c.u = u;
-    c.v = v;
-    std::copy(ray, ray + 6, c.ray);
-    c.reach2 = kCheapSigns<T> && beyond ? reach2 : 0.0;
-    c.proven = false;
-    c.built = true;
-    c.bent = bend;
-    c.beforeLo = qlo;
-    c.beforeHi = qhi;
-    c.rekeyable = rekeyable;
-    if constexpr (!kCheapSigns<T>) {
-        c.cu = u;
-        c.cv = v;
-        c.around = d;
-    }
+    ConeBuilder<T> cone(map, s, t, p);
+    if (!cone.aim()) return false;
+    if (bend && !rekeyable && !cone.excludeBefore(qlo, qhi)) return false;
+    if (!cone.reachAround(c) || !cone.scanCorners()) return false;
+    cone.store(c, bend, qlo, qhi, rekeyable);
     return true;
 }
 
@@ -553,6 +606,7 @@ bool cornersServe(const EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec
 template <class T>
 bool buildPair(EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> rlo, Vec2<T> rhi) {
     c.built = false;
+    c.boxGeneration = kNoBoxGeneration; // a new region
     const int ts = map.tileSize();
     c.gx0 = std::min(cellOf(rlo.x, ts), cellOf(s.x, ts)) - kBoxGrow<T>;
     c.gy0 = std::min(cellOf(rlo.y, ts), cellOf(s.y, ts)) - kBoxGrow<T>;
@@ -865,6 +919,7 @@ template <class T>
 bool buildBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b) {
     const int ts = map.tileSize();
     const std::int64_t bound[4] = {c.gx0, c.gx1, c.gy0, c.gy1};
+    c.boxGeneration = kNoBoxGeneration; // a new box: what the boxes meet is asked again
     GridBox least{};
     if (!leastBox(map, a, b, bound, least)) return false;
     auto inDisk = [&](const GridBox& g) { return boxInDisk(c, boxLo<T>(g, ts), boxHi<T>(g, ts)); };
@@ -939,6 +994,7 @@ bool keepBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> lo, Vec2<T> hi, V
     const int ts = map.tileSize();
     c.lo = lo;
     c.hi = hi;
+    c.boxGeneration = kNoBoxGeneration;
     if (c.pair || !c.inBox(s) || !c.inBox(t)) return false;
     if (!inGrid(c, lo, hi, ts)) return false;
     if (c.reach2 > 0 && !boxInDisk(c, lo, hi)) return false;

@@ -12,6 +12,7 @@
 
 #include "umirope/detail/clip.hpp"
 #include "umirope/detail/collide.hpp"
+#include "umirope/detail/quiet_moves.hpp"
 #include "umirope/detail/wrap.hpp"
 #include "umirope/inline.hpp"
 #include "umirope/limits.hpp"
@@ -219,186 +220,60 @@ struct BasicRope<T, B>::EndChain {
     void pop() { rope.popBend(e); }
 };
 
-// One bend, and the free other end before it: it moves every frame, so the cone is built for
-// anywhere in a region around it and holds while it stays there. Its box, when that keeps its
-// straight continuations off one side of the end (the box of a rope end sliding round the bend
-// holds the bend), else the whole px around its motion.
+// The rope's chain as its moving end's certificate sees it, for the quiet moves (quiet_moves.hpp).
 template <class T, class B>
-bool BasicRope<T, B>::buildConeAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
-                                         const Particle<T>& other, const detail::EndCertificate<T>& theirs) {
-    const Vec2<T> p = bends_.front().point;
-    // Scalars with costly signs build the corners' cone alone (rekeyable, certificate.hpp) and
-    // narrow it for a region of the other end (keyCone): when that end leaves the region, a new
-    // one costs a narrowing, not a scan of G.
-    if constexpr (!detail::kCheapSigns<T>) return detail::buildCone(c, map, s, t, p, true, p, p, true);
-    if (theirs.box && theirs.inBox(other.position) && detail::buildCone(c, map, s, t, p, true, theirs.lo, theirs.hi))
-        return true;
-    Vec2<T> lo, hi;
-    detail::motionRegion(other.previous, other.position, lo, hi);
-    return detail::buildCone(c, map, s, t, p, true, lo, hi);
-}
-
-template <class T, class B>
-bool BasicRope<T, B>::buildPairAfterFree(detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t,
-                                         const Particle<T>& other, const detail::EndCertificate<T>& theirs) {
-    // Both ends free, no bend: the pivot is the other end, anywhere in a region: its box when
-    // that holds it, else the px around its last move and two more like it. The box is built
-    // here, for each region in turn.
-    auto within = [&](Vec2<T> lo, Vec2<T> hi) {
-        return detail::buildPair(c, map, s, lo, hi) && detail::buildBox(c, map, s, t);
-    };
-    if (theirs.box && theirs.inBox(other.position) && within(theirs.lo, theirs.hi)) return true;
-    Vec2<T> lo, hi;
-    detail::motionRegion(other.previous, other.position, lo, hi);
-    return within(lo, hi);
-}
-
-// The regions of the free other end keyCone tries, widest first: its box when that holds it,
-// else the px around its last move and kMovesAhead more like it, else one more. A wider region
-// holds longer, a narrower one narrows the cone less: the first that leaves w inside serves.
-// (Not the point the end is at: its continuation is a wide direction, and signs against it
-// cost as much as the exact sweep.)
-template <class T, class B>
-bool BasicRope<T, B>::keyCone(RopeEnd e, detail::EndCertificate<T>& c, Vec2<T> w) {
-    const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
-    const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
-    // A narrowing changes the cone the box was fitted to: the caller fits it again.
-    c.boxInCone = false;
-    auto serves = [&](Vec2<T> lo, Vec2<T> hi) {
-        return detail::narrowForRegion(c, lo, hi) && detail::insideCone(c.u, c.v, detail::dirOf(w, c.pivot));
-    };
-    if (theirs.box && theirs.inBox(other.position) && serves(theirs.lo, theirs.hi)) return true;
-    for (const int moves : {detail::kMovesAhead, 1}) {
-        Vec2<T> lo, hi;
-        detail::motionRegion(other.previous, other.position, lo, hi, moves);
-        if (serves(lo, hi)) return true;
-    }
-    // The last narrowing may have keyed the cone to a region that holds the other end: nothing
-    // holds now (its corners' cone serves again, cornersServe).
-    c.cone = false;
-    return false;
-}
-
-template <class T, class B>
-bool BasicRope<T, B>::makeCone(RopeEnd e, detail::EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
-    const std::size_t n = bends_.size();
-    const Particle<T>& other = e == RopeEnd::A ? b_ : a_;
-    const detail::EndCertificate<T>& theirs = certs_[e == RopeEnd::A ? 1 : 0];
-    if (n == 0 && !other.locked) {
-        if (!buildPairAfterFree(c, map, s, t, other, theirs)) return false;
-    } else {
-        // Q, the point before the bend: a bend, or the other end.
-        const Vec2<T> q = n >= 2 ? (e == RopeEnd::B ? bends_[n - 2].point : bends_[1].point) : other.position;
-        // The cone last left serves again on a swing back to its pivot; the one left now waits
-        // in its place for the swing after.
-        detail::EndCertificate<T>& spare = spares_[e == RopeEnd::A ? 0 : 1];
-        if (n == 1 && detail::cornersServe(c, map, s, neighbour(e))) {
-            // Its corners' cone holds for any Q: it serves again while it holds the end.
-        } else if (detail::coneServes(spare, map, s, neighbour(e), n > 0, q)) {
-            std::swap(c, spare);
-        } else {
-            if (c.built) spare = c;
-            if (!(n == 1 && !other.locked ? buildConeAfterFree(c, map, s, t, other, theirs)
-                                          : detail::buildCone(c, map, s, t, neighbour(e), n > 0, q, q)))
-                return false;
-        }
-        if (c.rekeyable && n == 1 && !other.locked) {
-            if (!keyCone(e, c, s)) return false;
-        } else if (c.rekeyable) {
-            if (!detail::narrowForRegion(c, q, q)) return false;
-        } else {
-            c.otherLo = n == 1 ? c.beforeLo : other.position;
-            c.otherHi = n == 1 ? c.beforeHi : other.position;
-        }
-    }
-    c.stamp = map.stamp();
-    c.chain = chainGen_;
-    c.keyedToOther = n <= 1;
-    c.cone = true;
-    return true;
-}
-
-template <class T, class B>
-bool BasicRope<T, B>::quietMove(RopeEnd e, Vec2<T> s, Vec2<T>& t, const TileMap& map, detail::Blocks& blocks) {
-    detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
-    const Vec2<T> other = (e == RopeEnd::A ? b_ : a_).position;
-    bool holds = c.holdsFor(map.stamp(), chainGen_, other);
-    // A move into the face the end lies on is stopped on it (faceStop): only the slide along the
-    // face is left to prove, and a stop where the end stands has nothing left. Strictly inside a
-    // box of empty tiles no tile touches the end, so there is no face to look for.
-    if (!(holds && c.box && c.inOpenBox(s)) && detail::faceStop(map, s, t, t, blocks) && t == s) return true;
-    // A rekeyable cone's corners hold wherever the other end goes: when that end has only left
-    // the region the cone was narrowed for, it is narrowed afresh for where the end is now.
-    const bool rekey = c.rekeyable && c.cone && c.stamp == map.stamp() && c.chain == chainGen_ && bends_.size() == 1 &&
-                       !(e == RopeEnd::A ? b_ : a_).locked;
-    if (!holds && rekey && keyCone(e, c, s)) {
-        holds = true;
-        if (c.box) c.boxInCone = detail::boxFitsCone(c, c.lo, c.hi);
-    }
-    if (holds) {
-        if (!(c.box && c.inBox(s) && c.inBox(t))) c.box = detail::buildBox(c, map, s, t);
-        if (c.box && detail::quietWithin(c, s, t)) return true;
-        // Out of the cone narrowed for the other end's region: a narrower region may leave it in.
-        if (c.box && rekey && keyCone(e, c, t)) {
-            c.boxInCone = detail::boxFitsCone(c, c.lo, c.hi);
-            if (detail::quietWithin(c, s, t)) return true;
-        }
-        // Out of the cone: it was built around another direction; the next move rebuilds it.
-        if (c.box) {
-            c.cone = false;
-            return false;
-        }
-    }
-    // A move the certificate cannot answer: build it afresh for where the end is now (its cone
-    // may have been built around another direction), unless a build failed a moment ago.
-    if (c.cooldown > 0) {
-        --c.cooldown;
-        return false;
-    }
-    // The old box's tiles are still empty while the map is the same: the new cone may keep it.
-    const bool hadBox = c.box && c.stamp == map.stamp();
-    const Vec2<T> lo = c.lo, hi = c.hi;
-    c.cone = c.box = false;
-    // A pair's box comes with it (buildPairAfterFree).
-    if (!makeCone(e, c, map, s, t) ||
-        !(c.pair || (hadBox && detail::keepBox(c, map, lo, hi, s, t)) || detail::buildBox(c, map, s, t))) {
-        c.cooldown = detail::kCertificateCooldown;
-        return false;
-    }
-    return detail::quietWithin(c, s, t);
-}
+struct BasicRope<T, B>::EndKey {
+    const BasicRope& rope;
+    RopeEnd e;
+    int index() const { return e == RopeEnd::A ? 0 : 1; }
+    std::uint64_t chain() const { return rope.chainGen_; }
+    std::size_t bends() const { return rope.bends_.size(); }
+    Vec2<T> pivot() const { return rope.neighbour(e); }
+    Vec2<T> beforePivot() const { return EndChain{const_cast<BasicRope&>(rope), e}.beforePivot(); }
+    const Particle<T>& other() const { return e == RopeEnd::A ? rope.b_ : rope.a_; }
+};
 
 template <class T, class B>
 UMIROPE_INLINE void BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
                                              const detail::BoxSet<T>& boxes) {
-    // The common quiet move, inline: a certificate that holds, with s strictly inside its box (no
-    // face to stop on) and t in it (nothing to build). Certificates know the tiles only: among
-    // moving boxes every move takes the exact path. The rest is moveEndFully's, out of line.
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
-    const Vec2<T> start = end.position;
-    detail::EndCertificate<T>& c = certs_[e == RopeEnd::A ? 0 : 1];
-    if (map && certify_ && boxes.empty() && c.box && c.inOpenBox(start) && c.inBox(target) && !(target == start) &&
-        c.holdsFor(map->stamp(), chainGen_, (e == RopeEnd::A ? b_ : a_).position)) {
-        if (detail::quietWithin(c, start, target)) {
-            if (blocked) *blocked = {};
+    if (map && certify_) {
+        Vec2<T> landed = target;
+        detail::Blocks faced{};
+        if (quiet_.tryMove(EndKey{*this, e}, end.position, landed, *map, boxes, faced)) {
+            // The same counts and blocks as the exact path's (a stop on a face: faceStop).
             ++quietMoves_;
-            end.position = target;
+            if (faced.x || faced.y) ++stats_.endBlocks;
+            if (blocked) *blocked = faced;
+            end.position = landed;
             return;
         }
-        // Out of the cone (quietMove would find the same): it was built around another direction;
-        // the next move rebuilds it, and this one takes the exact path. A rekeyable cone may be
-        // narrowed afresh for it (quietMove).
-        if (!c.rekeyable) c.cone = false;
-        moveEndFully(e, target, map, blocked, boxes, c.rekeyable);
-        return;
     }
-    moveEndFully(e, target, map, blocked, boxes, true);
+    moveExactly(e, target, map, blocked, boxes);
+}
+
+// The boxes the sweep of a motion start → legEnd[0..legs) must see. Every pivot it turns about is
+// a point of the rope or a corner it meets inside a swept triangle, so the sweep stays in the hull
+// of the rope's points and the legs' ends: when no box meets that hull's bounding box (the grid
+// tells), the sweep runs as among no boxes, and pays nothing per box.
+template <class T, class B>
+detail::BoxSet<T> BasicRope<T, B>::boxesNearSweep(const detail::ClippedMotion<T>& motion,
+                                                  const detail::BoxSet<T>& boxes) const {
+    if (boxes.empty() || !boxes.grid) return boxes;
+    Vec2<T> lo = a_.position, hi = a_.position;
+    auto grow = [&](Vec2<T> p) {
+        lo = {minOf(lo.x, p.x), minOf(lo.y, p.y)};
+        hi = {maxOf(hi.x, p.x), maxOf(hi.y, p.y)};
+    };
+    grow(b_.position);
+    for (std::size_t i = 0; i < bends_.size(); ++i) grow(bends_[i].point);
+    for (int leg = 0; leg < motion.legs; ++leg) grow(motion.legEnd[leg]);
+    return boxes.grid->clearOf(lo, hi) ? detail::BoxSet<T>{} : boxes;
 }
 
 template <class T, class B>
-UMIROPE_NOINLINE void BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target, const TileMap* map,
-                                                    detail::Blocks* blocked, const detail::BoxSet<T>& boxes,
-                                                    bool certificate) {
+UMIROPE_NOINLINE void BasicRope<T, B>::moveExactly(RopeEnd e, Vec2<T> target, const TileMap* map,
+                                                   detail::Blocks* blocked, const detail::BoxSet<T>& boxes) {
     Particle<T>& end = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> start = end.position;
     if (blocked) *blocked = {};
@@ -408,35 +283,24 @@ UMIROPE_NOINLINE void BasicRope<T, B>::moveEndFully(RopeEnd e, Vec2<T> target, c
     }
     // A move to its own start (as a value: −0 and +0 are one) does nothing, and stores nothing.
     if (target == start) return;
-    if (certificate && certify_ && boxes.empty()) {
-        Vec2<T> landed = target;
-        detail::Blocks faced{};
-        if (quietMove(e, start, landed, *map, faced)) {
-            // The same counts and blocks as the exact path's for a stop on a face (faceStop).
-            ++quietMoves_;
-            if (faced.x || faced.y) ++stats_.endBlocks;
-            if (blocked) *blocked = faced;
-            end.position = landed;
-            return;
-        }
-    }
     const detail::ClippedMotion<T> motion = detail::clipMotion(*map, start, target, boxes);
     detail::Blocks blocks = motion.blocks();
     if (motion.blockedX || motion.blockedY || motion.blockedDiag) ++stats_.endBlocks;
+    const detail::BoxSet<T> near = boxesNearSweep(motion, boxes);
     // A store that can fill up is copied before each leg, so that a leg whose wrap finds it full
     // is undone whole and the end held where the leg began (bend_ring.hpp).
     const bool canFill = bends_.max_size() - bends_.size() <= kUndoableStore;
     EndChain chain{*this, e};
     for (int leg = 0; leg < motion.legs; ++leg) {
         if (!canFill) {
-            detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg], boxes);
+            detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg], near);
             end.position = motion.legEnd[leg];
             continue;
         }
         const B savedBends = bends_;
         const T savedInner = inner_;
         const RopeStats savedStats = stats_;
-        if (!detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg], boxes)) {
+        if (!detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg], near)) {
             bends_ = savedBends;
             inner_ = savedInner;
             stats_ = savedStats;
@@ -460,7 +324,7 @@ void BasicRope<T, B>::integrate(const StepContext<T>& ctx) {
         const Vec2<T> velocity = p.predicted(friction_, ctx.gravity) - p.position;
         const Vec2<T> from = p.position;
         detail::Blocks blocked;
-        moveEnd(e, from + velocity, ctx.map, &blocked, detail::BoxSet<T>{ctx.boxes});
+        moveEnd(e, from + velocity, ctx.map, &blocked, boxesOf(ctx));
         // A straight face stops its axis; a diagonal one takes only the part into it.
         p.previous = p.position - detail::keptVelocity(blocked, velocity);
     }
@@ -509,7 +373,7 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     // end through its corner).
     const Vec2<T> moveA = a_.locked ? Vec2<T>{} : dirA * (lenA < shareA ? lenA : shareA);
     const Vec2<T> moveB = b_.locked ? Vec2<T>{} : dirB * (lenB < shareB ? lenB : shareB);
-    const detail::BoxSet<T> boxes{ctx.boxes};
+    const detail::BoxSet<T> boxes = boxesOf(ctx);
     if (!a_.locked) moveEnd(RopeEnd::A, a_.position + moveA, ctx.map, nullptr, boxes);
     if (!b_.locked) moveEnd(RopeEnd::B, b_.position + moveB, ctx.map, nullptr, boxes);
 }

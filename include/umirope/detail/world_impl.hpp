@@ -284,7 +284,10 @@ template <class T, class B>
 void BasicWorld<T, B>::step() {
     cut_.clear();
     for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
-    const StepContext<T> ctx = context();
+    // The certificates ask the grid which boxes stand near them (quiet_moves.hpp).
+    boxGrid_.update(boxes_);
+    StepContext<T> ctx = context();
+    ctx.boxGrid = &boxGrid_;
     const bool belts = map_ && map_->beltCount() != 0;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         Slot& s = slots_[i];
