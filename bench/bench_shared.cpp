@@ -21,6 +21,7 @@
 //   ropes                 N
 //   allocs_per_rope_step  operator-new calls per timed rope-step (umirope; Box2D uses malloc)
 //   wraps_unwraps_per_rope  bends pushed plus popped per umirope rope over the run
+//   ropes_left            ropes a scene holds after its last frame (fewer than ropes: some cut)
 
 #include <benchmark/benchmark.h>
 
@@ -90,6 +91,7 @@ void runShared(benchmark::State& state, const std::string& kind, Make make) {
     double timedNs = 0.0, wallNs = 0.0;
     std::int64_t ropeSteps = 0;
     std::uint64_t allocs = 0;
+    double ropesLeft = 0.0;
     for (auto _ : state) {
         Scene scene = make(layout);
         std::int64_t scenes = 1; // timed in this iteration
@@ -130,6 +132,7 @@ void runShared(benchmark::State& state, const std::string& kind, Make make) {
         state.SetIterationTime(ns * 1e-9);
         timedNs += ns;
         ropeSteps += scenes * static_cast<std::int64_t>(scene.ropes()) * (frames - 1);
+        ropesLeft = double(scene.ropes());
         benchmark::DoNotOptimize(scene);
     }
     const Accuracy& acc = accuracies.at(key);
@@ -142,12 +145,117 @@ void runShared(benchmark::State& state, const std::string& kind, Make make) {
     state.counters["frames"] = frames;
     if (acc.wrapEvents >= 0.0) state.counters["wraps_unwraps_per_rope"] = acc.wrapEvents;
     state.counters["ropes"] = n;
+    state.counters["ropes_left"] = ropesLeft;
     state.counters["allocs_per_rope_step"] = double(allocs) / double(ropeSteps);
 }
 
 void SharedUmirope(benchmark::State& state) {
     runShared<UmiropeScene<float>>(
         state, "umirope", [](const SharedLayout& l) { return UmiropeScene<float>(l, umirope::Metric::Magnitude); });
+}
+
+// The shared scene beside boxes (issue 32: a box costs only the ropes near it).
+//   Shared/umirope_box_still/N    one 16 × 8 px box 400 px below the map, never moved;
+//   Shared/umirope_boxes_moving/N 100 boxes of 4 × 4 px in four rows under the map (from 64 px
+//                                 below it, spread over its width), each sliding 1 px a frame
+//                                 back and forth over 16 px: out of every rope's reach.
+// Each is the umirope scene of the same N with the boxes added; the ratio to Shared/umirope/N is
+// what the boxes cost.
+constexpr int kMovingBoxes = 100;
+constexpr int kMovingBoxRows = 4;
+constexpr float kBoxBelowStill = 400.0f; // px below the map
+constexpr float kBoxBelowMoving = 64.0f; // px below the map
+constexpr int kBoxSwing = 16;            // px, the moving boxes' travel
+
+struct BoxedScene : UmiropeScene<float> {
+    std::vector<umirope::BoxId> boxes;
+    std::vector<umirope::Vec2<float>> homes; // px: each box's left end of travel
+    int frame = 0;
+
+    BoxedScene(const SharedLayout& l, bool moving) : UmiropeScene<float>(l, umirope::Metric::Magnitude) {
+        const float w = float(l.map.width() * l.map.tileSize()), h = float(l.map.height() * l.map.tileSize());
+        if (!moving) {
+            add({w / 2, h + kBoxBelowStill}, {16.0f, 8.0f});
+            return;
+        }
+        const int perRow = kMovingBoxes / kMovingBoxRows;
+        for (int k = 0; k < kMovingBoxes; ++k)
+            add({w * float(k % perRow) / float(perRow), h + kBoxBelowMoving + 16.0f * float(k / perRow)}, {4.0f, 4.0f});
+    }
+    void add(umirope::Vec2<float> at, umirope::Vec2<float> size) {
+        auto made = world->createBox(umirope::BoxDef<float>{at, size});
+        if (!made) throw std::runtime_error("boxed scene: " + made.error().message);
+        boxes.push_back(made.value());
+        homes.push_back(at);
+    }
+    void step() {
+        if (homes.size() > 1) {
+            // A triangle wave of kBoxSwing px, 1 px a frame.
+            const int phase = frame % (2 * kBoxSwing), along = phase < kBoxSwing ? phase : 2 * kBoxSwing - phase;
+            for (std::size_t i = 0; i < boxes.size(); ++i)
+                (void)world->moveBox(boxes[i], {homes[i].x + float(along), homes[i].y});
+        }
+        world->step();
+        ++frame;
+    }
+};
+
+void SharedUmiropeBoxStill(benchmark::State& state) {
+    runShared<BoxedScene>(state, "umirope_box_still", [](const SharedLayout& l) { return BoxedScene(l, false); });
+}
+
+void SharedUmiropeBoxesMoving(benchmark::State& state) {
+    runShared<BoxedScene>(state, "umirope_boxes_moving", [](const SharedLayout& l) { return BoxedScene(l, true); });
+}
+
+// A rope wrapped over a moving box (level 6's ferry): Ferry/umirope/moving and /still. A 32 × 8
+// px platform in open space; the rope's end A locked on its top face, 22 px from its left corner,
+// end B free, 80 px of rope laid along the top and off the corner, falling and wrapping round the
+// corner, then swinging under it. The moving ferry travels 64 px to the right and back at 1 px a
+// frame (carrying A and the bend); the still one stays. One rope (N = 1); kBlockRopes scenes per
+// block. The counter ropes_left says how many ropes a scene still has at its end (cut: fewer).
+struct FerryScene {
+    std::optional<umirope::World> world;
+    umirope::BoxId ferry{};
+    bool moving = false;
+    int frame = 0;
+    static constexpr float kX = 128.0f, kY = 160.0f; // px: the ferry's top-left corner at home
+    static constexpr int kTravel = 64;               // px
+
+    explicit FerryScene(bool move) : moving(move) {
+        umirope::WorldDef<float> wd;
+        wd.gravity = {0.0f, kGravity};
+        world.emplace(umirope::World::create(wd, umirope::TileMap::create(60, 40, 8).value()).value());
+        ferry = world->createBox(umirope::BoxDef<float>{{kX, kY}, {32.0f, 8.0f}}).value();
+        umirope::RopeDef<float> def;
+        def.endA = {kX + 22.0f, kY};
+        def.endB = {kX + 22.0f - 80.0f, kY};
+        def.length = 80.0f;
+        def.stiffness = 1.0f;
+        def.lockedA = true;
+        auto made = world->createRope(def);
+        if (!made) throw std::runtime_error("ferry scene: " + made.error().message);
+    }
+    std::size_t ropes() const { return world->ropeCount(); }
+    void step() {
+        if (moving) {
+            const int phase = frame % (2 * kTravel), along = phase < kTravel ? phase : 2 * kTravel - phase;
+            (void)world->moveBox(ferry, {kX + float(along), kY});
+        }
+        world->step();
+        ++frame;
+    }
+    bool check(Accuracy& acc, bool* invariantBroken) const {
+        return UmiropeScene<float>::checkWorld(*world, acc, invariantBroken);
+    }
+};
+
+void FerryUmiropeMoving(benchmark::State& state) {
+    runShared<FerryScene>(state, "ferry_moving", [](const SharedLayout&) { return FerryScene(true); });
+}
+
+void FerryUmiropeStill(benchmark::State& state) {
+    runShared<FerryScene>(state, "ferry_still", [](const SharedLayout&) { return FerryScene(false); });
 }
 
 // Shared/box2d_chain: each rope in its own b2World (Box2D's cost per rope independent of N; the
@@ -215,6 +323,17 @@ BENCHMARK(SharedBox2DChainOneWorld)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(SharedB2Rope)->Name("Shared/b2rope")->Apply(sharedArgs);
+
+void boxedArgs(benchmark::internal::Benchmark* b) {
+    b->Arg(1)->Arg(100)->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(kSharedRepeats);
+}
+BENCHMARK(SharedUmiropeBoxStill)->Name("Shared/umirope_box_still")->Apply(boxedArgs);
+BENCHMARK(SharedUmiropeBoxesMoving)->Name("Shared/umirope_boxes_moving")->Apply(boxedArgs);
+void ferryArgs(benchmark::internal::Benchmark* b) {
+    b->Arg(1)->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(kSharedRepeats);
+}
+BENCHMARK(FerryUmiropeMoving)->Name("Ferry/umirope_moving")->Apply(ferryArgs);
+BENCHMARK(FerryUmiropeStill)->Name("Ferry/umirope_still")->Apply(ferryArgs);
 
 } // namespace
 } // namespace bench

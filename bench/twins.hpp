@@ -44,11 +44,12 @@ struct UmiropeScene {
     std::size_t ropes() const { return world->ropeCount(); }
     void step() { world->step(); }
     // Folds every rope of this frame into acc; true when some rope passes through a tile.
-    bool check(Accuracy& acc, bool* invariantBroken) const {
+    bool check(Accuracy& acc, bool* invariantBroken) const { return checkWorld(*world, acc, invariantBroken); }
+    static bool checkWorld(const World& w, Accuracy& acc, bool* invariantBroken) {
         bool crossing = false;
         std::vector<umirope::Vec2<double>> pts;
-        const umirope::TileMap& map = *world->map();
-        for (const auto& r : world->ropes()) {
+        const umirope::TileMap& map = *w.map();
+        for (const auto& r : w.ropes()) {
             pts.clear();
             auto conv = [](umirope::Vec2<T> v) { return umirope::Vec2<double>{S::toFloat(v.x), S::toFloat(v.y)}; };
             pts.push_back(conv(r.endA().position));

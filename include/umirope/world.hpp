@@ -184,6 +184,9 @@ private:
     /// Moves box i (an index of boxes_) to its target, carrying, pushing and wrapping every
     /// rope; ropes it traps are cut (destroyed and listed in cut_).
     void moveBoxNow(std::size_t i);
+    /// Moves every box to its target (moveBoxNow), after listing in ropesNearBoxes_ the ropes some
+    /// box's swept extent reaches this frame: the only ones moveBoxNow looks at.
+    void moveBoxes();
     /// The live slot of a box id, or an Error saying why there is none.
     Result<std::size_t> boxSlotOf(BoxId id) const;
 
@@ -200,7 +203,12 @@ private:
     std::vector<RopeId> cut_;
     std::vector<detail::PolyNode<T>> scratch_;       // a rope's polyline while a box moves it
     std::vector<detail::PolyNode<T>> scratchBefore_; // and as it was before
-    detail::BoxGrid<T> boxGrid_; // the boxes where the ropes' step sees them: the certificates' broad phase
+    // The boxes' broad phase (box_grid.hpp): where they stand for the ropes' step (the
+    // certificates ask it), and where they sweep in the box step, with the ropes that reach there.
+    detail::BoxGrid<T> boxGrid_;
+    detail::BoxGrid<T> sweptGrid_;
+    std::vector<Box<T>> swept_;                 // this frame's swept extents of the boxes that move
+    std::vector<std::uint32_t> ropesNearBoxes_; // slots whose rope one of them reaches, in slot order
     Vec2<T> gravity_{};
     std::vector<Slot> slots_;
     std::size_t live_ = 0;

@@ -97,12 +97,13 @@ private:
         nx_ = std::clamp(static_cast<int>(w * perCell_) + 1, 1, kBoxGridCells);
         ny_ = std::clamp(static_cast<int>(h * perCell_) + 1, 1, kBoxGridCells);
         start_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1, 0);
+        cells_.resize(boxes_.size());
+        for (std::size_t i = 0; i < boxes_.size(); ++i)
+            cells_[i] = {cellX(boxes_[i].lo.x), cellY(boxes_[i].lo.y), cellX(boxes_[i].hi.x), cellY(boxes_[i].hi.y)};
         auto each = [&](auto&& f) {
-            for (std::size_t i = 0; i < boxes_.size(); ++i) {
-                const Box<T>& b = boxes_[i];
-                for (int y = cellY(b.lo.y); y <= cellY(b.hi.y); ++y)
-                    for (int x = cellX(b.lo.x); x <= cellX(b.hi.x); ++x) f(cellIndex(x, y), i);
-            }
+            for (std::size_t i = 0; i < boxes_.size(); ++i)
+                for (int y = cells_[i].y0; y <= cells_[i].y1; ++y)
+                    for (int x = cells_[i].x0; x <= cells_[i].x1; ++x) f(cellIndex(x, y), i);
         };
         each([&](std::size_t cell, std::size_t) { ++start_[cell + 1]; });
         for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
@@ -118,6 +119,10 @@ private:
     int nx_ = 1, ny_ = 1;
     std::vector<std::uint32_t> start_{}; // cell k lists items_[start_[k], start_[k + 1])
     std::vector<std::uint32_t> fill_{};
+    struct CellSpan {
+        int x0, y0, x1, y1; // the cells a box meets, inclusive
+    };
+    std::vector<CellSpan> cells_{};
     std::vector<std::uint32_t> items_{};
 };
 

@@ -180,15 +180,16 @@ namespace detail {
 template <class T>
 Status checkBoxPlace(Vec2<T> position, Vec2<T> size, const char* what) {
     using S = ScalarTraits<T>;
-    const std::string w = what;
-    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return Error{w + ": the position is not finite"};
-    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return Error{w + ": the size is not finite"};
-    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return Error{w + ": the size is not over 0 px"};
+    // The message is made only for a refusal: moveBox runs every frame for every box.
+    auto refuse = [&](const char* why) { return Error{std::string(what) + why}; };
+    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return refuse(": the position is not finite");
+    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return refuse(": the size is not finite");
+    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return refuse(": the size is not over 0 px");
     const double limit = kCoordinateLimit;
     for (const double v :
          {double{S::toFloat(position.x)}, double{S::toFloat(position.y)},
           double{S::toFloat(position.x)} + S::toFloat(size.x), double{S::toFloat(position.y)} + S::toFloat(size.y)})
-        if (!(std::abs(v) < limit)) return Error{w + ": the box reaches past 16777216 px from the origin"};
+        if (!(std::abs(v) < limit)) return refuse(": the box reaches past 16777216 px from the origin");
     return {};
 }
 } // namespace detail
@@ -260,7 +261,7 @@ void BasicWorld<T, B>::moveBoxNow(std::size_t i) {
     const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]};
     if (to == from) return;
     boxes_[i] = to;
-    for (std::size_t s = 0; s < slots_.size(); ++s) {
+    for (const std::uint32_t s : ropesNearBoxes_) {
         Slot& slot = slots_[s];
         if (!slot.rope) continue;
         if (detail::BoxMotion<T, B>::apply(*slot.rope, *map_, boxes_, i, from, scratch_, scratchBefore_)) continue;
@@ -280,21 +281,62 @@ void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
     }
 }
 
+namespace detail {
+// The closed bounding box of a rope's points, px: what a box's broad phase is asked about.
+template <class Rope, class T>
+UMIROPE_INLINE void ropeBounds(const Rope& rope, Vec2<T>& lo, Vec2<T>& hi) {
+    lo = hi = rope.endA().position;
+    auto grow = [&](Vec2<T> p) {
+        lo = {minOf(lo.x, p.x), minOf(lo.y, p.y)};
+        hi = {maxOf(hi.x, p.x), maxOf(hi.y, p.y)};
+    };
+    grow(rope.endB().position);
+    for (std::size_t i = 0; i < rope.bends().size(); ++i) grow(rope.bends()[i].point);
+}
+} // namespace detail
+
+template <class T, class B>
+void BasicWorld<T, B>::moveBoxes() {
+    ropesNearBoxes_.clear();
+    swept_.clear();
+    for (std::size_t i = 0; i < boxes_.size(); ++i) {
+        const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]}, &from = boxes_[i];
+        if (to == from) continue;
+        swept_.push_back({{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
+                          {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}});
+    }
+    if (swept_.empty()) return; // no box moves: moveBoxNow would leave every rope as it is
+    sweptGrid_.update(swept_);
+    // A rope no swept box reaches is never touched by one, so its bounds hold for the whole box
+    // step: BoxMotion::apply would leave it at its first test.
+    Vec2<T> lo, hi;
+    for (std::size_t s = 0; s < slots_.size(); ++s) {
+        if (!slots_[s].rope) continue;
+        detail::ropeBounds(*slots_[s].rope, lo, hi);
+        if (!sweptGrid_.clearOf(lo, hi)) ropesNearBoxes_.push_back(static_cast<std::uint32_t>(s));
+    }
+    for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
+}
+
 template <class T, class B>
 void BasicWorld<T, B>::step() {
     cut_.clear();
-    for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
+    if (!boxes_.empty()) moveBoxes();
     // The certificates ask the grid which boxes stand near them (quiet_moves.hpp).
     boxGrid_.update(boxes_);
     StepContext<T> ctx = context();
     ctx.boxGrid = &boxGrid_;
     const bool belts = map_ && map_->beltCount() != 0;
+    Vec2<T> lo, hi;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         Slot& s = slots_[i];
         if (!s.rope) continue;
         if (belts) carryEndsOnBelts(*s.rope);
         s.rope->step(ctx);
-        if (boxes_.empty() || detail::BoxMotion<T, B>::stillHolds(*s.rope, *map_, boxes_, scratch_)) continue;
+        if (boxes_.empty()) continue;
+        // stillHolds' own first test, through the grid: no box near, nothing to check.
+        detail::ropeBounds(*s.rope, lo, hi);
+        if (boxGrid_.clearOf(lo, hi) || detail::BoxMotion<T, B>::stillHolds(*s.rope, *map_, boxes_, scratch_)) continue;
         cut_.push_back(RopeId{static_cast<std::uint32_t>(i), s.generation, tag_});
         s.rope.reset();
         --live_;
