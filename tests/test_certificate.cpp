@@ -2283,3 +2283,233 @@ TEST(Certificate, AFailedRekeyInACooldownLeavesNoStaleBoxFixed) {
     NearBendTally tally;
     EXPECT_EQ(nearBendSweep(11029, 1, true, tally), "");
 }
+
+// =============================================================================================
+// 6. Boxes: a still box is solid like a tile for the certificates, and a moving one takes back
+// only the certificates whose region it meets (quiet_moves.hpp, box_grid.hpp). The judge is the
+// same lockstep, rope by rope (saveSnapshot refuses worlds with boxes), and the cut lists.
+
+namespace {
+
+/// Boxes of the shared scene's twins: where each stands at frame f, px (float: converted).
+using BoxPlace = Vec2<float> (*)(int frame, std::size_t box, Vec2<float> home);
+
+struct BoxScene {
+    std::vector<BoxDef<float>> boxes; ///< where each box starts (its home), px
+    BoxPlace place = nullptr;         ///< null: the boxes stand still
+};
+
+struct BoxRun {
+    std::string problem;
+    std::uint64_t quiet = 0, moves = 0, events = 0;
+    std::size_t cuts = 0;
+};
+
+template <class W>
+std::string ropesDiff(const W& on, const W& off) {
+    if (on.ropeCount() != off.ropeCount()) return "rope counts differ";
+    if (on.cutRopes().size() != off.cutRopes().size()) return "cut lists differ";
+    for (std::size_t i = 0; i < on.cutRopes().size(); ++i)
+        if (on.cutRopes()[i].index != off.cutRopes()[i].index ||
+            on.cutRopes()[i].generation != off.cutRopes()[i].generation)
+            return "cut lists differ"; // (the ids' world tags differ: two worlds)
+    auto a = on.ropes().begin();
+    auto b = off.ropes().begin();
+    for (std::size_t i = 0; a != on.ropes().end(); ++a, ++b, ++i)
+        if (const std::string d = ropeDiff(*a, *b); !d.empty()) return "rope " + std::to_string(i) + d;
+    return "";
+}
+
+template <class T, class B>
+BoxRun runSharedWithBoxes(int ropes, int frames, const BoxScene& scene) {
+    using W = BasicWorld<T, B>;
+    using S = ScalarTraits<T>;
+    auto conv = [](Vec2<float> v) { return Vec2<T>{S::fromFloat(v.x), S::fromFloat(v.y)}; };
+    const bench::SharedLayout layout = bench::makeSharedLayout(ropes, bench::kRetroMaxCells);
+    WorldDef<T> wd;
+    wd.gravity = {S::fromInt(0), S::fromFloat(bench::kGravity)};
+    WorldTwin<W> twin(wd, layout.map);
+    BoxRun out;
+    for (const auto& h : layout.hooks)
+        if (!twin.add(sharedRope<T>(h, Metric::Magnitude, Divide::Exact))) return {"the shared rope was refused"};
+    std::vector<BoxId> on, off;
+    for (const BoxDef<float>& d : scene.boxes) {
+        const BoxDef<T> def{conv(d.position), conv(d.size)};
+        auto a = twin.on->createBox(def);
+        auto b = twin.off->createBox(def);
+        if (!a || !b) return {"a box was refused: " + (a ? b.error().message : a.error().message)};
+        on.push_back(a.value());
+        off.push_back(b.value());
+    }
+    for (int f = 0; f < frames; ++f) {
+        for (std::size_t i = 0; scene.place && i < on.size(); ++i) {
+            const Vec2<T> to = conv(scene.place(f, i, scene.boxes[i].position));
+            if (!twin.on->moveBox(on[i], to) || !twin.off->moveBox(off[i], to)) return {"a box move was refused"};
+        }
+        twin.step();
+        out.cuts += twin.on->cutRopes().size();
+        if (const std::string d = ropesDiff(*twin.on, *twin.off); !d.empty()) {
+            out.problem = "frame " + std::to_string(f) + ": on and off differ: " + d;
+            return out;
+        }
+    }
+    for (const auto& r : twin.on->ropes()) {
+        out.quiet += r.quietMoves();
+        out.events += r.stats().wraps + r.stats().unwraps;
+    }
+    out.moves = 2u * static_cast<std::uint64_t>(twin.on->ropeCount()) * static_cast<std::uint64_t>(frames);
+    return out;
+}
+
+constexpr int kBoxRopes = 4; // the shared layout's cells: 2 × 2, each 352 × 192 px
+constexpr float kCellW = float(bench::kCellW * bench::kTile), kCellH = float(bench::kCellH * bench::kTile);
+
+// One box 400 px below the map (the benchmark's), never moved.
+BoxScene stillFar() { return {{BoxDef<float>{{kCellW, 2 * kCellH + 400.0f}, {16.0f, 8.0f}}}, nullptr}; }
+
+// Still boxes in every cell where the ropes swing: under the hook (the rope falls onto it),
+// beside the column, and low on the left.
+BoxScene stillNear() {
+    BoxScene s;
+    for (int cell = 0; cell < kBoxRopes; ++cell) {
+        const float ox = float(cell % 2) * kCellW, oy = float(cell / 2) * kCellH;
+        s.boxes.push_back({{ox + 228.0f, oy + 120.0f}, {10.0f, 6.0f}});
+        s.boxes.push_back({{ox + 200.0f, oy + 150.0f}, {24.0f, 4.0f}});
+        s.boxes.push_back({{ox + 60.0f, oy + 100.0f}, {6.0f, 6.0f}});
+    }
+    return s;
+}
+
+// Boxes moving through the swing, left and right at up to 3 px a frame (wraps, pushes, cuts).
+BoxScene movingNear() {
+    BoxScene s = stillNear();
+    s.place = [](int frame, std::size_t box, Vec2<float> home) {
+        const int speed = 1 + static_cast<int>(box % 3), span = 40;
+        const int phase = (frame * speed) % (2 * span), along = phase < span ? phase : 2 * span - phase;
+        return Vec2<float>{home.x + float(along - span / 2), home.y + (box % 2 == 0 ? 0.0f : float(along) * 0.25f)};
+    };
+    return s;
+}
+
+// Twenty boxes sliding back and forth 64 px below the map, out of every rope's reach.
+BoxScene movingFar() {
+    BoxScene s;
+    for (int k = 0; k < 20; ++k) s.boxes.push_back({{float(k) * 34.0f, 2 * kCellH + 64.0f}, {4.0f, 4.0f}});
+    s.place = [](int frame, std::size_t, Vec2<float> home) {
+        const int phase = frame % 32, along = phase < 16 ? phase : 32 - phase;
+        return Vec2<float>{home.x + float(along), home.y};
+    };
+    return s;
+}
+
+template <class T, class B>
+void expectBoxLockstep(const BoxScene& scene, const char* what, bool mostQuiet) {
+    const BoxRun r = runSharedWithBoxes<T, B>(kBoxRopes, bench::kSharedFrames, scene);
+    EXPECT_EQ(r.problem, "") << what;
+    EXPECT_GT(r.events, 0u) << what << ": the scene no longer wraps: it tests nothing";
+    EXPECT_GT(r.quiet, 0u) << what << ": no certificate answered a move beside the boxes";
+    if (mostQuiet) {
+        EXPECT_GE(r.quiet * 10, r.moves * 9) << what << ": " << r.quiet << " quiet of " << r.moves;
+    }
+}
+
+} // namespace
+
+TEST(Certificate, StillBoxFarAwayLeavesMostMovesQuietAndMatchesExactSweep) {
+    expectBoxLockstep<float, FloatDeque>(stillFar(), "float", true);
+    expectBoxLockstep<Fixed, FixedRing>(stillFar(), "Q16.16", true);
+}
+
+TEST(Certificate, StillBoxesInTheSwingMatchExactSweep) {
+    expectBoxLockstep<float, FloatDeque>(stillNear(), "float", false);
+    expectBoxLockstep<Fixed, FixedRing>(stillNear(), "Q16.16", false);
+    expectBoxLockstep<Fixed, FixedDeque>(stillNear(), "Q16.16 deque", false);
+}
+
+TEST(Certificate, BoxesMovingThroughTheSwingMatchExactSweep) {
+    expectBoxLockstep<float, FloatDeque>(movingNear(), "float", false);
+    expectBoxLockstep<Fixed, FixedRing>(movingNear(), "Q16.16", false);
+}
+
+TEST(Certificate, BoxesMovingFarAwayLeaveMostMovesQuietAndMatchExactSweep) {
+    expectBoxLockstep<float, FloatDeque>(movingFar(), "float", true);
+    expectBoxLockstep<Fixed, FixedRing>(movingFar(), "Q16.16", true);
+}
+
+namespace {
+
+// The adversary: end B swings quietly beside a box standing far ahead of it; in frame f the box
+// jumps back into the triangle the rope's segment sweeps in that very frame (a corner at the
+// middle of the ray toward 60 % of the end's last motion), coming from ahead so that the box's own
+// step leaves the rope alone. The exact twin wraps on the box's corner in that frame; a stale
+// certificate would move the end quietly through it. Returns "" or the problem, and counts the
+// trials where the exact twin wrapped in frame f and the certificate had answered frame f − 1.
+template <class T, class B>
+std::string boxJumpsIntoTheSweep(int frameOfJump, int& wrapped, int& armed) {
+    using W = BasicWorld<T, B>;
+    using S = ScalarTraits<T>;
+    auto conv = [](Vec2<float> v) { return Vec2<T>{S::fromFloat(v.x), S::fromFloat(v.y)}; };
+    const bench::SharedLayout layout = bench::makeSharedLayout(1);
+    WorldDef<T> wd;
+    wd.gravity = {S::fromInt(0), S::fromFloat(bench::kGravity)};
+    WorldTwin<W> twin(wd, layout.map);
+    if (!twin.add(sharedRope<T>(layout.hooks[0], Metric::Magnitude, Divide::Exact))) return "rope refused";
+    for (int f = 0; f < frameOfJump - 1; ++f) twin.step();
+    const auto& rOn = twin.on->rope(twin.idsOn[0]);
+    const auto& rOff = twin.off->rope(twin.idsOff[0]);
+    auto state = [&](Vec2<float>& p, Vec2<float>& v, Vec2<float>& pivot) {
+        p = toFv(rOff.endB().position);
+        v = p - toFv(rOff.endB().previous);
+        std::vector<Vec2<T>> pts;
+        rOff.points(pts);
+        pivot = toFv(pts[pts.size() - 2]);
+    };
+    Vec2<float> p, v, pivot;
+    state(p, v, pivot);
+    const float speed = std::sqrt(v.x * v.x + v.y * v.y);
+    if (speed < 1.0f) return ""; // near a turning point: no sweep to jump into
+    const Vec2<float> ahead = v * (300.0f / speed);
+    const float size = 0.1f * speed;
+    const BoxDef<T> def{conv(p + ahead), conv(Vec2<float>{size, size})};
+    auto a = twin.on->createBox(def);
+    auto b = twin.off->createBox(def);
+    if (!a || !b) return ""; // over a rope or out of range: no trial
+    const std::uint64_t quietBefore = rOn.quietMoves();
+    twin.step(); // frame f − 1, the box far ahead
+    if (const std::string d = ropesDiff(*twin.on, *twin.off); !d.empty()) return "before the jump: " + d;
+    const bool answered = rOn.quietMoves() > quietBefore;
+    state(p, v, pivot);
+    const Vec2<float> aim = p + v * 0.6f;
+    const Vec2<float> corner = pivot + (aim - pivot) * 0.5f;
+    // The box lies beyond its corner, away from the pivot, so that the sweep meets the corner.
+    const Vec2<float> at{corner.x - (aim.x < pivot.x ? size : 0.0f), corner.y - (aim.y < pivot.y ? size : 0.0f)};
+    if (!twin.on->moveBox(a.value(), conv(at)) || !twin.off->moveBox(b.value(), conv(at))) return "move refused";
+    const std::uint64_t wrapsBefore = rOff.stats().wraps;
+    twin.step(); // frame f: the box jumps in, the end sweeps past it
+    if (const std::string d = ropesDiff(*twin.on, *twin.off); !d.empty()) return "in the frame of the jump: " + d;
+    if (twin.off->ropeCount() == 1 && twin.off->rope(twin.idsOff[0]).stats().wraps > wrapsBefore) {
+        ++wrapped;
+        if (answered) ++armed;
+    }
+    return "";
+}
+
+template <class T, class B>
+void expectJumpsCaught(const char* what) {
+    int wrapped = 0, armed = 0, trials = 0;
+    for (int f = 20; f < 300; f += 7, ++trials) {
+        const std::string p = boxJumpsIntoTheSweep<T, B>(f, wrapped, armed);
+        EXPECT_EQ(p, "") << what << ", jump in frame " << f;
+    }
+    // The adversary must have bitten: frames where the exact twin wrapped on the box the
+    // certificate had just answered a move beside it.
+    EXPECT_GE(armed, trials / 4) << what << ": " << wrapped << " wraps, " << armed << " after a quiet move, of "
+                                 << trials;
+}
+
+} // namespace
+
+TEST(Certificate, BoxJumpingIntoTheSweepOfAQuietEndMatchesExactSweep) {
+    expectJumpsCaught<float, FloatDeque>("float");
+    expectJumpsCaught<Fixed, FixedRing>("Q16.16");
+}
