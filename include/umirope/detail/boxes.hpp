@@ -12,6 +12,7 @@
 #include <string>
 
 #include "umirope/box.hpp"
+#include "umirope/detail/box_grid.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
 #include "umirope/limits.hpp"
@@ -24,9 +25,14 @@ namespace umirope::detail {
 /// that end starts on or in).
 template <class T>
 struct BoxSet {
+    static constexpr std::size_t kNoSkip = std::numeric_limits<std::size_t>::max();
     std::span<const Box<T>> all{};
-    std::size_t skip = std::numeric_limits<std::size_t>::max();
+    std::size_t skip = kNoSkip;
+    const BoxGrid<T>* grid = nullptr; ///< `all` in the world's broad phase (World::step), or none
     bool empty() const { return all.empty() || (all.size() == 1 && skip == 0); }
+    /// True when no box of the set meets the closed box [lo, hi], px, as the grid shows (a
+    /// skipped box counts too); false without a grid, which only an empty set needs none for.
+    bool clearOf(Vec2<T> lo, Vec2<T> hi) const { return empty() || (grid && grid->clearOf(lo, hi)); }
     template <class F>
     void forEach(F&& f) const {
         for (std::size_t i = 0; i < all.size(); ++i)
@@ -55,17 +61,19 @@ struct Trap {
 template <class T>
 Status checkBoxPlace(Vec2<T> position, Vec2<T> size, const char* what) {
     using S = ScalarTraits<T>;
-    const std::string w = what;
-    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return Error{w + ": the position is not finite"};
-    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return Error{w + ": the size is not finite"};
-    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return Error{w + ": the size is not over 0 px"};
+    // The message is made only for a refusal: moveBox runs every frame for every box.
+    auto refuse = [&](const char* why) { return Error{std::string(what) + why}; };
+    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return refuse(": the position is not finite");
+    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return refuse(": the size is not finite");
+    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return refuse(": the size is not over 0 px");
     const double limit = kCoordinateLimit;
     for (const double v :
          {double{S::toFloat(position.x)}, double{S::toFloat(position.y)},
           double{S::toFloat(position.x)} + S::toFloat(size.x), double{S::toFloat(position.y)} + S::toFloat(size.y)})
-        if (!(std::abs(v) < limit)) return Error{w + ": the box reaches past 16777216 px from the origin"};
+        if (!(std::abs(v) < limit)) return refuse(": the box reaches past 16777216 px from the origin");
     return {};
 }
+
 /// The four corners of a box: top-left, top-right, bottom-right, bottom-left.
 template <class T>
 void cornersOf(const Box<T>& b, Vec2<T> (&c)[4]) {
