@@ -137,9 +137,8 @@ const Registrar reg{
                   NumberRange{0.0, 100000.0, true, "px/frame"});
         sub.add_flag("--fixed", d.fixedPoint, "run the world in Q16.16 (BasicWorld<Fixed>); goes the moving-box way");
         sub.add_flag("--fair", d.fairBoxes,
-                     "with --boxes: boxes only in free lanes (1 px clear of every tile and other lane), each at "
-                     "--box-speed, every cave also run with each box move in 64 sub-steps; counts the cuts that "
-                     "reference does not make (spurious)");
+                     "with --boxes: boxes in free lanes at --box-speed; counts the cuts a run with 64 sub-steps "
+                     "a box move does not make (docs/cli.md)");
         sub.add_flag("--json", o->json, "print one JSON object instead of the text (schema: docs/cli.md)");
         return [o] { return runStressCommand(*o); };
     }};
