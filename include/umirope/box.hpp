@@ -31,23 +31,29 @@ struct BoxDef {
 /// Why a moving box cut a rope: each is a trap, where the line or an end would have to pass
 /// through solid to follow the box (docs/wrapping.md, "Traps").
 enum class CutReason : std::uint8_t {
-    LineCrushed,  ///< a segment the box carries (along its face) met a tile or another box
-    EndCrushed,   ///< an end the box carries met a tile or another box on its way
-    EndPinned,    ///< an end the box ran over could not be pushed out (a solid behind it)
-    InSeam,       ///< the line or an end lies in the seam between the box and another solid
-    Wound,        ///< more wraps in one box step than any real line makes (wound round and round)
-    Unheld,       ///< the line would be left bent on a corner with no solid inside its turn
+    LineCrushed, ///< a segment the box carries (along its face) met a tile or another box
+    EndCrushed,  ///< an end the box carries met a tile or another box on its way
+    EndPinned,   ///< an end the box ran over could not be pushed out (a solid behind it)
+    InSeam,      ///< the line or an end lies in the seam between the box and another solid
+    Wound,       ///< more wraps in one box step than any real line makes (wound round and round)
+    Unheld,      ///< the line would be left bent on a corner with no solid inside its turn
 };
 
 /// A short name for a reason, for messages and JSON ("line crushed", ...).
 constexpr const char* describe(CutReason r) {
     switch (r) {
-    case CutReason::LineCrushed: return "line crushed";
-    case CutReason::EndCrushed: return "end crushed";
-    case CutReason::EndPinned: return "end pinned";
-    case CutReason::InSeam: return "in a seam";
-    case CutReason::Wound: return "wound";
-    case CutReason::Unheld: return "unheld";
+    case CutReason::LineCrushed:
+        return "line crushed";
+    case CutReason::EndCrushed:
+        return "end crushed";
+    case CutReason::EndPinned:
+        return "end pinned";
+    case CutReason::InSeam:
+        return "in a seam";
+    case CutReason::Wound:
+        return "wound";
+    case CutReason::Unheld:
+        return "unheld";
     }
     return "unknown";
 }

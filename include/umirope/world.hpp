@@ -49,10 +49,10 @@ struct RopeId {
 /// A rope a moving box cut, and why (docs/wrapping.md, "Traps").
 template <class T>
 struct RopeCut {
-    RopeId rope{};                       ///< the rope, destroyed by the cut: its id is refused now
+    RopeId rope{};                        ///< the rope, destroyed by the cut: its id is refused now
     CutReason reason = CutReason::Unheld; ///< what trapped it
-    BoxId box{};                         ///< the box whose step trapped it (a null id: none alone)
-    Vec2<T> point{};                     ///< where the trap is, px
+    BoxId box{};                          ///< the box whose step trapped it (a null id: none alone)
+    Vec2<T> point{};                      ///< where the trap is, px
 };
 
 namespace detail {

@@ -19,9 +19,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "support/cli_run.hpp"
 #include "checkers/continuity_judge.hpp"
 #include "checkers/exact_check.hpp"
+#include "support/cli_run.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_game/level.hpp"
 

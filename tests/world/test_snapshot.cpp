@@ -8,8 +8,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "support/determinism_scene.hpp"
 #include "checkers/exact_check.hpp"
+#include "support/determinism_scene.hpp"
 #include "umirope/snapshot.hpp"
 
 using namespace umirope;

@@ -89,10 +89,10 @@ struct GameStats {
 
 /// A snap of the line: when, why and where, for the CLI's --json and the tests.
 struct Snap {
-    std::uint64_t frame = 0;      ///< the frame it snapped on, counted from 1
-    std::string reason;           ///< "overstretched", or the world's cut reason (describe(CutReason))
-    Vec2<float> point{};          ///< px: the player's end (overstretched) or the trap's place
-    int platform = -1;            ///< the platform whose box cut it, or −1
+    std::uint64_t frame = 0; ///< the frame it snapped on, counted from 1
+    std::string reason;      ///< "overstretched", or the world's cut reason (describe(CutReason))
+    Vec2<float> point{};     ///< px: the player's end (overstretched) or the trap's place
+    int platform = -1;       ///< the platform whose box cut it, or −1
 };
 
 /// A running level.

@@ -266,8 +266,8 @@ private:
         // Was point c swept while the node at p (before the step) still held the line?
         bool before(Vec2<T> p, Vec2<T> c) const {
             for (int k = 0; k < count; ++k)
-                if (at[k].node == p && crossSign(at[k].ray, dirOf(c, at[k].pivot)) !=
-                                           crossSign(at[k].ray, dirOf(p, at[k].pivot)))
+                if (at[k].node == p &&
+                    crossSign(at[k].ray, dirOf(c, at[k].pivot)) != crossSign(at[k].ray, dirOf(p, at[k].pivot)))
                     return false;
             return true;
         }
@@ -290,8 +290,8 @@ private:
     }
 
     // Does point a's path, while it holds the line, enter a tile or another box?
-    static bool pathClear(Vec2<T> a, const TileMap& map, const Box<T>& from, const Box<T>& to,
-                          const BoxSet<T>& others, const Cutoffs& cut, Trap<T>& trap) {
+    static bool pathClear(Vec2<T> a, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others,
+                          const Cutoffs& cut, Trap<T>& trap) {
         const Vec2<T> a1 = targetOf(a, from, to);
         if (segmentMeetsBoxes(a, a1, others)) return false;
         const Entry<T> entry = firstSolidEntry(map, a, a1);
@@ -329,7 +329,7 @@ private:
     // Is c in the closed triangle p, q, r (either winding)?
     static bool inTriangle(Vec2<T> p, Vec2<T> q, Vec2<T> r, Vec2<T> c) {
         const int s0 = orientSign(p, q, c), s1 = orientSign(q, r, c), s2 = orientSign(r, p, c);
-        const bool neg = s0 < 0 || s1 < 0 || s2 < 0, pos = s0 > 0 || s1 > 0 || s2 > 0;
+        const bool neg = s0 < 0 || s1 < 0 || s2<0, pos = s0> 0 || s1 > 0 || s2 > 0;
         return !(neg && pos) && orientSign(p, q, r) != 0;
     }
 
@@ -404,11 +404,12 @@ private:
         bool lonelyB = false, lonelyA = false;
         // The side whose outer bend lets go first sweeps first: the other then sees the run as it
         // is after that release (two sides' releases can leave one lone bend between them).
-        const bool bFirst = releaseTime(n, last, true, to.lo - from.lo) <= releaseTime(n, first, false, to.lo - from.lo);
+        const bool bFirst =
+            releaseTime(n, last, true, to.lo - from.lo) <= releaseTime(n, first, false, to.lo - from.lo);
         for (const bool towardB : {bFirst, !bFirst}) {
             if (towardB && last + 1 < n.size() &&
-                !sweepOut(n, first, last, true, map, from, to, others, budget, rayB, lonelyB, released.b,
-                          released.hasB, cut))
+                !sweepOut(n, first, last, true, map, from, to, others, budget, rayB, lonelyB, released.b, released.hasB,
+                          cut))
                 return false;
             if (!towardB && first >= 1 &&
                 !sweepOut(n, first, last, false, map, from, to, others, budget, rayA, lonelyA, released.a,
@@ -443,7 +444,9 @@ private:
         if (at == 0 || at + 1 >= n.size()) return never;
         const std::size_t in = towardB ? at - 1 : at + 1, out = towardB ? at + 1 : at - 1;
         if (!n[in].onBox || n[out].onBox) return never;
-        const auto v = [](Vec2<T> p) { return Vec2<double>{ScalarTraits<T>::toFloat(p.x), ScalarTraits<T>::toFloat(p.y)}; };
+        const auto v = [](Vec2<T> p) {
+            return Vec2<double>{ScalarTraits<T>::toFloat(p.x), ScalarTraits<T>::toFloat(p.y)};
+        };
         const Vec2<double> m = v(n[at].p), r = v(n[in].p) - m, w = v(n[out].p) - m, dd = v(d);
         const double den = r.x * dd.y - r.y * dd.x;
         if (den == 0.0) return never;
@@ -602,8 +605,7 @@ private:
     // area the box swept: a corner path exactly through a bend wraps nothing, and the face behind
     // it would pass through the line (two boxes closing on it). The line is crushed there.
     static bool sweepMissesStillSegments(const Nodes& n, const Nodes& before, const TileMap& map, const Box<T>& from,
-                                         const Box<T>& to,
-                                         Trap<T>& trap) {
+                                         const Box<T>& to, Trap<T>& trap) {
         Vec2<T> hull[8], cf[4], ct[4];
         cornersOf(from, cf);
         cornersOf(to, ct);
@@ -614,7 +616,8 @@ private:
         for (std::size_t u = 0; u + 1 < n.size(); ++u) {
             bool still = false;
             for (std::size_t i = 0; i + 1 < before.size() && !still; ++i)
-                still = !before[i].onBox && !before[i + 1].onBox && before[i].p == n[u].p && before[i + 1].p == n[u + 1].p;
+                still =
+                    !before[i].onBox && !before[i + 1].onBox && before[i].p == n[u].p && before[i + 1].p == n[u + 1].p;
             if (still && meetsOpenHull(n[u].p, n[u + 1].p, hull)) {
                 trap = {CutReason::LineCrushed, n[u].p};
                 return false;
@@ -733,8 +736,7 @@ private:
             // the two corners that may catch its segment, and one across the box.
             Vec2<T> k0{};
             int near[2] = {-1, -1}, across = -1;
-            if (!frameOf(n[at].p, towardB ? at == 0 : at + 1 == n.size(), was, from, to, k0, near, across))
-                return true;
+            if (!frameOf(n[at].p, towardB ? at == 0 : at + 1 == n.size(), was, from, to, k0, near, across)) return true;
             const Vec2<T> f = n[towardB ? at + 1 : at - 1].p;
             if (cornerIndex(to, f) >= 0) return true; // rigid along the box
             const Dir<T> last = dirOf(f, n[at].p);

@@ -247,7 +247,8 @@ void BasicWorld<T, B>::moveBoxNow(std::size_t i) {
         Slot& slot = slots_[s];
         if (!slot.rope) continue;
         detail::Trap<T> trap;
-        if (detail::BoxMotion<T, B>::apply(*slot.rope, *map_, boxes_, i, from, scratch_, scratchBefore_, trap)) continue;
+        if (detail::BoxMotion<T, B>::apply(*slot.rope, *map_, boxes_, i, from, scratch_, scratchBefore_, trap))
+            continue;
         cutRope(s, trap, i);
     }
 }
