@@ -265,6 +265,7 @@ std::string sceneText(const R& rope, std::span<const Box<T>> boxes) {
 struct CaveRopes {
     std::vector<Driven> ropes;
     std::vector<int> cutAt;
+    std::vector<std::string> cutWhy; // the cut's reason and place (World::cuts)
     int cave = 0;
     std::string run;
     bool alive(std::size_t r) const { return cutAt[r] < 0; }
@@ -273,10 +274,14 @@ struct CaveRopes {
 // Marks and counts the ropes the world's last step (or stepBoxes) cut.
 template <class T>
 void takeCuts(const BasicWorld<T>& world, CaveRopes& c, int frame, StressReport& report) {
-    for (const RopeId cut : world.cutRopes())
+    for (const RopeCut<T>& cut : world.cuts())
         for (std::size_t r = 0; r < c.ropes.size(); ++r)
-            if (c.alive(r) && c.ropes[r].id == cut) {
+            if (c.alive(r) && c.ropes[r].id == cut.rope) {
                 c.cutAt[r] = frame;
+                if (c.cutWhy.size() < c.ropes.size()) c.cutWhy.resize(c.ropes.size());
+                c.cutWhy[r] = std::string(describe(cut.reason)) + " at (" +
+                              std::to_string(ScalarTraits<T>::toFloat(cut.point.x)) + ", " +
+                              std::to_string(ScalarTraits<T>::toFloat(cut.point.y)) + ")";
                 ++report.cut;
             }
 }
@@ -607,10 +612,10 @@ void countSpurious(const CaveRopes& c, const std::vector<int>& coarse, const std
         if (coarse[r] < 0 || (fine[r] >= 0 && fine[r] <= coarse[r])) continue;
         ++report.spurious;
         if (report.firstSpurious.size() >= 10) continue;
-        report.firstSpurious.push_back("cave " + std::to_string(c.cave) + " rope " +
-                                       std::to_string(c.ropes[r].id.index) + " cut on frame " +
-                                       std::to_string(coarse[r]) + ", the reference " +
-                                       (fine[r] < 0 ? "never" : "on frame " + std::to_string(fine[r])));
+        report.firstSpurious.push_back(
+            "cave " + std::to_string(c.cave) + " rope " + std::to_string(c.ropes[r].id.index) + " cut on frame " +
+            std::to_string(coarse[r]) + (r < c.cutWhy.size() ? " (" + c.cutWhy[r] + ")" : std::string()) +
+            ", the reference " + (fine[r] < 0 ? "never" : "on frame " + std::to_string(fine[r])));
     }
 }
 
@@ -631,9 +636,12 @@ Result<StressReport> runFairStress(const StressDef& def) {
         const std::uint64_t driveSeed = driveRng.next();
         auto coarse = runFairCave(wm.value(), c, lanes, driveSeed, 1, def, report);
         if (!coarse) return coarse.error();
+        const std::vector<std::string> why = std::move(c.cutWhy);
+        c.cutWhy.clear();
         c.run = "reference: ";
         auto ref = runFairCave(wm.value(), c, lanes, driveSeed, kReferenceSubSteps, def, fine);
         if (!ref) return ref.error();
+        c.cutWhy = why; // the spurious cuts are the coarse run's
         countSpurious(c, coarse.value(), ref.value(), report);
     }
     report.referenceCut = fine.cut;
