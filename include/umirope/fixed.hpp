@@ -175,12 +175,11 @@ private:
     Raw raw_ = 0;
 };
 
-/// floor(sqrt(v)) in Q16.16 (an integer square root of raw·2^16, bit by bit); 0 for v <= 0.
-constexpr Fixed fixedSqrt(Fixed v) {
-    if (v.raw() <= 0) return Fixed{};
-    std::uint64_t x = static_cast<std::uint64_t>(v.raw()) << Fixed::kFractionBits; // < 2^47
+namespace detail {
+/// floor(sqrt(x)) for any 64-bit x, bit by bit (the 65816's way: shifts, adds, compares).
+constexpr std::uint64_t isqrt64(std::uint64_t x) {
     std::uint64_t result = 0;
-    std::uint64_t bit = std::uint64_t{1} << 46;
+    std::uint64_t bit = std::uint64_t{1} << 62;
     while (bit > x) bit >>= 2;
     while (bit != 0) {
         if (x >= result + bit) {
@@ -191,7 +190,30 @@ constexpr Fixed fixedSqrt(Fixed v) {
         }
         bit >>= 2;
     }
-    return Fixed::fromRaw(static_cast<Fixed::Raw>(result)); // < 2^24
+    return result;
+}
+} // namespace detail
+
+/// floor(sqrt(v)) in Q16.16 (an integer square root of raw·2^16, bit by bit); 0 for v <= 0.
+constexpr Fixed fixedSqrt(Fixed v) {
+    if (v.raw() <= 0) return Fixed{};
+    const std::uint64_t x = static_cast<std::uint64_t>(v.raw()) << Fixed::kFractionBits; // < 2^47
+    return Fixed::fromRaw(static_cast<Fixed::Raw>(detail::isqrt64(x)));                  // < 2^24
+}
+
+/// sqrt(x² + y²), px: what fixedSqrt(x·x + y·y) gives, to the bit, while the sum fits; past
+/// 181 px, where a Q16.16 square saturates, the squares and their sum stay in 64 bits, so only
+/// a length of 32768 px or more saturates (and is reported).
+constexpr Fixed fixedHypot(Fixed x, Fixed y) {
+    // Each square rounded to nearest as Fixed's × rounds it: raw² / 2^16, at most 2^46.
+    auto square = [](Fixed v) {
+        const std::int64_t r = v.raw();
+        return static_cast<std::uint64_t>((r * r + (std::int64_t{1} << (Fixed::kFractionBits - 1))) >>
+                                          Fixed::kFractionBits);
+    };
+    const std::uint64_t sum = square(x) + square(y);                         // < 2^47 raw px²
+    const std::uint64_t root = detail::isqrt64(sum << Fixed::kFractionBits); // < 2^32
+    return Fixed::fromRaw(Fixed::saturate(static_cast<std::int64_t>(root)));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -204,6 +226,8 @@ struct ScalarTraits<Fixed> {
     static constexpr const char* name = "fixed";
     /// The largest whole px a Q16.16 holds, px: grid coordinates up to it are exact.
     static constexpr float largest = 32767.0f;
+    /// The longest set length a rope may have, px (limits.hpp's kFixedMaxLength, half the range).
+    static constexpr float maxLength = kFixedMaxLength;
     static constexpr Fixed fromFloat(float v) { return Fixed::fromFloat(static_cast<double>(v)); }
     static constexpr Fixed fromInt(int v) { return Fixed{v}; }
     static constexpr float toFloat(Fixed v) { return v.toFloat(); }
@@ -211,6 +235,22 @@ struct ScalarTraits<Fixed> {
     static constexpr double toDouble(Fixed v) { return v.toDouble(); }
     static constexpr FixedWide toWide(Fixed v) { return FixedWide{v.raw()}; }
     static constexpr Fixed sqrt(Fixed v) { return fixedSqrt(v); }
+    /// sqrt(x² + y²), px, without the overflow of a Q16.16 square past 181 px (fixedHypot).
+    static constexpr Fixed hypot(Fixed x, Fixed y) { return fixedHypot(x, y); }
+    /// a·b / c, px: divide(a·b, c) to the bit, with the product kept in 64 bits rather than
+    /// saturated, so only a quotient out of range clamps (reported, as Fixed's × would).
+    static constexpr Fixed mulDiv(Fixed a, Fixed b, Fixed c) {
+        if (c.raw() == 0) return Fixed{};
+        const std::int64_t half = std::int64_t{1} << (Fixed::kFractionBits - 1);
+        const std::int64_t p = (std::int64_t{a.raw()} * b.raw() + half) >> Fixed::kFractionBits; // < 2^47
+        const detail::Int128 n = static_cast<detail::Int128>(p) * Fixed::kOneRaw;
+        const detail::Int128 d = c.raw();
+        detail::Int128 q = n / d;
+        if ((n % d != 0) && ((n < 0) != (d < 0))) --q;
+        if (q > Fixed::kMaxRaw) return Fixed::fromRaw(Fixed::saturate(std::int64_t{Fixed::kMaxRaw} + 1));
+        if (q < Fixed::kMinRaw) return Fixed::fromRaw(Fixed::saturate(std::int64_t{Fixed::kMinRaw} - 1));
+        return Fixed::fromRaw(static_cast<Fixed::Raw>(q));
+    }
     static constexpr Fixed floor(Fixed v) { return Fixed::fromRaw(v.raw() & ~(Fixed::kOneRaw - 1)); }
     /// floor(v) as an integer (an arithmetic shift).
     static constexpr std::int64_t floorToInt(Fixed v) { return std::int64_t{v.raw()} >> Fixed::kFractionBits; }

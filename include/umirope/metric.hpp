@@ -51,7 +51,7 @@ template <class T>
 UMIROPE_INLINE T length(Vec2<T> v, Metric m) {
     switch (m) {
     case Metric::Magnitude:
-        return ScalarTraits<T>::sqrt(v.x * v.x + v.y * v.y);
+        return ScalarTraits<T>::hypot(v.x, v.y); // sqrt(x² + y²), never overflowing in Q16.16
     case Metric::Manhattan:
         return absOf(v.x) + absOf(v.y);
     case Metric::Octagonal: {

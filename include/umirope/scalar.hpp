@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "umirope/exact_sign.hpp"
+#include "umirope/limits.hpp"
 
 namespace umirope {
 
@@ -23,6 +24,8 @@ struct ScalarTraits<float> {
     /// The largest magnitude whose whole px a float holds exactly, px (limits.hpp's
     /// kCoordinateLimit): grid coordinates up to it are exact.
     static constexpr float largest = 16777216.0f;
+    /// The longest set length a rope may have, px: the library's limit itself.
+    static constexpr float maxLength = kCoordinateLimit;
     static constexpr float fromFloat(float v) { return v; }
     static constexpr float fromInt(int v) { return static_cast<float>(v); }
     static constexpr float toFloat(float v) { return v; }
@@ -30,6 +33,10 @@ struct ScalarTraits<float> {
     static constexpr double toDouble(float v) { return v; }
     static constexpr double toWide(float v) { return v; }
     static float sqrt(float v) { return std::sqrt(v); }
+    /// sqrt(x² + y²) as written (not std::hypot, whose rounding differs): Metric::Magnitude.
+    static float hypot(float x, float y) { return std::sqrt(x * x + y * y); }
+    /// a·b / c, 0 for a zero divisor: divide(a * b, c).
+    static float mulDiv(float a, float b, float c) { return divide(a * b, c); }
     static float floor(float v) { return std::floor(v); }
     /// floor(v) as an integer, clamped to ±2^40 so that huge values never overflow.
     static std::int64_t floorToInt(float v) {

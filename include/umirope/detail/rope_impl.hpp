@@ -21,6 +21,21 @@
 
 namespace umirope {
 
+namespace detail {
+/// "16777216 px", the longest rope in T, for messages; a scalar with a shorter limit (Q16.16)
+/// says why.
+template <class T>
+std::string maxLengthText() {
+    using S = ScalarTraits<T>;
+    std::string s = std::to_string(static_cast<long long>(S::maxLength)) + " px";
+    if (S::maxLength < kCoordinateLimit)
+        s += ", the most a " + std::string(S::name) +
+             " rope may have (stretched to twice that it must still measure under " +
+             std::to_string(static_cast<long long>(S::largest) + 1) + " px)";
+    return s;
+}
+} // namespace detail
+
 template <class T, class B>
 Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
     using S = ScalarTraits<T>;
@@ -51,7 +66,7 @@ Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
     if (!inRange(def.velocityA) || !inRange(def.velocityB)) return Error{"rope end velocity is over 16777216 px/frame"};
     for (const auto& p : def.bends)
         if (!inRange(p)) return Error{"rope bend is over 16777216 px from the origin"};
-    if (!(S::toFloat(def.length) <= limit)) return Error{"rope length is over 16777216 px"};
+    if (!(S::toFloat(def.length) <= S::maxLength)) return Error{"rope length is over " + detail::maxLengthText<T>()};
     if (!(S::toFloat(def.inverseMassA) <= kMaxInverseMass) || !(S::toFloat(def.inverseMassB) <= kMaxInverseMass))
         return Error{"rope inverse masses must be at most 65536 (lock an end to pin it)"};
     if (def.metric != Metric::Magnitude && def.metric != Metric::Manhattan && def.metric != Metric::Octagonal)
@@ -532,14 +547,16 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     // With the table the mass shares come from create(), so a free end needs no division, and
     // equal masses' 1/2 no multiplication (timesShare).
     const bool table = divide_ == Divide::Table;
-    const T shareA = a_.locked ? zero
-                               : (b_.locked ? correction
-                                            : (table ? timesShare(correction, massShareA_, shareExpA_)
-                                                     : S::divide(correction * wa, wsum)));
-    const T shareB = b_.locked ? zero
-                               : (a_.locked ? correction
-                                            : (table ? timesShare(correction, massShareB_, shareExpB_)
-                                                     : S::divide(correction * wb, wsum)));
+    const T shareA =
+        a_.locked
+            ? zero
+            : (b_.locked ? correction
+                         : (table ? timesShare(correction, massShareA_, shareExpA_) : S::mulDiv(correction, wa, wsum)));
+    const T shareB =
+        b_.locked
+            ? zero
+            : (a_.locked ? correction
+                         : (table ? timesShare(correction, massShareB_, shareExpB_) : S::mulDiv(correction, wb, wsum)));
     // An end pulled toward its neighbour stops on it rather than passing through the bend:
     // the rest of the correction is left for the next frame (so a fast reel-in never swings an
     // end through its corner).
@@ -575,7 +592,7 @@ template <class T, class B>
 Status BasicRope<T, B>::setLength(T len) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(len) || !(S::fromInt(0) < len)) return Error{"rope length must be a finite number of px above 0"};
-    if (!(S::toFloat(len) <= kCoordinateLimit)) return Error{"rope length is over 16777216 px"};
+    if (!(S::toFloat(len) <= S::maxLength)) return Error{"rope length is over " + detail::maxLengthText<T>()};
     length_ = len;
     return {};
 }
@@ -585,11 +602,12 @@ Status BasicRope<T, B>::reel(T delta, T minLength) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(delta)) return Error{"reel amount is not finite"};
     if (!S::isFinite(minLength) || !(S::fromInt(0) < minLength)) return Error{"reel minimum length must be above 0 px"};
-    if (!(S::toFloat(minLength) <= kCoordinateLimit)) return Error{"reel minimum length is over 16777216 px"};
+    if (!(S::toFloat(minLength) <= S::maxLength))
+        return Error{"reel minimum length is over " + detail::maxLengthText<T>()};
     T next = length_ - delta;
     if (next < minLength) next = minLength;
-    if (!S::isFinite(next) || !(S::toFloat(next) <= kCoordinateLimit))
-        return Error{"reeling out would make the rope longer than 16777216 px"};
+    if (!S::isFinite(next) || !(S::toFloat(next) <= S::maxLength))
+        return Error{"reeling out would make the rope longer than " + detail::maxLengthText<T>()};
     length_ = next;
     return {};
 }

@@ -135,6 +135,7 @@ struct ScalarTraits<Counted<S>> {
     using C = Counted<S>;
     static constexpr const char* name = "counted";
     static constexpr float largest = Base::largest;
+    static constexpr float maxLength = Base::maxLength;
     static C fromFloat(float v) { return C::of(Base::fromFloat(v)); }
     static C fromInt(int v) { return C::of(Base::fromInt(v)); }
     static float toFloat(C v) { return Base::toFloat(v.v); }
@@ -143,6 +144,23 @@ struct ScalarTraits<Counted<S>> {
     static C sqrt(C v) {
         ++opCounts().sqrt;
         return C::of(Base::sqrt(v.v));
+    }
+    /// Counted as the sum of squares it is: two products, an add and a root.
+    static C hypot(C x, C y) {
+        OpCounts& k = opCounts();
+        k.mul += 2;
+        k.shortMul += std::uint64_t{C::fraction(x.v)} + std::uint64_t{C::fraction(y.v)};
+        ++k.add;
+        ++k.sqrt;
+        return C::of(Base::hypot(x.v, y.v));
+    }
+    /// Counted as the product and the division it is (divide's count for the division).
+    static C mulDiv(C a, C b, C c) {
+        OpCounts& k = opCounts();
+        ++k.mul;
+        if (C::fraction(a.v) || C::fraction(b.v)) ++k.shortMul;
+        countDivision(c.v);
+        return C::of(Base::mulDiv(a.v, b.v, c.v));
     }
     static C floor(C v) { return C::of(Base::floor(v.v)); }
     static C stepUlp(C v, int dir) { return C::of(Base::stepUlp(v.v, dir)); }
@@ -153,10 +171,14 @@ struct ScalarTraits<Counted<S>> {
     }
     static bool isFinite(C v) { return Base::isFinite(v.v); }
     static C divide(C num, C den) {
-        const S one = Base::fromInt(1);
-        const bool pow2 = S{} < den.v && TableOps<S>::scale(den.v, -TableOps<S>::exponent(den.v)) == one;
-        ++(pow2 ? opCounts().divPow2 : opCounts().div);
+        countDivision(den.v);
         return C::of(Base::divide(num.v, den.v));
+    }
+    /// One division by den: a shift (divPow2) when den is a power of two, else a division.
+    static void countDivision(S den) {
+        const S one = Base::fromInt(1);
+        const bool pow2 = S{} < den && TableOps<S>::scale(den, -TableOps<S>::exponent(den)) == one;
+        ++(pow2 ? opCounts().divPow2 : opCounts().div);
     }
     /// True for a whole px under 2^14 in magnitude: differences of such values fit 16 bits and
     /// their products 32, so a 65816 computes a predicate on them with 16 × 16-bit products
