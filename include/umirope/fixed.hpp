@@ -226,7 +226,7 @@ struct ScalarTraits<Fixed> {
     static constexpr const char* name = "fixed";
     /// The largest whole px a Q16.16 holds, px: grid coordinates up to it are exact.
     static constexpr float largest = 32767.0f;
-    /// The longest set length a rope may have, px (limits.hpp's kFixedMaxLength, half the range).
+    /// The longest set length a rope may have, px (limits.hpp's kFixedMaxLength).
     static constexpr float maxLength = kFixedMaxLength;
     static constexpr Fixed fromFloat(float v) { return Fixed::fromFloat(static_cast<double>(v)); }
     static constexpr Fixed fromInt(int v) { return Fixed{v}; }

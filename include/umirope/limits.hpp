@@ -12,10 +12,11 @@ namespace umirope {
 /// pixels apart. Positions must lie strictly inside (-limit, limit), lengths at most limit.
 inline constexpr float kCoordinateLimit = 16777216.0f;
 
-/// The longest set length of a Q16.16 rope, px: half its range of 32768 px, so that a rope
-/// stretched to twice its set length in a frame still measures within the range (a length that
-/// saturates has no direction to be pulled back along).
-inline constexpr float kFixedMaxLength = 16384.0f;
+/// The longest set length of a Q16.16 rope, px: a quarter of its range of 32768 px. An end
+/// within ±16384 px of the origin (fixed.hpp) carried twice the set length further (a rod
+/// released from zero length turns its whole correction into velocity) stays inside the range,
+/// where the solve can measure it and pull it back; a saturated length has no direction.
+inline constexpr float kFixedMaxLength = 8192.0f;
 
 /// The largest inverse mass an end may have (a mass of 1/65536). Larger ones make the mass
 /// shares so uneven that a correction rounds to nothing; lock the end to pin it instead.

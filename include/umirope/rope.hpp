@@ -105,7 +105,8 @@ public:
 
     /// Makes a rope from def. Refuses non-finite values, length <= 0, stiffness or friction
     /// outside [0, 1], inverse masses <= 0 or > 65536, positions and lengths over 16777216 px (and
-    /// velocities over 16777216 px/frame), unknown enum values, and more bends than the bend
+    /// velocities over 16777216 px/frame), lengths over ScalarTraits<T>::maxLength (8192 px in
+    /// Q16.16, limits.hpp's kFixedMaxLength), unknown enum values, and more bends than the bend
     /// store holds. With a map, also refuses ends inside solid tiles, a starting rope that
     /// passes through a solid tile, and a bend that breaks invariant 3: not on a convex corner,
     /// not turning, or turning with no solid inside the turn (held on air); each message names
@@ -134,10 +135,10 @@ public:
     [[nodiscard]] Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map,
                                            std::span<const Box<T>> boxes = {});
 
-    /// Sets the set length, px (> 0, at most 16777216).
+    /// Sets the set length, px (> 0, at most ScalarTraits<T>::maxLength: 16777216, Q16.16 8192).
     [[nodiscard]] Status setLength(T length);
     /// Shortens (positive) or lengthens (negative) the set length by delta px; the length
-    /// never drops below minLength px (> 0); a reel that would pass 16777216 px is refused.
+    /// never drops below minLength px (> 0); a reel that would pass maxLength is refused.
     [[nodiscard]] Status reel(T delta, T minLength);
     /// Sets the stiffness, in [0, 1].
     [[nodiscard]] Status setStiffness(T stiffness);

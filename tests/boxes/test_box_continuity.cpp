@@ -665,12 +665,16 @@ void carriedAndRiding() {
 } // namespace
 
 TEST(ContinuityJudge, PassesTheMovingBoxScenes) {
-    // The scenes with a free end hanging under gravity run in float only: in Q16.16 such an end
-    // runs away with no box at all (y 32,768 px by frame 17), a fault of its own.
-    for (const float v : {1.0f, 3.0f, 7.5f, 40.0f, 333.0f, 1000.0f}) sweepIntoHangingLine<float>(v);
+    // The scenes with a free end hanging under gravity ran in float only until Q16.16 measured
+    // segments over 181 px without overflow (FixedRope.HangsWithinItsLength).
+    for (const float v : {1.0f, 3.0f, 7.5f, 40.0f, 333.0f, 1000.0f}) {
+        sweepIntoHangingLine<float>(v);
+        sweepIntoHangingLine<Fixed>(v);
+    }
     for (const float v : {1.0f, 6.0f, 90.0f, 1000.0f}) {
         unwrapMovingBack<float>(v);
         unwrapMovingBack<Fixed>(v);
     }
     carriedAndRiding<float>();
+    carriedAndRiding<Fixed>();
 }

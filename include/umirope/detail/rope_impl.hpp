@@ -29,8 +29,9 @@ std::string maxLengthText() {
     using S = ScalarTraits<T>;
     std::string s = std::to_string(static_cast<long long>(S::maxLength)) + " px";
     if (S::maxLength < kCoordinateLimit)
-        s += ", the most a " + std::string(S::name) +
-             " rope may have (stretched to twice that it must still measure under " +
+        s += ", the most a " + std::string(S::name) + " rope may have (an end " +
+             std::to_string(static_cast<long long>(S::largest) / 2 + 1) +
+             " px from the origin carried twice that further must stay inside its range of " +
              std::to_string(static_cast<long long>(S::largest) + 1) + " px)";
     return s;
 }
@@ -66,7 +67,7 @@ Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
     if (!inRange(def.velocityA) || !inRange(def.velocityB)) return Error{"rope end velocity is over 16777216 px/frame"};
     for (const auto& p : def.bends)
         if (!inRange(p)) return Error{"rope bend is over 16777216 px from the origin"};
-    if (!(S::toFloat(def.length) <= S::maxLength)) return Error{"rope length is over " + detail::maxLengthText<T>()};
+    if (!(def.length <= S::fromFloat(S::maxLength))) return Error{"rope length is over " + detail::maxLengthText<T>()};
     if (!(S::toFloat(def.inverseMassA) <= kMaxInverseMass) || !(S::toFloat(def.inverseMassB) <= kMaxInverseMass))
         return Error{"rope inverse masses must be at most 65536 (lock an end to pin it)"};
     if (def.metric != Metric::Magnitude && def.metric != Metric::Manhattan && def.metric != Metric::Octagonal)
@@ -592,7 +593,7 @@ template <class T, class B>
 Status BasicRope<T, B>::setLength(T len) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(len) || !(S::fromInt(0) < len)) return Error{"rope length must be a finite number of px above 0"};
-    if (!(S::toFloat(len) <= S::maxLength)) return Error{"rope length is over " + detail::maxLengthText<T>()};
+    if (!(len <= S::fromFloat(S::maxLength))) return Error{"rope length is over " + detail::maxLengthText<T>()};
     length_ = len;
     return {};
 }
@@ -602,11 +603,11 @@ Status BasicRope<T, B>::reel(T delta, T minLength) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(delta)) return Error{"reel amount is not finite"};
     if (!S::isFinite(minLength) || !(S::fromInt(0) < minLength)) return Error{"reel minimum length must be above 0 px"};
-    if (!(S::toFloat(minLength) <= S::maxLength))
+    if (!(minLength <= S::fromFloat(S::maxLength)))
         return Error{"reel minimum length is over " + detail::maxLengthText<T>()};
     T next = length_ - delta;
     if (next < minLength) next = minLength;
-    if (!S::isFinite(next) || !(S::toFloat(next) <= S::maxLength))
+    if (!S::isFinite(next) || !(next <= S::fromFloat(S::maxLength)))
         return Error{"reeling out would make the rope longer than " + detail::maxLengthText<T>()};
     length_ = next;
     return {};
