@@ -262,3 +262,74 @@ TEST(Fixed, RetroRopeKeepsWrapInvariantsOnRandomCavesAndRetracesExactly) {
     EXPECT_LT(heldWalks, 10); // most walks fit in 16 bends and are retraced
     EXPECT_EQ(fixedOverflowCount(), 0u);
 }
+
+// ---------------------------------------------------------------------------------------------
+// hypot and mulDiv: lengths and mass shares past 181 px (wrap/test_fixed_rope.cpp's ropes)
+
+namespace {
+// A raw Q16.16 value uniform in [−px, px] px.
+Fixed::Raw rawWithin(Random& random, std::int64_t px) {
+    const std::int64_t span = px << Fixed::kFractionBits;
+    return static_cast<Fixed::Raw>(static_cast<std::int64_t>(random.below(static_cast<std::uint64_t>(2 * span + 1))) -
+                                   span);
+}
+} // namespace
+
+static_assert(fixedHypot(Fixed{3}, Fixed{4}) == Fixed{5});
+static_assert(fixedHypot(Fixed{300}, Fixed{-400}) == Fixed{500}); // squares far past 32768 px²
+static_assert(fixedHypot(Fixed{}, Fixed{}) == Fixed{});
+
+TEST(Fixed, HypotIsSqrtOfTheSquaresToTheBitWhileTheyFit) {
+    // The goldens of every Q16.16 rope under 181 px depend on this: the same bits as before.
+    Random random(7);
+    resetFixedOverflowCount();
+    int compared = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const Fixed x = Fixed::fromRaw(rawWithin(random, 181)),
+                    y = Fixed::fromRaw(rawWithin(random, 181) / (1 + i % 4));
+        const double sum = x.toDouble() * x.toDouble() + y.toDouble() * y.toDouble();
+        if (!(sum < 32767.0)) continue;
+        ASSERT_EQ(fixedHypot(x, y), fixedSqrt(x * x + y * y)) << x.toDouble() << ", " << y.toDouble();
+        ++compared;
+    }
+    EXPECT_GT(compared, 100000);
+    EXPECT_EQ(fixedOverflowCount(), 0u);
+}
+
+TEST(Fixed, HypotIsExactToOneUnitUpToItsRange) {
+    // Rounded down (as sqrt is), and each square rounded to 2^-16 px²: 1 raw unit and a hair.
+    Random random(11);
+    resetFixedOverflowCount();
+    for (int i = 0; i < 200000; ++i) {
+        const Fixed x = Fixed::fromRaw(rawWithin(random, 16384)), y = Fixed::fromRaw(rawWithin(random, 16384));
+        const long double xr = x.raw(), yr = y.raw();
+        const long double want = std::sqrt(xr * xr + yr * yr); // raw units of the true length
+        ASSERT_NEAR(static_cast<long double>(fixedHypot(x, y).raw()), want, 1.001L)
+            << x.toDouble() << ", " << y.toDouble();
+    }
+    EXPECT_EQ(fixedOverflowCount(), 0u);
+    // Only a length that Q16.16 cannot hold saturates, and it is reported.
+    EXPECT_EQ(fixedHypot(Fixed{32767}, Fixed{32767}), Fixed::highest());
+    EXPECT_EQ(fixedOverflowCount(), 1u);
+    resetFixedOverflowCount();
+}
+
+TEST(Fixed, MulDivKeepsTheProductThatWouldSaturate) {
+    Random random(13);
+    resetFixedOverflowCount();
+    for (int i = 0; i < 100000; ++i) { // where a·b fits, divide(a·b, c) to the bit
+        const Fixed a = Fixed::fromRaw(rawWithin(random, 100)), b = Fixed::fromRaw(rawWithin(random, 100) / 4);
+        const Fixed c = Fixed::fromRaw(static_cast<Fixed::Raw>(random.below(300u << 16)) + 1);
+        if (!(std::fabs(a.toDouble() * b.toDouble()) < 32767.0) ||
+            std::fabs(a.toDouble() * b.toDouble() / c.toDouble()) > 32767.0)
+            continue;
+        ASSERT_EQ(S::mulDiv(a, b, c), S::divide(a * b, c))
+            << a.toDouble() << " " << b.toDouble() << " " << c.toDouble();
+    }
+    EXPECT_EQ(fixedOverflowCount(), 0u);
+    // A 400 px correction shared 100 : 1 (inverse masses): 400·100 does not fit Q16.16.
+    EXPECT_NEAR(S::mulDiv(Fixed{400}, Fixed{100}, Fixed{101}).toDouble(), 40000.0 / 101.0, 1.0 / 65536.0);
+    EXPECT_NEAR(S::mulDiv(Fixed{-400}, Fixed{100}, Fixed{101}).toDouble(), -40000.0 / 101.0, 1.0 / 65536.0);
+    EXPECT_EQ(fixedOverflowCount(), 0u);
+    EXPECT_EQ(S::mulDiv(Fixed{1}, Fixed{1}, Fixed{}), Fixed{});
+}

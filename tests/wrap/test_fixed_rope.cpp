@@ -4,21 +4,21 @@
 // the range (y 32768 px by frame 17). Lengths are checked here in double from the positions,
 // independent of the rope's own length code.
 //
-// Sections: helpers · the hanging rope · the sweep over lengths and starts · Fixed's hypot and
-// mulDiv · the length limit.
+// Sections: helpers · the hanging rope · the sweep over lengths and starts · mass shares · the
+// length limit. Fixed's hypot and mulDiv themselves are tested in numbers/test_fixed.cpp.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
 
 #include "umirope/fixed.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/reciprocal.hpp"
 #include "umirope/world.hpp"
+#include "umirope_tools/cave.hpp"
 
 using namespace umirope;
 
@@ -151,16 +151,16 @@ namespace {
 // mode. The worst excess after 60 frames of settling is printed.
 template <class T>
 void sweepLengthsAndStarts() {
-    std::mt19937 random(20261224);
-    std::uniform_real_distribution<float> angle(-3.14159f, 3.14159f);
-    std::uniform_real_distribution<float> out(0.0f, 3.0f);
+    Random random(20261224);
     struct Start {
         float k, angle;
     };
     std::vector<Start> starts;
     for (const float k : {0.0f, 0.5f, 1.0f, 1.5f, 3.0f})
         for (const float a : {0.0f, 0.3f, 0.785398f, 1.570796f, 2.5f, -1.0f}) starts.push_back({k, a});
-    for (int i = 0; i < 6; ++i) starts.push_back({out(random), angle(random)});
+    for (int i = 0; i < 6; ++i)
+        starts.push_back(
+            {static_cast<float>(random.uniform(0.0, 3.0)), static_cast<float>(random.uniform(-3.14159, 3.14159))});
     resetFixedOverflowCount();
     int ropes = 0;
     double worst = -1.0e9;
@@ -212,70 +212,7 @@ TEST(Rope, FreeEndSettlesWithinItsSetLengthAtEveryLength) { sweepLengthsAndStart
 TEST(FixedRope, FreeEndSettlesWithinItsSetLengthAtEveryLength) { sweepLengthsAndStarts<Fixed>(); }
 
 // ---------------------------------------------------------------------------------------------
-// Fixed's hypot and mulDiv
-
-static_assert(fixedHypot(Fixed{3}, Fixed{4}) == Fixed{5});
-static_assert(fixedHypot(Fixed{300}, Fixed{-400}) == Fixed{500}); // squares far past 32768 px²
-static_assert(fixedHypot(Fixed{}, Fixed{}) == Fixed{});
-
-TEST(Fixed, HypotIsSqrtOfTheSquaresToTheBitWhileTheyFit) {
-    // The goldens of every Q16.16 rope under 181 px depend on this: the same bits as before.
-    std::mt19937 random(7);
-    std::uniform_int_distribution<std::int32_t> raw(-(181 << 16), 181 << 16);
-    resetFixedOverflowCount();
-    int compared = 0;
-    for (int i = 0; i < 200000; ++i) {
-        const Fixed x = Fixed::fromRaw(raw(random)), y = Fixed::fromRaw(raw(random) / (1 + i % 4));
-        const double sum = x.toDouble() * x.toDouble() + y.toDouble() * y.toDouble();
-        if (!(sum < 32767.0)) continue;
-        ASSERT_EQ(fixedHypot(x, y), fixedSqrt(x * x + y * y)) << x.toDouble() << ", " << y.toDouble();
-        ++compared;
-    }
-    EXPECT_GT(compared, 100000);
-    EXPECT_EQ(fixedOverflowCount(), 0u);
-}
-
-TEST(Fixed, HypotIsExactToOneUnitUpToItsRange) {
-    // Rounded down (as sqrt is), and each square rounded to 2^-16 px²: 1 raw unit and a hair.
-    std::mt19937 random(11);
-    std::uniform_int_distribution<std::int32_t> raw(-(16384 << 16), 16384 << 16);
-    resetFixedOverflowCount();
-    for (int i = 0; i < 200000; ++i) {
-        const Fixed x = Fixed::fromRaw(raw(random)), y = Fixed::fromRaw(raw(random));
-        const long double xr = x.raw(), yr = y.raw();
-        const long double want = std::sqrt(xr * xr + yr * yr); // raw units of the true length
-        ASSERT_NEAR(static_cast<long double>(fixedHypot(x, y).raw()), want, 1.001L)
-            << x.toDouble() << ", " << y.toDouble();
-    }
-    EXPECT_EQ(fixedOverflowCount(), 0u);
-    // Only a length that Q16.16 cannot hold saturates, and it is reported.
-    EXPECT_EQ(fixedHypot(Fixed{32767}, Fixed{32767}), Fixed::highest());
-    EXPECT_EQ(fixedOverflowCount(), 1u);
-    resetFixedOverflowCount();
-}
-
-TEST(Fixed, MulDivKeepsTheProductThatWouldSaturate) {
-    using S = ScalarTraits<Fixed>;
-    std::mt19937 random(13);
-    std::uniform_int_distribution<std::int32_t> raw(-(100 << 16), 100 << 16);
-    std::uniform_int_distribution<std::int32_t> den(1, 300 << 16);
-    resetFixedOverflowCount();
-    for (int i = 0; i < 100000; ++i) { // where a·b fits, divide(a·b, c) to the bit
-        const Fixed a = Fixed::fromRaw(raw(random)), b = Fixed::fromRaw(raw(random) / 4),
-                    c = Fixed::fromRaw(den(random));
-        if (!(std::fabs(a.toDouble() * b.toDouble()) < 32767.0) ||
-            std::fabs(a.toDouble() * b.toDouble() / c.toDouble()) > 32767.0)
-            continue;
-        ASSERT_EQ(S::mulDiv(a, b, c), S::divide(a * b, c))
-            << a.toDouble() << " " << b.toDouble() << " " << c.toDouble();
-    }
-    EXPECT_EQ(fixedOverflowCount(), 0u);
-    // A 400 px correction shared 100 : 1 (inverse masses): 400·100 does not fit Q16.16.
-    EXPECT_NEAR(S::mulDiv(Fixed{400}, Fixed{100}, Fixed{101}).toDouble(), 40000.0 / 101.0, 1.0 / 65536.0);
-    EXPECT_NEAR(S::mulDiv(Fixed{-400}, Fixed{100}, Fixed{101}).toDouble(), -40000.0 / 101.0, 1.0 / 65536.0);
-    EXPECT_EQ(fixedOverflowCount(), 0u);
-    EXPECT_EQ(S::mulDiv(Fixed{1}, Fixed{1}, Fixed{}), Fixed{});
-}
+// Mass shares
 
 TEST(FixedRope, SharesALongCorrectionByUnequalMassesWithoutOverflow) {
     // Both ends free, inverse masses 100 : 1, stretched 400 px past its length: A takes 100/101
