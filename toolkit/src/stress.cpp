@@ -561,9 +561,8 @@ void advance(const Lane& lane, LaneMover& m, double speed) {
 // first, each from its own stream (seeded from driveSeed), so a rope cut in one run and not the
 // other leaves the other ropes' drives the same. Returns the frame each rope was cut on, or −1.
 template <class T>
-Result<std::vector<int>> runFairCave(BasicWorld<T> world, CaveRopes c, const std::vector<Lane>& lanes,
-                                     std::uint64_t driveSeed, int subSteps, const StressDef& def,
-                                     StressReport& report) {
+Result<CaveRopes> runFairCave(BasicWorld<T> world, CaveRopes c, const std::vector<Lane>& lanes, std::uint64_t driveSeed,
+                              int subSteps, const StressDef& def, StressReport& report) {
     Random seeder(driveSeed);
     std::vector<Random> streams;
     for (std::size_t r = 0; r < c.ropes.size(); ++r) streams.emplace_back(seeder.next());
@@ -593,7 +592,7 @@ Result<std::vector<int>> runFairCave(BasicWorld<T> world, CaveRopes c, const std
     }
     for (std::size_t r = 0; r < c.ropes.size(); ++r)
         if (c.alive(r)) addStats(report, world.rope(c.ropes[r].id));
-    return c.cutAt;
+    return c;
 }
 
 // The reference's broken checks, added to the run's (its problems already name it).
@@ -636,13 +635,11 @@ Result<StressReport> runFairStress(const StressDef& def) {
         const std::uint64_t driveSeed = driveRng.next();
         auto coarse = runFairCave(wm.value(), c, lanes, driveSeed, 1, def, report);
         if (!coarse) return coarse.error();
-        const std::vector<std::string> why = std::move(c.cutWhy);
-        c.cutWhy.clear();
         c.run = "reference: ";
         auto ref = runFairCave(wm.value(), c, lanes, driveSeed, kReferenceSubSteps, def, fine);
         if (!ref) return ref.error();
-        c.cutWhy = why; // the spurious cuts are the coarse run's
-        countSpurious(c, coarse.value(), ref.value(), report);
+        // The spurious cuts are the coarse run's, with its reasons.
+        countSpurious(coarse.value(), coarse.value().cutAt, ref.value().cutAt, report);
     }
     report.referenceCut = fine.cut;
     report.referenceRopeFrames = fine.ropeFrames;
