@@ -64,14 +64,15 @@ fuzz: deps fuzz-deps
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
 	fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(JOBS)
 
-# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, at -O1 with asserts
-# on (ASan's recommended level; it builds in less than half the time of -O3). Left out here, to
-# keep CI under 30 minutes: the slowest families under ASan (each 40-80 s), which loop the same
-# code over every speed and direction and run whole in `make test`; tests/support/sanitizer.hpp scales
-# the other heavy sweeps down under the sanitizers.
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer, at -O1 (ASan's
+# recommended level; it builds in less than half the time of -O3) with asserts on: assert() and
+# UMIROPE_ASSERT (CONTRIBUTING.md, "Asserts"). Left out here, to keep CI under 30 minutes: the
+# slowest families under ASan (each 40-80 s), which loop the same code over every speed and
+# direction and run whole in `make test`; tests/support/sanitizer.hpp scales the other heavy
+# sweeps down under the sanitizers.
 SANITIZE_SKIP := SlopeAdversary.EndDrivenThroughATip|CliProgress\.|SlopeCollision.ThrownEndNeverEntersAnySlope
 sanitize: deps
-	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE=-O1 -DUMIROPE_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE='-O1 -DUMIROPE_ASSERTS' -DUMIROPE_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS) --target umirope-tests umirope_cli umirope-demo
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -LE slow -E '$(SANITIZE_SKIP)'

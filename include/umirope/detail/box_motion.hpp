@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "umirope/detail/assert.hpp"
 #include "umirope/detail/boxes.hpp"
 #include "umirope/detail/wrap.hpp"
 #include "umirope/rope.hpp"
@@ -345,6 +346,8 @@ private:
         rope.bends_.clear();
         T inner = ScalarTraits<T>::fromInt(0);
         for (std::size_t i = 1; i + 1 < nodes.size(); ++i) {
+            UMIROPE_ASSERT(nodes[i].side == 1 || nodes[i].side == -1,
+                           "the box step stores a bend whose side is +1 or -1");
             rope.bends_.push_back(Bend<T>{nodes[i].p, static_cast<std::int8_t>(nodes[i].side)});
             if (i >= 2) inner = inner + umirope::length(nodes[i].p - nodes[i - 1].p, rope.metric_);
         }

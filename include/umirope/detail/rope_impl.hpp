@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "umirope/detail/assert.hpp"
 #include "umirope/detail/clip.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/quiet_moves.hpp"
@@ -21,6 +22,19 @@
 #include "umirope/rope.hpp"
 
 namespace umirope {
+
+namespace detail {
+
+// Debug builds check after every move of an end: clipMotion stops it on the faces of the tiles,
+// so an end that started outside the solid ends outside it (one a tile edit buried is not judged).
+template <class T>
+bool endStaysOutside(const TileMap* map, Vec2<T> from, Vec2<T> to) {
+    return !map || insideSolid(*map, from) || !insideSolid(*map, to);
+}
+
+inline constexpr const char* kEndEnteredSolid = "a move took a rope end from outside the solid tiles into them";
+
+} // namespace detail
 
 template <class T, class B>
 Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
@@ -165,6 +179,7 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     pts.push_back(def.endB);
     for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
         const int side = detail::orientSign(pts[i - 1], pts[i], pts[i + 1]);
+        UMIROPE_ASSERT(side == 1 || side == -1, "a validated bend turns, so its side is +1 or -1");
         r.bends_.push_back(Bend<T>{pts[i], static_cast<std::int8_t>(side)});
     }
     T inner = S::fromInt(0);
@@ -207,6 +222,7 @@ void BasicRope<T, B>::points(std::vector<Vec2<T>>& out) const {
 
 template <class T, class B>
 bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
+    UMIROPE_ASSERT(side == 1 || side == -1, "a wrap stores a bend whose side is +1 or -1");
     if (bends_.size() >= bends_.max_size()) {
         ++stats_.bendOverflows;
         return false;
@@ -361,6 +377,7 @@ void BasicRope<T, B>::integrate(const StepContext<T>& ctx) {
         const Vec2<T> from = p.position;
         detail::Blocks blocked;
         moveEnd(e, from + velocity, ctx.map, &blocked, boxesOf(ctx));
+        UMIROPE_ASSERT(detail::endStaysOutside(ctx.map, from, p.position), detail::kEndEnteredSolid);
         // A straight face stops its axis; a diagonal one takes only the part into it.
         p.previous = p.position - detail::keptVelocity(blocked, velocity);
     }
@@ -410,8 +427,11 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     const Vec2<T> moveA = a_.locked ? Vec2<T>{} : dirA * (lenA < shareA ? lenA : shareA);
     const Vec2<T> moveB = b_.locked ? Vec2<T>{} : dirB * (lenB < shareB ? lenB : shareB);
     const detail::BoxSet<T> boxes = boxesOf(ctx);
+    const Vec2<T> fromA = a_.position, fromB = b_.position;
     if (!a_.locked) moveEnd(RopeEnd::A, a_.position + moveA, ctx.map, nullptr, boxes);
     if (!b_.locked) moveEnd(RopeEnd::B, b_.position + moveB, ctx.map, nullptr, boxes);
+    UMIROPE_ASSERT(detail::endStaysOutside(ctx.map, fromA, a_.position), detail::kEndEnteredSolid);
+    UMIROPE_ASSERT(detail::endStaysOutside(ctx.map, fromB, b_.position), detail::kEndEnteredSolid);
 }
 
 template <class T, class B>
@@ -430,7 +450,9 @@ Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileM
         return Error{"drive target is over 16777216 px from the origin"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> velocity = p.velocity();
+    const Vec2<T> from = p.position;
     moveEnd(e, target, map, nullptr, detail::BoxSet<T>{boxes});
+    UMIROPE_ASSERT(detail::endStaysOutside(map, from, p.position), detail::kEndEnteredSolid);
     p.previous = p.position - velocity;
     return p.position;
 }

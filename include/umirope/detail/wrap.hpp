@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "umirope/detail/assert.hpp"
 #include "umirope/detail/boxes.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
@@ -306,8 +307,10 @@ bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e, const BoxS
     // c × e), and a wrap's corner, ahead and off the path, lies on the leg's side of it.
     int knownLeg = kSignUnknown, knownSide = kSignUnknown;
     // Each event moves the sweep on along the leg or changes the pivot, so the loop ends; the
-    // bound is a guard only.
-    for (int guard = 0; guard < 65536; ++guard) {
+    // bound is a guard only (release builds return where it stops, debug builds abort).
+    constexpr int kEventBound = 65536;
+    int events = 0;
+    for (; events < kEventBound; ++events) {
         const Vec2<T> p = chain.pivot();
         const bool bend = chain.count() > 0;
         const int legSide = knownLeg != kSignUnknown ? knownLeg : orientSign(s, e, p);
@@ -355,6 +358,7 @@ bool sweepLeg(Chain& chain, const TileMap& map, Vec2<T> s, Vec2<T> e, const BoxS
         knownLeg = legSide;
         knownSide = sw.side;
     }
+    UMIROPE_ASSERT(events < kEventBound, "sweepLeg met 65536 events without reaching the leg's end");
     return true;
 }
 
