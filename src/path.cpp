@@ -48,8 +48,8 @@ Result<std::vector<Vec2<float>>> parsePath(std::string_view text, std::string_vi
                 return Error{std::string(sourceName) + ":" + std::to_string(lineNo) +
                              ": expected two finite numbers 'x y' (px)"};
             if (farX || farY)
-                return Error{std::string(sourceName) + ":" + std::to_string(lineNo) +
-                             ": point is over 16777216 px from the origin"};
+                return Error{std::string(sourceName) + ":" + std::to_string(lineNo) + ": point is over " +
+                             coordinateLimitText() + " px from the origin"};
             pts.push_back(p);
         }
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "umirope/limits.hpp"
 #include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
 
@@ -79,7 +80,7 @@ Result<TileMap> TileMap::create(int width, int height, int tileSize) {
                      std::to_string(kMaxTiles) + " tiles)"};
     if (std::int64_t{width} * tileSize > (std::int64_t{1} << 24) ||
         std::int64_t{height} * tileSize > (std::int64_t{1} << 24))
-        return Error{"map extent is over 16777216 px a side; use fewer or smaller tiles"};
+        return Error{"map extent is over " + coordinateLimitText() + " px a side; use fewer or smaller tiles"};
     return TileMap(width, height, tileSize);
 }
 

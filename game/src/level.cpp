@@ -1,6 +1,7 @@
 // Level loading: Tiled JSON (.tmj) and the ASCII fallback. Every error names the source and
 // what is wrong; malformed input never throws out of here.
 #include "umirope_game/level.hpp"
+#include "umirope/limits.hpp"
 #include "umirope/lines.hpp"
 #include "umirope/read_file.hpp"
 
@@ -72,7 +73,7 @@ std::string shownNumber(double v) {
 
 // Every number a level holds is a size or position in px, a speed or a count; beyond 2^24 none
 // means anything, and converting a double beyond float's range to float is undefined.
-constexpr double kMaxLevelNumber = 16777216.0;
+constexpr double kMaxLevelNumber = kCoordinateLimit;
 
 // Reads a finite number member, at most 2^24 in size. A missing member gives `fallback` when
 // one is allowed.
@@ -86,7 +87,8 @@ Result<double> number(const json& obj, const char* key, const std::string& where
     const double v = it->get<double>();
     if (!std::isfinite(v)) return Error{where + ": \"" + key + "\" is not finite"};
     if (std::fabs(v) > kMaxLevelNumber)
-        return Error{where + ": \"" + key + "\" = " + shownNumber(v) + " is out of range (at most 16777216 in size)"};
+        return Error{where + ": \"" + key + "\" = " + shownNumber(v) + " is out of range (at most " +
+                     coordinateLimitText() + " in size)"};
     return v;
 }
 
@@ -126,8 +128,8 @@ Result<double> numberProperty(const json& obj, const std::string& name, double f
     const double d = v->get<double>();
     if (!std::isfinite(d)) return Error{where + ": property \"" + name + "\" is not finite"};
     if (std::fabs(d) > kMaxLevelNumber)
-        return Error{where + ": property \"" + name + "\" = " + shownNumber(d) +
-                     " is out of range (at most 16777216 in size)"};
+        return Error{where + ": property \"" + name + "\" = " + shownNumber(d) + " is out of range (at most " +
+                     coordinateLimitText() + " in size)"};
     return d;
 }
 

@@ -3,6 +3,7 @@
 /// The library's limits and Umihara Kawase's constants, each written once with its reason.
 
 #include <cstdint>
+#include <string>
 
 namespace umirope {
 
@@ -11,6 +12,10 @@ namespace umirope {
 /// predicates (detail/predicates.hpp) stay exact; beyond it a float cannot tell neighbouring
 /// pixels apart. Positions must lie strictly inside (-limit, limit), lengths at most limit.
 inline constexpr float kCoordinateLimit = 16777216.0f;
+
+/// kCoordinateLimit as the error messages write it, "16777216": formatted from the constant, so
+/// that the number stands in one place. For error paths only (it allocates).
+inline std::string coordinateLimitText() { return std::to_string(static_cast<std::int64_t>(kCoordinateLimit)); }
 
 /// The largest inverse mass an end may have (a mass of 1/65536). Larger ones make the mass
 /// shares so uneven that a correction rounds to nothing; lock the end to pin it instead.

@@ -106,15 +106,15 @@ public:
     using Scalar = T;
     using BendType = Bend<T>;
 
-    /// Makes a rope from def. Refuses non-finite values, length <= 0, stiffness or friction
-    /// outside [0, 1], inverse masses <= 0 or > 65536, positions and lengths over 16777216 px (and
-    /// velocities over 16777216 px/frame), unknown enum values, and more bends than the bend
-    /// store holds. With a map, also refuses ends inside solid tiles, a starting rope that
-    /// passes through a solid tile, and a bend that breaks invariant 3: not on a convex corner,
-    /// not turning, or turning with no solid inside the turn (held on air); each message names
-    /// the bend, its index and point. With boxes (a world's moving boxes, px), the solid is the
-    /// union of the tiles and the boxes: an end or a segment in a box's interior is refused, and
-    /// a bend may lie on a box's corner.
+    /// Makes a rope from def. Refuses non-finite values, length <= 0, stiffness or friction outside
+    /// [0, 1], inverse masses <= 0 or > 65536, positions and lengths over kCoordinateLimit px (and
+    /// velocities over kCoordinateLimit px/frame), unknown enum values, and more bends than the
+    /// bend store holds. With a map, also refuses ends inside solid tiles, a starting rope that
+    /// passes through a solid tile, and a bend that breaks invariant 3: not on a convex corner, not
+    /// turning, or turning with no solid inside the turn (held on air); each message names the
+    /// bend, its index and point. With boxes (a world's moving boxes, px), the solid is the union
+    /// of the tiles and the boxes: an end or a segment in a box's interior is refused, and a bend
+    /// may lie on a box's corner.
     [[nodiscard]] static Result<BasicRope> create(const RopeDef<T>& def, const TileMap* map = nullptr,
                                                   std::span<const Box<T>> boxes = {});
     /// What create checks, without making a rope: the one validator, used by create, by
@@ -137,16 +137,16 @@ public:
     [[nodiscard]] Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map,
                                            std::span<const Box<T>> boxes = {});
 
-    /// Sets the set length, px (> 0, at most 16777216).
+    /// Sets the set length, px (> 0, at most kCoordinateLimit).
     [[nodiscard]] Status setLength(T length);
     /// Shortens (positive) or lengthens (negative) the set length by delta px; the length
-    /// never drops below minLength px (> 0); a reel that would pass 16777216 px is refused.
+    /// never drops below minLength px (> 0); a reel that would pass kCoordinateLimit px is refused.
     [[nodiscard]] Status reel(T delta, T minLength);
     /// Sets the stiffness, in [0, 1].
     [[nodiscard]] Status setStiffness(T stiffness);
     /// Locks or frees an end. A freed end starts at rest.
     void setLocked(RopeEnd end, bool locked);
-    /// Sets the velocity of an end, px/frame (finite, each component under 16777216).
+    /// Sets the velocity of an end, px/frame (finite, each component under kCoordinateLimit).
     [[nodiscard]] Status setVelocity(RopeEnd end, Vec2<T> velocity);
 
     const Particle<T>& end(RopeEnd e) const { return e == RopeEnd::A ? a_ : b_; }

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "umirope/exact_sign.hpp"
+#include "umirope/limits.hpp"
 
 namespace umirope {
 
@@ -22,7 +23,7 @@ struct ScalarTraits<float> {
     static constexpr const char* name = "float";
     /// The largest magnitude whose whole px a float holds exactly, px (limits.hpp's
     /// kCoordinateLimit): grid coordinates up to it are exact.
-    static constexpr float largest = 16777216.0f;
+    static constexpr float largest = kCoordinateLimit;
     static constexpr float fromFloat(float v) { return v; }
     static constexpr float fromInt(int v) { return static_cast<float>(v); }
     static constexpr float toFloat(float v) { return v; }

@@ -207,7 +207,7 @@ struct RopeSnapshotAccess {
         for (const Particle<T>* p : {&r.a_, &r.b_}) {
             const float x = S::toFloat(p->previous.x), y = S::toFloat(p->previous.y);
             if (!(std::abs(x) < 2.0f * kCoordinateLimit) || !(std::abs(y) < 2.0f * kCoordinateLimit))
-                return Error{where + "end velocity is over 16777216 px/frame"};
+                return Error{where + "end velocity is over " + coordinateLimitText() + " px/frame"};
         }
         if (r.massShareA_ < zero || one < r.massShareA_ || r.massShareB_ < zero || one < r.massShareB_)
             return Error{where + "mass share is not in [0, 1]"};

@@ -24,7 +24,8 @@ Result<Chain> Chain::create(const ChainDef& def, const TileMap* map) {
     if (!finite(def.endA)) return Error{"chain end A position is not finite"};
     if (!finite(def.endB)) return Error{"chain end B position is not finite"};
     if (!finite(def.velocityB)) return Error{"chain end B velocity is not finite"};
-    if (!inRange(def.endA) || !inRange(def.endB)) return Error{"chain end is over 16777216 px from the origin"};
+    if (!inRange(def.endA) || !inRange(def.endB))
+        return Error{"chain end is over " + coordinateLimitText() + " px from the origin"};
     if (!std::isfinite(def.length) || !(def.length > 0.0f))
         return Error{"chain length must be a finite number of px above 0"};
     if (def.segments < 1 || def.segments > 4096)
@@ -127,7 +128,7 @@ void Chain::step(Vec2<float> gravity, const TileMap* map) {
 
 Result<Vec2<float>> Chain::driveEnd(bool last, Vec2<float> target, const TileMap* map) {
     if (!finite(target)) return Error{"drive target is not finite"};
-    if (!inRange(target)) return Error{"drive target is over 16777216 px from the origin"};
+    if (!inRange(target)) return Error{"drive target is over " + coordinateLimitText() + " px from the origin"};
     const std::size_t i = last ? particles_.size() - 1 : 0;
     Particle<float>& p = particles_[i];
     const Vec2<float> velocity = p.velocity();

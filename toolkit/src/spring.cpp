@@ -35,7 +35,8 @@ Result<Spring> Spring::create(const SpringDef& def, const TileMap* map) {
     if (!finite(def.endB)) return Error{"spring end B position is not finite"};
     if (!finite(def.velocityA)) return Error{"spring end A velocity is not finite"};
     if (!finite(def.velocityB)) return Error{"spring end B velocity is not finite"};
-    if (!inRange(def.endA) || !inRange(def.endB)) return Error{"spring end is over 16777216 px from the origin"};
+    if (!inRange(def.endA) || !inRange(def.endB))
+        return Error{"spring end is over " + coordinateLimitText() + " px from the origin"};
     if (!std::isfinite(def.restLength) || !(def.restLength > 0.0f))
         return Error{"spring rest length must be a finite number of px above 0"};
     if (!std::isfinite(def.stiffness) || !(def.stiffness > 0.0f) || def.stiffness > 1.0f)
@@ -99,7 +100,7 @@ void Spring::step(Vec2<float> gravity, const TileMap* map) {
 
 Result<Vec2<float>> Spring::driveEnd(RopeEnd end, Vec2<float> target, const TileMap* map) {
     if (!finite(target)) return Error{"drive target is not finite"};
-    if (!inRange(target)) return Error{"drive target is over 16777216 px from the origin"};
+    if (!inRange(target)) return Error{"drive target is over " + coordinateLimitText() + " px from the origin"};
     Particle<float>& p = end == RopeEnd::A ? a_ : b_;
     const Vec2<float> velocity = p.velocity();
     sweep(p, target, map);

@@ -62,7 +62,7 @@ template <class T>
 Status checkBoxPlace(Vec2<T> position, Vec2<T> size, const char* what) {
     using S = ScalarTraits<T>;
     // The message is made only for a refusal: moveBox runs every frame for every box.
-    auto refuse = [&](const char* why) { return Error{std::string(what) + why}; };
+    auto refuse = [&](const std::string& why) { return Error{what + why}; };
     if (!S::isFinite(position.x) || !S::isFinite(position.y)) return refuse(": the position is not finite");
     if (!S::isFinite(size.x) || !S::isFinite(size.y)) return refuse(": the size is not finite");
     if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return refuse(": the size is not over 0 px");
@@ -70,7 +70,8 @@ Status checkBoxPlace(Vec2<T> position, Vec2<T> size, const char* what) {
     for (const double v :
          {double{S::toFloat(position.x)}, double{S::toFloat(position.y)},
           double{S::toFloat(position.x)} + S::toFloat(size.x), double{S::toFloat(position.y)} + S::toFloat(size.y)})
-        if (!(std::abs(v) < limit)) return refuse(": the box reaches past 16777216 px from the origin");
+        if (!(std::abs(v) < limit))
+            return refuse(": the box reaches past " + coordinateLimitText() + " px from the origin");
     return {};
 }
 

@@ -62,11 +62,13 @@ Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
         const float x = S::toFloat(v.x), y = S::toFloat(v.y);
         return x > -limit && x < limit && y > -limit && y < limit;
     };
-    if (!inRange(def.endA) || !inRange(def.endB)) return Error{"rope end is over 16777216 px from the origin"};
-    if (!inRange(def.velocityA) || !inRange(def.velocityB)) return Error{"rope end velocity is over 16777216 px/frame"};
+    if (!inRange(def.endA) || !inRange(def.endB))
+        return Error{"rope end is over " + coordinateLimitText() + " px from the origin"};
+    if (!inRange(def.velocityA) || !inRange(def.velocityB))
+        return Error{"rope end velocity is over " + coordinateLimitText() + " px/frame"};
     for (const auto& p : def.bends)
-        if (!inRange(p)) return Error{"rope bend is over 16777216 px from the origin"};
-    if (!(S::toFloat(def.length) <= limit)) return Error{"rope length is over 16777216 px"};
+        if (!inRange(p)) return Error{"rope bend is over " + coordinateLimitText() + " px from the origin"};
+    if (!(S::toFloat(def.length) <= limit)) return Error{"rope length is over " + coordinateLimitText() + " px"};
     if (!(S::toFloat(def.inverseMassA) <= kMaxInverseMass) || !(S::toFloat(def.inverseMassB) <= kMaxInverseMass))
         return Error{"rope inverse masses must be at most 65536 (lock an end to pin it)"};
     if (def.metric != Metric::Magnitude && def.metric != Metric::Manhattan && def.metric != Metric::Octagonal)
@@ -447,7 +449,7 @@ Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileM
     if (!S::isFinite(target.x) || !S::isFinite(target.y)) return Error{"drive target is not finite"};
     const float limit = kCoordinateLimit;
     if (!(std::abs(S::toFloat(target.x)) < limit) || !(std::abs(S::toFloat(target.y)) < limit))
-        return Error{"drive target is over 16777216 px from the origin"};
+        return Error{"drive target is over " + coordinateLimitText() + " px from the origin"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> velocity = p.velocity();
     const Vec2<T> from = p.position;
@@ -461,7 +463,7 @@ template <class T, class B>
 Status BasicRope<T, B>::setLength(T len) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(len) || !(S::fromInt(0) < len)) return Error{"rope length must be a finite number of px above 0"};
-    if (!(S::toFloat(len) <= kCoordinateLimit)) return Error{"rope length is over 16777216 px"};
+    if (!(S::toFloat(len) <= kCoordinateLimit)) return Error{"rope length is over " + coordinateLimitText() + " px"};
     length_ = len;
     return {};
 }
@@ -471,11 +473,12 @@ Status BasicRope<T, B>::reel(T delta, T minLength) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(delta)) return Error{"reel amount is not finite"};
     if (!S::isFinite(minLength) || !(S::fromInt(0) < minLength)) return Error{"reel minimum length must be above 0 px"};
-    if (!(S::toFloat(minLength) <= kCoordinateLimit)) return Error{"reel minimum length is over 16777216 px"};
+    if (!(S::toFloat(minLength) <= kCoordinateLimit))
+        return Error{"reel minimum length is over " + coordinateLimitText() + " px"};
     T next = length_ - delta;
     if (next < minLength) next = minLength;
     if (!S::isFinite(next) || !(S::toFloat(next) <= kCoordinateLimit))
-        return Error{"reeling out would make the rope longer than 16777216 px"};
+        return Error{"reeling out would make the rope longer than " + coordinateLimitText() + " px"};
     length_ = next;
     return {};
 }
@@ -500,7 +503,7 @@ Status BasicRope<T, B>::setVelocity(RopeEnd e, Vec2<T> v) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(v.x) || !S::isFinite(v.y)) return Error{"velocity is not finite"};
     if (!(std::abs(S::toFloat(v.x)) < kCoordinateLimit) || !(std::abs(S::toFloat(v.y)) < kCoordinateLimit))
-        return Error{"velocity is over 16777216 px/frame"};
+        return Error{"velocity is over " + coordinateLimitText() + " px/frame"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     p.previous = p.position - v;
     return {};
