@@ -238,6 +238,25 @@ private:
         shareExpA_ = shareExponent(a);
         shareExpB_ = shareExponent(b);
     }
+    // The fields a rope keeps from its definition, each pair named once for both directions:
+    // create() copies def into the rope, a snapshot's load copies a loaded rope into a def to
+    // validate it (snapshot.hpp). copy(defField, ropeField) is called for each pair.
+    template <class D, class R, class Copy>
+    static void eachDefField(D& def, R& r, Copy copy) {
+        copy(def.endA, r.a_.position);
+        copy(def.endB, r.b_.position);
+        copy(def.lockedA, r.a_.locked);
+        copy(def.lockedB, r.b_.locked);
+        copy(def.inverseMassA, r.a_.inverseMass);
+        copy(def.inverseMassB, r.b_.inverseMass);
+        copy(def.length, r.length_);
+        copy(def.stiffness, r.stiffness_);
+        copy(def.friction, r.friction_);
+        copy(def.metric, r.metric_);
+        copy(def.mode, r.mode_);
+        copy(def.divide, r.divide_);
+        copy(def.certificates, r.certify_);
+    }
     RopeStats stats_{};
     bool certify_ = true;
     std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain

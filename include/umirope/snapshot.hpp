@@ -181,21 +181,10 @@ struct RopeSnapshotAccess {
         // a segment through one, a bend that breaks invariant 3) is refused by the same
         // validator, on the rope described as a definition, with the sides it stores.
         RopeDef<T> def;
-        def.endA = r.a_.position;
-        def.endB = r.b_.position;
+        BasicRope<T, B>::eachDefField(def, r, [](auto& to, const auto& from) { to = from; });
         def.velocityA = r.a_.position - r.a_.previous;
         def.velocityB = r.b_.position - r.b_.previous;
         for (std::size_t i = 0; i < r.bends_.size(); ++i) def.bends.push_back(r.bends_[i].point);
-        def.length = r.length_;
-        def.stiffness = r.stiffness_;
-        def.friction = r.friction_;
-        def.metric = r.metric_;
-        def.mode = r.mode_;
-        def.divide = r.divide_;
-        def.lockedA = r.a_.locked;
-        def.lockedB = r.b_.locked;
-        def.inverseMassA = r.a_.inverseMass;
-        def.inverseMassB = r.b_.inverseMass;
         std::vector<std::int8_t> sides;
         for (std::size_t i = 0; i < n; ++i) sides.push_back(r.bends_[i].side);
         if (Status valid = BasicRope<T, B>::validateValues(def); !valid) return Error{where + valid.error().message};

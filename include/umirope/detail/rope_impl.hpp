@@ -157,21 +157,9 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     if (Status valid = validate(def, map, boxes); !valid) return valid.error();
 
     BasicRope r;
-    r.a_.position = def.endA;
+    eachDefField(def, r, [](const auto& from, auto& to) { to = from; });
     r.a_.previous = def.endA - def.velocityA;
-    r.a_.locked = def.lockedA;
-    r.a_.inverseMass = def.inverseMassA;
-    r.b_.position = def.endB;
     r.b_.previous = def.endB - def.velocityB;
-    r.b_.locked = def.lockedB;
-    r.b_.inverseMass = def.inverseMassB;
-    r.length_ = def.length;
-    r.stiffness_ = def.stiffness;
-    r.friction_ = def.friction;
-    r.metric_ = def.metric;
-    r.mode_ = def.mode;
-    r.divide_ = def.divide;
-    r.certify_ = def.certificates;
     r.setMassShares(S::divide(def.inverseMassA, def.inverseMassA + def.inverseMassB),
                     S::divide(def.inverseMassB, def.inverseMassA + def.inverseMassB));
 

@@ -51,9 +51,41 @@ struct OpCounts {
 /// The counts so far on this thread (take a copy before and subtract).
 OpCounts& opCounts();
 
+namespace detail {
+
+/// The operators Counted and CountedWide share, on C's value `v`: +, − and negation count one
+/// C::countAdd(), × one C::countMul(a, b), each before it computes; comparisons are free.
+template <class C>
+struct CountedOperators {
+    friend C operator+(C a, C b) {
+        C::countAdd();
+        return C::of(a.v + b.v);
+    }
+    friend C operator-(C a, C b) {
+        C::countAdd();
+        return C::of(a.v - b.v);
+    }
+    friend C operator-(C a) {
+        C::countAdd();
+        return C::of(-a.v);
+    }
+    friend C operator*(C a, C b) {
+        C::countMul(a, b);
+        return C::of(a.v * b.v);
+    }
+    friend constexpr bool operator==(C a, C b) { return a.v == b.v; }
+    friend constexpr bool operator!=(C a, C b) { return !(a.v == b.v); }
+    friend constexpr bool operator<(C a, C b) { return a.v < b.v; }
+    friend constexpr bool operator>(C a, C b) { return b.v < a.v; }
+    friend constexpr bool operator<=(C a, C b) { return !(b.v < a.v); }
+    friend constexpr bool operator>=(C a, C b) { return !(a.v < b.v); }
+};
+
+} // namespace detail
+
 /// A wide predicate value that counts its arithmetic.
 template <class W>
-struct CountedWide {
+struct CountedWide : detail::CountedOperators<CountedWide<W>> {
     W v{};
     constexpr CountedWide() = default;
     constexpr explicit CountedWide(int i) : v(i) {}
@@ -62,33 +94,13 @@ struct CountedWide {
         c.v = w;
         return c;
     }
-    friend CountedWide operator+(CountedWide a, CountedWide b) {
-        ++opCounts().wideAdd;
-        return of(a.v + b.v);
-    }
-    friend CountedWide operator-(CountedWide a, CountedWide b) {
-        ++opCounts().wideAdd;
-        return of(a.v - b.v);
-    }
-    friend CountedWide operator-(CountedWide a) {
-        ++opCounts().wideAdd;
-        return of(-a.v);
-    }
-    friend CountedWide operator*(CountedWide a, CountedWide b) {
-        ++opCounts().wideMul;
-        return of(a.v * b.v);
-    }
-    friend constexpr bool operator==(CountedWide a, CountedWide b) { return a.v == b.v; }
-    friend constexpr bool operator!=(CountedWide a, CountedWide b) { return !(a.v == b.v); }
-    friend constexpr bool operator<(CountedWide a, CountedWide b) { return a.v < b.v; }
-    friend constexpr bool operator>(CountedWide a, CountedWide b) { return b.v < a.v; }
-    friend constexpr bool operator<=(CountedWide a, CountedWide b) { return !(b.v < a.v); }
-    friend constexpr bool operator>=(CountedWide a, CountedWide b) { return !(a.v < b.v); }
+    static void countAdd() { ++opCounts().wideAdd; }
+    static void countMul(CountedWide, CountedWide) { ++opCounts().wideMul; }
 };
 
 /// A scalar S whose arithmetic is counted in opCounts(). Counted<S>{n} is the integer n px.
 template <class S>
-struct Counted {
+struct Counted : detail::CountedOperators<Counted<S>> {
     S v{}; ///< the value
 
     constexpr Counted() = default;
@@ -99,33 +111,15 @@ struct Counted {
         return c;
     }
 
-    friend Counted operator+(Counted a, Counted b) {
-        ++opCounts().add;
-        return of(a.v + b.v);
-    }
-    friend Counted operator-(Counted a, Counted b) {
-        ++opCounts().add;
-        return of(a.v - b.v);
-    }
-    friend Counted operator-(Counted a) {
-        ++opCounts().add;
-        return of(-a.v);
-    }
-    friend Counted operator*(Counted a, Counted b) {
+    static void countAdd() { ++opCounts().add; }
+    static void countMul(Counted a, Counted b) {
         OpCounts& k = opCounts();
         ++k.mul;
         if (fraction(a.v) || fraction(b.v)) ++k.shortMul;
-        return of(a.v * b.v);
     }
     /// |v| < 1: a Q16.16 value whose magnitude fits the 16 fraction bits, so that a 65816
     /// multiplies it by another in 8 of its 8 × 8-bit products, not 16 (docs/retro.md).
     static bool fraction(S v) { return ScalarTraits<S>::fromInt(-1) < v && v < ScalarTraits<S>::fromInt(1); }
-    friend constexpr bool operator==(Counted a, Counted b) { return a.v == b.v; }
-    friend constexpr bool operator!=(Counted a, Counted b) { return !(a.v == b.v); }
-    friend constexpr bool operator<(Counted a, Counted b) { return a.v < b.v; }
-    friend constexpr bool operator>(Counted a, Counted b) { return b.v < a.v; }
-    friend constexpr bool operator<=(Counted a, Counted b) { return !(b.v < a.v); }
-    friend constexpr bool operator>=(Counted a, Counted b) { return !(a.v < b.v); }
 };
 
 template <class S>
