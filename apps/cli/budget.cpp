@@ -118,118 +118,139 @@ V made(Result<V> r, const char* scene) {
     return std::move(r).value();
 }
 
+// The scalar the budget counts in, and a px value or point of it.
+template <class S>
+struct Counting {
+    using T = Counted<S>;
+    static T px(float v) { return ScalarTraits<T>::fromFloat(v); }
+    static Vec2<T> at(float x, float y) { return Vec2<T>{px(x), px(y)}; }
+};
+
+// 1. One solve of a straight stretched rope, no scenery: the seed's "to solve the rope".
+template <class S>
+void measureSolve(const Config& c, Measured& out) {
+    using K = Counting<S>;
+    using T = typename K::T;
+    RopeDef<T> def;
+    def.endA = K::at(100, 40);
+    def.endB = K::at(148, 76); // 60 px away under Magnitude, 84 under Manhattan
+    def.length = K::px(50);
+    def.metric = c.metric;
+    def.divide = c.divide;
+    def.lockedA = c.locked;
+    auto rope = made(BasicRope<T>::create(def), "solve scene");
+    const StepContext<T> ctx{};
+    const OpCounts before = opCounts();
+    (void)rope.currentLength();
+    const OpCounts lengthOps = opCounts() - before;
+    const OpCounts start = opCounts();
+    rope.solve(ctx);
+    const OpCounts solveOps = opCounts() - start;
+    out.perSolve = average(solveOps, 1.0);
+    out.perEnd = average(solveOps - lengthOps, c.locked ? 1 : 2);
+}
+
+// 2. Wrap tests: end B driven round the pillar (radius 24 px, 1° a frame, two turns) on a rope
+//    from a locked A; each drive is one swept wrap/unwrap test with collision.
+template <class S>
+void measureWrapTests(const Config& c, const TileMap& map, Measured& out) {
+    using K = Counting<S>;
+    using T = typename K::T;
+    RopeDef<T> def;
+    def.endA = K::at(100, 60);
+    def.endB = K::at(124, 136);
+    def.length = K::px(80);
+    def.metric = c.metric;
+    def.divide = c.divide;
+    def.lockedA = true;
+    def.lockedB = true;
+    auto rope = made(BasicRope<T>::create(def, &map), "wrap-test scene");
+    const int steps = 720;
+    const OpCounts start = opCounts();
+    for (int i = 1; i <= steps; ++i) {
+        const double a = i * (3.14159265358979323846 / 180.0);
+        (void)rope.driveEnd(
+            RopeEnd::B,
+            K::at(100.0f + 24.0f * static_cast<float>(std::cos(a)), 136.0f + 24.0f * static_cast<float>(std::sin(a))),
+            &map);
+    }
+    out.perWrapTest = average(opCounts() - start, steps);
+    out.wraps = rope.stats().wraps;
+}
+
+// 3. Frames: 600 steps (10 s) of a rope in the map. Free: over the block (two bends), both ends
+//    swinging. Locked: hung from a hook, released sideways, swinging round the pillar.
+template <class S>
+void measureFrames(const Config& c, const TileMap& map, Measured& out) {
+    using K = Counting<S>;
+    using T = typename K::T;
+    RopeDef<T> def;
+    def.metric = c.metric;
+    def.divide = c.divide;
+    if (c.locked) {
+        def.endA = K::at(100, 100);
+        def.endB = K::at(40, 100);
+        def.length = K::px(60);
+        def.lockedA = true;
+    } else {
+        def.endA = K::at(130, 130);
+        def.endB = K::at(190, 120);
+        def.bends = {K::at(144, 80), K::at(176, 80)};
+        def.velocityA = K::at(1.5f, 0);
+        def.length = K::px(120);
+    }
+    auto rope = made(BasicRope<T>::create(def, &map), "frame scene");
+    const StepContext<T> ctx{Vec2<T>{K::px(0), K::px(kUmiharaGravity)}, &map};
+    const int frames = 600;
+    const OpCounts start = opCounts();
+    for (int f = 0; f < frames; ++f) rope.step(ctx);
+    out.perFrame = average(opCounts() - start, frames);
+    out.wraps += rope.stats().wraps;
+}
+
+// 4. The benchmarks' shared scene (shared_scene.hpp): a rope hooked under the ceiling tile,
+//    released horizontally, swinging past the column; 600 frames. With both ends free the rope
+//    drapes over the column, slides off it and falls out of its cell (and, in a few hundred
+//    frames, out of Q16.16's range): those frames are measured until it leaves.
+template <class S>
+void measureShared(const Config& c, const CycleCosts& costs, Measured& out) {
+    using K = Counting<S>;
+    using T = typename K::T;
+    const shared_scene::SharedLayout layout = shared_scene::makeSharedLayout(1);
+    const Vec2<float> hook = layout.hooks[0];
+    RopeDef<T> def;
+    def.metric = c.metric;
+    def.divide = c.divide;
+    def.endA = K::at(hook.x, hook.y);
+    def.endB = K::at(hook.x + shared_scene::kRopeLength, hook.y);
+    def.length = K::px(shared_scene::kRopeLength);
+    def.lockedA = c.locked;
+    auto rope = made(BasicRope<T>::create(def, &layout.map), "shared scene");
+    const StepContext<T> ctx{Vec2<T>{K::px(0), K::px(kUmiharaGravity)}, &layout.map};
+    const T bottom = K::px(static_cast<float>(layout.map.height() * layout.map.tileSize()));
+    auto inCell = [&] { return rope.endA().position.y < bottom && rope.endB().position.y < bottom; };
+    const OpCounts start = opCounts();
+    int f = 0;
+    for (; f < shared_scene::kSharedFrames && inCell(); ++f) rope.step(ctx);
+    out.sharedFrames = f;
+    out.perShared = average(opCounts() - start, f);
+    out.sharedCycles = cycles(out.perShared, costs);
+    CycleCosts full = costs;
+    full.shortMul = full.mul;
+    out.sharedCyclesNoShort = cycles(out.perShared, full);
+}
+
+// The four measurements of one configuration; each counts from its own start.
 template <class S>
 Measured measure(const Config& c, const TileMap& map) {
-    using T = Counted<S>;
-    using TS = ScalarTraits<T>;
-    auto px = [](float v) { return TS::fromFloat(v); };
-    auto at = [&](float x, float y) { return Vec2<T>{px(x), px(y)}; };
     Measured out;
     out.config = c;
     const std::uint64_t overflowsBefore = fixedOverflowCount();
     const CycleCosts& costs = c.fixed ? kFixedCosts : kFloatCosts;
-    const int freeEnds = c.locked ? 1 : 2;
-
-    // 1. One solve of a straight stretched rope, no scenery: the seed's "to solve the rope".
-    {
-        RopeDef<T> def;
-        def.endA = at(100, 40);
-        def.endB = at(148, 76); // 60 px away under Magnitude, 84 under Manhattan
-        def.length = px(50);
-        def.metric = c.metric;
-        def.divide = c.divide;
-        def.lockedA = c.locked;
-        auto rope = made(BasicRope<T>::create(def), "solve scene");
-        const StepContext<T> ctx{};
-        const OpCounts before = opCounts();
-        (void)rope.currentLength();
-        const OpCounts lengthOps = opCounts() - before;
-        const OpCounts start = opCounts();
-        rope.solve(ctx);
-        const OpCounts solveOps = opCounts() - start;
-        out.perSolve = average(solveOps, 1.0);
-        out.perEnd = average(solveOps - lengthOps, freeEnds);
-    }
-
-    // 2. Wrap tests: end B driven round the pillar (radius 24 px, 1° a frame, two turns) on a
-    //    rope from a locked A; each drive is one swept wrap/unwrap test with collision.
-    {
-        RopeDef<T> def;
-        def.endA = at(100, 60);
-        def.endB = at(124, 136);
-        def.length = px(80);
-        def.metric = c.metric;
-        def.divide = c.divide;
-        def.lockedA = true;
-        def.lockedB = true;
-        auto rope = made(BasicRope<T>::create(def, &map), "wrap-test scene");
-        const int steps = 720;
-        const OpCounts start = opCounts();
-        for (int i = 1; i <= steps; ++i) {
-            const double a = i * (3.14159265358979323846 / 180.0);
-            (void)rope.driveEnd(
-                RopeEnd::B,
-                at(100.0f + 24.0f * static_cast<float>(std::cos(a)), 136.0f + 24.0f * static_cast<float>(std::sin(a))),
-                &map);
-        }
-        out.perWrapTest = average(opCounts() - start, steps);
-        out.wraps = rope.stats().wraps;
-    }
-
-    // 3. Frames: 600 steps (10 s) of a rope in the map. Free: over the block (two bends), both
-    //    ends swinging. Locked: hung from a hook, released sideways, swinging round the pillar.
-    {
-        RopeDef<T> def;
-        def.metric = c.metric;
-        def.divide = c.divide;
-        if (c.locked) {
-            def.endA = at(100, 100);
-            def.endB = at(40, 100);
-            def.length = px(60);
-            def.lockedA = true;
-        } else {
-            def.endA = at(130, 130);
-            def.endB = at(190, 120);
-            def.bends = {at(144, 80), at(176, 80)};
-            def.velocityA = at(1.5f, 0);
-            def.length = px(120);
-        }
-        auto rope = made(BasicRope<T>::create(def, &map), "frame scene");
-        const StepContext<T> ctx{Vec2<T>{px(0), px(kUmiharaGravity)}, &map};
-        const int frames = 600;
-        const OpCounts start = opCounts();
-        for (int f = 0; f < frames; ++f) rope.step(ctx);
-        out.perFrame = average(opCounts() - start, frames);
-        out.wraps += rope.stats().wraps;
-    }
-    // 4. The benchmarks' shared scene (shared_scene.hpp): a rope hooked under the ceiling tile,
-    //    released horizontally, swinging past the column; 600 frames. With both ends free the
-    //    rope drapes over the column, slides off it and falls out of its cell (and, in a few
-    //    hundred frames, out of Q16.16's range): those frames are measured until it leaves.
-    {
-        const shared_scene::SharedLayout layout = shared_scene::makeSharedLayout(1);
-        const Vec2<float> hook = layout.hooks[0];
-        RopeDef<T> def;
-        def.metric = c.metric;
-        def.divide = c.divide;
-        def.endA = at(hook.x, hook.y);
-        def.endB = at(hook.x + shared_scene::kRopeLength, hook.y);
-        def.length = px(shared_scene::kRopeLength);
-        def.lockedA = c.locked;
-        auto rope = made(BasicRope<T>::create(def, &layout.map), "shared scene");
-        const StepContext<T> ctx{Vec2<T>{px(0), px(kUmiharaGravity)}, &layout.map};
-        const T bottom = px(static_cast<float>(layout.map.height() * layout.map.tileSize()));
-        auto inCell = [&] { return rope.endA().position.y < bottom && rope.endB().position.y < bottom; };
-        const OpCounts start = opCounts();
-        int f = 0;
-        for (; f < shared_scene::kSharedFrames && inCell(); ++f) rope.step(ctx);
-        out.sharedFrames = f;
-        out.perShared = average(opCounts() - start, f);
-        out.sharedCycles = cycles(out.perShared, costs);
-        CycleCosts full = costs;
-        full.shortMul = full.mul;
-        out.sharedCyclesNoShort = cycles(out.perShared, full);
-    }
+    measureSolve<S>(c, out);
+    measureWrapTests<S>(c, map, out);
+    measureFrames<S>(c, map, out);
+    measureShared<S>(c, costs, out);
     out.snesCycles = cycles(out.perFrame, costs);
     out.overflows = fixedOverflowCount() - overflowsBefore;
     return out;

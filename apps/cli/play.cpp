@@ -175,123 +175,172 @@ int delayFor(int recorded, int step) {
     return at(recorded + 1) - at(recorded);
 }
 
-int runPlay(const PlayOptions& o) {
+// What a run plays: the game made from the level and the preset, the inputs, the frames to run
+// and the GIF's last frame.
+struct PlaySetup {
+    game::Game game;
+    game::Replay replay;
+    long long frames = 0;
+    long long to = 0;
+};
+
+// Loads the preset, the level and the replay and checks the frame range, before anything is
+// written; each error is the message the command fails with.
+Result<PlaySetup> preparePlay(const PlayOptions& o) {
     auto preset = game::presetByName(o.preset);
-    if (!preset) return fail(optionError("play", "--preset", "one of umihara or floaty", o.preset));
+    if (!preset) return Error{optionError("play", "--preset", "one of umihara or floaty", o.preset)};
     auto level = game::loadLevel(o.level);
     if (!level) {
         // A common slip: the replay where the level goes.
         if (game::loadReplay(o.level).ok())
-            return fail(o.level + " is a replay, not a level; give it with --replay: umirope play LEVEL --replay " +
-                        o.level);
-        return fail(level.error().message);
+            return Error{o.level + " is a replay, not a level; give it with --replay: umirope play LEVEL --replay " +
+                         o.level};
+        return level.error();
     }
     game::Replay replay;
     if (!o.replay.empty()) {
         auto r = game::loadReplay(o.replay);
-        if (!r) return fail(r.error().message);
+        if (!r) return r.error();
         replay = std::move(r).value();
     }
     const long long frames =
         o.frames >= 0 ? o.frames : (o.replay.empty() ? 600 : static_cast<long long>(replay.frames.size()));
     const long long to = o.to >= 0 ? o.to : frames;
     if (to > frames)
-        return fail(optionError("play", "--to", "a frame of the run, from 0 to " + std::to_string(frames),
-                                std::to_string(o.to)));
+        return Error{optionError("play", "--to", "a frame of the run, from 0 to " + std::to_string(frames),
+                                 std::to_string(o.to))};
     if (o.from > to)
-        return fail(optionError("play", "--from", "a frame from 0 to --to (" + std::to_string(to) + ")",
-                                std::to_string(o.from)));
+        return Error{optionError("play", "--from", "a frame from 0 to --to (" + std::to_string(to) + ")",
+                                 std::to_string(o.from))};
     auto made = game::Game::create(std::move(level).value(), *preset);
-    if (!made) return fail(made.error().message);
-    game::Game g = std::move(made).value();
-    // The trace file is opened before the run, so a bad path fails at once.
-    const auto closeFile = [](std::FILE* f) {
-        if (f) std::fclose(f);
-    };
-    std::unique_ptr<std::FILE, decltype(closeFile)> traceFile(nullptr, closeFile);
-    if (!o.traceJson.empty()) {
-        traceFile.reset(std::fopen(o.traceJson.c_str(), "wb"));
-        if (!traceFile) return fail("play --trace-json: " + o.traceJson + ": cannot open for writing");
-    }
-    std::vector<Vec2<float>> tracePoints;
+    if (!made) return made.error();
+    return PlaySetup{std::move(made).value(), std::move(replay), frames, to};
+}
 
-    // Pictures: the whole level, one level px a scale × scale block.
-    const Vec2<int> size = render::levelPixels(g.level());
+struct CloseFile {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+};
+
+// What a run writes as it goes: the --trace-json file, and the picture and GIF encoder of --png
+// and --gif (the whole level, one level px a scale × scale block).
+struct PlayOutputs {
+    std::unique_ptr<std::FILE, CloseFile> traceFile;
+    std::vector<Vec2<float>> tracePoints;
     std::unique_ptr<render::Canvas> canvas;
     std::unique_ptr<render::GifEncoder> gif;
+};
+
+// Opens the outputs before the run, so that a bad path fails at once.
+Status openOutputs(const PlayOptions& o, const game::Game& g, PlayOutputs& out) {
+    if (!o.traceJson.empty()) {
+        out.traceFile.reset(std::fopen(o.traceJson.c_str(), "wb"));
+        if (!out.traceFile) return Error{"play --trace-json: " + o.traceJson + ": cannot open for writing"};
+    }
+    const Vec2<int> size = render::levelPixels(g.level());
     if (!o.png.empty() || !o.gif.empty()) {
-        canvas = std::make_unique<render::Canvas>(size.x, size.y);
-        if (!canvas->valid())
-            return fail("play: cannot make a " + std::to_string(size.x) + "x" + std::to_string(size.y) + " px picture");
+        out.canvas = std::make_unique<render::Canvas>(size.x, size.y);
+        if (!out.canvas->valid())
+            return Error{"play: cannot make a " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                         " px picture"};
     }
     if (!o.gif.empty()) {
         auto enc = render::GifEncoder::create(size.x * o.scale, size.y * o.scale,
                                               render::standardPalette(render::gamePalette()));
-        if (!enc) return fail("play: " + enc.error().message);
-        gif = std::make_unique<render::GifEncoder>(std::move(enc).value());
+        if (!enc) return Error{"play: " + enc.error().message};
+        out.gif = std::make_unique<render::GifEncoder>(std::move(enc).value());
     }
-    auto record = [&] {
-        render::drawGamePicture(*canvas, g);
-        const render::Canvas big = render::scaledUp(*canvas, o.scale);
-        const SDL_Surface* s = big.surface();
-        gif->addFrame(static_cast<const std::uint8_t*>(s->pixels), s->pitch, delayFor(gif->frameCount(), o.gifStep));
-    };
-    auto wanted = [&](long long f) { return gif && f >= o.from && f <= to && (f - o.from) % o.gifStep == 0; };
+    return {};
+}
 
+// Adds the game as it stands to the GIF.
+void recordFrame(const PlayOptions& o, const game::Game& g, PlayOutputs& out) {
+    render::drawGamePicture(*out.canvas, g);
+    const render::Canvas big = render::scaledUp(*out.canvas, o.scale);
+    const SDL_Surface* s = big.surface();
+    out.gif->addFrame(static_cast<const std::uint8_t*>(s->pixels), s->pitch,
+                      delayFor(out.gif->frameCount(), o.gifStep));
+}
+
+// What the run leaves for the summary: the line's tally, the --trace states (for --json) and
+// the inputs played (for --record).
+struct PlayRun {
     game::LineTally line;
     nlohmann::ordered_json trace = nlohmann::ordered_json::array();
     game::Replay played;
-    played.level = o.level;
-    Progress progress("play", static_cast<std::uint64_t>(frames), "frames");
-    if (wanted(0)) record();
-    for (long long f = 0; f < frames; ++f) {
-        const game::Input in = f < static_cast<long long>(replay.frames.size())
-                                   ? replay.frames[static_cast<std::size_t>(f)]
+};
+
+// Steps the game frame by frame, printing --trace, writing --trace-json and the GIF's frames.
+PlayRun runFrames(const PlayOptions& o, PlaySetup& s, PlayOutputs& out) {
+    game::Game& g = s.game;
+    auto wanted = [&](long long f) { return out.gif && f >= o.from && f <= s.to && (f - o.from) % o.gifStep == 0; };
+    PlayRun run;
+    run.played.level = o.level;
+    Progress progress("play", static_cast<std::uint64_t>(s.frames), "frames");
+    if (wanted(0)) recordFrame(o, g, out);
+    for (long long f = 0; f < s.frames; ++f) {
+        const game::Input in = f < static_cast<long long>(s.replay.frames.size())
+                                   ? s.replay.frames[static_cast<std::size_t>(f)]
                                    : game::Input{};
         g.step(in);
-        line.see(g);
-        played.frames.push_back(in);
+        run.line.see(g);
+        run.played.frames.push_back(in);
         if (o.trace > 0 && g.frame() % static_cast<unsigned long long>(o.trace) == 0) {
             if (o.json)
-                trace.push_back(stateJson(g));
+                run.trace.push_back(stateJson(g));
             else
                 std::printf("%s\n", game::stateLine(g).c_str());
         }
-        if (traceFile) writeTraceLine(traceFile.get(), g, tracePoints);
-        if (wanted(f + 1)) record();
+        if (out.traceFile) writeTraceLine(out.traceFile.get(), g, out.tracePoints);
+        if (wanted(f + 1)) recordFrame(o, g, out);
         progress.update(static_cast<std::uint64_t>(f + 1));
         if (o.stopAtGoal && g.goalReached()) break;
     }
     progress.finish();
-    if (traceFile) {
-        const bool ok = std::ferror(traceFile.get()) == 0;
-        if (std::fclose(traceFile.release()) != 0 || !ok)
-            return fail("play --trace-json: " + o.traceJson + ": write failed");
+    return run;
+}
+
+// Closes the trace file, saves --record and writes the pictures; the text says what was written.
+Result<std::string> finishOutputs(const PlayOptions& o, const game::Game& g, const PlayRun& run, PlayOutputs& out) {
+    if (out.traceFile) {
+        const bool ok = std::ferror(out.traceFile.get()) == 0;
+        if (std::fclose(out.traceFile.release()) != 0 || !ok)
+            return Error{"play --trace-json: " + o.traceJson + ": write failed"};
     }
     if (!o.record.empty())
-        if (Status saved = game::saveReplay(o.record, played); !saved) return fail(saved.error().message);
+        if (Status saved = game::saveReplay(o.record, run.played); !saved) return saved.error();
     std::string wrote;
     if (!o.png.empty()) {
-        render::drawGamePicture(*canvas, g);
-        const render::Canvas big = render::scaledUp(*canvas, o.scale);
-        if (auto err = render::writePng(big.surface(), o.png); !err) return fail("play: " + err.error().message);
+        render::drawGamePicture(*out.canvas, g);
+        const render::Canvas big = render::scaledUp(*out.canvas, o.scale);
+        if (auto err = render::writePng(big.surface(), o.png); !err) return Error{"play: " + err.error().message};
         wrote += "wrote    " + o.png + " (" + std::to_string(big.width()) + "x" + std::to_string(big.height()) +
                  ", frame " + std::to_string(g.frame()) + ")\n";
     }
-    if (gif) {
-        if (gif->frameCount() == 0) record(); // --stop-at-goal ended the run before --from
-        if (auto err = gif->writeFile(o.gif); !err) return fail("play: " + err.error().message);
-        wrote += "wrote    " + o.gif + " (" + std::to_string(gif->width()) + "x" + std::to_string(gif->height()) +
-                 ", " + std::to_string(gif->frameCount()) + " frames)\n";
+    if (out.gif) {
+        if (out.gif->frameCount() == 0) recordFrame(o, g, out); // --stop-at-goal ended the run before --from
+        if (auto err = out.gif->writeFile(o.gif); !err) return Error{"play: " + err.error().message};
+        wrote += "wrote    " + o.gif + " (" + std::to_string(out.gif->width()) + "x" +
+                 std::to_string(out.gif->height()) + ", " + std::to_string(out.gif->frameCount()) + " frames)\n";
     }
+    return wrote;
+}
 
+int runPlay(const PlayOptions& o) {
+    auto setup = preparePlay(o);
+    if (!setup) return fail(setup.error().message);
+    PlaySetup s = std::move(setup).value();
+    PlayOutputs out;
+    if (Status opened = openOutputs(o, s.game, out); !opened) return fail(opened.error().message);
+    const PlayRun run = runFrames(o, s, out);
+    auto wrote = finishOutputs(o, s.game, run, out);
+    if (!wrote) return fail(wrote.error().message);
     if (o.json)
-        std::printf("%s\n", resultJson(o, g, line, trace).dump().c_str());
+        std::printf("%s\n", resultJson(o, s.game, run.line, run.trace).dump().c_str());
     else {
-        printText(o, g, line);
-        std::fputs(wrote.c_str(), stdout);
+        printText(o, s.game, run.line);
+        std::fputs(wrote.value().c_str(), stdout);
     }
-    if (o.requireGoal && !g.goalReached()) return 1;
+    if (o.requireGoal && !s.game.goalReached()) return 1;
     return 0;
 }
 

@@ -279,10 +279,11 @@ bool pump(const Window& window, Session& session, bool scripted) {
     return open;
 }
 
-} // namespace
+// parseArgs' and loadInputs' "no exit yet": every other value is the exit code.
+constexpr int kGoOn = -1;
 
-int main(int argc, char** argv) {
-    Options o;
+// Reads the command line into o: kGoOn, or 0 after --help, 2 for a bad argument (said on stderr).
+int parseArgs(int argc, char** argv, Options& o) {
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -317,7 +318,12 @@ int main(int argc, char** argv) {
         }
     }
     if (!o.input.empty() && o.frames < 0) return usage("--input needs --frames N (the length of the session)");
-    std::vector<ScriptEvent> script;
+    return kGoOn;
+}
+
+// Loads the script and the game's level before any window opens, so that bad input is said on
+// stderr: kGoOn, or 2.
+int loadInputs(const Options& o, std::vector<ScriptEvent>& script) {
     if (!o.input.empty()) {
         auto loaded = loadScript(o.input);
         if (!loaded) {
@@ -326,56 +332,47 @@ int main(int argc, char** argv) {
         }
         script = std::move(loaded).value();
     }
-
 #if UMIROPE_DEMO_GAME
-    {
-        // A level that does not load is bad input, said on stderr before any window opens.
-        const std::string level = o.level.empty() ? defaultLevelPath() : o.level;
-        auto loaded = game::loadLevel(level);
-        if (!loaded) {
-            std::fprintf(stderr, "umirope-demo: %s\n", loaded.error().message.c_str());
-            return 2;
-        }
-        if (auto made = game::Game::create(std::move(loaded).value()); !made) {
-            std::fprintf(stderr, "umirope-demo: %s: %s\n", level.c_str(), made.error().message.c_str());
-            return 2;
-        }
-        useGameScene(level);
+    const std::string level = o.level.empty() ? defaultLevelPath() : o.level;
+    auto loaded = game::loadLevel(level);
+    if (!loaded) {
+        std::fprintf(stderr, "umirope-demo: %s\n", loaded.error().message.c_str());
+        return 2;
     }
+    if (auto made = game::Game::create(std::move(loaded).value()); !made) {
+        std::fprintf(stderr, "umirope-demo: %s: %s\n", level.c_str(), made.error().message.c_str());
+        return 2;
+    }
+    useGameScene(level);
 #else
     if (!o.level.empty()) return usage("--level: this build has no game scene (no umirope_game)");
 #endif
+    return kGoOn;
+}
 
-    Window window;
-    if (!window.open(o.scale)) return 1;
-    Session session(o.scene);
-    Canvas canvas(kScreenWidth, kScreenHeight);
-    if (!canvas.valid()) {
-        std::fprintf(stderr, "umirope-demo: cannot make the canvas: %s\n", SDL_GetError());
-        return 1;
-    }
-
-    if (o.frames >= 0) {
-        // Scripted: exactly one step per frame, as fast as it goes; the result does not depend
-        // on the clock.
-        std::size_t next = 0;
-        for (int f = 0; f < o.frames; ++f) {
-            if (!pump(window, session, true)) break;
-            while (next < script.size() && script[next].frame <= f) session.handle(script[next++].event);
-            if (session.quitRequested()) break;
-            session.step();
-            session.draw(canvas);
-            window.present(canvas);
-            if (f + 1 < o.frames) window.flip();
-        }
+// Scripted: exactly one step per frame, as fast as it goes; the result does not depend on the
+// clock.
+int runScripted(const Options& o, const std::vector<ScriptEvent>& script, Window& window, Session& session,
+                Canvas& canvas) {
+    std::size_t next = 0;
+    for (int f = 0; f < o.frames; ++f) {
+        if (!pump(window, session, true)) break;
+        while (next < script.size() && script[next].frame <= f) session.handle(script[next++].event);
+        if (session.quitRequested()) break;
+        session.step();
         session.draw(canvas);
         window.present(canvas);
-        if (!o.screenshot.empty() && !window.screenshot(o.screenshot, session.scene())) return 1;
-        window.flip();
-        return 0;
+        if (f + 1 < o.frames) window.flip();
     }
+    session.draw(canvas);
+    window.present(canvas);
+    if (!o.screenshot.empty() && !window.screenshot(o.screenshot, session.scene())) return 1;
+    window.flip();
+    return 0;
+}
 
-    // Interactive: real time is cut into fixed 1/60 s steps.
+// Interactive: real time is cut into fixed 1/60 s steps.
+int runInteractive(const Options& o, Window& window, Session& session, Canvas& canvas) {
     const double frequency = static_cast<double>(SDL_GetPerformanceFrequency());
     const double step = 1.0 / 60.0;
     double accumulator = 0.0;
@@ -402,4 +399,23 @@ int main(int argc, char** argv) {
         if (!window.screenshot(o.screenshot, session.scene())) return 1;
     }
     return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    if (const int code = parseArgs(argc, argv, o); code != kGoOn) return code;
+    std::vector<ScriptEvent> script;
+    if (const int code = loadInputs(o, script); code != kGoOn) return code;
+
+    Window window;
+    if (!window.open(o.scale)) return 1;
+    Session session(o.scene);
+    Canvas canvas(kScreenWidth, kScreenHeight);
+    if (!canvas.valid()) {
+        std::fprintf(stderr, "umirope-demo: cannot make the canvas: %s\n", SDL_GetError());
+        return 1;
+    }
+    return o.frames >= 0 ? runScripted(o, script, window, session, canvas) : runInteractive(o, window, session, canvas);
 }

@@ -128,11 +128,8 @@ bool isFixed() {
     return std::is_same_v<T, Fixed>;
 }
 
-template <class T, class B>
-std::string runCave(std::uint64_t seed, const CaveCase& cc) {
-    using W = BasicWorld<T, B>;
-    using S = ScalarTraits<T>;
-    Random rng(seed);
+// A runCave seed's cave: tile size, extent, density, smoothing and border drawn from rng.
+CaveDef caveOf(Random& rng) {
     CaveDef cd;
     static constexpr int kTileSizes[] = {8, 8, 8, 16, 5, 3, 1};
     cd.tileSize = kTileSizes[rng.below(7)];
@@ -141,12 +138,13 @@ std::string runCave(std::uint64_t seed, const CaveCase& cc) {
     cd.density = rng.uniform(0.30, 0.50);
     cd.smoothing = static_cast<int>(rng.below(5));
     cd.border = rng.below(4) != 0;
-    auto made = randomCave(seed, cd);
-    if (!made) return "randomCave refused: " + made.error().message;
-    const TileMap map = std::move(made).value();
-    const auto corners = convexCorners(map);
-    const float ts = static_cast<float>(map.tileSize());
-    const float span = ts * static_cast<float>(std::max(map.width(), map.height()));
+    return cd;
+}
+
+// Its gravity: none, a random one, or (most often) Umihara's 18/64 px/frame² down.
+template <class T>
+WorldDef<T> caveWorldDef(Random& rng) {
+    using S = ScalarTraits<T>;
     WorldDef<T> wd;
     switch (rng.below(5)) {
     case 0:
@@ -157,118 +155,149 @@ std::string runCave(std::uint64_t seed, const CaveCase& cc) {
                       fromF<T>(static_cast<float>(rng.uniform(-2.0, 2.0)))};
         break;
     default:
-        break; // Umihara's 18/64 px/frame² down
+        break;
     }
-    WorldTwin<W> twin(wd, map);
+    return wd;
+}
+
+// What caveRope drew: no free spot left (stop adding), a rope that does not fit (draw again), or
+// a definition.
+enum class CaveDraw { noSpot, again, rope };
+
+// A random rope of the cave from a free spot: random length, metric, mode, divide, stiffness,
+// friction, mass, locks and a speed from very slow to very fast.
+template <class T>
+CaveDraw caveRope(Random& rng, const TileMap& map, RopeDef<T>& def) {
     static constexpr Metric kMetrics[] = {Metric::Magnitude, Metric::Manhattan, Metric::Octagonal};
-    for (int r = 0, tries = 0; r < cc.ropes && tries < 50 * cc.ropes; ++tries) {
-        Vec2<float> a{}, b{};
-        if (!randomFreeSpot<T>(rng, map, a)) break;
-        const double ang = rng.uniform(0.0, 6.283185307179586);
-        const float len = static_cast<float>(rng.uniform(2.0, 25.0)) * ts;
-        b = toFv(fromF<T>(
-            Vec2<float>{a.x + len * static_cast<float>(std::cos(ang)), a.y + len * static_cast<float>(std::sin(ang))}));
-        if (a == b || !freePoint(map, b) || !freeSegment(map, a, b)) continue;
-        RopeDef<T> def;
-        def.endA = fromF<T>(a);
-        def.endB = fromF<T>(b);
-        const float dist = std::hypot(b.x - a.x, b.y - a.y);
-        def.length = fromF<T>(std::max(1.0f, dist * static_cast<float>(rng.uniform(0.6, 1.2))));
-        def.metric = kMetrics[rng.below(3)];
-        def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
-        def.divide = rng.below(3) == 0 ? Divide::Table : Divide::Exact;
-        if (rng.below(3) == 0) def.stiffness = fromF<T>(static_cast<float>(rng.uniform(0.1, 1.0)));
-        if (rng.below(3) == 0) def.friction = fromF<T>(static_cast<float>(rng.uniform(0.9, 1.0)));
-        if (rng.below(4) == 0) def.inverseMassA = fromF<T>(static_cast<float>(rng.uniform(0.25, 4.0)));
-        switch (rng.below(6)) {
-        case 0:
-            break; // both ends free
-        case 1:
-            def.lockedB = true;
-            break;
-        case 5:
-            def.lockedA = def.lockedB = true;
-            break;
-        default:
-            def.lockedA = true;
-            break;
-        }
-        const float speed = hardSpeed(rng) * (rng.below(2) ? 0.0001f : 1.0f);
-        def.velocityB = fromF<T>(Vec2<float>{speed * static_cast<float>(rng.uniform(-1.0, 1.0)),
-                                             speed * static_cast<float>(rng.uniform(-1.0, 1.0))});
-        if (isFixed<T>() && std::fabs(speed) > 2000.0f) def.velocityB = {};
-        if (twin.add(def)) ++r;
+    const float ts = static_cast<float>(map.tileSize());
+    Vec2<float> a{}, b{};
+    if (!randomFreeSpot<T>(rng, map, a)) return CaveDraw::noSpot;
+    const double ang = rng.uniform(0.0, 6.283185307179586);
+    const float len = static_cast<float>(rng.uniform(2.0, 25.0)) * ts;
+    b = toFv(fromF<T>(
+        Vec2<float>{a.x + len * static_cast<float>(std::cos(ang)), a.y + len * static_cast<float>(std::sin(ang))}));
+    if (a == b || !freePoint(map, b) || !freeSegment(map, a, b)) return CaveDraw::again;
+    def.endA = fromF<T>(a);
+    def.endB = fromF<T>(b);
+    const float dist = std::hypot(b.x - a.x, b.y - a.y);
+    def.length = fromF<T>(std::max(1.0f, dist * static_cast<float>(rng.uniform(0.6, 1.2))));
+    def.metric = kMetrics[rng.below(3)];
+    def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
+    def.divide = rng.below(3) == 0 ? Divide::Table : Divide::Exact;
+    if (rng.below(3) == 0) def.stiffness = fromF<T>(static_cast<float>(rng.uniform(0.1, 1.0)));
+    if (rng.below(3) == 0) def.friction = fromF<T>(static_cast<float>(rng.uniform(0.9, 1.0)));
+    if (rng.below(4) == 0) def.inverseMassA = fromF<T>(static_cast<float>(rng.uniform(0.25, 4.0)));
+    switch (rng.below(6)) {
+    case 0:
+        break; // both ends free
+    case 1:
+        def.lockedB = true;
+        break;
+    case 5:
+        def.lockedA = def.lockedB = true;
+        break;
+    default:
+        def.lockedA = true;
+        break;
     }
-    if (twin.size() == 0) return "";
+    const float speed = hardSpeed(rng) * (rng.below(2) ? 0.0001f : 1.0f);
+    def.velocityB = fromF<T>(Vec2<float>{speed * static_cast<float>(rng.uniform(-1.0, 1.0)),
+                                         speed * static_cast<float>(rng.uniform(-1.0, 1.0))});
+    if (isFixed<T>() && std::fabs(speed) > 2000.0f) def.velocityB = {};
+    return CaveDraw::rope;
+}
+
+// One frame's operation on rope i of the twin, on both worlds: an end that went far is brought
+// home; else, one time in 12, a random speed, a far or hard drive, a lock, a reel, or a drive
+// onto its unwrap line or its pivot.
+template <class T, class W>
+void caveOperation(Random& rng, WorldTwin<W>& twin, std::size_t i, const TileMap& map,
+                   const std::vector<Vec2<float>>& corners) {
     // Fixed holds 32767 px: its ends are kept within a few thousand px of the map.
     const float farLimit = isFixed<T>() ? 6000.0f : 4.0e6f;
     const float maxSpeed = isFixed<T>() ? 2000.0f : 100000.0f;
+    const float span = static_cast<float>(map.tileSize()) * static_cast<float>(std::max(map.width(), map.height()));
+    const auto& rope = twin.ropeOn(i);
+    const RopeEnd e = rng.below(2) ? RopeEnd::A : RopeEnd::B;
+    const Vec2<float> at = toFv(rope.end(e).position);
+    const auto drive = [&](Vec2<float> t) {
+        twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
+    };
+    if (std::fabs(at.x) > farLimit || std::fabs(at.y) > farLimit) {
+        Vec2<float> home{};
+        if (randomFreeSpot<T>(rng, map, home)) drive(home);
+        return;
+    }
+    if (rng.below(12) != 0) return;
+    Vec2<T> pivot{}, before{};
+    bool bend = false;
+    pivotOf(rope, e, pivot, before, bend);
+    switch (rng.below(7)) {
+    case 0: { // a speed from 0.01 to 100000 px/frame
+        const float sp = std::min(hardSpeed(rng), maxSpeed);
+        const double ang = rng.uniform(0.0, 6.283185307179586);
+        const Vec2<T> v =
+            fromF<T>(Vec2<float>{sp * static_cast<float>(std::cos(ang)), sp * static_cast<float>(std::sin(ang))});
+        twin.both(i, [&](W& w, RopeId id) { return w.setVelocity(id, e, v); });
+        break;
+    }
+    case 1: { // a drive to a far target, on or off the map
+        const float k = isFixed<T>() ? 3.0f : (rng.below(4) == 0 ? 1000.0f : 4.0f);
+        const float x = static_cast<float>(rng.uniform(-k * span, (k + 1) * span));
+        drive(Vec2<float>{x, static_cast<float>(rng.uniform(-k * span, (k + 1) * span))});
+        break;
+    }
+    case 2: // a drive to a hard place: a vertex, a line through corners, the bend...
+        drive(hardTarget(rng, map, corners, at, toFv(pivot)));
+        break;
+    case 3: { // lock or free an end
+        const bool lock = rng.below(2) == 0;
+        twin.both(i, [&](W& w, RopeId id) { return w.setLocked(id, e, lock); });
+        break;
+    }
+    case 4: { // reel in or out
+        const T d = fromF<T>(static_cast<float>(rng.uniform(-8.0, 8.0)));
+        twin.both(i, [&](W& w, RopeId id) { return w.reel(id, d, fromF<T>(1.0f)); });
+        break;
+    }
+    case 5: { // onto the unwrap line or the pivot's ray, a few ulps off
+        if (!bend) break;
+        const Vec2<float> p = toFv(pivot), q = toFv(before);
+        const float u = static_cast<float>(rng.uniform(0.05, 2.0));
+        drive(maybeNudge(rng, Vec2<float>{p.x + (p.x - q.x) * u, p.y + (p.y - q.y) * u}));
+        break;
+    }
+    default: { // exactly onto the pivot, or through it
+        const Vec2<float> p = toFv(pivot);
+        const float u = rng.below(2) ? 1.0f : static_cast<float>(rng.uniform(1.0, 3.0));
+        drive(Vec2<float>{at.x + (p.x - at.x) * u, at.y + (p.y - at.y) * u});
+        break;
+    }
+    }
+}
+
+template <class T, class B>
+std::string runCave(std::uint64_t seed, const CaveCase& cc) {
+    using W = BasicWorld<T, B>;
+    Random rng(seed);
+    const CaveDef cd = caveOf(rng);
+    auto made = randomCave(seed, cd);
+    if (!made) return "randomCave refused: " + made.error().message;
+    const TileMap map = std::move(made).value();
+    const auto corners = convexCorners(map);
+    WorldTwin<W> twin(caveWorldDef<T>(rng), map);
+    for (int r = 0, tries = 0; r < cc.ropes && tries < 50 * cc.ropes; ++tries) {
+        RopeDef<T> def;
+        const CaveDraw drawn = caveRope<T>(rng, map, def);
+        if (drawn == CaveDraw::noSpot) break;
+        if (drawn == CaveDraw::rope && twin.add(def)) ++r;
+    }
+    if (twin.size() == 0) return "";
     std::string where = "seed " + std::to_string(seed) + " (" + std::to_string(map.width()) + "x" +
                         std::to_string(map.height()) + " tiles of " + std::to_string(map.tileSize()) + " px, " +
                         std::to_string(twin.size()) + " ropes)";
     for (int f = 0; f < cc.frames; ++f) {
-        for (std::size_t i = 0; i < twin.size(); ++i) {
-            const auto& rope = twin.ropeOn(i);
-            const RopeEnd e = rng.below(2) ? RopeEnd::A : RopeEnd::B;
-            const Vec2<float> at = toFv(rope.end(e).position);
-            if (std::fabs(at.x) > farLimit || std::fabs(at.y) > farLimit) {
-                Vec2<float> home{};
-                if (randomFreeSpot<T>(rng, map, home))
-                    twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(home)); });
-                continue;
-            }
-            if (rng.below(12) != 0) continue;
-            Vec2<T> pivot{}, before{};
-            bool bend = false;
-            pivotOf(rope, e, pivot, before, bend);
-            switch (rng.below(7)) {
-            case 0: { // a speed from 0.01 to 100000 px/frame
-                const float sp = std::min(hardSpeed(rng), maxSpeed);
-                const double ang = rng.uniform(0.0, 6.283185307179586);
-                const Vec2<T> v = fromF<T>(
-                    Vec2<float>{sp * static_cast<float>(std::cos(ang)), sp * static_cast<float>(std::sin(ang))});
-                twin.both(i, [&](W& w, RopeId id) { return w.setVelocity(id, e, v); });
-                break;
-            }
-            case 1: { // a drive to a far target, on or off the map
-                const float k = isFixed<T>() ? 3.0f : (rng.below(4) == 0 ? 1000.0f : 4.0f);
-                const Vec2<float> t{static_cast<float>(rng.uniform(-k * span, (k + 1) * span)),
-                                    static_cast<float>(rng.uniform(-k * span, (k + 1) * span))};
-                twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
-                break;
-            }
-            case 2: { // a drive to a hard place: a vertex, a line through corners, the bend...
-                const Vec2<float> t = hardTarget(rng, map, corners, at, toFv(pivot));
-                twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
-                break;
-            }
-            case 3: { // lock or free an end
-                const bool lock = rng.below(2) == 0;
-                twin.both(i, [&](W& w, RopeId id) { return w.setLocked(id, e, lock); });
-                break;
-            }
-            case 4: { // reel in or out
-                const T d = fromF<T>(static_cast<float>(rng.uniform(-8.0, 8.0)));
-                twin.both(i, [&](W& w, RopeId id) { return w.reel(id, d, fromF<T>(1.0f)); });
-                break;
-            }
-            case 5: { // onto the unwrap line or the pivot's ray, a few ulps off
-                if (!bend) break;
-                const Vec2<float> p = toFv(pivot), q = toFv(before);
-                const float u = static_cast<float>(rng.uniform(0.05, 2.0));
-                const Vec2<float> t = maybeNudge(rng, Vec2<float>{p.x + (p.x - q.x) * u, p.y + (p.y - q.y) * u});
-                twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
-                break;
-            }
-            default: { // exactly onto the pivot, or through it
-                const Vec2<float> p = toFv(pivot);
-                const float u = rng.below(2) ? 1.0f : static_cast<float>(rng.uniform(1.0, 3.0));
-                const Vec2<float> t{at.x + (p.x - at.x) * u, at.y + (p.y - at.y) * u};
-                twin.both(i, [&](W& w, RopeId id) { return w.driveEnd(id, e, fromF<T>(t)); });
-                break;
-            }
-            }
-        }
+        for (std::size_t i = 0; i < twin.size(); ++i) caveOperation<T>(rng, twin, i, map, corners);
         const std::string afterOps = twin.diff();
         if (!afterOps.empty()) return where + ", frame " + std::to_string(f) + ", after the operations: " + afterOps;
         twin.step();
@@ -302,6 +331,35 @@ struct HardScene {
     int focus = -1; ///< the kind of motion to favour (see runHard), -1 none
 };
 
+// runHard's swing: both ends freed (or B alone) under gravity with a random velocity for 10 to
+// 59 frames, then locked as the definition has them again.
+template <class T, class B>
+void hardSwing(Random& rng, RopeTwin<T, B>& tw, const RopeDef<T>& def, float speed, const std::string& mname) {
+    const Vec2<T> gravity{fromF<T>(0.0f), fromF<T>(kUmiharaGravity)};
+    const bool freeA = rng.below(2) == 0;
+    tw.apply("free the ends", [&](BasicRope<T, B>& r) {
+        r.setLocked(RopeEnd::B, false);
+        r.setLocked(RopeEnd::A, !freeA);
+    });
+    const float sp = std::min(speed, isFixed<T>() ? 200.0f : 100000.0f);
+    const Vec2<T> v = fromF<T>(
+        Vec2<float>{sp * static_cast<float>(rng.uniform(-1.0, 1.0)), sp * static_cast<float>(rng.uniform(-1.0, 1.0))});
+    tw.apply("set a velocity", [&](BasicRope<T, B>& r) { (void)r.setVelocity(RopeEnd::B, v); });
+    const int frames = 10 + static_cast<int>(rng.below(50));
+    for (int f = 0; f < frames && tw.problem.empty(); ++f) {
+        tw.step(gravity, mname + " frame " + std::to_string(f));
+        // A rope far longer than its set length (a drive left it so) snaps and flies: Q16.16
+        // saturates at 32768 px, so the flight stops well before (on and off alike).
+        const Vec2<float> pa = toFv(tw.on->endA().position), pb = toFv(tw.on->endB().position);
+        if (isFixed<T>() && std::max({std::fabs(pa.x), std::fabs(pa.y), std::fabs(pb.x), std::fabs(pb.y)}) > 8000.0f)
+            break;
+    }
+    tw.apply("lock again", [&](BasicRope<T, B>& r) {
+        r.setLocked(RopeEnd::A, def.lockedA);
+        r.setLocked(RopeEnd::B, def.lockedB);
+    });
+}
+
 template <class T, class B>
 std::string runHard(std::uint64_t seed, const HardScene& hs) {
     Random rng(seed);
@@ -329,7 +387,6 @@ std::string runHard(std::uint64_t seed, const HardScene& hs) {
     def.metric = rng.below(2) ? Metric::Magnitude : Metric::Manhattan;
     def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
     if (!tw.make(def)) return tw.problem.empty() ? "" : tw.where + ": " + tw.problem;
-    const Vec2<T> gravity{fromF<T>(0.0f), fromF<T>(kUmiharaGravity)};
     const int copyAt = static_cast<int>(rng.below(static_cast<std::uint64_t>(hs.motions)));
     for (int m = 0; m < hs.motions && tw.problem.empty(); ++m) {
         if (m == copyAt) tw.copyNow();
@@ -395,32 +452,9 @@ std::string runHard(std::uint64_t seed, const HardScene& hs) {
             tw.driveStepped(e, fromF<T>(t), std::min(speed, 4.0f), 64, mname + " (along the grid line)");
             break;
         }
-        default: { // free ends under gravity for a while (a swing, a rest on a floor)
-            const bool freeA = rng.below(2) == 0;
-            tw.apply("free the ends", [&](BasicRope<T, B>& r) {
-                r.setLocked(RopeEnd::B, false);
-                r.setLocked(RopeEnd::A, !freeA);
-            });
-            const float sp = std::min(speed, isFixed<T>() ? 200.0f : 100000.0f);
-            const Vec2<T> v = fromF<T>(Vec2<float>{sp * static_cast<float>(rng.uniform(-1.0, 1.0)),
-                                                   sp * static_cast<float>(rng.uniform(-1.0, 1.0))});
-            tw.apply("set a velocity", [&](BasicRope<T, B>& r) { (void)r.setVelocity(RopeEnd::B, v); });
-            const int frames = 10 + static_cast<int>(rng.below(50));
-            for (int f = 0; f < frames && tw.problem.empty(); ++f) {
-                tw.step(gravity, mname + " frame " + std::to_string(f));
-                // A rope far longer than its set length (a drive left it so) snaps and flies: Q16.16
-                // saturates at 32768 px, so the flight stops well before (on and off alike).
-                const Vec2<float> pa = toFv(tw.on->endA().position), pb = toFv(tw.on->endB().position);
-                if (isFixed<T>() &&
-                    std::max({std::fabs(pa.x), std::fabs(pa.y), std::fabs(pb.x), std::fabs(pb.y)}) > 8000.0f)
-                    break;
-            }
-            tw.apply("lock again", [&](BasicRope<T, B>& r) {
-                r.setLocked(RopeEnd::A, def.lockedA);
-                r.setLocked(RopeEnd::B, def.lockedB);
-            });
+        default: // free ends under gravity for a while (a swing, a rest on a floor)
+            hardSwing(rng, tw, def, speed, mname);
             break;
-        }
         }
         // Keep Fixed ends within its range.
         for (RopeEnd k : {RopeEnd::A, RopeEnd::B}) {
@@ -1516,6 +1550,66 @@ detail::Dir<T> dirAt(Vec2<T> p, double angle, double length) {
     return detail::dirOf(rawPoint<T>(std::llround(w.x * 65536.0), std::llround(w.y * 65536.0)), p);
 }
 
+// A side of expectNarrowedConesMissTheRegion's region, raw Q16.16: 0 (a point or a line), a few
+// ulps, a px or a few, or up to tens of px.
+std::int64_t regionSide(Random& rng) {
+    const std::int64_t one = Fixed::kOneRaw;
+    const int kind = static_cast<int>(rng.below(6));
+    if (kind == 0) return 0;
+    if (kind == 1) return 1 + static_cast<std::int64_t>(rng.below(3));
+    if (kind == 2) return one * (1 + static_cast<std::int64_t>(rng.below(3)));
+    if (kind == 3) return static_cast<std::int64_t>(rng.below(4 * one)) + 1;
+    return static_cast<std::int64_t>(rng.below(40 * one)) + 1;
+}
+
+// P's coordinate on one axis, raw: below [l, h] (where −1), across it (0) or above it (1), by a
+// gap of 0 (on the boundary or a side's line), a few ulps, under a px, or px to tens of px.
+std::int64_t placeBy(Random& rng, int where, std::int64_t l, std::int64_t h) {
+    const std::int64_t one = Fixed::kOneRaw;
+    auto gap = [&]() -> std::int64_t {
+        const int kind = static_cast<int>(rng.below(6));
+        if (kind == 0) return 0;
+        if (kind == 1) return 1 + static_cast<std::int64_t>(rng.below(3));
+        if (kind == 2) return static_cast<std::int64_t>(rng.below(one)) + 1;
+        if (kind == 3) return one * (1 + static_cast<std::int64_t>(rng.below(6)));
+        return static_cast<std::int64_t>(rng.below(60 * one)) + 1;
+    };
+    if (where < 0) return l - gap();
+    if (where > 0) return h + gap();
+    const int kind = static_cast<int>(rng.below(4));
+    return kind == 0 ? l : (kind == 1 ? h : l + static_cast<std::int64_t>(rng.below(h - l + 1)));
+}
+
+// The samples of the region (lx, ly) .. (hx, hy), raw: its corners, points on its edges (next to
+// the corners too), inside it, and its centre.
+template <class T>
+std::vector<Vec2<T>> regionSamples(Random& rng, std::int64_t lx, std::int64_t ly, std::int64_t hx, std::int64_t hy) {
+    std::vector<Vec2<T>> qs;
+    auto clampedPoint = [&](std::int64_t x, std::int64_t y) {
+        qs.push_back(rawPoint<T>(std::clamp(x, lx, hx), std::clamp(y, ly, hy)));
+    };
+    for (const std::int64_t x : {lx, hx})
+        for (const std::int64_t y : {ly, hy}) {
+            clampedPoint(x, y);
+            for (std::int64_t k = 1; k <= 3; ++k) {
+                clampedPoint(x == lx ? x + k : x - k, y);
+                clampedPoint(x, y == ly ? y + k : y - k);
+                clampedPoint(x == lx ? x + k : x - k, y == ly ? y + k : y - k);
+            }
+        }
+    for (int k = 0; k < 8; ++k) {
+        const std::int64_t rx = lx + static_cast<std::int64_t>(rng.below(hx - lx + 1)),
+                           ry = ly + static_cast<std::int64_t>(rng.below(hy - ly + 1));
+        clampedPoint(rx, ly);
+        clampedPoint(rx, hy);
+        clampedPoint(lx, ry);
+        clampedPoint(hx, ry);
+        clampedPoint(rx, ry);
+    }
+    clampedPoint((lx + hx) / 2, (ly + hy) / 2);
+    return qs;
+}
+
 // narrowForRegion (with silhouette) against the continuations it must keep out: a rekeyable
 // cone's corners' cone [cu, cv] around d, narrowed for the free other end anywhere in [lo, hi],
 // must hold no continuation P − q of any q in the region (its corners, points on its edges, in
@@ -1532,34 +1626,12 @@ void expectNarrowedConesMissTheRegion(const char* scalar) {
         // The region: a point, a line, a few ulps, a px or a few, tens of px.
         const std::int64_t lx = static_cast<std::int64_t>(rng.below(400 * one)) - 200 * one,
                            ly = static_cast<std::int64_t>(rng.below(400 * one)) - 200 * one;
-        auto size = [&]() -> std::int64_t {
-            const int kind = static_cast<int>(rng.below(6));
-            if (kind == 0) return 0;
-            if (kind == 1) return 1 + static_cast<std::int64_t>(rng.below(3));
-            if (kind == 2) return one * (1 + static_cast<std::int64_t>(rng.below(3)));
-            if (kind == 3) return static_cast<std::int64_t>(rng.below(4 * one)) + 1;
-            return static_cast<std::int64_t>(rng.below(40 * one)) + 1;
-        };
-        const std::int64_t hx = lx + size(), hy = ly + size();
+        const std::int64_t hx = lx + regionSide(rng), hy = ly + regionSide(rng);
         const Vec2<T> lo = rawPoint<T>(lx, ly), hi = rawPoint<T>(hx, hy);
         // P: for each axis below the region (−1), across it (0) or above it (1); a gap of 0 puts
         // P on the region's boundary or on the line of one of its sides.
         const int ix = static_cast<int>(rng.below(3)) - 1, iy = static_cast<int>(rng.below(3)) - 1;
-        auto place = [&](int where, std::int64_t l, std::int64_t h) -> std::int64_t {
-            auto gap = [&]() -> std::int64_t {
-                const int kind = static_cast<int>(rng.below(6));
-                if (kind == 0) return 0;
-                if (kind == 1) return 1 + static_cast<std::int64_t>(rng.below(3));
-                if (kind == 2) return static_cast<std::int64_t>(rng.below(one)) + 1;
-                if (kind == 3) return one * (1 + static_cast<std::int64_t>(rng.below(6)));
-                return static_cast<std::int64_t>(rng.below(60 * one)) + 1;
-            };
-            if (where < 0) return l - gap();
-            if (where > 0) return h + gap();
-            const int kind = static_cast<int>(rng.below(4));
-            return kind == 0 ? l : (kind == 1 ? h : l + static_cast<std::int64_t>(rng.below(h - l + 1)));
-        };
-        const std::int64_t px = place(ix, lx, hx), py = place(iy, ly, hy);
+        const std::int64_t px = placeBy(rng, ix, lx, hx), py = placeBy(rng, iy, ly, hy);
         const Vec2<T> p = rawPoint<T>(px, py);
         const bool pInRegion = lx <= px && px <= hx && ly <= py && py <= hy;
         // d: the end's direction, mostly on the side away from the region (where the region's
@@ -1588,31 +1660,7 @@ void expectNarrowedConesMissTheRegion(const char* scalar) {
         c.u = dirAt(p, dAngle - 0.1, 3.0);
         c.v = dirAt(p, dAngle + 0.1, 3.0);
         c.otherLo = c.otherHi = rawPoint<T>(lx - 5 * one, ly - 5 * one);
-        // The samples of the region: its corners, points on its edges (next to the corners
-        // too), inside it, and its centre.
-        std::vector<Vec2<T>> qs;
-        auto clampedPoint = [&](std::int64_t x, std::int64_t y) {
-            qs.push_back(rawPoint<T>(std::clamp(x, lx, hx), std::clamp(y, ly, hy)));
-        };
-        for (const std::int64_t x : {lx, hx})
-            for (const std::int64_t y : {ly, hy}) {
-                clampedPoint(x, y);
-                for (std::int64_t k = 1; k <= 3; ++k) {
-                    clampedPoint(x == lx ? x + k : x - k, y);
-                    clampedPoint(x, y == ly ? y + k : y - k);
-                    clampedPoint(x == lx ? x + k : x - k, y == ly ? y + k : y - k);
-                }
-            }
-        for (int k = 0; k < 8; ++k) {
-            const std::int64_t rx = lx + static_cast<std::int64_t>(rng.below(hx - lx + 1)),
-                               ry = ly + static_cast<std::int64_t>(rng.below(hy - ly + 1));
-            clampedPoint(rx, ly);
-            clampedPoint(rx, hy);
-            clampedPoint(lx, ry);
-            clampedPoint(hx, ry);
-            clampedPoint(rx, ry);
-        }
-        clampedPoint((lx + hx) / 2, (ly + hy) / 2);
+        const std::vector<Vec2<T>> qs = regionSamples<T>(rng, lx, ly, hx, hy);
         // Was the narrowing needed: did a continuation lie in the corners' cone?
         bool within = false;
         for (const Vec2<T>& q : qs) within = within || strictlyInside(c.cu, c.cv, detail::dirOf(p, q));

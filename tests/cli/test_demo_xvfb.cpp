@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -182,6 +183,116 @@ struct SceneRun {
     std::string script;
 };
 
+// Runs the demo on the virtual display for one scripted session, with a screenshot at `shot`.
+void runDemoWindow(const std::string& demo, const VirtualDisplay& x, const SceneRun& run, const std::string& scriptPath,
+                   const std::string& shot) {
+    std::ofstream(scriptPath) << run.script;
+    const pid_t pid = spawn({demo, "--scene", std::to_string(run.scene), "--frames", std::to_string(run.frames),
+                             "--input", scriptPath, "--screenshot", shot, "--scale", "2"},
+                            {"DISPLAY=" + x.display(), "SDL_VIDEODRIVER=x11", "SDL_AUDIODRIVER=dummy",
+                             // Under `make sanitize`: ASan and UBSan stay on, but not the leak
+                             // check, because libdbus and the X libraries SDL opens and unloads
+                             // at exit leak a few blocks LSan can only show as "<unknown
+                             // module>", so they cannot be suppressed by name. The drawing code
+                             // is leak-checked in the headless render tests.
+                             "LSAN_OPTIONS=detect_leaks=0"});
+    ASSERT_GT(pid, 0);
+    bool timedOut = false;
+    const int code = waitFor(pid, std::chrono::seconds(120), &timedOut);
+    ASSERT_FALSE(timedOut) << "umirope-demo did not finish in 120 s";
+    ASSERT_EQ(code, 0);
+}
+
+// The same session recomputed here, headless, from the same script (scene 3 is the playable
+// game, as in the window: both come from umirope_render_game); its session goes to `session`.
+void replayHeadless(const SceneRun& run, std::optional<Session>& session) {
+    auto script = parseScript(run.script);
+    ASSERT_TRUE(script.ok()) << script.error().message;
+    session.emplace(run.scene);
+    std::size_t next = 0;
+    for (int f = 0; f < run.frames; ++f) {
+        while (next < script.value().size() && script.value()[next].frame <= f)
+            session->handle(script.value()[next++].event);
+        session->step();
+    }
+}
+
+// The sidecar gives the ropes in world px and the view that put them on the screen: the same as
+// the headless session's.
+void expectSidecarTraces(const nlohmann::json& j, const SceneRun& run, const Session& session,
+                         const std::vector<RopeTrace>& traces) {
+    EXPECT_EQ(j["trace"]["scene"].get<int>(), run.scene);
+    EXPECT_EQ(j["trace"]["frame"].get<std::uint64_t>(), session.scene().frame()); // since its last reset
+    ASSERT_EQ(j["trace"]["ropes"].size(), traces.size());
+    if (run.scene == 3) {
+        EXPECT_EQ(traces.size(), 1u) << "the cast lure's line";
+    }
+    for (std::size_t r = 0; r < traces.size(); ++r) {
+        const auto& rope = j["trace"]["ropes"][r];
+        const auto& pts = rope["points"];
+        ASSERT_EQ(pts.size(), traces[r].points.size()) << traces[r].name;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            EXPECT_NEAR(pts[i][0].get<float>(), traces[r].points[i].x, 1e-2f) << traces[r].name << " point " << i;
+            EXPECT_NEAR(pts[i][1].get<float>(), traces[r].points[i].y, 1e-2f) << traces[r].name << " point " << i;
+        }
+        EXPECT_NEAR(rope["view"]["offset"][0].get<float>(), traces[r].view.offset.x, 1e-3f) << traces[r].name;
+        EXPECT_NEAR(rope["view"]["offset"][1].get<float>(), traces[r].view.offset.y, 1e-3f) << traces[r].name;
+        EXPECT_NEAR(rope["view"]["scale"].get<float>(), traces[r].view.scale, 1e-3f) << traces[r].name;
+    }
+}
+
+// The window's view of the screen: its top-left at (vx, vy), k window px a screen px.
+struct WindowView {
+    int vx = 0, vy = 0, k = 1;
+};
+
+// Along every rope: sample the middle of its segments (away from the ends' and bends' discs);
+// the window must show a rope colour within one screen px of each sample.
+void expectRopesShown(const Picture& img, WindowView v, const std::vector<std::vector<Vec2<float>>>& onScreen) {
+    auto windowPixel = [&](float sx, float sy, int dx, int dy) {
+        return img.at(v.vx + (static_cast<int>(std::floor(sx)) + dx) * v.k + v.k / 2,
+                      v.vy + (static_cast<int>(std::floor(sy)) + dy) * v.k + v.k / 2);
+    };
+    int samples = 0, hits = 0;
+    for (const auto& t : onScreen) {
+        for (std::size_t i = 0; i + 1 < t.size(); ++i) {
+            const Vec2<float> a = t[i], b = t[i + 1];
+            const float len = std::sqrt(dot(b - a, b - a));
+            for (float s = 5.0f; s < len - 5.0f; s += 3.0f) {
+                const Vec2<float> p = a + (b - a) * (s / len);
+                if (p.y < 10.0f || p.y > static_cast<float>(kScreenHeight) - 12.0f) continue; // title, HUD
+                ++samples;
+                bool hit = false;
+                for (int dy = -1; dy <= 1 && !hit; ++dy)
+                    for (int dx = -1; dx <= 1 && !hit; ++dx) hit = isRopeColour(windowPixel(p.x, p.y, dx, dy));
+                hits += hit ? 1 : 0;
+            }
+        }
+    }
+    if (!onScreen.empty()) {
+        EXPECT_GT(samples, 10);
+        // Labels drawn over a rope may hide a few samples; nearly all must show it.
+        EXPECT_GE(hits, samples * 9 / 10) << hits << " of " << samples << " samples on a rope";
+    }
+}
+
+// And no rope colour anywhere the simulation has no rope.
+void expectNoStrayRope(const Picture& img, WindowView v, const std::vector<std::vector<Vec2<float>>>& onScreen) {
+    int stray = 0;
+    for (int y = 0; y < img.h; ++y)
+        for (int x = 0; x < img.w; ++x) {
+            if (!isRopeColour(img.at(x, y))) continue;
+            const Vec2<float> p{(static_cast<float>(x - v.vx) + 0.5f) / static_cast<float>(v.k),
+                                (static_cast<float>(y - v.vy) + 0.5f) / static_cast<float>(v.k)};
+            float best = 1e9f;
+            for (const auto& t : onScreen)
+                for (std::size_t i = 0; i + 1 < t.size(); ++i)
+                    best = std::fmin(best, segmentDistance(p, t[i], t[i + 1]));
+            if (best > 2.0f) ++stray;
+        }
+    EXPECT_EQ(stray, 0) << "rope-coloured window pixels away from every simulated rope";
+}
+
 } // namespace
 
 TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem) {
@@ -210,21 +321,8 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         SCOPED_TRACE("scene " + std::to_string(run.scene));
         const std::string scriptPath = dir + "/scene" + std::to_string(run.scene) + ".txt";
         const std::string shot = dir + "/scene" + std::to_string(run.scene) + ".png";
-        std::ofstream(scriptPath) << run.script;
-        const pid_t pid = spawn({demo, "--scene", std::to_string(run.scene), "--frames", std::to_string(run.frames),
-                                 "--input", scriptPath, "--screenshot", shot, "--scale", "2"},
-                                {"DISPLAY=" + x.display(), "SDL_VIDEODRIVER=x11", "SDL_AUDIODRIVER=dummy",
-                                 // Under `make sanitize`: ASan and UBSan stay on, but not the leak
-                                 // check, because libdbus and the X libraries SDL opens and unloads
-                                 // at exit leak a few blocks LSan can only show as "<unknown
-                                 // module>", so they cannot be suppressed by name. The drawing code
-                                 // is leak-checked in the headless render tests.
-                                 "LSAN_OPTIONS=detect_leaks=0"});
-        ASSERT_GT(pid, 0);
-        bool timedOut = false;
-        const int code = waitFor(pid, std::chrono::seconds(120), &timedOut);
-        ASSERT_FALSE(timedOut) << "umirope-demo did not finish in 120 s";
-        ASSERT_EQ(code, 0);
+        runDemoWindow(demo, x, run, scriptPath, shot);
+        if (HasFatalFailure()) return;
 
         // The window's pixels and what the demo says about them.
         const Picture img = loadPng(shot);
@@ -232,86 +330,20 @@ TEST(DemoWindow, ScriptedSessionsUnderXvfbShowTheRopesWhereTheSimulationHasThem)
         std::ifstream jf(shot + ".json");
         ASSERT_TRUE(jf.good()) << "no sidecar " << shot << ".json";
         const nlohmann::json j = nlohmann::json::parse(jf);
-        const int vx = j["viewport"]["x"], vy = j["viewport"]["y"], k = j["viewport"]["scale"];
+        const WindowView view{j["viewport"]["x"], j["viewport"]["y"], j["viewport"]["scale"]};
         EXPECT_EQ(img.w, j["window"]["width"].get<int>());
-        EXPECT_EQ(k, 2);
+        EXPECT_EQ(view.k, 2);
 
-        // The same session recomputed here, headless, from the same script (scene 3 is the
-        // playable game, as in the window: both come from umirope_render_game). The sidecar
-        // gives the ropes in world px and the view that put them on the screen.
-        auto script = parseScript(run.script);
-        ASSERT_TRUE(script.ok()) << script.error().message;
-        Session session(run.scene);
-        std::size_t next = 0;
-        for (int f = 0; f < run.frames; ++f) {
-            while (next < script.value().size() && script.value()[next].frame <= f)
-                session.handle(script.value()[next++].event);
-            session.step();
-        }
-        const std::vector<RopeTrace> traces = session.scene().ropeTraces();
-        EXPECT_EQ(j["trace"]["scene"].get<int>(), run.scene);
-        EXPECT_EQ(j["trace"]["frame"].get<std::uint64_t>(), session.scene().frame()); // since its last reset
-        ASSERT_EQ(j["trace"]["ropes"].size(), traces.size());
-        if (run.scene == 3) {
-            EXPECT_EQ(traces.size(), 1u) << "the cast lure's line";
-        }
-        for (std::size_t r = 0; r < traces.size(); ++r) {
-            const auto& rope = j["trace"]["ropes"][r];
-            const auto& pts = rope["points"];
-            ASSERT_EQ(pts.size(), traces[r].points.size()) << traces[r].name;
-            for (std::size_t i = 0; i < pts.size(); ++i) {
-                EXPECT_NEAR(pts[i][0].get<float>(), traces[r].points[i].x, 1e-2f) << traces[r].name << " point " << i;
-                EXPECT_NEAR(pts[i][1].get<float>(), traces[r].points[i].y, 1e-2f) << traces[r].name << " point " << i;
-            }
-            EXPECT_NEAR(rope["view"]["offset"][0].get<float>(), traces[r].view.offset.x, 1e-3f) << traces[r].name;
-            EXPECT_NEAR(rope["view"]["offset"][1].get<float>(), traces[r].view.offset.y, 1e-3f) << traces[r].name;
-            EXPECT_NEAR(rope["view"]["scale"].get<float>(), traces[r].view.scale, 1e-3f) << traces[r].name;
-        }
+        std::optional<Session> session;
+        replayHeadless(run, session);
+        if (HasFatalFailure()) return;
+        const std::vector<RopeTrace> traces = session->scene().ropeTraces();
+        expectSidecarTraces(j, run, *session, traces);
+        if (HasFatalFailure()) return;
         std::vector<std::vector<Vec2<float>>> onScreen;
         for (const auto& t : traces) onScreen.push_back(t.screenPoints());
-
-        // Along every rope: sample the middle of its segments (away from the ends' and bends'
-        // discs); the window must show a rope colour within one screen px of each sample.
-        auto windowPixel = [&](float sx, float sy, int dx, int dy) {
-            return img.at(vx + (static_cast<int>(std::floor(sx)) + dx) * k + k / 2,
-                          vy + (static_cast<int>(std::floor(sy)) + dy) * k + k / 2);
-        };
-        int samples = 0, hits = 0;
-        for (const auto& t : onScreen) {
-            for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-                const Vec2<float> a = t[i], b = t[i + 1];
-                const float len = std::sqrt(dot(b - a, b - a));
-                for (float s = 5.0f; s < len - 5.0f; s += 3.0f) {
-                    const Vec2<float> p = a + (b - a) * (s / len);
-                    if (p.y < 10.0f || p.y > static_cast<float>(kScreenHeight) - 12.0f) continue; // title, HUD
-                    ++samples;
-                    bool hit = false;
-                    for (int dy = -1; dy <= 1 && !hit; ++dy)
-                        for (int dx = -1; dx <= 1 && !hit; ++dx) hit = isRopeColour(windowPixel(p.x, p.y, dx, dy));
-                    hits += hit ? 1 : 0;
-                }
-            }
-        }
-        if (!traces.empty()) {
-            EXPECT_GT(samples, 10);
-            // Labels drawn over a rope may hide a few samples; nearly all must show it.
-            EXPECT_GE(hits, samples * 9 / 10) << hits << " of " << samples << " samples on a rope";
-        }
-
-        // And no rope colour anywhere the simulation has no rope.
-        int stray = 0;
-        for (int y = 0; y < img.h; ++y)
-            for (int x = 0; x < img.w; ++x) {
-                if (!isRopeColour(img.at(x, y))) continue;
-                const Vec2<float> p{(static_cast<float>(x - vx) + 0.5f) / static_cast<float>(k),
-                                    (static_cast<float>(y - vy) + 0.5f) / static_cast<float>(k)};
-                float best = 1e9f;
-                for (const auto& t : onScreen)
-                    for (std::size_t i = 0; i + 1 < t.size(); ++i)
-                        best = std::fmin(best, segmentDistance(p, t[i], t[i + 1]));
-                if (best > 2.0f) ++stray;
-            }
-        EXPECT_EQ(stray, 0) << "rope-coloured window pixels away from every simulated rope";
+        expectRopesShown(img, view, onScreen);
+        expectNoStrayRope(img, view, onScreen);
         std::remove(scriptPath.c_str());
         std::remove(shot.c_str());
         std::remove((shot + ".json").c_str());

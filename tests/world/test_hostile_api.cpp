@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -158,232 +159,266 @@ struct Tally {
     }
 };
 
+// hammer's first call on a fresh world: TileMap::create with hostile sizes, which must refuse
+// them or make exactly the map asked for.
+void hammerMapCreate(Hostile& h, Tally& t) {
+    const int w = h.integer(), hh = h.integer(), ts = h.integer();
+    auto bad = TileMap::create(w, hh, ts);
+    ++t.calls;
+    if (!bad) {
+        ++t.refused;
+        if (bad.error().message.empty()) ++t.silentError;
+    } else if (bad.value().width() != w || bad.value().height() != hh || bad.value().tileSize() != ts) {
+        t.problem("TileMap::create made a map of another size");
+        ++t.changedOnRefusal;
+    }
+}
+
+// A fresh world: a cave of random size, sometimes with hostile gravity (which must be refused).
+// Leaves `world` empty when World::create refused it.
+template <class W>
+void hammerWorld(Hostile& h, Tally& t, std::optional<W>& world) {
+    CaveDef cd;
+    cd.width = 8 + static_cast<int>(h.rng().below(40));
+    cd.height = 8 + static_cast<int>(h.rng().below(30));
+    cd.tileSize = h.chance(0.8) ? 8 : 1 + static_cast<int>(h.rng().below(32));
+    cd.density = h.rng().uniform(0.2, 0.45);
+    cd.smoothing = static_cast<int>(h.rng().below(4));
+    hammerMapCreate(h, t);
+    auto cave = randomCave(h.rng().next(), cd);
+    ASSERT_TRUE(cave.ok()) << cave.error().message;
+    WorldDef<float> wd;
+    if (h.chance(0.1)) wd.gravity = {h.value(-1, 1, 0.8), h.value(-1, 1, 0.8)};
+    auto made = W::create(wd, cave.value());
+    ++t.calls;
+    if (!made) {
+        ++t.refused;
+        if (made.error().message.empty()) ++t.silentError;
+        return;
+    }
+    world.emplace(std::move(made).value());
+    if (!finite(world->gravity())) {
+        ++t.nonFinite;
+        t.problem("World::create accepted a non-finite gravity");
+    }
+}
+
+// Convex corners of the map, for ropes made with valid bends.
+std::vector<Vec2<float>> convexCorners(const TileMap& map) {
+    std::vector<Vec2<float>> corners;
+    for (int vy = 0; vy <= map.height(); ++vy)
+        for (int vx = 0; vx <= map.width(); ++vx)
+            if (map.isConvexCorner(vx, vy))
+                corners.push_back({static_cast<float>(vx * map.tileSize()), static_cast<float>(vy * map.tileSize())});
+    return corners;
+}
+
+// createRope with a random, often hostile, definition.
+template <class W>
+void hammerCreateRope(Hostile& h, W& world, const std::vector<Vec2<float>>& corners, std::size_t bendCapacity,
+                      Tally& t) {
+    using R = typename W::RopeType;
+    const TileMap& map = *world.map();
+    RopeDef<float> d;
+    d.endA = h.point(map, 0.1);
+    if (h.chance(0.5) && !corners.empty()) {
+        // Through a few real corners, sometimes more than a ring holds.
+        const std::size_t n = h.chance(0.2) ? bendCapacity + 1 + h.rng().below(4) : 1 + h.rng().below(3);
+        for (std::size_t i = 0; i < n; ++i) d.bends.push_back(corners[h.rng().below(corners.size())]);
+        if (h.chance(0.1)) d.bends[h.rng().below(d.bends.size())] = {h.nasty(), h.nasty()};
+    }
+    d.endB = h.point(map, 0.1);
+    d.velocityA = {h.value(-8, 8, 0.05), h.value(-8, 8, 0.05)};
+    d.velocityB = {h.value(-8, 8, 0.05), h.value(-8, 8, 0.05)};
+    d.length = h.value(1, 200, 0.15);
+    d.stiffness = h.value(0, 1, 0.1);
+    d.friction = h.value(0.95f, 1, 0.05);
+    d.inverseMassA = h.value(0.1f, 4, 0.05);
+    d.inverseMassB = h.value(0.1f, 4, 0.05);
+    d.metric = static_cast<Metric>(h.rng().below(h.chance(0.02) ? 8 : 3));
+    d.mode = static_cast<RopeMode>(h.rng().below(h.chance(0.02) ? 8 : 2));
+    d.divide = h.chance(0.5) ? Divide::Exact : Divide::Table;
+    d.lockedA = h.chance(0.6);
+    d.lockedB = h.chance(0.2);
+    const std::size_t before = world.ropeCount();
+    auto id = world.createRope(d);
+    if (!id) {
+        ++t.refused;
+        if (id.error().message.empty()) ++t.silentError;
+        if (world.ropeCount() != before) {
+            ++t.changedOnRefusal;
+            t.problem("a refused createRope added a rope");
+        }
+    } else {
+        ++t.ropesMade;
+        const RopeState<R> s(world.rope(id.value()));
+        if (!s.allFinite()) {
+            ++t.nonFinite;
+            t.problem("createRope accepted a definition that gives a non-finite state");
+        }
+    }
+}
+
+// A whole-world step: every rope must stay finite.
+template <class W>
+void hammerStep(Hostile& h, W& world, Tally& t) {
+    using R = typename W::RopeType;
+    const int n = 1 + static_cast<int>(h.rng().below(8));
+    world.step(n);
+    t.steps += static_cast<std::uint64_t>(n);
+    for (const auto& r : world.ropes()) {
+        const RopeState<R> s(r);
+        if (!s.allFinite()) {
+            ++t.nonFinite;
+            t.problem("step() made a non-finite state");
+            break;
+        }
+    }
+}
+
+// loadSnapshot of this world with one 4-byte word rewritten (often to a hostile float) and the
+// checksum made right, as a crafted file would be. It is refused, or it loads a world that steps
+// and stays finite. False when it did not (hammer stops there).
+template <class W>
+bool hammerSnapshot(Hostile& h, const W& world, Tally& t) {
+    using R = typename W::RopeType;
+    using Store = std::remove_cvref_t<decltype(world.ropes().begin()->bends())>;
+    std::vector<std::uint8_t> bytes = saveSnapshot(world);
+    const std::size_t header = 25, payload = bytes.size() - header - 8;
+    const std::size_t at = header + h.rng().below(payload - 3);
+    const std::uint32_t bits = h.chance(0.7) ? scalarBits(h.nasty()) : static_cast<std::uint32_t>(h.rng().next());
+    for (std::size_t i = 0; i < 4; ++i) bytes[at + i] = static_cast<std::uint8_t>(bits >> (8 * i));
+    auto loaded = loadSnapshot<float, Store>(detail::sealSnapshot<float, Store>(bytes.data() + header, payload));
+    ++t.snapshotLoads;
+    if (!loaded) {
+        ++t.refused;
+        if (loaded.error().message.empty()) {
+            ++t.silentError;
+            t.problem("loadSnapshot refused without a message");
+        }
+        return true;
+    }
+    ++t.snapshotsLoaded;
+    W& back = loaded.value();
+    back.step(4);
+    for (const auto& r : back.ropes())
+        if (!RopeState<R>(r).allFinite()) {
+            ++t.nonFinite;
+            t.problem("a loaded snapshot stepped to a non-finite state");
+            return false;
+        }
+    return true;
+}
+
+// Call `op` (4 to 15) on a random rope of the world, with random, often hostile, arguments; its
+// name goes to `what`.
+template <class R>
+Status hammerRopeCall(Hostile& h, R& rope, const TileMap& map, const StepContext<float>& ctx, std::uint64_t op,
+                      const char*& what, Tally& t) {
+    const RopeEnd end = h.chance(0.5) ? RopeEnd::A : RopeEnd::B;
+    switch (op) {
+    case 4:
+    case 5:
+        what = "setLength";
+        return rope.setLength(h.value(1, 300, 0.5));
+    case 6:
+        what = "reel";
+        return rope.reel(h.value(-20, 20, 0.4), h.value(0.5f, 10, 0.3));
+    case 7:
+        what = "setStiffness";
+        return rope.setStiffness(h.value(0, 1, 0.6));
+    case 8:
+    case 9:
+        what = "setVelocity";
+        return rope.setVelocity(end, {h.value(-30, 30, 0.4), h.value(-30, 30, 0.4)});
+    case 10:
+    case 11: {
+        what = "driveEnd";
+        const Vec2<float> p = rope.end(end).position;
+        const Vec2<float> target =
+            h.chance(0.5) ? Vec2<float>{p.x + h.value(-60, 60, 0.3), p.y + h.value(-60, 60, 0.3)} : h.point(map, 0.3);
+        auto r = rope.driveEnd(end, target, &map);
+        if (!r) return r.error();
+        if (!finite(r.value())) {
+            ++t.nonFinite;
+            t.problem("driveEnd returned a non-finite position");
+        }
+        return {};
+    }
+    case 12:
+        what = "setLocked";
+        rope.setLocked(end, h.chance(0.5));
+        return {};
+    case 13:
+        what = "step";
+        rope.step(ctx);
+        ++t.steps;
+        return {};
+    case 14:
+        what = "solve";
+        rope.solve(ctx);
+        return {};
+    default:
+        what = "integrate";
+        rope.integrate(ctx);
+        return {};
+    }
+}
+
+// One call on a random rope: a refusal must say why and leave the rope as it was, and the rope
+// must stay finite. False once a non-finite value got in (hammer stops there).
+template <class W>
+bool hammerRope(Hostile& h, W& world, std::uint64_t op, Tally& t) {
+    using R = typename W::RopeType;
+    R& rope = world.rope(world.ropeIds()[h.rng().below(world.ropeCount())]);
+    const RopeState<R> before(rope);
+    const char* what = "";
+    const Status st = hammerRopeCall(h, rope, *world.map(), world.context(), op, what, t);
+    const RopeState<R> after(rope);
+    if (!st) {
+        ++t.refused;
+        if (st.error().message.empty()) {
+            ++t.silentError;
+            t.problem(std::string(what) + " refused without a message");
+        }
+        if (!(after == before)) {
+            ++t.changedOnRefusal;
+            t.problem(std::string(what) + " refused (" + st.error().message + ") but changed the rope");
+        }
+    }
+    if (!after.allFinite()) {
+        ++t.nonFinite;
+        t.problem(std::string(what) + " let a non-finite value into the rope");
+    }
+    return t.nonFinite == 0; // one is enough to report; the rest would cascade
+}
+
 // Runs `calls` random calls on worlds of rope type W (a float world with a deque or a ring).
 template <class W>
 void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, Tally& t) {
-    using R = typename W::RopeType;
     Hostile h(seed);
     std::uint64_t done = 0;
     while (done < calls) {
-        // A fresh world every few thousand calls: caves of random size, sometimes hostile
-        // sizes (which must be refused) and hostile gravity.
-        CaveDef cd;
-        cd.width = 8 + static_cast<int>(h.rng().below(40));
-        cd.height = 8 + static_cast<int>(h.rng().below(30));
-        cd.tileSize = h.chance(0.8) ? 8 : 1 + static_cast<int>(h.rng().below(32));
-        cd.density = h.rng().uniform(0.2, 0.45);
-        cd.smoothing = static_cast<int>(h.rng().below(4));
-        {
-            const int w = h.integer(), hh = h.integer(), ts = h.integer();
-            auto bad = TileMap::create(w, hh, ts);
-            ++t.calls;
-            ++done;
-            if (!bad) {
-                ++t.refused;
-                if (bad.error().message.empty()) ++t.silentError;
-            } else if (bad.value().width() != w || bad.value().height() != hh || bad.value().tileSize() != ts) {
-                t.problem("TileMap::create made a map of another size");
-                ++t.changedOnRefusal;
-            }
-        }
-        auto cave = randomCave(h.rng().next(), cd);
-        ASSERT_TRUE(cave.ok()) << cave.error().message;
-        WorldDef<float> wd;
-        if (h.chance(0.1)) wd.gravity = {h.value(-1, 1, 0.8), h.value(-1, 1, 0.8)};
-        auto made = W::create(wd, cave.value());
-        ++t.calls;
-        ++done;
-        if (!made) {
-            ++t.refused;
-            if (made.error().message.empty()) ++t.silentError;
-            continue;
-        }
-        W world = std::move(made).value();
-        if (!finite(world.gravity())) {
-            ++t.nonFinite;
-            t.problem("World::create accepted a non-finite gravity");
-        }
-        const TileMap& map = *world.map();
-        // Convex corners of this map, for ropes made with valid bends.
-        std::vector<Vec2<float>> corners;
-        for (int vy = 0; vy <= map.height(); ++vy)
-            for (int vx = 0; vx <= map.width(); ++vx)
-                if (map.isConvexCorner(vx, vy))
-                    corners.push_back(
-                        {static_cast<float>(vx * map.tileSize()), static_cast<float>(vy * map.tileSize())});
-
+        // A fresh world every few thousand calls.
+        std::optional<W> made;
+        hammerWorld(h, t, made);
+        if (::testing::Test::HasFatalFailure()) return;
+        done += 2; // TileMap::create and World::create
+        if (!made) continue;
+        W& world = *made;
+        const std::vector<Vec2<float>> corners = convexCorners(*world.map());
         const std::uint64_t budget = std::min<std::uint64_t>(calls - done, 2000 + h.rng().below(4000));
         for (std::uint64_t k = 0; k < budget; ++k, ++done) {
             ++t.calls;
             const std::uint64_t op = h.rng().below(world.ropeCount() == 0 ? 1 : 16);
-            if (op == 0 || (op == 1 && world.ropeCount() < 12)) {
-                // createRope with a random, often hostile, definition.
-                RopeDef<float> d;
-                d.endA = h.point(map, 0.1);
-                if (h.chance(0.5) && !corners.empty()) {
-                    // Through a few real corners, sometimes more than a ring holds.
-                    const std::size_t n = h.chance(0.2) ? bendCapacity + 1 + h.rng().below(4) : 1 + h.rng().below(3);
-                    for (std::size_t i = 0; i < n; ++i) d.bends.push_back(corners[h.rng().below(corners.size())]);
-                    if (h.chance(0.1)) d.bends[h.rng().below(d.bends.size())] = {h.nasty(), h.nasty()};
-                }
-                d.endB = h.point(map, 0.1);
-                d.velocityA = {h.value(-8, 8, 0.05), h.value(-8, 8, 0.05)};
-                d.velocityB = {h.value(-8, 8, 0.05), h.value(-8, 8, 0.05)};
-                d.length = h.value(1, 200, 0.15);
-                d.stiffness = h.value(0, 1, 0.1);
-                d.friction = h.value(0.95f, 1, 0.05);
-                d.inverseMassA = h.value(0.1f, 4, 0.05);
-                d.inverseMassB = h.value(0.1f, 4, 0.05);
-                d.metric = static_cast<Metric>(h.rng().below(h.chance(0.02) ? 8 : 3));
-                d.mode = static_cast<RopeMode>(h.rng().below(h.chance(0.02) ? 8 : 2));
-                d.divide = h.chance(0.5) ? Divide::Exact : Divide::Table;
-                d.lockedA = h.chance(0.6);
-                d.lockedB = h.chance(0.2);
-                const std::size_t before = world.ropeCount();
-                auto id = world.createRope(d);
-                if (!id) {
-                    ++t.refused;
-                    if (id.error().message.empty()) ++t.silentError;
-                    if (world.ropeCount() != before) {
-                        ++t.changedOnRefusal;
-                        t.problem("a refused createRope added a rope");
-                    }
-                } else {
-                    ++t.ropesMade;
-                    const RopeState<R> s(world.rope(id.value()));
-                    if (!s.allFinite()) {
-                        ++t.nonFinite;
-                        t.problem("createRope accepted a definition that gives a non-finite state");
-                    }
-                }
-                continue;
-            }
-            if (op <= 3) {
-                // A whole-world step: every rope must stay finite.
-                const int n = 1 + static_cast<int>(h.rng().below(8));
-                world.step(n);
-                t.steps += static_cast<std::uint64_t>(n);
-                for (const auto& r : world.ropes()) {
-                    const RopeState<R> s(r);
-                    if (!s.allFinite()) {
-                        ++t.nonFinite;
-                        t.problem("step() made a non-finite state");
-                        break;
-                    }
-                }
-                continue;
-            }
-            if (op == 15 && h.chance(0.1)) {
-                // loadSnapshot of this world with one 4-byte word rewritten (often to a hostile
-                // float) and the checksum made right, as a crafted file would be. It is refused,
-                // or it loads a world that steps and stays finite.
-                using Store = std::remove_cvref_t<decltype(world.ropes().begin()->bends())>;
-                std::vector<std::uint8_t> bytes = saveSnapshot(world);
-                const std::size_t header = 25, payload = bytes.size() - header - 8;
-                const std::size_t at = header + h.rng().below(payload - 3);
-                const std::uint32_t bits =
-                    h.chance(0.7) ? scalarBits(h.nasty()) : static_cast<std::uint32_t>(h.rng().next());
-                for (std::size_t i = 0; i < 4; ++i) bytes[at + i] = static_cast<std::uint8_t>(bits >> (8 * i));
-                auto loaded =
-                    loadSnapshot<float, Store>(detail::sealSnapshot<float, Store>(bytes.data() + header, payload));
-                ++t.snapshotLoads;
-                if (!loaded) {
-                    ++t.refused;
-                    if (loaded.error().message.empty()) {
-                        ++t.silentError;
-                        t.problem("loadSnapshot refused without a message");
-                    }
-                    continue;
-                }
-                ++t.snapshotsLoaded;
-                W& back = loaded.value();
-                back.step(4);
-                for (const auto& r : back.ropes())
-                    if (!RopeState<R>(r).allFinite()) {
-                        ++t.nonFinite;
-                        t.problem("a loaded snapshot stepped to a non-finite state");
-                        return;
-                    }
-                continue;
-            }
-            R& rope = world.rope(world.ropeIds()[h.rng().below(world.ropeCount())]);
-            const RopeState<R> before(rope);
-            const RopeEnd end = h.chance(0.5) ? RopeEnd::A : RopeEnd::B;
-            Status st;
-            const char* what = "";
-            switch (op) {
-            case 4:
-            case 5:
-                what = "setLength";
-                st = rope.setLength(h.value(1, 300, 0.5));
-                break;
-            case 6:
-                what = "reel";
-                st = rope.reel(h.value(-20, 20, 0.4), h.value(0.5f, 10, 0.3));
-                break;
-            case 7:
-                what = "setStiffness";
-                st = rope.setStiffness(h.value(0, 1, 0.6));
-                break;
-            case 8:
-            case 9:
-                what = "setVelocity";
-                st = rope.setVelocity(end, {h.value(-30, 30, 0.4), h.value(-30, 30, 0.4)});
-                break;
-            case 10:
-            case 11: {
-                what = "driveEnd";
-                const Vec2<float> p = rope.end(end).position;
-                const Vec2<float> target = h.chance(0.5)
-                                               ? Vec2<float>{p.x + h.value(-60, 60, 0.3), p.y + h.value(-60, 60, 0.3)}
-                                               : h.point(map, 0.3);
-                auto r = rope.driveEnd(end, target, &map);
-                if (!r)
-                    st = r.error();
-                else if (!finite(r.value())) {
-                    ++t.nonFinite;
-                    t.problem("driveEnd returned a non-finite position");
-                }
-                break;
-            }
-            case 12:
-                what = "setLocked";
-                rope.setLocked(end, h.chance(0.5));
-                break;
-            case 13: {
-                what = "step";
-                rope.step(world.context());
-                ++t.steps;
-                break;
-            }
-            case 14: {
-                what = "solve";
-                rope.solve(world.context());
-                break;
-            }
-            default: {
-                what = "integrate";
-                rope.integrate(world.context());
-                break;
-            }
-            }
-            const RopeState<R> after(rope);
-            if (!st) {
-                ++t.refused;
-                if (st.error().message.empty()) {
-                    ++t.silentError;
-                    t.problem(std::string(what) + " refused without a message");
-                }
-                if (!(after == before)) {
-                    ++t.changedOnRefusal;
-                    t.problem(std::string(what) + " refused (" + st.error().message + ") but changed the rope");
-                }
-            }
-            if (!after.allFinite()) {
-                ++t.nonFinite;
-                t.problem(std::string(what) + " let a non-finite value into the rope");
-            }
-            if (t.nonFinite > 0) return; // one is enough to report; the rest would cascade
+            if (op == 0 || (op == 1 && world.ropeCount() < 12))
+                hammerCreateRope(h, world, corners, bendCapacity, t);
+            else if (op <= 3)
+                hammerStep(h, world, t);
+            else if (op == 15 && h.chance(0.1)) {
+                if (!hammerSnapshot(h, world, t)) return;
+            } else if (!hammerRope(h, world, op, t))
+                return;
         }
     }
 }
