@@ -23,7 +23,7 @@ struct ScalarTraits<float> {
     static constexpr const char* name = "float";
     /// The largest magnitude whose whole px a float holds exactly, px (limits.hpp's
     /// kCoordinateLimit): grid coordinates up to it are exact.
-    static constexpr float largest = 16777216.0f;
+    static constexpr float largest = kCoordinateLimit;
     /// The longest set length a rope may have, px: the library's limit itself.
     static constexpr float maxLength = kCoordinateLimit;
     static constexpr float fromFloat(float v) { return v; }

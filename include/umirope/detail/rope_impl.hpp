@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "umirope/detail/assert.hpp"
 #include "umirope/detail/clip.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/quiet_moves.hpp"
@@ -36,6 +37,16 @@ std::string maxLengthText() {
              std::to_string(static_cast<long long>(S::largest) + 1) + " px)";
     return s;
 }
+
+// Debug builds check after every move of an end: clipMotion stops it on the faces of the tiles,
+// so an end that started outside the solid ends outside it (one a tile edit buried is not judged).
+template <class T>
+bool endStaysOutside(const TileMap* map, Vec2<T> from, Vec2<T> to) {
+    return !map || insideSolid(*map, from) || !insideSolid(*map, to);
+}
+
+inline constexpr const char* kEndEnteredSolid = "a move took a rope end from outside the solid tiles into them";
+
 } // namespace detail
 
 template <class T, class B>
@@ -64,10 +75,12 @@ Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
         const float x = S::toFloat(v.x), y = S::toFloat(v.y);
         return x > -limit && x < limit && y > -limit && y < limit;
     };
-    if (!inRange(def.endA) || !inRange(def.endB)) return Error{"rope end is over 16777216 px from the origin"};
-    if (!inRange(def.velocityA) || !inRange(def.velocityB)) return Error{"rope end velocity is over 16777216 px/frame"};
+    if (!inRange(def.endA) || !inRange(def.endB))
+        return Error{"rope end is over " + coordinateLimitText() + " px from the origin"};
+    if (!inRange(def.velocityA) || !inRange(def.velocityB))
+        return Error{"rope end velocity is over " + coordinateLimitText() + " px/frame"};
     for (const auto& p : def.bends)
-        if (!inRange(p)) return Error{"rope bend is over 16777216 px from the origin"};
+        if (!inRange(p)) return Error{"rope bend is over " + coordinateLimitText() + " px from the origin"};
     if (!(def.length <= S::fromFloat(S::maxLength))) return Error{"rope length is over " + detail::maxLengthText<T>()};
     if (!(S::toFloat(def.inverseMassA) <= kMaxInverseMass) || !(S::toFloat(def.inverseMassB) <= kMaxInverseMass))
         return Error{"rope inverse masses must be at most 65536 (lock an end to pin it)"};
@@ -157,21 +170,9 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     if (Status valid = validate(def, map, boxes); !valid) return valid.error();
 
     BasicRope r;
-    r.a_.position = def.endA;
+    eachDefField(def, r, [](const auto& from, auto& to) { to = from; });
     r.a_.previous = def.endA - def.velocityA;
-    r.a_.locked = def.lockedA;
-    r.a_.inverseMass = def.inverseMassA;
-    r.b_.position = def.endB;
     r.b_.previous = def.endB - def.velocityB;
-    r.b_.locked = def.lockedB;
-    r.b_.inverseMass = def.inverseMassB;
-    r.length_ = def.length;
-    r.stiffness_ = def.stiffness;
-    r.friction_ = def.friction;
-    r.metric_ = def.metric;
-    r.mode_ = def.mode;
-    r.divide_ = def.divide;
-    r.certify_ = def.certificates;
     r.setMassShares(S::divide(def.inverseMassA, def.inverseMassA + def.inverseMassB),
                     S::divide(def.inverseMassB, def.inverseMassA + def.inverseMassB));
 
@@ -181,6 +182,7 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
     pts.push_back(def.endB);
     for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
         const int side = detail::orientSign(pts[i - 1], pts[i], pts[i + 1]);
+        UMIROPE_ASSERT(side == 1 || side == -1, "a validated bend turns, so its side is +1 or -1");
         r.bends_.push_back(Bend<T>{pts[i], static_cast<std::int8_t>(side)});
     }
     T inner = S::fromInt(0);
@@ -223,6 +225,7 @@ void BasicRope<T, B>::points(std::vector<Vec2<T>>& out) const {
 
 template <class T, class B>
 bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
+    UMIROPE_ASSERT(side == 1 || side == -1, "a wrap stores a bend whose side is +1 or -1");
     if (bends_.size() >= bends_.max_size()) {
         ++stats_.bendOverflows;
         return false;
@@ -377,6 +380,7 @@ void BasicRope<T, B>::integrate(const StepContext<T>& ctx) {
         const Vec2<T> from = p.position;
         detail::Blocks blocked;
         moveEnd(e, from + velocity, ctx.map, &blocked, boxesOf(ctx));
+        UMIROPE_ASSERT(detail::endStaysOutside(ctx.map, from, p.position), detail::kEndEnteredSolid);
         // A straight face stops its axis; a diagonal one takes only the part into it.
         p.previous = p.position - detail::keptVelocity(blocked, velocity);
     }
@@ -428,8 +432,11 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     const Vec2<T> moveA = a_.locked ? Vec2<T>{} : dirA * (lenA < shareA ? lenA : shareA);
     const Vec2<T> moveB = b_.locked ? Vec2<T>{} : dirB * (lenB < shareB ? lenB : shareB);
     const detail::BoxSet<T> boxes = boxesOf(ctx);
+    const Vec2<T> fromA = a_.position, fromB = b_.position;
     if (!a_.locked) moveEnd(RopeEnd::A, a_.position + moveA, ctx.map, nullptr, boxes);
     if (!b_.locked) moveEnd(RopeEnd::B, b_.position + moveB, ctx.map, nullptr, boxes);
+    UMIROPE_ASSERT(detail::endStaysOutside(ctx.map, fromA, a_.position), detail::kEndEnteredSolid);
+    UMIROPE_ASSERT(detail::endStaysOutside(ctx.map, fromB, b_.position), detail::kEndEnteredSolid);
 }
 
 template <class T, class B>
@@ -445,10 +452,12 @@ Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileM
     if (!S::isFinite(target.x) || !S::isFinite(target.y)) return Error{"drive target is not finite"};
     const float limit = kCoordinateLimit;
     if (!(std::abs(S::toFloat(target.x)) < limit) || !(std::abs(S::toFloat(target.y)) < limit))
-        return Error{"drive target is over 16777216 px from the origin"};
+        return Error{"drive target is over " + coordinateLimitText() + " px from the origin"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> velocity = p.velocity();
+    const Vec2<T> from = p.position;
     moveEnd(e, target, map, nullptr, detail::BoxSet<T>{boxes});
+    UMIROPE_ASSERT(detail::endStaysOutside(map, from, p.position), detail::kEndEnteredSolid);
     p.previous = p.position - velocity;
     return p.position;
 }
@@ -497,7 +506,7 @@ Status BasicRope<T, B>::setVelocity(RopeEnd e, Vec2<T> v) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(v.x) || !S::isFinite(v.y)) return Error{"velocity is not finite"};
     if (!(std::abs(S::toFloat(v.x)) < kCoordinateLimit) || !(std::abs(S::toFloat(v.y)) < kCoordinateLimit))
-        return Error{"velocity is over 16777216 px/frame"};
+        return Error{"velocity is over " + coordinateLimitText() + " px/frame"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     p.previous = p.position - v;
     return {};
