@@ -424,8 +424,12 @@ namespace {
 // along x. Face to face, their y ranges overlap by 1 px or more and they end a gap g apart (0,
 // ± a few ulps, or more); offset, R lies h > 0 below L, and their corners pass each other. The
 // line runs from A above both to B below both, between them: L on one side, R on the other.
+// What a sweep of family 1 judges: the outcome (cut exactly when the gap closes, with a reason
+// and a box of the two), or only the place a right cut names ("none" for the other cases).
+enum class Judged { Outcome, Place };
+
 template <class T>
-std::string twoBoxesMeet(std::uint64_t seed, int speed, Random& r) {
+std::string twoBoxesMeet(std::uint64_t seed, int speed, Random& r, Tally& t, Judged judged) {
     const double v = kSpeeds[speed], travel = v * motionFrames(v);
     const Mirror m = Mirror::draw(r);
     const bool faceToFace = r.below(5) < 3;
@@ -461,6 +465,7 @@ std::string twoBoxesMeet(std::uint64_t seed, int speed, Random& r) {
         const double g0 = rStartLo - lStartHi;
         u = {lStartHi + g0 * r.uniform(0.05, 0.95), top};
         d = {lStartHi + g0 * r.uniform(0.05, 0.95), bottom};
+        if (faceToFace && r.below(4) == 0) u.x = d.x = mx; // straight down where L's face ends
     } else { // the starts overlap in x: the line slants through the gap, past L's bottom-right
         u = {lStartHi + pick(r, kGrid, 4), lTop + ls.y}; // and R's top-left corners
         d = {rStartLo - pick(r, kGrid, 4), rTop};
@@ -495,6 +500,7 @@ std::string twoBoxesMeet(std::uint64_t seed, int speed, Random& r) {
         const Contact k = contact(c.box(0), c.box(1));
         const bool trap = k == Contact::Segment || k == Contact::Overlap;
         if (k == Contact::Point) return "skip"; // a line may pass a single point of contact: no verdict
+        if (trap && judged == Judged::Outcome) ++t.notes["closed to a gap of 0"];
         if (!trap && c.cut()) {
             c.fail("cut", "the boxes are apart (a gap over 0) but the rope was " + c.cutText());
             break;
@@ -502,6 +508,15 @@ std::string twoBoxesMeet(std::uint64_t seed, int speed, Random& r) {
         if (trap && !c.cut()) {
             c.fail("not cut", "the boxes closed to a gap of 0 with the line between, but it is " + c.state());
             break;
+        }
+        if (trap && judged == Judged::Place) {
+            const auto cut = c.cutNow();
+            if (!cut || !(cut->box == c.boxes[0] || cut->box == c.boxes[1])) return "none";
+            ++t.notes["cut where the boxes met"];
+            if (!inClosed(c.box(0), qOf(cut->point)) || !inClosed(c.box(1), qOf(cut->point)))
+                c.fail("place", "the cut's point is not where the boxes meet: " + c.cutText() + "; boxes " +
+                                    exact::boxesText(c.w->boxes()));
+            return c.problem;
         }
         if (trap) {
             const auto cut = c.cutNow();
@@ -511,12 +526,10 @@ std::string twoBoxesMeet(std::uint64_t seed, int speed, Random& r) {
                 c.fail("reason", "want line crushed or in a seam, got " + c.cutText());
             } else if (!(cut->box == c.boxes[0] || cut->box == c.boxes[1])) {
                 c.fail("reason", "names no box of the two: " + c.cutText());
-            } else if (!inClosed(c.box(0), qOf(cut->point)) || !inClosed(c.box(1), qOf(cut->point))) {
-                c.fail("place", "the cut's point is not where the boxes meet: " + c.cutText() + "; boxes " +
-                                    exact::boxesText(c.w->boxes()));
             }
         }
     }
+    if (judged == Judged::Place) return "none";
     return c.problem;
 }
 
@@ -635,7 +648,7 @@ constexpr const char* kPassNames[] = {"face runs over the end", "top face's line
                                       "a corner's path through the end", "face pushes the end to a wall"};
 
 template <class T>
-std::string boxPassesEnd(std::uint64_t seed, int speed, Random& r, Tally&) {
+std::string boxPassesEnd(std::uint64_t seed, int speed, Random& r, Tally& t) {
     const double v = kSpeeds[speed];
     const int n = motionFrames(v);
     const std::uint64_t units = static_cast<std::uint64_t>(std::lround(v / kGrid)) * static_cast<std::uint64_t>(n);
@@ -739,6 +752,7 @@ std::string boxPassesEnd(std::uint64_t seed, int speed, Random& r, Tally&) {
         if (crushed && !c.cut())
             return c.failed("not cut", "the box closed on the wall with the end between, but it is " + c.state());
         if (crushed) {
+            ++t.notes["crushed"];
             const auto cut = c.cutNow();
             if (!cut || (cut->reason != CutReason::EndPinned && cut->reason != CutReason::EndCrushed &&
                          cut->reason != CutReason::InSeam))
@@ -752,6 +766,7 @@ std::string boxPassesEnd(std::uint64_t seed, int speed, Random& r, Tally&) {
         if (motion.sign > 0 ? face > along(tp, motion.axis) : face < along(tp, motion.axis))
             along(want, motion.axis) = face;
         const Vec2<T> got = c.w->rope(c.rope).end(end).position;
+        if (f == n && !(want == tp)) ++t.notes["a locked end pushed"];
         if (!(got == want))
             return c.failed("end", "the end is at " + text(got) + ", want " + text(want) + "; " + c.state());
     }
@@ -775,6 +790,7 @@ void sweep(std::uint64_t first, int count, const std::string& what, Draw draw) {
             if (p == "skip")
                 p = "unbuilt: seed " + std::to_string(seed) + " at " + kSpeedNames[s] +
                     " px/frame: no scene met the preconditions in 400 draws";
+            if (p == "none") continue; // a case this sweep does not judge
             ++t.cases;
             if (p.empty()) {
                 ++t.held;
@@ -791,8 +807,14 @@ void sweep(std::uint64_t first, int count, const std::string& what, Draw draw) {
 
 template <class T>
 void twoBoxesSweep(std::uint64_t first, int count) {
-    sweep(first, count, std::string("two boxes meet, ") + scalarName<T>(),
-          [](std::uint64_t seed, int s, Random& r, Tally&) { return twoBoxesMeet<T>(seed, s, r); });
+    sweep(
+        first, count, std::string("two boxes meet, ") + scalarName<T>(),
+        [](std::uint64_t seed, int s, Random& r, Tally& t) { return twoBoxesMeet<T>(seed, s, r, t, Judged::Outcome); });
+}
+template <class T>
+void twoBoxesPlaceSweep(std::uint64_t first, int count) {
+    sweep(first, count, std::string("two boxes meet, the cut's place, ") + scalarName<T>(),
+          [](std::uint64_t seed, int s, Random& r, Tally& t) { return twoBoxesMeet<T>(seed, s, r, t, Judged::Place); });
 }
 template <class T>
 void tileCornerSweep(std::uint64_t first, int count) {
@@ -812,12 +834,16 @@ TYPED_TEST_SUITE(BoxEventsAtOnce, Scalars);
 
 TYPED_TEST(BoxEventsAtOnce, TwoBoxesClosingOnALineCutItOnlyAtAGapOfZero) { twoBoxesSweep<TypeParam>(1, 25); }
 
+TYPED_TEST(BoxEventsAtOnce, TwoBoxesClosingOnALineNameWhereTheyMeetInTheCut) { twoBoxesPlaceSweep<TypeParam>(1, 25); }
+
 TYPED_TEST(BoxEventsAtOnce, ABoxReachingATileCornerAsTheLineWrapsItCutsNothing) { tileCornerSweep<TypeParam>(1, 20); }
 
 TYPED_TEST(BoxEventsAtOnce, ABoxPassingTheRopesEndCutsItOnlyWhenCrushed) { passEndSweep<TypeParam>(1, 25); }
 
 TEST(BoxEventsAtOnceSlow, TwoBoxesMeetFloatSeeds1000To1249) { twoBoxesSweep<float>(1000, 250); }
 TEST(BoxEventsAtOnceSlow, TwoBoxesMeetFixedSeeds1000To1249) { twoBoxesSweep<Fixed>(1000, 250); }
+TEST(BoxEventsAtOnceSlow, TwoBoxesMeetWhereFloatSeeds1000To1249) { twoBoxesPlaceSweep<float>(1000, 250); }
+TEST(BoxEventsAtOnceSlow, TwoBoxesMeetWhereFixedSeeds1000To1249) { twoBoxesPlaceSweep<Fixed>(1000, 250); }
 TEST(BoxEventsAtOnceSlow, BoxAtATileCornerFloatSeeds1000To1249) { tileCornerSweep<float>(1000, 250); }
 TEST(BoxEventsAtOnceSlow, BoxAtATileCornerFixedSeeds1000To1249) { tileCornerSweep<Fixed>(1000, 250); }
 TEST(BoxEventsAtOnceSlow, BoxPassesTheEndFloatSeeds1000To1249) { passEndSweep<float>(1000, 250); }
