@@ -753,10 +753,13 @@ std::string boxPassesEnd(std::uint64_t seed, int speed, Random& r, Tally& t) {
             return c.failed("not cut", "the box closed on the wall with the end between, but it is " + c.state());
         if (crushed) {
             ++t.notes["crushed"];
+            // The line carried down the leading face is crushed with the end: line crushed fits too.
             const auto cut = c.cutNow();
             if (!cut || (cut->reason != CutReason::EndPinned && cut->reason != CutReason::EndCrushed &&
-                         cut->reason != CutReason::InSeam))
-                return c.failed("reason", "want end pinned, end crushed or in a seam, got " + c.cutText());
+                         cut->reason != CutReason::InSeam && cut->reason != CutReason::LineCrushed))
+                return c.failed("reason",
+                                "want end pinned, end crushed, in a seam or line crushed, got " + c.cutText());
+            if (cut->reason == CutReason::LineCrushed) ++t.notes["crushed, named line crushed"];
             break;
         }
         // A locked end the face ran over rides on the leading face, its other coordinate kept.
