@@ -207,12 +207,15 @@ private:
     /// The live slot id names, or an Error saying why there is none.
     Result<Slot*> slotOf(RopeId id);
 
-    /// Moves box i (an index of boxes_) to its target, carrying, pushing and wrapping every
-    /// rope; ropes it traps are cut (destroyed and listed in cut_).
-    void moveBoxNow(std::size_t i);
-    /// Moves every box to its target (moveBoxNow), after listing in ropesNearBoxes_ the ropes some
-    /// box's swept extent reaches this frame: the only ones moveBoxNow looks at.
+    /// Moves every box to its target, after listing in ropesNearBoxes_ the ropes some box's swept
+    /// extent reaches this frame: the only ones carryRope is asked about.
     void moveBoxes();
+    /// Carries the rope in slot s through this frame's box motion (boxesFrom_ to boxes_), or
+    /// cuts it when even the finest split of the motion traps it (see kMaxBoxParts).
+    void carryRope(std::uint32_t s);
+    /// The frame's box motion split into `parts` equal moves, each box in turn within each part.
+    /// False when one traps the rope: `trap` says why, `box` which box moved.
+    bool carryInParts(RopeType& rope, int parts, detail::Trap<T>& trap, std::size_t& box);
     /// The live slot of a box id, or an Error saying why there is none.
     Result<std::size_t> boxSlotOf(BoxId id) const;
 
@@ -240,6 +243,9 @@ private:
     detail::BoxGrid<T> sweptGrid_;
     std::vector<Box<T>> swept_;                 // this frame's swept extents of the boxes that move
     std::vector<std::uint32_t> ropesNearBoxes_; // slots whose rope one of them reaches, in slot order
+    std::vector<Box<T>> boxesFrom_;             // where the boxes stood before this frame's box step
+    std::vector<Box<T>> boxesPart_;             // where they stand part-way through it
+    std::optional<RopeType> ropeBefore_;        // the rope carryRope works on, as it was
     Vec2<T> gravity_{};
     std::vector<Slot> slots_;
     std::size_t live_ = 0;

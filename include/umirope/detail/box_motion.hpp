@@ -103,6 +103,24 @@ bool onTop(const Box<T>& b, Vec2<T> p) {
     return p.y == b.lo.y && !(p.x < b.lo.x) && !(b.hi.x < p.x);
 }
 
+/// The finest split of one frame's box motion the world tries before it cuts a rope. A motion the
+/// box step cannot carry in one piece (events it cannot order within the frame: two boxes closing
+/// on the line, a box and a tile corner, a box and the rope's own end) is retried in 2, 4, … 64
+/// equal parts, all boxes moving together. 64 is the fair stress's reference (stress.hpp): a
+/// trap the finest split still makes is one it makes too. A real trap costs that rope 127 steps.
+inline constexpr int kMaxBoxParts = 64;
+
+/// A box of `size` whose top-left has gone k/parts of the way from `from` to `to`, px; or, where
+/// that rounds to no size, the box at `from`. parts is a power of two: k/parts is exact in float
+/// and Q16.16.
+template <class T>
+Box<T> partWay(Vec2<T> from, Vec2<T> to, Vec2<T> size, int k, int parts) {
+    using S = ScalarTraits<T>;
+    const Vec2<T> lo = from + (to - from) * (S::fromInt(k) / S::fromInt(parts));
+    const Box<T> at{lo, lo + size}, stay{from, from + size};
+    return at.lo.x < at.hi.x && at.lo.y < at.hi.y ? at : stay;
+}
+
 template <class T, class B>
 struct BoxMotion {
     using Rope = BasicRope<T, B>;
@@ -110,10 +128,11 @@ struct BoxMotion {
     static constexpr int kWrapBudget = 256;
 
     /// Moves the rope with box `at` of `all` from `from` to where all[at] now stands. False when
-    /// the box traps the rope (the caller cuts it; `trap` says why). `nodes` and `before` are
-    /// scratch space.
+    /// the box traps the rope (the caller cuts it; `trap` says why). `velocity` is the box's
+    /// motion over the whole frame, px/frame (the motion may be part of it): what an end it pushes
+    /// takes. `nodes` and `before` are scratch space.
     static bool apply(Rope& rope, const TileMap& map, std::span<const Box<T>> all, std::size_t at, const Box<T>& from,
-                      Nodes& nodes, Nodes& before, Trap<T>& trap) {
+                      Vec2<T> velocity, Nodes& nodes, Nodes& before, Trap<T>& trap) {
         const Box<T>& to = all[at];
         if (!near(rope, from, to)) return true;
         const BoxSet<T> others{all, at}, every{all};
@@ -127,7 +146,10 @@ struct BoxMotion {
         int budget = kWrapBudget;
         trap = {CutReason::Wound, to.lo};
         Cutoffs cutoffs;
-        if (!moveRuns(nodes, map, from, to, others, budget, cutoffs)) return false;
+        Pushes pushes;
+        pushes.hasA = !carriedA && pushTarget(wasA, from, to, pushes.toA) >= 0;
+        pushes.hasB = !carriedB && pushTarget(wasB, from, to, pushes.toB) >= 0;
+        if (!moveRuns(nodes, map, from, to, others, budget, cutoffs, pushes)) return false;
         if (!pathsClear(before, map, from, to, others, cutoffs, trap)) return false;
         settleSides(nodes);
         if (!releaseLoose(nodes, map, every, budget)) return false;
@@ -136,7 +158,7 @@ struct BoxMotion {
         if (carriedA) rope.a_.previous = rope.a_.previous + (rope.a_.position - wasA);
         if (carriedB) rope.b_.previous = rope.b_.previous + (rope.b_.position - wasB);
         trap = {CutReason::EndPinned, to.lo};
-        if (!push(rope, map, from, to, others, carriedA, carriedB, trap)) return false;
+        if (!push(rope, map, from, to, velocity, others, carriedA, carriedB, trap)) return false;
         extract(rope, nodes);
         trap = {CutReason::Wound, to.lo};
         if (!wrapCorners(nodes, before, map, from, to, others, budget)) return false;
@@ -356,11 +378,19 @@ private:
         return true;
     }
 
+    // Where push() will put each end the box reaches (step 3), for the sweeps of step 2.
+    struct Pushes {
+        Vec2<T> toA{}, toB{};
+        bool hasA = false, hasB = false;
+        const Vec2<T>* a() const { return hasA ? &toA : nullptr; }
+        const Vec2<T>* b() const { return hasB ? &toB : nullptr; }
+    };
+
     // 2. Each run of carried nodes moves rigidly; the segments from its first and last nodes to
     // their fixed neighbours sweep about those neighbours, through everything but the box itself
     // (its other corners catch the rope in step 4, by their own paths, and in boxFrameWraps).
     static bool moveRuns(Nodes& n, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others,
-                         int& budget, Cutoffs& cut) {
+                         int& budget, Cutoffs& cut, const Pushes& pushes) {
         for (std::size_t i = 0; i < n.size(); ++i) {
             if (!n[i].onBox) continue;
             std::size_t first = i, last = i;
@@ -378,11 +408,11 @@ private:
             // released the run's bend next to it (then it ran along that bend's line).
             if (last + 1 < n.size() &&
                 !boxFrameWraps(n, last, true, released.hasB ? released.b : dirOf(n[last + 1].p, lastFrom), lastFrom,
-                               from, to, map, others, budget))
+                               from, to, map, others, budget, last + 2 == n.size() ? pushes.b() : nullptr))
                 return false;
             if (first >= 1 &&
                 !boxFrameWraps(n, first, false, released.hasA ? released.a : dirOf(n[first - 1].p, firstFrom),
-                               firstFrom, from, to, map, others, budget))
+                               firstFrom, from, to, map, others, budget, first == 1 ? pushes.a() : nullptr))
                 return false;
             i = last + (n.size() - size); // on past the run: its nodes stand where the box put them
         }
@@ -523,31 +553,34 @@ private:
 
     // 3. Ends the box ran over (inside the area it swept, not merely where it now stands: a
     // fast box passes over an end in one step): pushed to its leading face along the axis they
-    // met it by, moving with the box on that axis. An end pinned against a wall stays in: trapped.
-    // Ends the box carried are not pushed: they rode on its face.
-    static bool push(Rope& rope, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others,
-                     bool carriedA, bool carriedB, Trap<T>& trap) {
-        const Vec2<T> d = to.lo - from.lo;
+    // met it by, moving with the box on that axis (at its velocity d for the frame). An end pinned against a wall stays
+    // in: trapped. Ends the box carried are not pushed: they rode on its face.
+    static bool push(Rope& rope, const TileMap& map, const Box<T>& from, const Box<T>& to, Vec2<T> d,
+                     const BoxSet<T>& others, bool carriedA, bool carriedB, Trap<T>& trap) {
         for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
             if (e == RopeEnd::A ? carriedA : carriedB) continue;
             Particle<T>& p = e == RopeEnd::A ? rope.a_ : rope.b_;
-            int axis = -1;
-            if (segmentMeetsOpenBox(p.position, p.position, to))
-                axis = entryAxis(p.position, d, from, true);
-            else
-                axis = entryAxis(p.position, d, from, false);
+            Vec2<T> target;
+            const int axis = pushTarget(p.position, from, to, target);
             if (axis < 0) continue;
-            const Vec2<T> target = axis == 0 ? Vec2<T>{d.x > T{} ? to.hi.x : to.lo.x, p.position.y}
-                                             : Vec2<T>{p.position.x, d.y > T{} ? to.hi.y : to.lo.y};
-            const Vec2<T> was = p.position;
             rope.moveEnd(e, target, &map, nullptr, others);
             trap.point = p.position;
             if (segmentMeetsOpenBox(p.position, p.position, to)) return false; // pinned: trapped
             const Vec2<T> v = p.velocity();
             p.previous = p.position - (axis == 0 ? Vec2<T>{d.x, v.y} : Vec2<T>{v.x, d.y});
-            (void)was;
         }
         return true;
+    }
+
+    // Where the box's motion pushes an end at q: onto its leading face along the axis returned
+    // (0 x, 1 y), or −1 when the box never reaches q.
+    static int pushTarget(Vec2<T> q, const Box<T>& from, const Box<T>& to, Vec2<T>& target) {
+        const Vec2<T> d = to.lo - from.lo;
+        const int axis = entryAxis(q, d, from, segmentMeetsOpenBox(q, q, to));
+        if (axis >= 0)
+            target =
+                axis == 0 ? Vec2<T>{d.x > T{} ? to.hi.x : to.lo.x, q.y} : Vec2<T>{q.x, d.y > T{} ? to.hi.y : to.lo.y};
+        return axis;
     }
 
     // Seen from the box, a point q moves by −d. The axis (0 x, 1 y) of the face through which that
@@ -556,7 +589,7 @@ private:
     // judges the rope exactly). `inside`: q ends inside the box, so it surely met it.
     static int entryAxis(Vec2<T> q, Vec2<T> d, const Box<T>& from, bool inside) {
         using S = ScalarTraits<T>;
-        auto f = [](T v) { return double{S::toFloat(v)}; };
+        auto f = [](T v) { return S::toDouble(v); };
         double enter = -1e300, leave = 1e300;
         int axis = -1;
         for (int k = 0; k < 2; ++k) {
@@ -592,7 +625,8 @@ private:
                 for (std::size_t u = 0; u + 1 < n.size(); ++u) {
                     if (!standsStill(n, before, u, to)) continue;
                     double t = 0.0;
-                    if (!pushesInto(from, k, c0, c1, n[u].p, n[u + 1].p, t) || !(t < best)) continue;
+                    if (!pushesInto(from, k, c0, c1, n[u].p, n[u + 1].p, u == 0, u + 2 == n.size(), t) || !(t < best))
+                        continue;
                     best = t;
                     corner = k;
                     seg = u;
@@ -684,13 +718,22 @@ private:
 
     // Does corner k's path c0 → c1 push into the segment a–b: cross it strictly inside, or start
     // on it and move off it away from the box? t is where along the path, for ordering.
-    static bool pushesInto(const Box<T>& from, int k, Vec2<T> c0, Vec2<T> c1, Vec2<T> a, Vec2<T> b, double& t) {
+    static bool pushesInto(const Box<T>& from, int k, Vec2<T> c0, Vec2<T> c1, Vec2<T> a, Vec2<T> b, bool endA,
+                           bool endB, double& t) {
         const int o0 = orientSign(a, b, c0), o1 = orientSign(a, b, c1);
         if (o1 == 0 || o0 == o1) return false;
-        if (orientSign(c0, c1, a) * orientSign(c0, c1, b) >= 0) return false;
+        // A path through a rope's end meets the segment there when the segment leaves the end on
+        // the box's side of the path: the line wraps the corner past the end. Through a bend it
+        // wraps nothing (sweepMissesStillSegments judges that).
+        const int sa = orientSign(c0, c1, a), sb = orientSign(c0, c1, b);
+        const int boxSide = orientSign(c0, c1, cornerOf(from, (k + 2) & 3));
+        auto through = [&](Vec2<T> p) { return dotSign(dirOf(p, c0), dirOf(c1, p)) > 0; };
+        const bool atEnd = boxSide != 0 && ((sa == 0 && endA && sb == boxSide && through(a)) ||
+                                            (sb == 0 && endB && sa == boxSide && through(b)));
+        if (sa * sb >= 0 && !atEnd) return false;
         if (o0 == 0 && orientSign(a, b, cornerOf(from, (k + 2) & 3)) != -o1) return false;
         using S = ScalarTraits<T>;
-        auto f = [](T v) { return double{S::toFloat(v)}; };
+        auto f = [](T v) { return S::toDouble(v); };
         const double ux = f(b.x) - f(a.x), uy = f(b.y) - f(a.y);
         const double d0 = ux * (f(c0.y) - f(a.y)) - uy * (f(c0.x) - f(a.x));
         const double d1 = ux * (f(c1.y) - f(a.y)) - uy * (f(c1.x) - f(a.x));
@@ -731,8 +774,8 @@ private:
     // on (F, the new corner and the old one in a row) to where the box leaves it: false when that
     // wraps past the budget.
     static bool boxFrameWraps(Nodes& n, std::size_t at, bool towardB, Dir<T> ray, Vec2<T> was, const Box<T>& from,
-                              const Box<T>& to, const TileMap& map, const BoxSet<T>& others, int& budget) {
-        const Dir<T> back = dirOf(from.lo, to.lo); // −d: F's path seen from the box
+                              const Box<T>& to, const TileMap& map, const BoxSet<T>& others, int& budget,
+                              const Vec2<T>* pushedTo = nullptr) {
         for (int guard = 0; guard < 4; ++guard) {
             if (towardB ? at + 1 >= n.size() : at == 0) return true;
             // The node's corner, or the face a carried end lies on: its point before the step,
@@ -742,7 +785,11 @@ private:
             if (!frameOf(n[at].p, towardB ? at == 0 : at + 1 == n.size(), was, from, to, k0, near, across)) return true;
             const Vec2<T> f = n[towardB ? at + 1 : at - 1].p;
             if (cornerIndex(to, f) >= 0) return true; // rigid along the box
-            const Dir<T> last = dirOf(f, n[at].p);
+            // F's path seen from the box: −d; for an end the box pushes, on to its push target
+            // (the chord of that path, which sweeps past the same corners).
+            const bool pushed = pushedTo != nullptr && (towardB ? at + 2 == n.size() : at == 1);
+            const Dir<T> back = pushed ? dirOf(*pushedTo - (to.lo - from.lo), f) : dirOf(from.lo, to.lo);
+            const Dir<T> last = dirOf(pushed ? *pushedTo : f, n[at].p);
             const int side = crossSign(ray, last);
             if (side == 0) return true;
             const int pivotSide = crossSign(back, dirOf(k0, f));
@@ -754,7 +801,9 @@ private:
                 // Ahead in the turn, or on the ray (the rope along the face) turning into the box.
                 if (!(fromRay == side || (fromRay == 0 && dotSign(ray, kc) > 0 && intoBox))) continue;
                 if (crossSign(kc, last) != side) continue;
-                if (pivotSide != 0 && crossSign(back, dirOf(cornerOf(from, j), f)) != pivotSide) continue;
+                // A corner f stands on is where the line, flush along the face, starts to turn in.
+                const Vec2<T> cj = cornerOf(from, j);
+                if (pivotSide != 0 && !(cj == f) && crossSign(back, dirOf(cj, f)) != pivotSide) continue;
                 if (best >= 0 && crossSign(dirOf(cornerOf(from, best), k0), kc) == side) continue; // later
                 best = j;
             }

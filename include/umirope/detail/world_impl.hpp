@@ -238,22 +238,6 @@ Result<Box<T>> BasicWorld<T, B>::box(BoxId id) const {
 }
 
 template <class T, class B>
-void BasicWorld<T, B>::moveBoxNow(std::size_t i) {
-    const Box<T> from = boxes_[i];
-    const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]};
-    if (to == from) return;
-    boxes_[i] = to;
-    for (const std::uint32_t s : ropesNearBoxes_) {
-        Slot& slot = slots_[s];
-        if (!slot.rope) continue;
-        detail::Trap<T> trap;
-        if (detail::BoxMotion<T, B>::apply(*slot.rope, *map_, boxes_, i, from, scratch_, scratchBefore_, trap))
-            continue;
-        cutRope(s, trap, i);
-    }
-}
-
-template <class T, class B>
 std::size_t BasicWorld<T, B>::boxAt(Vec2<T> p) const {
     for (std::size_t i = 0; i < boxes_.size(); ++i)
         if (!(p.x < boxes_[i].lo.x || boxes_[i].hi.x < p.x || p.y < boxes_[i].lo.y || boxes_[i].hi.y < p.y)) return i;
@@ -319,7 +303,42 @@ void BasicWorld<T, B>::moveBoxes() {
         detail::ropeBounds(*slots_[s].rope, lo, hi);
         if (!sweptGrid_.clearOf(lo, hi)) ropesNearBoxes_.push_back(static_cast<std::uint32_t>(s));
     }
-    for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
+    boxesFrom_ = boxes_;
+    for (std::size_t i = 0; i < boxes_.size(); ++i) boxes_[i] = Box<T>{boxTargets_[i], boxTargets_[i] + boxSizes_[i]};
+    for (const std::uint32_t s : ropesNearBoxes_) carryRope(s);
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::carryRope(std::uint32_t s) {
+    RopeType& rope = *slots_[s].rope;
+    ropeBefore_ = rope;
+    detail::Trap<T> trap;
+    std::size_t box = 0;
+    for (int parts = 1;; parts *= 2) {
+        if (carryInParts(rope, parts, trap, box)) return;
+        if (parts == detail::kMaxBoxParts) break;
+        rope = *ropeBefore_;
+    }
+    cutRope(s, trap, box);
+}
+
+template <class T, class B>
+bool BasicWorld<T, B>::carryInParts(RopeType& rope, int parts, detail::Trap<T>& trap, std::size_t& box) {
+    boxesPart_ = boxesFrom_;
+    for (int k = 1; k <= parts; ++k)
+        for (std::size_t i = 0; i < boxes_.size(); ++i) {
+            const Box<T> from = boxesPart_[i];
+            boxesPart_[i] =
+                k == parts ? boxes_[i] : detail::partWay(boxesFrom_[i].lo, boxTargets_[i], boxSizes_[i], k, parts);
+            if (boxesPart_[i] == from) continue;
+            const Vec2<T> velocity = boxes_[i].lo - boxesFrom_[i].lo;
+            if (detail::BoxMotion<T, B>::apply(rope, *map_, boxesPart_, i, from, velocity, scratch_, scratchBefore_,
+                                               trap))
+                continue;
+            box = i;
+            return false;
+        }
+    return true;
 }
 
 template <class T, class B>
