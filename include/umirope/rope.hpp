@@ -261,6 +261,11 @@ private:
     RopeStats stats_{};
     bool certify_ = true;
     std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain
+    // The bends' bounding box, px, while boundsChain_ == chainGen_ (box_motion.hpp's bounds):
+    // derived, never saved; no chain has the generation it starts with.
+    std::uint64_t boundsChain_ = ~std::uint64_t{0};
+    Vec2<T> bendsLo_{};
+    Vec2<T> bendsHi_{};
     std::uint64_t quietMoves_ = 0;
     detail::QuietMoves<T> quiet_{}; // the ends' certificates: the quiet-move decision
 

@@ -213,8 +213,13 @@ private:
     /// Moves every box to its target (moveBoxNow), after listing in ropesNearBoxes_ the ropes some
     /// box's swept extent reaches this frame: the only ones moveBoxNow looks at.
     void moveBoxes();
+    /// After the ropes' step: cuts each rope that now breaks the invariants beside a box
+    /// (BoxMotion::stillHolds), asking only those whose bounds meet a box in the grid.
+    void cutRopesBrokenByBoxes();
     /// The live slot of a box id, or an Error saying why there is none.
     Result<std::size_t> boxSlotOf(BoxId id) const;
+    /// boxSlotOf's answer without the Error: the box's index in boxes_, or SIZE_MAX.
+    std::size_t liveBoxIndex(BoxId id) const;
 
     struct BoxSlot {
         std::uint32_t generation = 0; ///< of the live box, or of the last one (free slot)
@@ -226,6 +231,9 @@ private:
     std::vector<std::uint32_t> boxSlotIndex_; // boxes_[i]'s slot
     std::vector<BoxSlot> boxSlots_;
     std::vector<Vec2<T>> boxSizes_; // boxes_[i]'s width and height, px, as created
+    // Every box stands at its target and the grid holds them as they stand: the box step and
+    // the grid's update have nothing to do. Set by step(); moveBox, createBox, destroyBox clear it.
+    bool boxesSettled_ = false;
     std::vector<RopeId> cut_;
     std::vector<RopeCut<T>> cuts_;
     /// Cuts the rope in slot s for the trap, by box i (or none: SIZE_MAX).

@@ -168,6 +168,20 @@ struct BoxMotion {
         return true;
     }
 
+    /// The closed bounding box of the rope's ends and bends, px: what a box's broad phase is
+    /// asked about. The bends' part is cached in the rope for its chain, so most calls read the
+    /// two ends and the cache alone.
+    static void bounds(Rope& rope, Vec2<T>& lo, Vec2<T>& hi) {
+        if (!rope.bends_.empty() && rope.boundsChain_ != rope.chainGen_) {
+            Vec2<T> blo = rope.bends_.front().point, bhi = blo;
+            for (std::size_t i = 1; i < rope.bends_.size(); ++i) grow(blo, bhi, rope.bends_[i].point);
+            rope.bendsLo_ = blo;
+            rope.bendsHi_ = bhi;
+            rope.boundsChain_ = rope.chainGen_;
+        }
+        boundsOf(rope, lo, hi);
+    }
+
     /// After the ropes' own step among the boxes standing still: false when the rope now breaks
     /// the invariants near a box (an end slid into the seam between a box and a wall is the case
     /// the collision alone does not see): the caller cuts it. Ropes no box reaches cost a
@@ -189,14 +203,26 @@ private:
     static bool near(const Rope& rope, const Box<T>& from, const Box<T>& to) {
         Box<T> span{{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
                     {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}};
-        Vec2<T> lo = rope.a_.position, hi = rope.a_.position;
-        auto grow = [&](Vec2<T> p) {
-            lo = {minOf(lo.x, p.x), minOf(lo.y, p.y)};
-            hi = {maxOf(hi.x, p.x), maxOf(hi.y, p.y)};
-        };
-        grow(rope.b_.position);
-        for (std::size_t i = 0; i < rope.bends_.size(); ++i) grow(rope.bends_[i].point);
+        Vec2<T> lo, hi;
+        boundsOf(rope, lo, hi);
         return !(hi.x < span.lo.x || span.hi.x < lo.x || hi.y < span.lo.y || span.hi.y < lo.y);
+    }
+
+    static void grow(Vec2<T>& lo, Vec2<T>& hi, Vec2<T> p) {
+        lo = {minOf(lo.x, p.x), minOf(lo.y, p.y)};
+        hi = {maxOf(hi.x, p.x), maxOf(hi.y, p.y)};
+    }
+    // bounds() without refreshing the cache: the cached bends' box when it is the chain's.
+    static void boundsOf(const Rope& rope, Vec2<T>& lo, Vec2<T>& hi) {
+        lo = hi = rope.a_.position;
+        grow(lo, hi, rope.b_.position);
+        if (rope.bends_.empty()) return;
+        if (rope.boundsChain_ == rope.chainGen_) {
+            grow(lo, hi, rope.bendsLo_);
+            grow(lo, hi, rope.bendsHi_);
+            return;
+        }
+        for (std::size_t i = 0; i < rope.bends_.size(); ++i) grow(lo, hi, rope.bends_[i].point);
     }
 
     // The box's wraps and unwraps in the rope's stats: the bends after the step that no bend

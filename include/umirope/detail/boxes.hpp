@@ -56,23 +56,41 @@ struct Trap {
     Vec2<T> point{}; ///< where, px
 };
 
+/// What is wrong with a box's values (checkBoxPlace), if anything.
+enum class BoxPlaceFault : std::uint8_t { None, PositionNotFinite, SizeNotFinite, SizeNotPositive, PastLimit };
+
+/// checkBoxPlace's test alone, building no text: moveBox runs every frame for every box.
+template <class T>
+BoxPlaceFault boxPlaceFault(Vec2<T> position, Vec2<T> size) {
+    using S = ScalarTraits<T>;
+    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return BoxPlaceFault::PositionNotFinite;
+    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return BoxPlaceFault::SizeNotFinite;
+    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return BoxPlaceFault::SizeNotPositive;
+    const double limit = kCoordinateLimit;
+    const double x = S::toFloat(position.x), y = S::toFloat(position.y);
+    const double x1 = x + S::toFloat(size.x), y1 = y + S::toFloat(size.y);
+    if (!(std::abs(x) < limit) || !(std::abs(y) < limit) || !(std::abs(x1) < limit) || !(std::abs(y1) < limit))
+        return BoxPlaceFault::PastLimit;
+    return BoxPlaceFault::None;
+}
+
 /// A box's values: finite, a size over 0 px, and all of it inside kCoordinateLimit. `what`
 /// starts the message (the call or the field refused).
 template <class T>
 Status checkBoxPlace(Vec2<T> position, Vec2<T> size, const char* what) {
-    using S = ScalarTraits<T>;
-    // The message is made only for a refusal: moveBox runs every frame for every box.
-    auto refuse = [&](const std::string& why) { return Error{what + why}; };
-    if (!S::isFinite(position.x) || !S::isFinite(position.y)) return refuse(": the position is not finite");
-    if (!S::isFinite(size.x) || !S::isFinite(size.y)) return refuse(": the size is not finite");
-    if (!(S::fromInt(0) < size.x) || !(S::fromInt(0) < size.y)) return refuse(": the size is not over 0 px");
-    const double limit = kCoordinateLimit;
-    for (const double v :
-         {double{S::toFloat(position.x)}, double{S::toFloat(position.y)},
-          double{S::toFloat(position.x)} + S::toFloat(size.x), double{S::toFloat(position.y)} + S::toFloat(size.y)})
-        if (!(std::abs(v) < limit))
-            return refuse(": the box reaches past " + coordinateLimitText() + " px from the origin");
-    return {};
+    switch (boxPlaceFault(position, size)) {
+    case BoxPlaceFault::None:
+        return {};
+    case BoxPlaceFault::PositionNotFinite:
+        return Error{std::string(what) + ": the position is not finite"};
+    case BoxPlaceFault::SizeNotFinite:
+        return Error{std::string(what) + ": the size is not finite"};
+    case BoxPlaceFault::SizeNotPositive:
+        return Error{std::string(what) + ": the size is not over 0 px"};
+    case BoxPlaceFault::PastLimit:
+        break;
+    }
+    return Error{std::string(what) + ": the box reaches past " + coordinateLimitText() + " px from the origin"};
 }
 
 /// The four corners of a box: top-left, top-right, bottom-right, bottom-left.
@@ -214,7 +232,10 @@ double alongMotion(Vec2<T> s, Vec2<T> e, Vec2<T> p) {
 template <class T>
 Entry<T> firstEntry(const TileMap& map, const BoxSet<T>& boxes, Vec2<T> s, Vec2<T> e) {
     Entry<T> tile = firstSolidEntry(map, s, e);
-    if (boxes.empty()) return tile;
+    // A box the motion enters meets its bounding box: when the grid shows none there, no box
+    // is entered (and none is looked at, however many the world holds).
+    if (boxes.empty() || boxes.clearOf({minOf(s.x, e.x), minOf(s.y, e.y)}, {maxOf(s.x, e.x), maxOf(s.y, e.y)}))
+        return tile;
     Entry<T> box;
     double boxAt = 0.0;
     boxes.forEach([&](const Box<T>& b) {

@@ -98,7 +98,8 @@ struct EndCertificate : CornersCone<T> {
                                ///< cv; CornersCone) narrowed for Q's region [otherLo, otherHi]
                                ///< (narrowForRegion), so a new region costs a narrowing, not a build
     std::uint64_t boxGeneration = kNoBoxGeneration; ///< the boxes' generation (box_grid.hpp) boxClear
-                                                    ///< was found for, with the region as it is now
+                                                    ///< was found for, with the region as it is now,
+                                                    ///< or the grid's epoch when it missed the frame
     bool boxClear = false; ///< no box meets the region its moves sweep within (quiet_moves.hpp)
 
     UMIROPE_INLINE bool holdsFor(std::uint64_t mapStamp, std::uint64_t chainGen, Vec2<T> otherEnd) const {

@@ -32,12 +32,18 @@ void sweptRegion(const EndCertificate<T>& c, Vec2<T>& lo, Vec2<T>& hi) {
 }
 
 // True when no box of the set meets c's region (sweptRegion), cached in c for the grid's
-// generation: far from every box a quiet move costs one comparison more.
+// generation, or for its epoch when the region misses the frame the boxes stay in (box_grid.hpp):
+// far from every box a quiet move costs a comparison more, even while boxes move elsewhere.
 template <class T>
 UMIROPE_NOINLINE bool boxesClearNow(EndCertificate<T>& c, const BoxSet<T>& boxes) {
     if (!boxes.grid) return false;
     Vec2<T> lo, hi;
     sweptRegion(c, lo, hi);
+    if (boxes.grid->clearOfEpoch(lo, hi)) {
+        c.boxClear = true;
+        c.boxGeneration = boxes.grid->epoch();
+        return true;
+    }
     c.boxClear = boxes.grid->clearOf(lo, hi);
     c.boxGeneration = boxes.grid->generation();
     return c.boxClear;
@@ -46,7 +52,8 @@ UMIROPE_NOINLINE bool boxesClearNow(EndCertificate<T>& c, const BoxSet<T>& boxes
 template <class T>
 UMIROPE_INLINE bool boxesClear(EndCertificate<T>& c, const BoxSet<T>& boxes) {
     if (boxes.empty()) return true;
-    if (boxes.grid && c.boxGeneration == boxes.grid->generation()) return c.boxClear;
+    if (boxes.grid && (c.boxGeneration == boxes.grid->generation() || c.boxGeneration == boxes.grid->epoch()))
+        return c.boxClear;
     return boxesClearNow(c, boxes);
 }
 

@@ -190,6 +190,7 @@ Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
     ++slot.generation;
     slot.dense = static_cast<std::int64_t>(boxes_.size());
     boxes_.push_back(box);
+    boxesSettled_ = false;
     boxTargets_.push_back(def.position);
     boxSizes_.push_back(def.size);
     boxSlotIndex_.push_back(static_cast<std::uint32_t>(at));
@@ -204,6 +205,7 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
     const Box<T> gone = boxes_[i];
     const BoxId goneId{id.index, boxSlots_[id.index].generation, tag_};
     boxes_.erase(boxes_.begin() + static_cast<std::ptrdiff_t>(i));
+    boxesSettled_ = false;
     boxTargets_.erase(boxTargets_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSizes_.erase(boxSizes_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSlotIndex_.erase(boxSlotIndex_.begin() + static_cast<std::ptrdiff_t>(i));
@@ -220,13 +222,25 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
 }
 
 template <class T, class B>
+std::size_t BasicWorld<T, B>::liveBoxIndex(BoxId id) const {
+    if (id.world != tag_ || id.index >= boxSlots_.size()) return static_cast<std::size_t>(-1);
+    const BoxSlot& slot = boxSlots_[id.index];
+    if (slot.dense < 0 || id.generation == 0 || slot.generation != id.generation) return static_cast<std::size_t>(-1);
+    return static_cast<std::size_t>(slot.dense);
+}
+
+template <class T, class B>
 Status BasicWorld<T, B>::moveBox(BoxId id, Vec2<T> position) {
-    auto at = boxSlotOf(id);
-    if (!at) return Error{"moveBox: " + at.error().message};
-    if (auto ok = detail::checkBoxPlace(position, boxSizes_[at.value()], "moveBox"); !ok) return ok;
-    const Box<T> to{position, position + boxSizes_[at.value()]};
+    // The checks of boxSlotOf and checkBoxPlace, with the messages made only for a refusal.
+    const std::size_t at = liveBoxIndex(id);
+    if (at == static_cast<std::size_t>(-1)) return Error{"moveBox: " + boxSlotOf(id).error().message};
+    const Vec2<T> size = boxSizes_[at];
+    if (detail::boxPlaceFault(position, size) != detail::BoxPlaceFault::None)
+        return detail::checkBoxPlace(position, size, "moveBox");
+    const Box<T> to{position, position + size};
     if (!(to.lo.x < to.hi.x) || !(to.lo.y < to.hi.y)) return Error{"moveBox: the box's size rounds to 0 px there"};
-    boxTargets_[at.value()] = position;
+    boxTargets_[at] = position;
+    boxesSettled_ = false;
     return {};
 }
 
@@ -285,20 +299,6 @@ void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
     }
 }
 
-namespace detail {
-// The closed bounding box of a rope's points, px: what a box's broad phase is asked about.
-template <class Rope, class T>
-UMIROPE_INLINE void ropeBounds(const Rope& rope, Vec2<T>& lo, Vec2<T>& hi) {
-    lo = hi = rope.endA().position;
-    auto grow = [&](Vec2<T> p) {
-        lo = {minOf(lo.x, p.x), minOf(lo.y, p.y)};
-        hi = {maxOf(hi.x, p.x), maxOf(hi.y, p.y)};
-    };
-    grow(rope.endB().position);
-    for (std::size_t i = 0; i < rope.bends().size(); ++i) grow(rope.bends()[i].point);
-}
-} // namespace detail
-
 template <class T, class B>
 void BasicWorld<T, B>::moveBoxes() {
     ropesNearBoxes_.clear();
@@ -316,7 +316,7 @@ void BasicWorld<T, B>::moveBoxes() {
     Vec2<T> lo, hi;
     for (std::size_t s = 0; s < slots_.size(); ++s) {
         if (!slots_[s].rope) continue;
-        detail::ropeBounds(*slots_[s].rope, lo, hi);
+        detail::BoxMotion<T, B>::bounds(*slots_[s].rope, lo, hi);
         if (!sweptGrid_.clearOf(lo, hi)) ropesNearBoxes_.push_back(static_cast<std::uint32_t>(s));
     }
     for (std::size_t i = 0; i < boxes_.size(); ++i) moveBoxNow(i);
@@ -326,31 +326,47 @@ template <class T, class B>
 void BasicWorld<T, B>::stepBoxes() {
     cut_.clear();
     cuts_.clear();
-    if (!boxes_.empty()) moveBoxes();
+    if (!boxes_.empty() && !boxesSettled_) moveBoxes();
 }
 
 template <class T, class B>
-void BasicWorld<T, B>::step() {
-    stepBoxes();
-    // The certificates ask the grid which boxes stand near them (quiet_moves.hpp).
-    boxGrid_.update(boxes_);
-    StepContext<T> ctx = context();
-    ctx.boxGrid = &boxGrid_;
-    const bool belts = map_ && map_->beltCount() != 0;
+void BasicWorld<T, B>::cutRopesBrokenByBoxes() {
     Vec2<T> lo, hi;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         Slot& s = slots_[i];
         if (!s.rope) continue;
-        if (belts) carryEndsOnBelts(*s.rope);
-        s.rope->step(ctx);
-        if (boxes_.empty()) continue;
         // stillHolds' own first test, through the grid: no box near, nothing to check.
-        detail::ropeBounds(*s.rope, lo, hi);
+        detail::BoxMotion<T, B>::bounds(*s.rope, lo, hi);
         detail::Trap<T> trap;
         if (boxGrid_.clearOf(lo, hi) || detail::BoxMotion<T, B>::stillHolds(*s.rope, *map_, boxes_, scratch_, trap))
             continue;
         cutRope(i, trap, boxAt(trap.point));
     }
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::step() {
+    // Settled boxes stand at their targets and in the grid: stepBoxes moves none.
+    const bool settled = boxesSettled_;
+    stepBoxes();
+    if (!settled) {
+        // The certificates ask the grid which boxes stand near them (quiet_moves.hpp).
+        boxGrid_.update(boxes_);
+        // No box moved (or none is left): none will until moveBox, createBox or destroyBox.
+        boxesSettled_ = swept_.empty();
+    }
+    StepContext<T> ctx = context();
+    ctx.boxGrid = &boxGrid_;
+    const bool belts = map_ && map_->beltCount() != 0;
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+        Slot& s = slots_[i];
+        if (!s.rope) continue;
+        if (belts) carryEndsOnBelts(*s.rope);
+        s.rope->step(ctx);
+    }
+    // In a pass of its own (no rope's step reads another rope, nor a cut), which keeps the grid
+    // in cache: beside a still box far away this costs half what it did inside the loop above.
+    if (!boxes_.empty()) cutRopesBrokenByBoxes();
     ++frame_;
 }
 
