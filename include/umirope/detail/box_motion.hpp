@@ -162,7 +162,7 @@ struct BoxMotion {
         extract(rope, nodes);
         trap = {CutReason::Wound, to.lo};
         if (!wrapCorners(nodes, before, map, from, to, others, budget)) return false;
-        if (!sweepMissesStillSegments(nodes, before, map, from, to, trap)) return false;
+        if (!sweepMissesStillSegments(nodes, before, map, from, to, others, trap)) return false;
         if (!holds(nodes, map, every, trap)) return false;
         if (!store(rope, nodes)) return false;
         tally(rope, before, nodes, from, to);
@@ -668,7 +668,7 @@ private:
     // area the box swept: a corner path exactly through a bend wraps nothing, and the face behind
     // it would pass through the line (two boxes closing on it). The line is crushed there.
     static bool sweepMissesStillSegments(const Nodes& n, const Nodes& before, const TileMap& map, const Box<T>& from,
-                                         const Box<T>& to, Trap<T>& trap) {
+                                         const Box<T>& to, const BoxSet<T>& others, Trap<T>& trap) {
         Vec2<T> hull[8], cf[4], ct[4];
         cornersOf(from, cf);
         cornersOf(to, ct);
@@ -682,7 +682,7 @@ private:
                 still =
                     !before[i].onBox && !before[i + 1].onBox && before[i].p == n[u].p && before[i + 1].p == n[u + 1].p;
             if (still && meetsOpenHull(n[u].p, n[u + 1].p, hull)) {
-                trap = {CutReason::LineCrushed, n[u].p};
+                trap = {CutReason::LineCrushed, crushPoint(n[u].p, n[u + 1].p, to, others)};
                 return false;
             }
             // A box sliding along its own face's line, flush on a wall, passes over a line lying
@@ -694,6 +694,52 @@ private:
             }
         }
         return true;
+    }
+
+    // Where segment a–b is crushed, for the cut's report: a point of it in `to` and in another
+    // box both (closed), where the two met; else in `to`; else a. In double: a place, no decision.
+    static Vec2<T> crushPoint(Vec2<T> a, Vec2<T> b, const Box<T>& to, const BoxSet<T>& others) {
+        Vec2<T> at = a;
+        bool met = false;
+        auto clipInto = [&](const Box<T>& x, const Box<T>& y) {
+            const Box<T> both{{maxOf(x.lo.x, y.lo.x), maxOf(x.lo.y, y.lo.y)},
+                              {minOf(x.hi.x, y.hi.x), minOf(x.hi.y, y.hi.y)}};
+            if (both.hi.x < both.lo.x || both.hi.y < both.lo.y) return false;
+            double t0 = 0.0, t1 = 1.0;
+            if (!clipSegment(a, b, both, t0, t1)) return false;
+            const double t = 0.5 * (t0 + t1);
+            using S = ScalarTraits<T>;
+            auto lerp = [&](T u, T v) {
+                return S::fromFloat(static_cast<float>(S::toDouble(u) + t * (S::toDouble(v) - S::toDouble(u))));
+            };
+            const Vec2<T> p{lerp(a.x, b.x), lerp(a.y, b.y)};
+            at = {minOf(maxOf(p.x, both.lo.x), both.hi.x), minOf(maxOf(p.y, both.lo.y), both.hi.y)};
+            return true;
+        };
+        others.forEach([&](const Box<T>& o) { met = met || clipInto(to, o); });
+        if (!met) (void)clipInto(to, to);
+        return at;
+    }
+
+    // The part t0..t1 (fractions of a–b) of segment a–b inside the closed box, in double; false
+    // when it misses.
+    static bool clipSegment(Vec2<T> a, Vec2<T> b, const Box<T>& box, double& t0, double& t1) {
+        using S = ScalarTraits<T>;
+        const double p[2] = {S::toDouble(a.x), S::toDouble(a.y)}, q[2] = {S::toDouble(b.x), S::toDouble(b.y)};
+        const double lo[2] = {S::toDouble(box.lo.x), S::toDouble(box.lo.y)};
+        const double hi[2] = {S::toDouble(box.hi.x), S::toDouble(box.hi.y)};
+        for (int k = 0; k < 2; ++k) {
+            const double d = q[k] - p[k];
+            if (d == 0.0) {
+                if (p[k] < lo[k] || hi[k] < p[k]) return false;
+                continue;
+            }
+            double u = (lo[k] - p[k]) / d, v = (hi[k] - p[k]) / d;
+            if (u > v) std::swap(u, v);
+            t0 = std::max(t0, u);
+            t1 = std::min(t1, v);
+        }
+        return t0 <= t1;
     }
 
     // Does the closed segment a–b meet the open convex hull of the 8 points? Separating lines of a
@@ -723,7 +769,9 @@ private:
     // A segment with an end on the box turns with it: boxFrameWraps judges those.
     static bool standsStill(const Nodes& n, const Nodes& before, std::size_t u, const Box<T>& to) {
         const Vec2<T> a = n[u].p, b = n[u + 1].p;
-        if (cornerIndex(to, a) >= 0 || cornerIndex(to, b) >= 0) return false;
+        // A bend on a corner of `to` rode there; an end the box did not carry only stands there.
+        const bool endA = u == 0, endB = u + 2 == n.size();
+        if ((!endA && cornerIndex(to, a) >= 0) || (!endB && cornerIndex(to, b) >= 0)) return false;
         // A carried end's segment turns with the box (boxFrameWraps); a pushed end's stands in place.
         if ((u == 0 && before.front().onBox) || (u + 2 == n.size() && before.back().onBox)) return false;
         if ((u == 0 && !(a == before.front().p)) || (u + 2 == n.size() && !(b == before.back().p))) return true;
@@ -816,6 +864,7 @@ private:
             const bool pushed = pushedTo != nullptr && (towardB ? at + 2 == n.size() : at == 1);
             const Dir<T> back = pushed ? dirOf(*pushedTo - (to.lo - from.lo), f) : dirOf(from.lo, to.lo);
             const Dir<T> last = dirOf(pushed ? *pushedTo : f, n[at].p);
+            const Vec2<T> fEnd = (pushed ? *pushedTo : f) - (to.lo - from.lo); // F's end, seen from `from`
             const int side = crossSign(ray, last);
             if (side == 0) return true;
             const int pivotSide = crossSign(back, dirOf(k0, f));
@@ -827,9 +876,11 @@ private:
                 // Ahead in the turn, or on the ray (the rope along the face) turning into the box.
                 if (!(fromRay == side || (fromRay == 0 && dotSign(ray, kc) > 0 && intoBox))) continue;
                 if (crossSign(kc, last) != side) continue;
-                // A corner f stands on is where the line, flush along the face, starts to turn in.
+                // A corner on F's path (f stands on it, or passes it sliding along the face's line)
+                // is where the line, flush along the face, starts to turn in.
                 const Vec2<T> cj = cornerOf(from, j);
-                if (pivotSide != 0 && !(cj == f) && crossSign(back, dirOf(cj, f)) != pivotSide) continue;
+                const int onPath = crossSign(back, dirOf(cj, f));
+                if (pivotSide != 0 && onPath != pivotSide && !(onPath == 0 && onPathOf(f, cj, fEnd))) continue;
                 if (best >= 0 && crossSign(dirOf(cornerOf(from, best), k0), kc) == side) continue; // later
                 best = j;
             }
@@ -850,6 +901,11 @@ private:
             at = ins;
         }
         return true;
+    }
+
+    // Does c, on the line of F's path f → e, lie on the path (f included, e included)?
+    static bool onPathOf(Vec2<T> f, Vec2<T> c, Vec2<T> e) {
+        return c == f || c == e || (dotSign(dirOf(c, f), dirOf(e, c)) > 0);
     }
 
     // What boxFrameWraps needs of node p on `to`: a corner k (its point before, its two neighbours

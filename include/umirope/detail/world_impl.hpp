@@ -312,12 +312,13 @@ template <class T, class B>
 void BasicWorld<T, B>::carryRope(std::uint32_t s) {
     RopeType& rope = *slots_[s].rope;
     ropeBefore_ = rope;
-    detail::Trap<T> trap;
-    std::size_t box = 0;
-    for (int parts = 1;; parts *= 2) {
-        if (carryInParts(rope, parts, trap, box)) return;
-        if (parts == detail::kMaxBoxParts) break;
+    // The cut names the whole motion's trap: the boxes where they end the frame.
+    detail::Trap<T> trap, finer;
+    std::size_t box = 0, finerBox = 0;
+    if (carryInParts(rope, 1, trap, box)) return;
+    for (int parts = 2; parts <= detail::kMaxBoxParts; parts *= 2) {
         rope = *ropeBefore_;
+        if (carryInParts(rope, parts, finer, finerBox)) return;
     }
     cutRope(s, trap, box);
 }
