@@ -192,8 +192,8 @@ private:
     /// Moves one end from where it is to target through the map (when set): clipped at tile
     /// faces, sliding along them, the rope wrapping on each leg. The faces that stopped it go
     /// to *blocked (when set), for the velocity the end keeps. The boxes of the set collide and
-    /// are wrapped around like tiles. (It returns nothing: no caller needs the motion, and a
-    /// 65816 would pay for its two subtractions.)
+    /// are wrapped around like tiles. It returns nothing: no caller needs the motion, and its
+    /// subtractions would be paid on every move (docs/retro.md, "What the numbers say").
     void moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
                  const detail::BoxSet<T>& boxes = {});
     /// moveEnd's exact path: every move the quiet moves (quiet_moves.hpp) do not answer.

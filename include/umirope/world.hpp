@@ -143,24 +143,27 @@ public:
     [[nodiscard]] Result<Box<T>> box(BoxId id) const;
     /// The live boxes' extents now, px, in creation order (the order step() moves them).
     [[nodiscard]] std::span<const Box<T>> boxes() const { return boxes_; }
-    /// The ropes the last step() cut because a moving box trapped them: the box would carry the
-    /// line into a wall, another box, or itself, or pin it or an end against a wall (in the seam
-    /// between a box's face and another solid, inside their union, after the box's move or the
-    /// rope's own step). A cut rope is
-    /// destroyed, like destroyRope: its id is refused from then on. The game decides what a cut
-    /// means (Umihara Kawase's line snaps back to the lure).
+    /// The ropes the last step() cut because a moving box trapped them, after the box's move or
+    /// the rope's own step. A box traps a rope when it would
+    /// 1. carry the line into a wall, another box, or itself, or
+    /// 2. pin the line or an end against a wall (in the seam between a box's face and another
+    ///    solid, inside their union).
+    /// A cut rope is destroyed, like destroyRope: its id is refused from then on. The game decides
+    /// what a cut means (Umihara Kawase's line snaps back to the lure).
     [[nodiscard]] const std::vector<RopeId>& cutRopes() const { return cut_; }
     /// The same cuts with their reasons and places, in the same order.
     [[nodiscard]] const std::vector<RopeCut<T>>& cuts() const { return cuts_; }
 
     // --- Stepping ----------------------------------------------------------------------------
 
-    /// Advances every rope by one frame. First, each moving box goes to where moveBox put it
-    /// (a box not moved stays), carrying and wrapping the ropes. Then each rope's locked ends that rest on a conveyor
-    /// belt's open top face (belt.hpp) are carried by the belt: driven (driveEnd) to
-    /// carryOnBelt's point, so the rope wraps and unwraps on the way and an end carried to the
-    /// belt's end stays there; then the rope steps. A free end is not carried (it has no
-    /// friction). Maps without belts skip this.
+    /// Advances every rope by one frame, in three phases:
+    /// 1. Each moving box goes to where moveBox put it (a box not moved stays), carrying and
+    ///    wrapping the ropes (stepBoxes()).
+    /// 2. Each rope's locked ends resting on a conveyor belt's open top face (belt.hpp) are driven
+    ///    (driveEnd) to carryOnBelt's point, so the rope wraps and unwraps on the way; an end
+    ///    carried to the belt's end stays there. A free end is not carried (it has no friction);
+    ///    maps without belts skip this phase.
+    /// 3. Each rope steps.
     void step();
     /// The first phase of step() alone: each box goes to where moveBox put it, carrying, pushing
     /// and wrapping the ropes as step() does, but the ropes do not step and frame() does not

@@ -5,22 +5,25 @@
 ///
 /// Sections: Player · Platform · Lure · GameStats · Game.
 ///
-/// A frame, in order: platforms move (carrying a rider, pushing the player out); the world steps:
-/// each platform is one of its moving boxes (World::moveBox), so the line wraps round the
-/// platforms' corners as round tiles', a bend on a platform's corner moves with it, a lure hooked
-/// on a platform's face is carried with it (rope end A, a locked end on the box's face) and a lure
-/// hooked on a belt's top is carried along it (carryOnBelt, belt.hpp); a line the world cut (a
-/// platform trapped it against a wall: World::cutRopes) snaps; the controls and the rope's tension change the player's
-/// velocity; the player's box moves axis by axis through the tiles and platforms (exact tile traversal: no tunnelling
-/// at any speed), a belt under the feet adding its speed along x, and near a 45° slope the feet (the box's bottom
-/// centre) kept on its surface; the rope's end B follows the box's centre along the same two legs (wrapping on the
-/// way); the lure flies, hooks (tile faces, slope diagonals, platforms) or comes back; stalks react; goal and falls are
-/// checked.
+/// A frame, in order:
+/// 1. The platforms move, carrying a rider and pushing the player out.
+/// 2. The world steps. Each platform is one of its moving boxes (World::moveBox), so the line
+///    wraps round a platform's corners as round a tile's, and a bend on one moves with it. A lure
+///    hooked on a platform's face is carried with it (rope end A, a locked end on the box's face);
+///    one hooked on a belt's top is carried along it (carryOnBelt, belt.hpp).
+/// 3. A line the world cut (a platform trapped it against a wall: World::cutRopes) snaps.
+/// 4. The controls and the rope's tension change the player's velocity.
+/// 5. The player's box moves axis by axis through the tiles and platforms (exact tile traversal:
+///    no tunnelling at any speed); a belt under the feet adds its speed along x, and near a 45°
+///    slope the feet (the box's bottom centre) are kept on its surface.
+/// 6. The rope's end B follows the box's centre along the same two legs, wrapping on the way.
+/// 7. The lure flies, hooks (tile faces, slope diagonals, platforms) or comes back.
+/// 8. The stalks react; the goal and falls are checked.
 ///
 /// The rope is the library's Rope with both ends locked: the game drives them (driveEnd), steps
-/// the world once a frame for the platforms and belts, and reads the geometry back; the elasticity is the game's: a
-/// rest length (reeled at reelSpeed) and a spring on the stretch, currentLength − rest, pulling the player toward the
-/// last bend.
+/// the world once a frame for the platforms and belts, and reads the geometry back. The
+/// elasticity is the game's: a rest length (reeled at reelSpeed) and a spring on the stretch,
+/// currentLength − rest, pulling the player toward the last bend.
 
 #include <cstdint>
 #include <optional>

@@ -44,9 +44,8 @@ template <class T>
 inline constexpr bool kCheapSigns = std::is_same_v<T, float>;
 
 /// The cone of the corners alone that a rekeyable cone (EndCertificate::rekeyable) is narrowed
-/// from. Only scalars with costly signs keep one: float builds its cones afresh, and its
-/// certificates stay 48 bytes smaller (with those bytes unused, a float rope stepped about 1 ns
-/// slower at N = 1 in the shared scene).
+/// from. Only scalars with costly signs keep one: float builds its cones afresh, and its ropes
+/// stay smaller and faster without the unused rays (docs/retro.md, "0.2.0 development notes").
 template <class T, bool Kept = !kCheapSigns<T>>
 struct CornersCone {
     Dir<T> cu{};     ///< rekeyable: the cone of the corners alone, from cu to cv
@@ -122,8 +121,8 @@ inline constexpr std::int64_t kConeReachMin = 2;
 inline constexpr std::int64_t kConeReachMax = 64;
 /// Moves to skip building after a build fails (near a corner or a wall, where events come). One:
 /// most failures pass with the move that caused them (a rope released along a face, through the
-/// corner at its hook's side), and the cave benchmark makes 2 % fewer instructions than with 4;
-/// an end that stays where no cone holds still tries only every other move.
+/// corner at its hook's side), and an end where no cone holds tries only every other move.
+/// Measured against 4 in docs/wrapping.md, "Quiet moves".
 inline constexpr std::uint8_t kCertificateCooldown = 1;
 /// float also bounds a cone by a disk about P, of radius the end's distance plus this many tiles:
 /// S must lie in it, so corners beyond it are out of every swept triangle and need not narrow
@@ -168,8 +167,8 @@ bool boxFits(std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1,
 /// How far a box grows past the move it is built for, tiles a side, and so how long it lasts: a
 /// box 9 tiles across holds a pendulum at 10 px/frame about seven frames, one 13 across ten. float
 /// tests a move against the cone in a few operations, so its smaller boxes, cheaper to build,
-/// cost less in all (Shared/umirope 2-3 ns less than with 6); the other scalars pay wide products
-/// per test and keep a box longer (`umirope budget`'s free scene: 15.5 % of a frame, 16.7 % with 4).
+/// cost less in all; the other scalars pay wide products per test and keep a box longer (the
+/// measurements: docs/retro.md, "0.2.0 development notes").
 template <class T>
 inline constexpr std::int64_t kBoxGrow = kCheapSigns<T> ? 4 : 6;
 
@@ -521,8 +520,8 @@ private:
     }
 
     // The bound first, then the corner bits of its columns alone: most rows of G hold a corner
-    // somewhere (the cave benchmark's 86 %), so a look along the whole row first would cost more
-    // than it saves.
+    // somewhere, so a look along the whole row first would cost more than it saves (docs/retro.md,
+    // "0.2.0 development notes").
     bool scanRow(std::int64_t vy) {
         std::int64_t a = 0, b = 0;
         if (!rows_.span(static_cast<double>(vy) * ts_, a, b)) return true;
@@ -837,9 +836,8 @@ void pxAround(T a, T b, std::int64_t lo, std::int64_t hi, std::int64_t& x0, std:
 }
 
 /// A region for an end last moved from a to b: the whole px around that move and two more like
-/// it (a frame's integrate and solve). A cone keyed to it holds while the end stays inside. (In
-/// the shared scene, regions of 4 to 10 moves cost more: their continuations spread too wide to
-/// miss the end's cone.)
+/// it (a frame's integrate and solve). A cone keyed to it holds while the end stays inside.
+/// Longer regions cost more: their continuations spread too wide to miss the end's cone.
 template <class T>
 void motionRegion(Vec2<T> a, Vec2<T> b, Vec2<T>& lo, Vec2<T>& hi, int moves = kMovesAhead) {
     using S = ScalarTraits<T>;
@@ -887,8 +885,8 @@ bool boxInDisk(const EndCertificate<T>& c, Vec2<T> lo, Vec2<T> hi) {
 // A pair has no cone to check by signs: its box must leave the corners out of its hull with
 // the region (pairFit). The least box, else the whole px around the move and two more like it
 // (within the grown box), which passes beside a corner the tiles' box would hull. A grown box
-// is tried first no more: its hull holds more corners, and their signs cost more than it saves
-// (`umirope budget`'s free shared scene: 5,503 cycles with it, 5,380 without).
+// is tried first no more: its hull holds more corners, whose signs cost more than it saves
+// (docs/retro.md, "0.2.0 development notes").
 template <class T>
 bool pairBox(EndCertificate<T>& c, const TileMap& map, Vec2<T> a, Vec2<T> b, const GridBox& box, const GridBox& least) {
     using S = ScalarTraits<T>;

@@ -395,8 +395,8 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     const T wsum = wa + wb;
     if (!(zero < wsum)) return;
     // The end segments' lengths (the seed's CalcRopeLength); the inner part is cached. Each end's
-    // segment toward its neighbour is taken once, for its length and its direction (B's, with no
-    // bend, as A's negated: taken only once B moves, it cost float 3 ns a rope-step; retro.md).
+    // segment is taken once, for its length and direction; with no bend B's is A's negated, always
+    // (deferring it until B moves was slower: docs/retro.md, "0.2.0 development notes").
     const Vec2<T> toA = neighbour(RopeEnd::A) - a_.position;
     const Vec2<T> toB = bends_.empty() ? Vec2<T>{} - toA : neighbour(RopeEnd::B) - b_.position;
     const T lenA = umirope::length(toA, metric_);
