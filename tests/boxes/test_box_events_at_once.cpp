@@ -647,6 +647,62 @@ enum class Pass { Inside, TopLine, Beside, Diagonal, Wall };
 constexpr const char* kPassNames[] = {"face runs over the end", "top face's line through the end", "beside the end",
                                       "a corner's path through the end", "face pushes the end to a wall"};
 
+// What boxPassesEnd watches each frame: the kind of pass, the wall (if any), and the end.
+template <class T>
+struct PassWatch {
+    Pass kind;
+    Poly wall;
+    bool endFree;
+    RopeEnd end;
+    Vec2<T> tp; // the end, as placed
+    int n;      // frames of motion
+    HeldAxis motion;
+};
+
+// Steps the pass's frames: cut only for a crush against the wall, with a crush's reason; a
+// locked end the face ran over rides on the leading face, its other coordinate kept.
+template <class T>
+std::string judgePass(Case<T>& c, const BoxPlan<T>& box, const PassWatch<T>& w, Tally& t) {
+    const Pass kind = w.kind;
+    const Poly& wall = w.wall;
+    const bool endFree = w.endFree;
+    const RopeEnd end = w.end;
+    const Vec2<T> tp = w.tp;
+    const int n = w.n;
+    const HeldAxis motion = w.motion;
+    for (int f = 0; f <= n && !c.cut(); ++f) {
+        if (f < n && !c.moveBoxes({box}, static_cast<std::size_t>(f))) return c.problem;
+        if (!c.step()) return c.problem;
+        const Box<T> b = c.box(0);
+        const bool crushed = kind == Pass::Wall && meets(rect(b), wall);
+        if (!crushed && c.cut()) return c.failed("cut", "no solid traps the end, but the rope was " + c.cutText());
+        if (crushed && !c.cut())
+            return c.failed("not cut", "the box closed on the wall with the end between, but it is " + c.state());
+        if (crushed) {
+            ++t.notes["crushed"];
+            // The line carried down the leading face is crushed with the end: line crushed fits too.
+            const auto cut = c.cutNow();
+            if (!cut || (cut->reason != CutReason::EndPinned && cut->reason != CutReason::EndCrushed &&
+                         cut->reason != CutReason::InSeam && cut->reason != CutReason::LineCrushed))
+                return c.failed("reason",
+                                "want end pinned, end crushed, in a seam or line crushed, got " + c.cutText());
+            if (cut->reason == CutReason::LineCrushed) ++t.notes["crushed, named line crushed"];
+            break;
+        }
+        // A locked end the face ran over rides on the leading face, its other coordinate kept.
+        if (endFree || (kind != Pass::Inside && kind != Pass::Wall)) continue;
+        Vec2<T> want = tp;
+        const T face = motion.sign > 0 ? along(b.hi, motion.axis) : along(b.lo, motion.axis);
+        if (motion.sign > 0 ? face > along(tp, motion.axis) : face < along(tp, motion.axis))
+            along(want, motion.axis) = face;
+        const Vec2<T> got = c.w->rope(c.rope).end(end).position;
+        if (f == n && !(want == tp)) ++t.notes["a locked end pushed"];
+        if (!(got == want))
+            return c.failed("end", "the end is at " + text(got) + ", want " + text(want) + "; " + c.state());
+    }
+    return c.problem;
+}
+
 template <class T>
 std::string boxPassesEnd(std::uint64_t seed, int speed, Random& r, Tally& t) {
     const double v = kSpeeds[speed];
@@ -742,38 +798,7 @@ std::string boxPassesEnd(std::uint64_t seed, int speed, Random& r, Tally& t) {
                                  : std::string());
     if (!c.build(std::move(map), endIsA ? inScalar(shape, tp, to) : inScalar(shape, to, tp), {box})) return c.problem;
     const RopeEnd end = endIsA ? RopeEnd::A : RopeEnd::B;
-    const HeldAxis motion = heldAxis(m, 0);
-    for (int f = 0; f <= n && !c.cut(); ++f) {
-        if (f < n && !c.moveBoxes({box}, static_cast<std::size_t>(f))) return c.problem;
-        if (!c.step()) return c.problem;
-        const Box<T> b = c.box(0);
-        const bool crushed = kind == Pass::Wall && meets(rect(b), wall);
-        if (!crushed && c.cut()) return c.failed("cut", "no solid traps the end, but the rope was " + c.cutText());
-        if (crushed && !c.cut())
-            return c.failed("not cut", "the box closed on the wall with the end between, but it is " + c.state());
-        if (crushed) {
-            ++t.notes["crushed"];
-            // The line carried down the leading face is crushed with the end: line crushed fits too.
-            const auto cut = c.cutNow();
-            if (!cut || (cut->reason != CutReason::EndPinned && cut->reason != CutReason::EndCrushed &&
-                         cut->reason != CutReason::InSeam && cut->reason != CutReason::LineCrushed))
-                return c.failed("reason",
-                                "want end pinned, end crushed, in a seam or line crushed, got " + c.cutText());
-            if (cut->reason == CutReason::LineCrushed) ++t.notes["crushed, named line crushed"];
-            break;
-        }
-        // A locked end the face ran over rides on the leading face, its other coordinate kept.
-        if (endFree || (kind != Pass::Inside && kind != Pass::Wall)) continue;
-        Vec2<T> want = tp;
-        const T face = motion.sign > 0 ? along(b.hi, motion.axis) : along(b.lo, motion.axis);
-        if (motion.sign > 0 ? face > along(tp, motion.axis) : face < along(tp, motion.axis))
-            along(want, motion.axis) = face;
-        const Vec2<T> got = c.w->rope(c.rope).end(end).position;
-        if (f == n && !(want == tp)) ++t.notes["a locked end pushed"];
-        if (!(got == want))
-            return c.failed("end", "the end is at " + text(got) + ", want " + text(want) + "; " + c.state());
-    }
-    return c.problem;
+    return judgePass(c, box, PassWatch<T>{kind, wall, endFree, end, tp, n, heldAxis(m, 0)}, t);
 }
 
 // ---------------------------------------------------------------------------------------------
