@@ -862,6 +862,8 @@ TYPED_TEST_SUITE(BoxEventsAtOnce, Scalars);
 
 TYPED_TEST(BoxEventsAtOnce, TwoBoxesClosingOnALineCutItOnlyAtAGapOfZero) { twoBoxesSweep<TypeParam>(1, 25); }
 
+TYPED_TEST(BoxEventsAtOnce, TwoBoxesClosingOnALineNameWhereTheyMeetInTheCut) { twoBoxesPlaceSweep<TypeParam>(1, 25); }
+
 TYPED_TEST(BoxEventsAtOnce, ABoxReachingATileCornerAsTheLineWrapsItCutsNothing) { tileCornerSweep<TypeParam>(1, 20); }
 
 TYPED_TEST(BoxEventsAtOnce, ABoxPassingTheRopesEndCutsItOnlyWhenCrushed) { passEndSweep<TypeParam>(1, 25); }

@@ -342,7 +342,10 @@ private:
     static bool pathClear(Vec2<T> a, const TileMap& map, const Box<T>& from, const Box<T>& to, const BoxSet<T>& others,
                           const Cutoffs& cut, Trap<T>& trap) {
         const Vec2<T> a1 = targetOf(a, from, to);
-        if (segmentMeetsBoxes(a, a1, others)) return false;
+        if (segmentMeetsBoxes(a, a1, others)) {
+            (void)crushPoint(a, a1, to, others, trap.point);
+            return false;
+        }
         const Entry<T> entry = firstSolidEntry(map, a, a1);
         if (!entry.hit || !cut.before(a, entry.stop)) return true;
         trap.point = entry.stop;
@@ -367,11 +370,13 @@ private:
         auto tile = [&](int vx, int vy) { test(Vec2<T>{tileCoord<T>(vx, ts), tileCoord<T>(vy, ts)}); };
         forEachCornerNear(map, a, b, b1, tile);
         forEachCornerNear(map, a, b1, a1, tile);
+        const bool onTile = hit;
         others.forEach([&](const Box<T>& o) {
             Vec2<T> cs[4];
             cornersOf(o, cs);
             for (const Vec2<T>& c : cs) test(c);
         });
+        if (hit && !onTile) (void)crushPoint(a1, b1, to, others, trap.point);
         return !hit;
     }
 
@@ -682,7 +687,8 @@ private:
                 still =
                     !before[i].onBox && !before[i + 1].onBox && before[i].p == n[u].p && before[i + 1].p == n[u + 1].p;
             if (still && meetsOpenHull(n[u].p, n[u + 1].p, hull)) {
-                trap = {CutReason::LineCrushed, crushPoint(n[u].p, n[u + 1].p, to, others)};
+                trap = {CutReason::LineCrushed, n[u].p};
+                (void)crushPoint(n[u].p, n[u + 1].p, to, others, trap.point);
                 return false;
             }
             // A box sliding along its own face's line, flush on a wall, passes over a line lying
@@ -697,9 +703,9 @@ private:
     }
 
     // Where segment a–b is crushed, for the cut's report: a point of it in `to` and in another
-    // box both (closed), where the two met; else in `to`; else a. In double: a place, no decision.
-    static Vec2<T> crushPoint(Vec2<T> a, Vec2<T> b, const Box<T>& to, const BoxSet<T>& others) {
-        Vec2<T> at = a;
+    // box both (closed), where the two met (true); else, if any, a point of it in `to` (false;
+    // `at` as it was when neither). In double: a place, no decision.
+    static bool crushPoint(Vec2<T> a, Vec2<T> b, const Box<T>& to, const BoxSet<T>& others, Vec2<T>& at) {
         bool met = false;
         auto clipInto = [&](const Box<T>& x, const Box<T>& y) {
             const Box<T> both{{maxOf(x.lo.x, y.lo.x), maxOf(x.lo.y, y.lo.y)},
@@ -718,7 +724,7 @@ private:
         };
         others.forEach([&](const Box<T>& o) { met = met || clipInto(to, o); });
         if (!met) (void)clipInto(to, to);
-        return at;
+        return met;
     }
 
     // The part t0..t1 (fractions of a–b) of segment a–b inside the closed box, in double; false

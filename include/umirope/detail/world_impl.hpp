@@ -308,6 +308,32 @@ void BasicWorld<T, B>::moveBoxes() {
     for (const std::uint32_t s : ropesNearBoxes_) carryRope(s);
 }
 
+namespace detail {
+// Where box i met another box, for a crushed line's report: p moved into the nearest contact
+// (both closed extents) of box i with another box; p itself when box i touches none.
+template <class T>
+Vec2<T> meetingPoint(Vec2<T> p, std::size_t i, const std::vector<Box<T>>& boxes) {
+    Vec2<T> best = p;
+    double bestGap = -1.0;
+    for (std::size_t j = 0; j < boxes.size(); ++j) {
+        const Box<T>& a = boxes[i];
+        const Box<T>& b = boxes[j];
+        const Box<T> both{{maxOf(a.lo.x, b.lo.x), maxOf(a.lo.y, b.lo.y)},
+                          {minOf(a.hi.x, b.hi.x), minOf(a.hi.y, b.hi.y)}};
+        if (j == i || both.hi.x < both.lo.x || both.hi.y < both.lo.y) continue;
+        const Vec2<T> q{minOf(maxOf(p.x, both.lo.x), both.hi.x), minOf(maxOf(p.y, both.lo.y), both.hi.y)};
+        using S = ScalarTraits<T>;
+        const double dx = S::toDouble(q.x) - S::toDouble(p.x), dy = S::toDouble(q.y) - S::toDouble(p.y);
+        const double gap = dx * dx + dy * dy;
+        if (bestGap < 0.0 || gap < bestGap) {
+            bestGap = gap;
+            best = q;
+        }
+    }
+    return best;
+}
+} // namespace detail
+
 template <class T, class B>
 void BasicWorld<T, B>::carryRope(std::uint32_t s) {
     RopeType& rope = *slots_[s].rope;
@@ -320,6 +346,8 @@ void BasicWorld<T, B>::carryRope(std::uint32_t s) {
         rope = *ropeBefore_;
         if (carryInParts(rope, parts, finer, finerBox)) return;
     }
+    if (trap.reason == CutReason::LineCrushed || trap.reason == CutReason::InSeam)
+        trap.point = detail::meetingPoint(trap.point, box, boxes_);
     cutRope(s, trap, box);
 }
 
