@@ -259,10 +259,15 @@ void thrownEndNeverEnters() {
     EXPECT_GT(diagonalStops, umirope::testing::sanitizerScaled(5000));
 }
 
+// The typed tests below run once for float (SlopeCollision/0) and once for Q16.16 (/1).
+template <class T>
+class SlopeCollision : public ::testing::Test {};
+using Scalars = ::testing::Types<float, Fixed>;
+TYPED_TEST_SUITE(SlopeCollision, Scalars);
+
 } // namespace
 
-TEST(SlopeCollision, ThrownEndNeverEntersAnySlopeFloat) { thrownEndNeverEnters<float>(); }
-TEST(SlopeCollision, ThrownEndNeverEntersAnySlopeFixed) { thrownEndNeverEnters<Fixed>(); }
+TYPED_TEST(SlopeCollision, ThrownEndNeverEntersAnySlope) { thrownEndNeverEnters<TypeParam>(); }
 
 namespace {
 

@@ -216,14 +216,17 @@ void throughATip() {
     }
 }
 
+// The typed tests below run once for float (SlopeAdversary/0) and once for Q16.16 (/1).
+template <class T>
+class SlopeAdversary : public ::testing::Test {};
+using Scalars = ::testing::Types<float, Fixed>;
+TYPED_TEST_SUITE(SlopeAdversary, Scalars);
+
 } // namespace
 
-TEST(SlopeAdversary, EndDrivenExactlyAlongTheFaceArrivesFloat) { alongTheFace<float>(); }
-TEST(SlopeAdversary, EndDrivenExactlyAlongTheFaceArrivesFixed) { alongTheFace<Fixed>(); }
-TEST(SlopeAdversary, UlpsEitherSideOfTheFaceStayOutFloat) { ulpsOffTheFace<float>(); }
-TEST(SlopeAdversary, UlpsEitherSideOfTheFaceStayOutFixed) { ulpsOffTheFace<Fixed>(); }
-TEST(SlopeAdversary, EndDrivenThroughATipFloat) { throughATip<float>(); }
-TEST(SlopeAdversary, EndDrivenThroughATipFixed) { throughATip<Fixed>(); }
+TYPED_TEST(SlopeAdversary, EndDrivenExactlyAlongTheFaceArrives) { alongTheFace<TypeParam>(); }
+TYPED_TEST(SlopeAdversary, UlpsEitherSideOfTheFaceStayOut) { ulpsOffTheFace<TypeParam>(); }
+TYPED_TEST(SlopeAdversary, EndDrivenThroughATip) { throughATip<TypeParam>(); }
 
 namespace {
 
@@ -393,16 +396,11 @@ void flushWhileSwinging() {
 
 } // namespace
 
-TEST(SlopeAdversary, LinesThroughTwoCornersUlpPerturbedFloat) { cornerLines<float>(); }
-TEST(SlopeAdversary, LinesThroughTwoCornersUlpPerturbedFixed) { cornerLines<Fixed>(); }
-TEST(SlopeAdversary, EndSlidesDownARampIntoAValleyFloat) { intoTheValley<float>(); }
-TEST(SlopeAdversary, EndSlidesDownARampIntoAValleyFixed) { intoTheValley<Fixed>(); }
-TEST(SlopeAdversary, EndDrivenThroughAPinchOfTwoTipsFloat) { throughThePinch<float>(); }
-TEST(SlopeAdversary, EndDrivenThroughAPinchOfTwoTipsFixed) { throughThePinch<Fixed>(); }
-TEST(SlopeAdversary, EndPulledExactlyThroughATipBendFloat) { pulledThroughTheBend<float>(); }
-TEST(SlopeAdversary, EndPulledExactlyThroughATipBendFixed) { pulledThroughTheBend<Fixed>(); }
-TEST(SlopeAdversary, RopeFlushOnARampWhileTheFarEndSwingsFloat) { flushWhileSwinging<float>(); }
-TEST(SlopeAdversary, RopeFlushOnARampWhileTheFarEndSwingsFixed) { flushWhileSwinging<Fixed>(); }
+TYPED_TEST(SlopeAdversary, LinesThroughTwoCornersUlpPerturbed) { cornerLines<TypeParam>(); }
+TYPED_TEST(SlopeAdversary, EndSlidesDownARampIntoAValley) { intoTheValley<TypeParam>(); }
+TYPED_TEST(SlopeAdversary, EndDrivenThroughAPinchOfTwoTips) { throughThePinch<TypeParam>(); }
+TYPED_TEST(SlopeAdversary, EndPulledExactlyThroughATipBend) { pulledThroughTheBend<TypeParam>(); }
+TYPED_TEST(SlopeAdversary, RopeFlushOnARampWhileTheFarEndSwings) { flushWhileSwinging<TypeParam>(); }
 
 namespace {
 
@@ -510,16 +508,12 @@ TEST(SlopeAdversarySlow, WorldsOnSlopesForAMinuteAndAHalf) {
     worldSweep<Fixed>(6001, 30, 5400);
 }
 
-TEST(SlopeAdversary, EndHeldOnARampByTheRopeNeverDriftsInFloat) {
+TYPED_TEST(SlopeAdversary, EndHeldOnARampByTheRopeNeverDrifts) {
     // B on the face x + y = 48 at (20, 28), held up the slope by A locked past the top tip.
-    restsOnARamp<float>(kRamp, {44, 4}, {20, 28}, true);
+    restsOnARamp<TypeParam>(kRamp, {44, 4}, {20, 28}, true);
 }
-TEST(SlopeAdversary, EndHeldOnARampByTheRopeNeverDriftsInFixed) { restsOnARamp<Fixed>(kRamp, {44, 4}, {20, 28}, true); }
-TEST(SlopeAdversary, EndRestingInAValleyNeverDriftsInFloat) {
-    restsOnARamp<float>(kValley, {16, 2}, {11.5f, 19.5f}, true);
-}
-TEST(SlopeAdversary, EndRestingInAValleyNeverDriftsInFixed) {
-    restsOnARamp<Fixed>(kValley, {16, 2}, {11.5f, 19.5f}, true);
+TYPED_TEST(SlopeAdversary, EndRestingInAValleyNeverDrifts) {
+    restsOnARamp<TypeParam>(kValley, {16, 2}, {11.5f, 19.5f}, true);
 }
 
 namespace {
@@ -619,11 +613,8 @@ void everyNeighbourhood(int stride, int minMotions) {
 
 // Every 7th of the 1296 neighbourhoods by default (every 28th under ASan/UBSan); all of them in
 // the slow suite.
-TEST(SlopeAdversary, NeighbourhoodsOfAVertexDrivenThroughItFloat) {
-    everyNeighbourhood<float>(7 * kSanitizerScale, sanitizerScaled(700));
-}
-TEST(SlopeAdversary, NeighbourhoodsOfAVertexDrivenThroughItFixed) {
-    everyNeighbourhood<Fixed>(7 * kSanitizerScale, sanitizerScaled(700));
+TYPED_TEST(SlopeAdversary, NeighbourhoodsOfAVertexDrivenThroughIt) {
+    everyNeighbourhood<TypeParam>(7 * kSanitizerScale, sanitizerScaled(700));
 }
 TEST(SlopeAdversarySlow, EveryNeighbourhoodOfAVertexDrivenThroughIt) {
     everyNeighbourhood<float>(1, 5000);
@@ -708,5 +699,4 @@ void crackBesideASlope() {
 
 } // namespace
 
-TEST(SlopeAdversary, CrackBesideASlopeStopsAnEndAtItsEndsFloat) { crackBesideASlope<float>(); }
-TEST(SlopeAdversary, CrackBesideASlopeStopsAnEndAtItsEndsFixed) { crackBesideASlope<Fixed>(); }
+TYPED_TEST(SlopeAdversary, CrackBesideASlopeStopsAnEndAtItsEnds) { crackBesideASlope<TypeParam>(); }
