@@ -15,6 +15,7 @@
 #include <initializer_list>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "checkers/exact_check.hpp"
@@ -76,14 +77,21 @@ void sweep(std::uint64_t first, std::uint64_t last, bool fixedPoint, int ropes, 
     ::testing::Test::RecordProperty("cut", std::to_string(cut));
 }
 
+// The typed tests below run once for float (BoxStress/0) and once for Q16.16 (/1).
+template <class T>
+class BoxStress : public ::testing::Test {};
+using Scalars = ::testing::Types<float, Fixed>;
+TYPED_TEST_SUITE(BoxStress, Scalars);
+
 } // namespace
 
 TEST(BoxStress, FloatSeeds1To8BreakNothing) { sweep(1, 8, false, 16, 400); }
 TEST(BoxStress, FixedSeeds1To4BreakNothing) { sweep(1, 4, true, 16, 400); }
 TEST(BoxStress, FloatBoxesAt1000PxPerFrameBreakNothing) { sweep(9, 10, false, 16, 400, 1000.0f); }
 
-TEST(BoxStress, ExactCheckerFloatSeeds11To12BreakNothing) { sweep(11, 12, false, 16, 300, 100.0f, true); }
-TEST(BoxStress, ExactCheckerFixedSeeds11To12BreakNothing) { sweep(11, 12, true, 16, 300, 100.0f, true); }
+TYPED_TEST(BoxStress, ExactCheckerSeeds11To12BreakNothing) {
+    sweep(11, 12, std::is_same_v<TypeParam, Fixed>, 16, 300, 100.0f, true);
+}
 
 TEST(BoxStress, PlacesBoxesAndChecksEveryLiveRopeEveryFrame) {
     auto r = runStress(boxed(3, false, 8, 50));

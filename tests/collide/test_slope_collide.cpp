@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/sanitizer.hpp"
+#include "support/seeds.hpp"
 #include "umirope/detail/clip.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_tools/cave.hpp"
@@ -598,11 +599,10 @@ void randomSlopeMaps(std::uint64_t seed, int trials, int motions) {
 
 } // namespace
 
-TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFreeFloat) {
-    randomSlopeMaps<float>(11, umirope::testing::sanitizerScaled(100), 300);
-}
-TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFreeFixed) {
-    randomSlopeMaps<Fixed>(12, umirope::testing::sanitizerScaled(100), 300);
+// Float draws its maps from seed 11, Q16.16 from seed 12.
+TYPED_TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFree) {
+    using umirope::testing::perScalar;
+    randomSlopeMaps<TypeParam>(perScalar<TypeParam>(11, 12), umirope::testing::sanitizerScaled(100), 300);
 }
 
 namespace {

@@ -7,6 +7,7 @@
 // 2. Without it, a sweep runs all its seeds, a quarter of them under ASan/UBSan (sanitizer.hpp).
 // 3. Each seed's run makes its own Random(seed), so the seeds draw the same cases whatever ran
 //    before them, and a rerun of one seed draws what it drew in the sweep.
+// 4. perScalar: in a typed test over float and Fixed, the seeds or counts each scalar sweeps.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -16,8 +17,10 @@
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "support/sanitizer.hpp"
+#include "umirope/fixed.hpp"
 
 namespace umirope::testing {
 
@@ -84,6 +87,14 @@ SweepTally sweepSeeds(std::uint64_t first, int count, const std::string& what, R
     }
     EXPECT_EQ(t.broken, 0) << t.broken << " of " << t.ran.count << " " << what << "; the first:\n" << t.shown;
     return t;
+}
+
+/// forFloat in a test over float, forFixed in one over Q16.16 (any other T does not compile): a
+/// typed test's sweep keeps the seeds and counts each scalar drew as a test of its own.
+template <class T, class V>
+constexpr V perScalar(V forFloat, V forFixed) {
+    static_assert(std::is_same_v<T, float> || std::is_same_v<T, Fixed>, "perScalar: T is float or Fixed");
+    return std::is_same_v<T, float> ? forFloat : forFixed;
 }
 
 } // namespace umirope::testing

@@ -501,8 +501,10 @@ void restsOnARamp(const char* text, Vec2<float> anchor, Vec2<float> start, bool 
 
 // A quarter of the worlds (and below: of the cases, of the neighbourhoods) under ASan/UBSan
 // (sanitizer.hpp); all of them in `make test`.
-TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFloat) { worldSweep<float>(1, 300); }
-TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopesFixed) { worldSweep<Fixed>(1001, 150); }
+// Float sweeps seeds 1 to 300, Q16.16 seeds 1001 to 1150.
+TYPED_TEST(SlopeAdversary, BothEndsFreeInAWorldFallingOntoSlopes) {
+    worldSweep<TypeParam>(perScalar<TypeParam>(1, 1001), perScalar<TypeParam>(300, 150));
+}
 TEST(SlopeAdversarySlow, WorldsOnSlopesForAMinuteAndAHalf) {
     worldSweep<float>(5001, 60, 5400);
     worldSweep<Fixed>(6001, 30, 5400);
@@ -564,8 +566,10 @@ void oddTileSizes(std::uint64_t first, const std::vector<int>& sizes, int count)
 
 } // namespace
 
-TEST(SlopeAdversary, OddTileSizesKeepInvariantsFloat) { oddTileSizes<float>(50000, {1, 3, 5, 7, 13, 4096}, 60); }
-TEST(SlopeAdversary, OddTileSizesKeepInvariantsFixed) { oddTileSizes<Fixed>(51000, {1, 3, 5, 7, 13, 1000}, 60); }
+// Float from seed 50000 with 4096 px as the largest tile, Q16.16 from 51000 with 1000 px.
+TYPED_TEST(SlopeAdversary, OddTileSizesKeepInvariants) {
+    oddTileSizes<TypeParam>(perScalar<TypeParam>(50000, 51000), {1, 3, 5, 7, 13, perScalar<TypeParam>(4096, 1000)}, 60);
+}
 
 namespace {
 
