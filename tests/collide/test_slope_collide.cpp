@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "support/sanitizer.hpp"
+#include "support/seeds.hpp"
 #include "umirope/detail/clip.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_tools/cave.hpp"
@@ -259,10 +260,15 @@ void thrownEndNeverEnters() {
     EXPECT_GT(diagonalStops, umirope::testing::sanitizerScaled(5000));
 }
 
+// The typed tests below run once for float (SlopeCollision/0) and once for Q16.16 (/1).
+template <class T>
+class SlopeCollision : public ::testing::Test {};
+using Scalars = ::testing::Types<float, Fixed>;
+TYPED_TEST_SUITE(SlopeCollision, Scalars);
+
 } // namespace
 
-TEST(SlopeCollision, ThrownEndNeverEntersAnySlopeFloat) { thrownEndNeverEnters<float>(); }
-TEST(SlopeCollision, ThrownEndNeverEntersAnySlopeFixed) { thrownEndNeverEnters<Fixed>(); }
+TYPED_TEST(SlopeCollision, ThrownEndNeverEntersAnySlope) { thrownEndNeverEnters<TypeParam>(); }
 
 namespace {
 
@@ -593,11 +599,10 @@ void randomSlopeMaps(std::uint64_t seed, int trials, int motions) {
 
 } // namespace
 
-TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFreeFloat) {
-    randomSlopeMaps<float>(11, umirope::testing::sanitizerScaled(100), 300);
-}
-TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFreeFixed) {
-    randomSlopeMaps<Fixed>(12, umirope::testing::sanitizerScaled(100), 300);
+// Float draws its maps from seed 11, Q16.16 from seed 12.
+TYPED_TEST(SlopeCollision, LongMotionsAcrossRandomSlopesStayFree) {
+    using umirope::testing::perScalar;
+    randomSlopeMaps<TypeParam>(perScalar<TypeParam>(11, 12), umirope::testing::sanitizerScaled(100), 300);
 }
 
 namespace {
