@@ -678,3 +678,186 @@ TEST(ContinuityJudge, PassesTheMovingBoxScenes) {
     carriedAndRiding<float>();
     carriedAndRiding<Fixed>();
 }
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// A box's corner meets the rope's own free end (found by the fair box stress)
+
+// One of four views of a canonical scene in (0, 600) px: transposed, then mirrored in x, or not.
+// These keep the canonical bottom face and its corners off the top face: a free end there would
+// ride the box, not be pushed or left.
+struct View {
+    bool mirror = false, transpose = false;
+    Vec2<float> point(Vec2<float> p) const {
+        if (transpose) p = {p.y, p.x};
+        if (mirror) p.x = 600 - p.x;
+        return p;
+    }
+    Vec2<float> motion(Vec2<float> d) const {
+        if (transpose) d = {d.y, d.x};
+        if (mirror) d.x = -d.x;
+        return d;
+    }
+    // The box with canonical top-left lo and size, as (top-left, size) in this view.
+    std::pair<Vec2<float>, Vec2<float>> box(Vec2<float> lo, Vec2<float> size) const {
+        const Vec2<float> a = point(lo), b = point(lo + size);
+        return {{std::min(a.x, b.x), std::min(a.y, b.y)}, {std::abs(b.x - a.x), std::abs(b.y - a.y)}};
+    }
+    std::string name() const {
+        return std::string(transpose ? "transposed" : "as drawn") + (mirror ? ", mirrored" : "");
+    }
+};
+
+constexpr View kViews[] = {{false, false}, {true, false}, {false, true}, {true, true}};
+
+// A multiple of 1/64 px in [lo, hi]: exact in float and Q16.16, sums of a few stay exact.
+float grid64(std::mt19937& rng, float lo, float hi) {
+    std::uniform_int_distribution<int> d(static_cast<int>(lo * 64), static_cast<int>(hi * 64));
+    return static_cast<float>(d(rng)) / 64;
+}
+
+// A locked end A, a free end B, bends between, slack: a rope that stays as the box leaves it.
+// The boxes its bends rest on are made first.
+template <class T>
+void slackRope(Scene<T>& s, const View& v, Vec2<float> a, std::vector<Vec2<float>> bends, Vec2<float> b) {
+    RopeDef<T> d;
+    d.endA = at<T>(v.point(a).x, v.point(a).y);
+    d.endB = at<T>(v.point(b).x, v.point(b).y);
+    float length = 8;
+    Vec2<float> last = a;
+    for (const Vec2<float> p : bends) {
+        d.bends.push_back(at<T>(v.point(p).x, v.point(p).y));
+        length += std::hypot(p.x - last.x, p.y - last.y);
+        last = p;
+    }
+    d.length = num<T>(length + std::hypot(b.x - last.x, b.y - last.y));
+    d.mode = RopeMode::Rope; // slack: a rod would push the free end out to its length
+    d.lockedA = true;
+    auto made = s.w.createRope(d);
+    ASSERT_TRUE(made) << s.name << ": " << made.error().message;
+    s.rope = made.value();
+}
+
+template <class T>
+void endAtCorner(std::mt19937& rng, const View& v, float speed) {
+    // Free end B rests at a box's bottom-right corner, the line running down-left from it to the
+    // hook. The box moves left and down, steeper than the line: its corner sweeps into the line
+    // from the end itself, and the line wraps the corner (it was cut: the corner's path starting
+    // on the end was taken for no crossing).
+    const Vec2<float> size{grid64(rng, 4, 40), grid64(rng, 4, 40)}, c{200 + size.x, 100 + size.y};
+    const Vec2<float> a{c.x - grid64(rng, 20, 90), c.y + grid64(rng, 5, 60)};
+    // The corner stays right of the hook: past it, the line would run straight again.
+    const float slope = (a.y - c.y) / (c.x - a.x), dx = std::min(grid64(rng, 1.0f / 64, 1) * speed, (c.x - a.x) / 2);
+    const Vec2<float> d{-dx, dx * slope * 2 + 1.0f / 64};
+    Scene<T> s(TileMap::create(75, 75, 8).value(), v.name() + ", box " + std::to_string(size.x) + "x" +
+                                                       std::to_string(size.y) + " moving (" + std::to_string(d.x) +
+                                                       ", " + std::to_string(d.y) + ") px/frame");
+    const auto [lo, sz] = v.box({200, 100}, size);
+    s.box(lo, sz);
+    slackRope(s, v, a, {}, c);
+    s.watch();
+    const Vec2<float> dv = v.motion(d);
+    Vec2<T> at0 = s.w.box(s.boxes[0]).value().lo;
+    at0 = {at0.x + num<T>(dv.x), at0.y + num<T>(dv.y)};
+    s.move(s.boxes[0], at0);
+    if (!s.step()) return;
+    ASSERT_FALSE(s.cut()) << s.name << ": cut, want the line wrapped on the box's corner";
+    // Next to the end, the line bends on the corner the end was left at (a steep, fast box may
+    // bring its bottom face past the hook's height: the line then wraps its other corner too).
+    const Box<T> now = s.w.box(s.boxes[0]).value();
+    const Vec2<float> want = v.point(c + d);
+    Vec2<T> corner = now.lo;
+    for (const Vec2<T> k : {now.lo, now.hi, Vec2<T>{now.lo.x, now.hi.y}, Vec2<T>{now.hi.x, now.lo.y}})
+        if (std::hypot(ScalarTraits<T>::toFloat(k.x) - want.x, ScalarTraits<T>::toFloat(k.y) - want.y) < 1) corner = k;
+    const auto& bends = s.w.rope(s.rope).bends();
+    ASSERT_FALSE(bends.empty()) << s.name << ": " << s.line();
+    EXPECT_EQ(bends.back().point, corner) << s.name << ": " << s.line();
+}
+
+template <class T>
+void endSlidesOffFace(std::mt19937& rng, const View& v, float speed) {
+    // Free end B lies on a box's bottom face, e px from its bottom-left corner, the line wrapped
+    // round that corner up to the hook. The box moves right past B (and down, pushing it, or
+    // along the face): when the corner passes B the line lets go of it and runs straight (it was
+    // left bent the wrong way round the corner, or wrapped again on it, and cut as unheld).
+    const Vec2<float> size{grid64(rng, 4, 40), grid64(rng, 4, 40)}, c{200, 100 + size.y};
+    const float e = grid64(rng, 1.0f / 64, std::min(size.x - 1, 8.0f));
+    const Vec2<float> a{c.x - grid64(rng, 0, 10), c.y - size.y - grid64(rng, 10, 80)}, b{c.x + e, c.y};
+    const float dx = std::max(grid64(rng, 0.25f, 1) * speed, 1.0f / 64);
+    const Vec2<float> d{dx, std::uniform_int_distribution<int>(0, 2)(rng) == 0 ? 0.0f : grid64(rng, 0, 1) * dx};
+    Scene<T> s(TileMap::create(75, 75, 8).value(), v.name() + ", box " + std::to_string(size.x) + "x" +
+                                                       std::to_string(size.y) + ", end " + std::to_string(e) +
+                                                       " px from the corner, moving (" + std::to_string(d.x) + ", " +
+                                                       std::to_string(d.y) + ") px/frame");
+    const auto [lo, sz] = v.box({200, 100}, size);
+    s.box(lo, sz);
+    slackRope(s, v, a, {c}, b);
+    s.watch();
+    const Vec2<float> dv = v.motion(d);
+    for (float moved = 0; moved <= e && s.frame < 2000;) {
+        const Vec2<T> was = s.w.box(s.boxes[0]).value().lo;
+        s.move(s.boxes[0], {was.x + num<T>(dv.x), was.y + num<T>(dv.y)});
+        if (!s.step()) return;
+        ASSERT_FALSE(s.cut()) << s.name << ": cut on frame " << s.frame << ", want the line let go";
+        moved += dx;
+        if (moved <= e) continue;
+        EXPECT_TRUE(s.w.rope(s.rope).bends().empty())
+            << s.name << ", frame " << s.frame << ": the corner passed the end; " << s.line();
+    }
+}
+
+template <class T>
+void endAtCornerPushed(std::mt19937& rng, const View& v, float speed, bool bottomOut) {
+    // Free end B rests at a box's bottom-left corner; the box moves left and down over it. Both
+    // faces meet B at once: the one its segment leaves outward pushes it (the bottom face when
+    // the line runs right-down, the left face when it runs left-up), so the line stays out of
+    // the box (it was pushed by the left face whatever the line did, and cut).
+    const Vec2<float> size{grid64(rng, 4, 40), grid64(rng, 4, 40)}, c{200, 100 + size.y};
+    const Vec2<float> off{grid64(rng, 5, 90), grid64(rng, 5, 90)};
+    const Vec2<float> a = bottomOut ? c + off : c - off;
+    const Vec2<float> d{-std::max(grid64(rng, 0, 1) * speed, 1.0f / 64),
+                        std::max(grid64(rng, 0, 1) * speed, 1.0f / 64)};
+    Scene<T> s(TileMap::create(75, 75, 8).value(), v.name() + ", box " + std::to_string(size.x) + "x" +
+                                                       std::to_string(size.y) + ", line " +
+                                                       (bottomOut ? "right-down" : "left-up") + ", moving (" +
+                                                       std::to_string(d.x) + ", " + std::to_string(d.y) + ") px/frame");
+    const auto [lo, sz] = v.box({200, 100}, size);
+    s.box(lo, sz);
+    slackRope(s, v, a, {}, c);
+    s.watch();
+    const Vec2<float> dv = v.motion(d);
+    const Vec2<T> was = s.w.box(s.boxes[0]).value().lo;
+    s.move(s.boxes[0], {was.x + num<T>(dv.x), was.y + num<T>(dv.y)});
+    s.w.stepBoxes();
+    if (!s.judged("box step")) return;
+    ASSERT_FALSE(s.cut()) << s.name << ": cut, want the end pushed out";
+    const Box<T> now = s.w.box(s.boxes[0]).value();
+    const Vec2<T> end = s.w.rope(s.rope).endB().position, start = at<T>(v.point(c).x, v.point(c).y);
+    if (bottomOut) {
+        EXPECT_EQ(end, (Vec2<T>{start.x, now.hi.y})) << s.name << ": want it on the bottom face; " << s.line();
+    } else {
+        const T face = v.mirror ? now.hi.x : now.lo.x;
+        EXPECT_EQ(end, (Vec2<T>{face, start.y})) << s.name << ": want it on the side face; " << s.line();
+    }
+}
+
+template <class T>
+void cornerMeetsEndSweep() {
+    std::mt19937 rng(32);
+    for (const float speed : {0.01f, 1.0f, 3.0f, 40.0f, 1000.0f})
+        for (const View& v : kViews)
+            for (int k = 0; k < 8; ++k) {
+                endAtCorner<T>(rng, v, speed);
+                endSlidesOffFace<T>(rng, v, speed);
+                // Transposed, the canonical bottom-left corner is a top one: the end would ride.
+                if (!v.transpose) endAtCornerPushed<T>(rng, v, speed, k % 2 == 0);
+            }
+}
+
+} // namespace
+
+TEST(BoxContinuity, ABoxCornerLeavingAFreeEndWrapsOrLetsGoOfTheLine) {
+    cornerMeetsEndSweep<float>();
+    cornerMeetsEndSweep<Fixed>();
+}

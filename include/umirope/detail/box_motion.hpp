@@ -21,6 +21,7 @@
 // The rope is worked on as a small polyline (its ends and bends), copied out and back.
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <utility>
@@ -147,8 +148,8 @@ struct BoxMotion {
         trap = {CutReason::Wound, to.lo};
         Cutoffs cutoffs;
         Pushes pushes;
-        pushes.hasA = !carriedA && pushTarget(wasA, from, to, pushes.toA) >= 0;
-        pushes.hasB = !carriedB && pushTarget(wasB, from, to, pushes.toB) >= 0;
+        pushes.hasA = !carriedA && pushTarget(wasA, before[1].p, from, to, pushes.toA) >= 0;
+        pushes.hasB = !carriedB && pushTarget(wasB, before[before.size() - 2].p, from, to, pushes.toB) >= 0;
         if (!moveRuns(nodes, map, from, to, others, budget, cutoffs, pushes)) return false;
         if (!pathsClear(before, map, from, to, others, cutoffs, trap)) return false;
         settleSides(nodes);
@@ -158,9 +159,12 @@ struct BoxMotion {
         if (carriedA) rope.a_.previous = rope.a_.previous + (rope.a_.position - wasA);
         if (carriedB) rope.b_.previous = rope.b_.previous + (rope.b_.position - wasB);
         trap = {CutReason::EndPinned, to.lo};
-        if (!push(rope, map, from, to, velocity, others, carriedA, carriedB, trap)) return false;
+        if (!push(rope, map, from, to, velocity, others, before, trap)) return false;
         extract(rope, nodes);
         trap = {CutReason::Wound, to.lo};
+        // A pushed end moves with the box's face: a bend beside it the line no longer turns
+        // round (the end slid past the corner along the face) lets go.
+        if (!releaseLoose(nodes, map, every, budget)) return false;
         if (!wrapCorners(nodes, before, map, from, to, others, budget)) return false;
         if (!sweepMissesStillSegments(nodes, before, map, from, to, others, trap)) return false;
         if (!holds(nodes, map, every, trap)) return false;
@@ -584,15 +588,17 @@ private:
 
     // 3. Ends the box ran over (inside the area it swept, not merely where it now stands: a
     // fast box passes over an end in one step): pushed to its leading face along the axis they
-    // met it by, moving with the box on that axis (at its velocity d for the frame). An end pinned against a wall stays
-    // in: trapped. Ends the box carried are not pushed: they rode on its face.
+    // met it by, moving with the box on that axis (at its velocity d for the frame). An end
+    // pinned against a wall stays in: trapped. Ends the box carried (`before`: the rope as the
+    // step found it) are not pushed: they rode on its face.
     static bool push(Rope& rope, const TileMap& map, const Box<T>& from, const Box<T>& to, Vec2<T> d,
-                     const BoxSet<T>& others, bool carriedA, bool carriedB, Trap<T>& trap) {
+                     const BoxSet<T>& others, const Nodes& before, Trap<T>& trap) {
         for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
-            if (e == RopeEnd::A ? carriedA : carriedB) continue;
-            Particle<T>& p = e == RopeEnd::A ? rope.a_ : rope.b_;
+            const bool isA = e == RopeEnd::A;
+            if ((isA ? before.front() : before.back()).onBox) continue;
+            Particle<T>& p = isA ? rope.a_ : rope.b_;
             Vec2<T> target;
-            const int axis = pushTarget(p.position, from, to, target);
+            const int axis = pushTarget(p.position, before[isA ? 1 : before.size() - 2].p, from, to, target);
             if (axis < 0) continue;
             rope.moveEnd(e, target, &map, nullptr, others);
             trap.point = p.position;
@@ -603,11 +609,11 @@ private:
         return true;
     }
 
-    // Where the box's motion pushes an end at q: onto its leading face along the axis returned
-    // (0 x, 1 y), or −1 when the box never reaches q.
-    static int pushTarget(Vec2<T> q, const Box<T>& from, const Box<T>& to, Vec2<T>& target) {
+    // Where the box's motion pushes an end at q (its segment running to `next`): onto its leading
+    // face along the axis returned (0 x, 1 y), or −1 when the box never reaches q.
+    static int pushTarget(Vec2<T> q, Vec2<T> next, const Box<T>& from, const Box<T>& to, Vec2<T>& target) {
         const Vec2<T> d = to.lo - from.lo;
-        const int axis = entryAxis(q, d, from, segmentMeetsOpenBox(q, q, to));
+        const int axis = entryAxis(q, next, d, from, segmentMeetsOpenBox(q, q, to));
         if (axis >= 0)
             target =
                 axis == 0 ? Vec2<T>{d.x > T{} ? to.hi.x : to.lo.x, q.y} : Vec2<T>{q.x, d.y > T{} ? to.hi.y : to.lo.y};
@@ -617,11 +623,13 @@ private:
     // Seen from the box, a point q moves by −d. The axis (0 x, 1 y) of the face through which that
     // motion enters the open box `from` (the slab entered last), or −1 when it never does. In
     // double: whether a box grazing an end pushes it is physics, not safety (the check at the end
-    // judges the rope exactly). `inside`: q ends inside the box, so it surely met it.
-    static int entryAxis(Vec2<T> q, Vec2<T> d, const Box<T>& from, bool inside) {
+    // judges the rope exactly). `inside`: q ends inside the box, so it surely met it. Both slabs
+    // entered at once (q at a corner, or the motion through one): the face its segment to `next`
+    // leaves outward pushes it, so the segment stays out of the box.
+    static int entryAxis(Vec2<T> q, Vec2<T> next, Vec2<T> d, const Box<T>& from, bool inside) {
         using S = ScalarTraits<T>;
         auto f = [](T v) { return S::toDouble(v); };
-        double enter = -1e300, leave = 1e300;
+        double enter = -1e300, leave = 1e300, entered[2] = {-1e300, -1e300};
         int axis = -1;
         for (int k = 0; k < 2; ++k) {
             const double qk = f(k == 0 ? q.x : q.y), dk = -f(k == 0 ? d.x : d.y);
@@ -632,6 +640,7 @@ private:
             }
             double t0 = (lo - qk) / dk, t1 = (hi - qk) / dk;
             if (t0 > t1) std::swap(t0, t1);
+            entered[k] = t0;
             if (t0 > enter) {
                 enter = t0;
                 axis = k;
@@ -639,6 +648,13 @@ private:
             leave = std::min(leave, t1);
         }
         if (axis < 0) return -1;
+        if (entered[0] == entered[1]) {
+            auto outward = [&](int k) {
+                const double dk = k == 0 ? f(d.x) : f(d.y), away = k == 0 ? f(next.x) - f(q.x) : f(next.y) - f(q.y);
+                return dk * away > 0.0;
+            };
+            if (outward(0) != outward(1)) axis = outward(0) ? 0 : 1;
+        }
         if (inside) return axis;
         return (enter < leave && enter < 1.0 && leave > 0.0) ? axis : -1;
     }
@@ -656,8 +672,13 @@ private:
                 for (std::size_t u = 0; u + 1 < n.size(); ++u) {
                     if (!standsStill(n, before, u, to)) continue;
                     double t = 0.0;
-                    if (!pushesInto(from, k, c0, c1, n[u].p, n[u + 1].p, u == 0, u + 2 == n.size(), t) || !(t < best))
+                    if (!pushesInto(from, k, c0, c1, n[u].p, n[u + 1].p, u == 0, u + 2 == n.size(), t)) continue;
+                    const Vec2<T> a0 = u == 0 ? before.front().p : n[u].p;
+                    const Vec2<T> b0 = u + 2 == n.size() ? before.back().p : n[u + 1].p;
+                    if ((!(a0 == n[u].p) || !(b0 == n[u + 1].p)) &&
+                        !crossesMoving(c0, c1, a0, n[u].p, b0, n[u + 1].p, t))
                         continue;
+                    if (!(t < best)) continue;
                     best = t;
                     corner = k;
                     seg = u;
@@ -807,7 +828,8 @@ private:
         // wraps nothing (sweepMissesStillSegments judges that).
         const int sa = orientSign(c0, c1, a), sb = orientSign(c0, c1, b);
         const int boxSide = orientSign(c0, c1, cornerOf(from, (k + 2) & 3));
-        auto through = [&](Vec2<T> p) { return dotSign(dirOf(p, c0), dirOf(c1, p)) > 0; };
+        // (A path that starts on the end, the end left at the corner, meets it there too.)
+        auto through = [&](Vec2<T> p) { return p == c0 || dotSign(dirOf(p, c0), dirOf(c1, p)) > 0; };
         const bool atEnd = boxSide != 0 && ((sa == 0 && endA && sb == boxSide && through(a)) ||
                                             (sb == 0 && endB && sa == boxSide && through(b)));
         if (sa * sb >= 0 && !atEnd) return false;
@@ -819,6 +841,42 @@ private:
         const double d1 = ux * (f(c1.y) - f(a.y)) - uy * (f(c1.x) - f(a.x));
         t = d0 == d1 ? 0.0 : d0 / (d0 - d1);
         return true;
+    }
+
+    // A segment with an end the box pushed moved with it: its ends went a0 → a1 and b0 → b1 (the
+    // chord of the push) while the corner went c0 → c1. Does the corner cross it strictly inside,
+    // at a time t in [0, 1]? A corner that passes the pushed end as the face slides by it only
+    // touches the end there. In double: a physics decision (the check at the end is exact).
+    static bool crossesMoving(Vec2<T> c0, Vec2<T> c1, Vec2<T> a0, Vec2<T> a1, Vec2<T> b0, Vec2<T> b1, double& t) {
+        using S = ScalarTraits<T>;
+        auto v = [](Vec2<T> p) { return Vec2<double>{S::toDouble(p.x), S::toDouble(p.y)}; };
+        auto cross = [](Vec2<double> p, Vec2<double> q) { return p.x * q.y - p.y * q.x; };
+        const Vec2<double> da = v(a1) - v(a0), u0 = v(b0) - v(a0), du = v(b1) - v(b0) - da;
+        const Vec2<double> w0 = v(c0) - v(a0), dw = v(c1) - v(c0) - da;
+        // cross(u(t), w(t)) = f0 + f1 t + f2 t²: the corner's side of the moving segment.
+        const double f0 = cross(u0, w0), f1 = cross(u0, dw) + cross(du, w0), f2 = cross(du, dw);
+        double roots[2];
+        int count = 0;
+        if (f2 == 0.0) {
+            if (f1 != 0.0) roots[count++] = -f0 / f1;
+        } else if (const double disc = f1 * f1 - 4.0 * f2 * f0; disc > 0.0) {
+            const double q = -0.5 * (f1 + std::copysign(std::sqrt(disc), f1));
+            roots[count++] = q / f2;
+            if (q != 0.0) roots[count++] = f0 / q;
+            if (count == 2 && roots[1] < roots[0]) std::swap(roots[0], roots[1]);
+        }
+        constexpr double kInside = 1e-9; // of the segment's length: a touch at an end is no crossing
+        for (int r = 0; r < count; ++r) {
+            const double at = roots[r];
+            if (!(at >= 0.0 && at <= 1.0)) continue;
+            const Vec2<double> u = u0 + du * at, w = w0 + dw * at;
+            const double uu = u.x * u.x + u.y * u.y, s = (u.x * w.x + u.y * w.y) / uu;
+            if (uu > 0.0 && s > kInside && s < 1.0 - kInside) {
+                t = at;
+                return true;
+            }
+        }
+        return false;
     }
 
     // The corner moving c0 → c1 caught segment seg (a → b): it becomes a bend between them, and
