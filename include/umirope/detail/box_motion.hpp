@@ -438,18 +438,21 @@ private:
             }
             const Vec2<T> firstFrom = n[first].p, lastFrom = n[last].p;
             for (std::size_t k = first; k <= last; ++k) n[k].p = targetOf(n[k].p, from, to);
-            const std::size_t size = n.size();
             // Seen from the box, an outer segment turns from where it started, or from where it
             // released the run's bend next to it (then it ran along that bend's line).
             if (last + 1 < n.size() &&
                 !boxFrameWraps(n, last, true, released.hasB ? released.b : dirOf(n[last + 1].p, lastFrom), lastFrom,
                                from, to, map, others, budget, last + 2 == n.size() ? pushes.b() : nullptr))
                 return false;
+            // Toward B the wraps and unwraps lie past the run; toward A, before it: they move it.
+            const std::size_t size = n.size();
             if (first >= 1 &&
                 !boxFrameWraps(n, first, false, released.hasA ? released.a : dirOf(n[first - 1].p, firstFrom),
                                firstFrom, from, to, map, others, budget, first == 1 ? pushes.a() : nullptr))
                 return false;
-            i = last + (n.size() - size); // on past the run: its nodes stand where the box put them
+            // On past the run: its nodes stand where the box put them.
+            i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(last + n.size()) -
+                                         static_cast<std::ptrdiff_t>(size));
         }
         return true;
     }
@@ -522,6 +525,51 @@ private:
         return t >= 0.0 && t <= 1.0 ? t : never;
     }
 
+    // Seen from the box, the run's outer corner k (n[at]) holds its segment to the fixed
+    // neighbour F, which moves by −d. When F's path crosses the line of a face at k beyond the
+    // face's other corner j, the segment lies along that face and j catches it: the earliest such
+    // time t in [0, 1], and the segment's direction from F then (from j toward k). In double: it
+    // orders the catch against the sweep's own events (the result is judged exactly).
+    static bool faceCatch(const Nodes& n, std::size_t at, bool towardB, const Box<T>& from, const Box<T>& to,
+                          Dir<T>& ray, double& t) {
+        const int k = cornerIndex(from, n[at].p);
+        if (k < 0 || (towardB ? at + 1 >= n.size() : at == 0)) return false;
+        const Vec2<T> f = n[towardB ? at + 1 : at - 1].p;
+        if (cornerIndex(from, f) >= 0) return false;
+        using S = ScalarTraits<T>;
+        auto v = [](Vec2<T> p) { return Vec2<double>{S::toDouble(p.x), S::toDouble(p.y)}; };
+        const Vec2<double> d = v(to.lo) - v(from.lo), fd = v(f), k0 = v(cornerOf(from, k)),
+                           in = v(cornerOf(from, (k + 2) & 3));
+        bool found = false;
+        for (const int j : {(k + 1) & 3, (k + 3) & 3}) {
+            const Vec2<double> j0 = v(cornerOf(from, j));
+            const int o = j0.y == k0.y ? 1 : 0, a = 1 - o; // the face's line is coordinate o = k0's
+            auto c = [](Vec2<double> p, int i) { return i == 0 ? p.x : p.y; };
+            const double inward = c(in, o) > c(k0, o) ? 1.0 : -1.0, dO = c(d, o);
+            if (!((c(fd, o) - c(k0, o)) * inward <= 0.0 && -dO * inward > 0.0)) continue;
+            const double tc = (c(fd, o) - c(k0, o)) / dO;
+            const double beyond = (c(fd, a) - c(d, a) * tc - c(j0, a)) * (c(j0, a) - c(k0, a));
+            if (!(tc >= 0.0 && tc <= 1.0 && beyond > 0.0) || (found && !(tc < t))) continue;
+            found = true;
+            t = tc;
+            ray = dirOf(cornerOf(from, k), cornerOf(from, j));
+        }
+        return found;
+    }
+
+    // When the node at `at` would let go of the line (releaseTime for a run's outer bend; for a
+    // lone bend, when it crosses the line between its two neighbours; never for an end).
+    static double releaseAt(const Nodes& n, std::size_t at, bool towardB, bool inRun, Vec2<T> d) {
+        if (at == 0 || at + 1 >= n.size()) return std::numeric_limits<double>::infinity();
+        if (inRun) return releaseTime(n, at, towardB, d);
+        using S = ScalarTraits<T>;
+        auto v = [](Vec2<T> p) { return Vec2<double>{S::toDouble(p.x), S::toDouble(p.y)}; };
+        auto cross = [](Vec2<double> p, Vec2<double> q) { return p.x * q.y - p.y * q.x; };
+        const Vec2<double> m = v(n[at].p), b = v(n[at - 1].p), l = v(n[at + 1].p) - b, dd = v(d);
+        const double den = cross(dd, l), t = den == 0.0 ? -1.0 : -cross(m - b, l) / den;
+        return t >= 0.0 && t <= 1.0 ? t : std::numeric_limits<double>::infinity();
+    }
+
     // One outer segment's sweep (toward B: the run's last node moving about the node after it; else
     // its first node about the node before), releasing the run's outer bends on the way. `lonely`:
     // the sweep stopped where a lone bend's line runs straight (sweepRun decides); `ray` is there.
@@ -540,9 +588,18 @@ private:
                 across = towardB ? n[at - 1].p : n[at + 1].p;
                 stop.point = &across;
             }
+            // Seen from the box, the segment may lie onto a face and catch its next corner before
+            // the line lets go of this node: the sweep stops there (a tie goes to the catch: the
+            // line along a tile's face meets the box's face on the same line) and boxFrameWraps
+            // takes the rest of the motion from that corner.
+            double catchAt = 2.0;
+            Dir<T> catchRay{};
+            const bool catches = !resumed && faceCatch(n, at, towardB, from, to, catchRay, catchAt) &&
+                                 catchAt <= releaseAt(n, at, towardB, first < last, to.lo - from.lo);
+            if (catches) stop = SweepStop<T>{nullptr, catchRay};
             const Vec2<T> s = n[at].p, e = targetOf(s, from, to);
             const Dir<T>* start = resumed ? &ray : nullptr;
-            SweepStop<T>* stopAt = bend ? &stop : nullptr;
+            SweepStop<T>* stopAt = bend || catches ? &stop : nullptr;
             const std::size_t size = n.size();
             if (towardB) {
                 TowardB<T> right{n, last, budget};
@@ -552,7 +609,7 @@ private:
                 if (!sweepLeg(left, map, s, e, others, start, stopAt)) return false;
                 last = last + n.size() - size;
             }
-            if (!stop.reached) return true;
+            if (!stop.reached || catches) return true;
             ray = stop.at;
             if (stop.point) {
                 lonely = true;
