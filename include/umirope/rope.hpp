@@ -30,6 +30,8 @@ namespace umirope {
 namespace detail {
 template <class T, class B>
 struct BoxMotion;
+template <class T, class B>
+struct RopeBounds;
 } // namespace detail
 
 /// What the length constraint corrects.
@@ -273,6 +275,8 @@ private:
     friend struct RopeSnapshotAccess; // snapshot.hpp: saves and restores the private state
     template <class, class>
     friend struct detail::BoxMotion; // box_motion.hpp: moves the bends and ends a moving box carries
+    template <class, class>
+    friend struct detail::RopeBounds; // rope_bounds.hpp: reads the ends and the bends' cached box
 };
 
 /// The float rope with a std::deque of bends: what most games want.

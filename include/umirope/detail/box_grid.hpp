@@ -74,6 +74,11 @@ public:
         if (!framed || !frameHolds(all_)) newFrame();
     }
 
+    /// True when the grid holds no box.
+    bool empty() const { return boxes_.empty(); }
+    /// The union of the boxes' closed extents, px (when not empty()): clearOf's first test.
+    const Box<T>& extent() const { return all_; }
+
     /// True when no box's closed extent meets the closed box [lo, hi], px.
     bool clearOf(Vec2<T> lo, Vec2<T> hi) const {
         if (boxes_.empty() || !meets(all_, lo, hi)) return true;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <type_traits>
 
 #include "umirope/box.hpp"
 #include "umirope/detail/box_grid.hpp"
@@ -72,6 +73,20 @@ BoxPlaceFault boxPlaceFault(Vec2<T> position, Vec2<T> size) {
     if (!(std::abs(x) < limit) || !(std::abs(y) < limit) || !(std::abs(x1) < limit) || !(std::abs(y1) < limit))
         return BoxPlaceFault::PastLimit;
     return BoxPlaceFault::None;
+}
+
+/// boxPlaceFault(position, size) == None for a size known to have no fault (a live box's). A
+/// float position that is not finite fails the limit test (NaN and ∞ compare false); Fixed's
+/// non-finite values are in range, so they are tested apart.
+template <class T>
+bool boxMoveFits(Vec2<T> position, Vec2<T> size) {
+    using S = ScalarTraits<T>;
+    if constexpr (!std::is_floating_point_v<T>)
+        if (!S::isFinite(position.x) || !S::isFinite(position.y)) return false;
+    const double limit = kCoordinateLimit;
+    const double x = S::toFloat(position.x), y = S::toFloat(position.y);
+    const double x1 = x + S::toFloat(size.x), y1 = y + S::toFloat(size.y);
+    return std::abs(x) < limit && std::abs(y) < limit && std::abs(x1) < limit && std::abs(y1) < limit;
 }
 
 /// A box's values: finite, a size over 0 px, and all of it inside kCoordinateLimit. `what`

@@ -8,6 +8,7 @@
 
 #include "umirope/belt.hpp"
 #include "umirope/detail/box_motion.hpp"
+#include "umirope/detail/rope_bounds.hpp"
 #include "umirope/world.hpp"
 
 namespace umirope {
@@ -234,9 +235,8 @@ Status BasicWorld<T, B>::moveBox(BoxId id, Vec2<T> position) {
     // The checks of boxSlotOf and checkBoxPlace, with the messages made only for a refusal.
     const std::size_t at = liveBoxIndex(id);
     if (at == static_cast<std::size_t>(-1)) return Error{"moveBox: " + boxSlotOf(id).error().message};
-    const Vec2<T> size = boxSizes_[at];
-    if (detail::boxPlaceFault(position, size) != detail::BoxPlaceFault::None)
-        return detail::checkBoxPlace(position, size, "moveBox");
+    const Vec2<T> size = boxSizes_[at]; // checked when the box was made
+    if (!detail::boxMoveFits(position, size)) return detail::checkBoxPlace(position, size, "moveBox");
     const Box<T> to{position, position + size};
     if (!(to.lo.x < to.hi.x) || !(to.lo.y < to.hi.y)) return Error{"moveBox: the box's size rounds to 0 px there"};
     boxTargets_[at] = position;
@@ -287,24 +287,39 @@ template <class T, class B>
 void BasicWorld<T, B>::moveBoxes() {
     ropesNearBoxes_.clear();
     swept_.clear();
+    // One pass over the boxes: each one's place before, its place after, and its swept extent
+    // when it moves, with the union of those.
+    boxesFrom_.resize(boxes_.size());
+    Box<T> all{};
     for (std::size_t i = 0; i < boxes_.size(); ++i) {
-        const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]}, &from = boxes_[i];
+        const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]}, from = boxes_[i];
+        boxesFrom_[i] = from;
+        boxes_[i] = to;
         if (to == from) continue;
-        swept_.push_back({{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
-                          {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}});
+        const Box<T> sw{{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
+                        {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}};
+        all = swept_.empty() ? sw
+                             : Box<T>{{minOf(all.lo.x, sw.lo.x), minOf(all.lo.y, sw.lo.y)},
+                                      {maxOf(all.hi.x, sw.hi.x), maxOf(all.hi.y, sw.hi.y)}};
+        swept_.push_back(sw);
     }
-    if (swept_.empty()) return; // no box moves: moveBoxNow would leave every rope as it is
-    sweptGrid_.update(swept_);
+    if (swept_.empty()) {
+        boxes_ = boxesFrom_; // as they stood, to the bit (a target of −0 where +0 stands)
+        return;              // no box moves: moveBoxNow would leave every rope as it is
+    }
     // A rope no swept box reaches is never touched by one, so its bounds hold for the whole box
-    // step: BoxMotion::apply would leave it at its first test.
+    // step: BoxMotion::apply would leave it at its first test. The swept boxes' grid is made only
+    // for a rope that reaches their union (its own first test).
+    bool gridded = false;
     Vec2<T> lo, hi;
     for (std::size_t s = 0; s < slots_.size(); ++s) {
-        if (!slots_[s].rope) continue;
+        if (!slots_[s].rope || detail::RopeBounds<T, B>::misses(*slots_[s].rope, all)) continue;
         detail::BoxMotion<T, B>::bounds(*slots_[s].rope, lo, hi);
+        if (hi.x < all.lo.x || all.hi.x < lo.x || hi.y < all.lo.y || all.hi.y < lo.y) continue;
+        if (!gridded) sweptGrid_.update(swept_);
+        gridded = true;
         if (!sweptGrid_.clearOf(lo, hi)) ropesNearBoxes_.push_back(static_cast<std::uint32_t>(s));
     }
-    boxesFrom_ = boxes_;
-    for (std::size_t i = 0; i < boxes_.size(); ++i) boxes_[i] = Box<T>{boxTargets_[i], boxTargets_[i] + boxSizes_[i]};
     for (const std::uint32_t s : ropesNearBoxes_) carryRope(s);
 }
 
@@ -379,16 +394,18 @@ void BasicWorld<T, B>::stepBoxes() {
 
 template <class T, class B>
 void BasicWorld<T, B>::cutRopesBrokenByBoxes() {
+    if (boxGrid_.empty()) return; // clearOf passes every rope
     Vec2<T> lo, hi;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         Slot& s = slots_[i];
-        if (!s.rope) continue;
-        // stillHolds' own first test, through the grid: no box near, nothing to check.
+        // stillHolds' own first test, through the grid: no box near, nothing to check. The
+        // boxes' union first, from the ropes' side (rope_bounds.hpp).
+        if (!s.rope || detail::RopeBounds<T, B>::misses(*s.rope, boxGrid_.extent())) continue;
         detail::BoxMotion<T, B>::bounds(*s.rope, lo, hi);
+        if (boxGrid_.clearOf(lo, hi)) continue;
         detail::Trap<T> trap;
-        if (boxGrid_.clearOf(lo, hi) || detail::BoxMotion<T, B>::stillHolds(*s.rope, *map_, boxes_, scratch_, trap))
-            continue;
-        cutRope(i, trap, boxAt(trap.point));
+        if (!detail::BoxMotion<T, B>::stillHolds(*s.rope, *map_, boxes_, scratch_, trap))
+            cutRope(i, trap, boxAt(trap.point));
     }
 }
 
