@@ -324,8 +324,11 @@ BENCHMARK(SharedBox2DChainOneWorld)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(SharedB2Rope)->Name("Shared/b2rope")->Apply(sharedArgs);
 
+// N = 1000 as well: there the 100 moving boxes' own cost (100 moveBox calls and the box step,
+// the same each frame whatever N) is spread over ten times the ropes, and the ratio shows what a
+// rope pays beside them.
 void boxedArgs(benchmark::internal::Benchmark* b) {
-    b->Arg(1)->Arg(100)->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(kSharedRepeats);
+    b->Arg(1)->Arg(100)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(kSharedRepeats);
 }
 BENCHMARK(SharedUmiropeBoxStill)->Name("Shared/umirope_box_still")->Apply(boxedArgs);
 BENCHMARK(SharedUmiropeBoxesMoving)->Name("Shared/umirope_boxes_moving")->Apply(boxedArgs);
