@@ -843,6 +843,45 @@ void endAtCornerPushed(std::mt19937& rng, const View& v, float speed, bool botto
 }
 
 template <class T>
+void faceOntoTileFace(const View& v, float speed) {
+    // The line runs from hook A up over a box's top-left corner and along the top of a tile
+    // (144, 208)-(152, 216) to end B, both ends locked. The box rises 3 px: its top comes onto
+    // the tile's top line, and the line, lifted off the tile, lies over both its top corners. (The
+    // stress scenes where this order once went wrong are test_box_cut_snapshots.cpp's.)
+    TileMap map = TileMap::create(75, 75, 8).value();
+    const auto [tlo, tsz] = v.box({144, 208}, {8, 8});
+    map.setSolid(static_cast<int>(tlo.x) / 8, static_cast<int>(tlo.y) / 8, true);
+    Scene<T> s(std::move(map), v.name() + " at " + std::to_string(speed) + " px/frame");
+    const auto [lo, sz] = v.box({109, 208.25f}, {15, 25});
+    s.box(lo, sz);
+    RopeDef<T> d;
+    auto p = [&](float x, float y) { return at<T>(v.point({x, y}).x, v.point({x, y}).y); };
+    d.endA = p(106, 209.125f);
+    d.endB = p(176.75f, 208.375f); // below the box's top: the line from its corner runs into it
+    d.bends = {p(109, 208.25f), p(144, 208), p(152, 208)};
+    d.length = num<T>(80);
+    d.lockedA = d.lockedB = true;
+    auto made = s.w.createRope(d);
+    ASSERT_TRUE(made) << s.name << ": " << made.error().message;
+    s.rope = made.value();
+    s.watch();
+    const Vec2<float> up = v.motion({0, -speed});
+    for (float risen = 0; risen < 3; risen += speed) {
+        const Vec2<T> was = s.w.box(s.boxes[0]).value().lo;
+        s.move(s.boxes[0], {was.x + num<T>(up.x), was.y + num<T>(up.y)});
+        if (!s.step()) return;
+        ASSERT_FALSE(s.cut()) << s.name << ": cut on frame " << s.frame << ", want the line lifted";
+    }
+    const Box<T> now = s.w.box(s.boxes[0]).value();
+    const auto& bends = s.w.rope(s.rope).bends();
+    ASSERT_EQ(bends.size(), 2u) << s.name << ": want the box's two top corners; " << s.line();
+    const Vec2<T> corners[] = {now.lo, now.hi, {now.lo.x, now.hi.y}, {now.hi.x, now.lo.y}};
+    for (const Bend<T>& b : bends)
+        EXPECT_NE(std::find(std::begin(corners), std::end(corners), b.point), std::end(corners))
+            << s.name << ": a bend off the box's corners; " << s.line();
+}
+
+template <class T>
 void cornerMeetsEndSweep() {
     std::mt19937 rng(32);
     for (const float speed : {0.01f, 1.0f, 3.0f, 40.0f, 1000.0f})
@@ -856,6 +895,14 @@ void cornerMeetsEndSweep() {
 }
 
 } // namespace
+
+TEST(BoxContinuity, ABoxFaceComingOntoATilesFaceLiftsTheLineOffIt) {
+    for (const float v : {1.0f / 64, 1.0f, 3.0f, 40.0f})
+        for (const View& view : kViews) {
+            faceOntoTileFace<float>(view, v);
+            faceOntoTileFace<Fixed>(view, v);
+        }
+}
 
 TEST(BoxContinuity, ABoxCornerLeavingAFreeEndWrapsOrLetsGoOfTheLine) {
     cornerMeetsEndSweep<float>();
