@@ -5,6 +5,9 @@
 // Each file is one scene the box step once got wrong (docs/wrapping.md, "Moving boxes"):
 //   seed5_10pxf_cave3_frame6: a free end at a box's corner, met on both axes at once, pushed by
 //     the face its line does not leave;
+//   seed14_1pxf, seed31_1pxf, seed40_100pxf, seed55_100pxf: a free end the box's face pushes
+//     and then slides off over the face's corner (the corner was judged against the chord of the
+//     push, as if the end moved from the start, and caught the line it only touched);
 //   the others: a line lying along a tile's face, met by a box's face on the same line (the
 //     sweep unwrapped the tile before the box's corner caught the line).
 #include <gtest/gtest.h>
@@ -33,7 +36,7 @@ std::vector<std::filesystem::path> cutScenes() {
 
 TEST(BoxCutScenes, AFrameOfFreeLanesCutsNothingAndKeepsEveryRopeExact) {
     const auto files = cutScenes();
-    ASSERT_EQ(files.size(), 8u);
+    ASSERT_EQ(files.size(), 12u);
     for (const auto& file : files) {
         auto loaded = loadSnapshotFile<float>(file.string());
         ASSERT_TRUE(loaded) << file << ": " << loaded.error().message;

@@ -148,8 +148,9 @@ struct BoxMotion {
         trap = {CutReason::Wound, to.lo};
         Cutoffs cutoffs;
         Pushes pushes;
-        pushes.hasA = !carriedA && pushTarget(wasA, before[1].p, from, to, pushes.toA) >= 0;
-        pushes.hasB = !carriedB && pushTarget(wasB, before[before.size() - 2].p, from, to, pushes.toB) >= 0;
+        pushes.hasA = !carriedA && pushTarget(wasA, before[1].p, from, to, pushes.toA, &pushes.fromA) >= 0;
+        pushes.hasB =
+            !carriedB && pushTarget(wasB, before[before.size() - 2].p, from, to, pushes.toB, &pushes.fromB) >= 0;
         if (!moveRuns(nodes, map, from, to, others, budget, cutoffs, pushes)) return false;
         if (!pathsClear(before, map, from, to, others, cutoffs, trap)) return false;
         settleSides(nodes);
@@ -165,7 +166,7 @@ struct BoxMotion {
         // A pushed end moves with the box's face: a bend beside it the line no longer turns
         // round (the end slid past the corner along the face) lets go.
         if (!releaseLoose(nodes, map, every, budget)) return false;
-        if (!wrapCorners(nodes, before, map, from, to, others, budget)) return false;
+        if (!wrapCorners(nodes, before, map, from, to, others, budget, pushes)) return false;
         if (!sweepMissesStillSegments(nodes, before, map, from, to, others, trap)) return false;
         if (!holds(nodes, map, every, trap)) return false;
         if (!store(rope, nodes)) return false;
@@ -417,6 +418,7 @@ private:
     struct Pushes {
         Vec2<T> toA{}, toB{};
         bool hasA = false, hasB = false;
+        double fromA = 0.0, fromB = 0.0; // when the face meets each end, in fractions of the motion
         const Vec2<T>* a() const { return hasA ? &toA : nullptr; }
         const Vec2<T>* b() const { return hasB ? &toB : nullptr; }
     };
@@ -667,10 +669,14 @@ private:
     }
 
     // Where the box's motion pushes an end at q (its segment running to `next`): onto its leading
-    // face along the axis returned (0 x, 1 y), or −1 when the box never reaches q.
-    static int pushTarget(Vec2<T> q, Vec2<T> next, const Box<T>& from, const Box<T>& to, Vec2<T>& target) {
+    // face along the axis returned (0 x, 1 y), or −1 when the box never reaches q. `met`: when
+    // the face meets it, in fractions of the motion (it stands still until then).
+    static int pushTarget(Vec2<T> q, Vec2<T> next, const Box<T>& from, const Box<T>& to, Vec2<T>& target,
+                          double* met = nullptr) {
         const Vec2<T> d = to.lo - from.lo;
-        const int axis = entryAxis(q, next, d, from, segmentMeetsOpenBox(q, q, to));
+        double enter = 0.0;
+        const int axis = entryAxis(q, next, d, from, segmentMeetsOpenBox(q, q, to), enter);
+        if (met) *met = std::clamp(enter, 0.0, 1.0);
         if (axis >= 0)
             target =
                 axis == 0 ? Vec2<T>{d.x > T{} ? to.hi.x : to.lo.x, q.y} : Vec2<T>{q.x, d.y > T{} ? to.hi.y : to.lo.y};
@@ -683,7 +689,7 @@ private:
     // judges the rope exactly). `inside`: q ends inside the box, so it surely met it. Both slabs
     // entered at once (q at a corner, or the motion through one): the face its segment to `next`
     // leaves outward pushes it, so the segment stays out of the box.
-    static int entryAxis(Vec2<T> q, Vec2<T> next, Vec2<T> d, const Box<T>& from, bool inside) {
+    static int entryAxis(Vec2<T> q, Vec2<T> next, Vec2<T> d, const Box<T>& from, bool inside, double& entry) {
         using S = ScalarTraits<T>;
         auto f = [](T v) { return S::toDouble(v); };
         double enter = -1e300, leave = 1e300, entered[2] = {-1e300, -1e300};
@@ -712,13 +718,14 @@ private:
             };
             if (outward(0) != outward(1)) axis = outward(0) ? 0 : 1;
         }
+        entry = enter;
         if (inside) return axis;
         return (enter < leave && enter < 1.0 && leave > 0.0) ? axis : -1;
     }
 
     // 4. Corners whose paths cross a segment: the earliest crossing is wrapped, then the next.
     static bool wrapCorners(Nodes& n, const Nodes& before, const TileMap& map, const Box<T>& from, const Box<T>& to,
-                            const BoxSet<T>& others, int& budget) {
+                            const BoxSet<T>& others, int& budget, const Pushes& pushes) {
         for (int guard = 0; guard < 64; ++guard) {
             int corner = -1;
             std::size_t seg = 0;
@@ -730,11 +737,10 @@ private:
                     if (!standsStill(n, before, u, to)) continue;
                     double t = 0.0;
                     if (!pushesInto(from, k, c0, c1, n[u].p, n[u + 1].p, u == 0, u + 2 == n.size(), t)) continue;
-                    const Vec2<T> a0 = u == 0 ? before.front().p : n[u].p;
-                    const Vec2<T> b0 = u + 2 == n.size() ? before.back().p : n[u + 1].p;
-                    if ((!(a0 == n[u].p) || !(b0 == n[u + 1].p)) &&
-                        !crossesMoving(c0, c1, a0, n[u].p, b0, n[u + 1].p, t))
-                        continue;
+                    const EndPath a{u == 0 ? before.front().p : n[u].p, n[u].p, u == 0 ? pushes.fromA : 0.0};
+                    const EndPath b{u + 2 == n.size() ? before.back().p : n[u + 1].p, n[u + 1].p,
+                                    u + 2 == n.size() ? pushes.fromB : 0.0};
+                    if ((!(a.p0 == a.p1) || !(b.p0 == b.p1)) && !crossesMoving(c0, c1, a, b, t)) continue;
                     if (!(t < best)) continue;
                     best = t;
                     corner = k;
@@ -900,17 +906,49 @@ private:
         return true;
     }
 
-    // A segment with an end the box pushed moved with it: its ends went a0 → a1 and b0 → b1 (the
-    // chord of the push) while the corner went c0 → c1. Does the corner cross it strictly inside,
-    // at a time t in [0, 1]? A corner that passes the pushed end as the face slides by it only
-    // touches the end there. In double: a physics decision (the check at the end is exact).
-    static bool crossesMoving(Vec2<T> c0, Vec2<T> c1, Vec2<T> a0, Vec2<T> a1, Vec2<T> b0, Vec2<T> b1, double& t) {
+    // A segment end's path over the motion: at p0 until `start` (when the box's face meets it),
+    // then straight to p1 at the motion's end (an end the box pushed; one it did not: p0 == p1).
+    struct EndPath {
+        Vec2<T> p0{}, p1{};
+        double start = 0.0;
+        Vec2<double> at(double t) const {
+            using S = ScalarTraits<T>;
+            const Vec2<double> a{S::toDouble(p0.x), S::toDouble(p0.y)}, b{S::toDouble(p1.x), S::toDouble(p1.y)};
+            if (!(t > start)) return a;
+            return start < 1.0 ? a + (b - a) * ((t - start) / (1.0 - start)) : b;
+        }
+    };
+
+    // A segment with an end the box pushed moved with it, while the corner went c0 → c1. Does
+    // the corner cross it strictly inside, at a time t in [0, 1]? A corner that passes the pushed
+    // end as its face slides by only touches the end: the end stands until the face meets it,
+    // then rides it. Each piece of the motion (split where each end starts to move) is linear in
+    // every point, so the corner's side of the segment is a quadratic there. In double: a
+    // physics decision (the check at the end is exact).
+    static bool crossesMoving(Vec2<T> c0, Vec2<T> c1, const EndPath& a, const EndPath& b, double& t) {
         using S = ScalarTraits<T>;
-        auto v = [](Vec2<T> p) { return Vec2<double>{S::toDouble(p.x), S::toDouble(p.y)}; };
+        const Vec2<double> k0{S::toDouble(c0.x), S::toDouble(c0.y)}, k1{S::toDouble(c1.x), S::toDouble(c1.y)};
+        double knots[4] = {0.0, a.start, b.start, 1.0};
+        std::sort(knots, knots + 4);
+        for (int i = 0; i + 1 < 4; ++i) {
+            const double t0 = knots[i], t1 = knots[i + 1];
+            if (!(t1 > t0) || t0 < 0.0 || t1 > 1.0) continue;
+            const Vec2<double> a0 = a.at(t0), b0 = b.at(t0), c = k0 + (k1 - k0) * t0;
+            const double span = t1 - t0;
+            const Vec2<double> va = (a.at(t1) - a0) * (1.0 / span), vb = (b.at(t1) - b0) * (1.0 / span);
+            if (crossesInPiece(b0 - a0, vb - va, c - a0, (k1 - k0) - va, span, t)) {
+                t += t0;
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // u(τ) = u0 + du τ (the segment), w(τ) = w0 + dw τ (the corner from its start): the first τ in
+    // [0, span] where the corner lies on the segment strictly inside.
+    static bool crossesInPiece(Vec2<double> u0, Vec2<double> du, Vec2<double> w0, Vec2<double> dw, double span,
+                               double& t) {
         auto cross = [](Vec2<double> p, Vec2<double> q) { return p.x * q.y - p.y * q.x; };
-        const Vec2<double> da = v(a1) - v(a0), u0 = v(b0) - v(a0), du = v(b1) - v(b0) - da;
-        const Vec2<double> w0 = v(c0) - v(a0), dw = v(c1) - v(c0) - da;
-        // cross(u(t), w(t)) = f0 + f1 t + f2 t²: the corner's side of the moving segment.
         const double f0 = cross(u0, w0), f1 = cross(u0, dw) + cross(du, w0), f2 = cross(du, dw);
         double roots[2];
         int count = 0;
@@ -925,7 +963,7 @@ private:
         constexpr double kInside = 1e-9; // of the segment's length: a touch at an end is no crossing
         for (int r = 0; r < count; ++r) {
             const double at = roots[r];
-            if (!(at >= 0.0 && at <= 1.0)) continue;
+            if (!(at >= 0.0 && at <= span)) continue;
             const Vec2<double> u = u0 + du * at, w = w0 + dw * at;
             const double uu = u.x * u.x + u.y * u.y, s = (u.x * w.x + u.y * w.y) / uu;
             if (uu > 0.0 && s > kInside && s < 1.0 - kInside) {
