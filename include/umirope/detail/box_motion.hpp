@@ -29,6 +29,7 @@
 
 #include "umirope/detail/assert.hpp"
 #include "umirope/detail/boxes.hpp"
+#include "umirope/detail/certificate.hpp"
 #include "umirope/detail/wrap.hpp"
 #include "umirope/rope.hpp"
 
@@ -121,6 +122,9 @@ Box<T> partWay(Vec2<T> from, Vec2<T> to, Vec2<T> size, int k, int parts) {
     const Box<T> at{lo, lo + size}, stay{from, from + size};
     return at.lo.x < at.hi.x && at.lo.y < at.hi.y ? at : stay;
 }
+
+/// The cross product p × q in double, for the box step's timing decisions (never its safety).
+inline double crossOf(Vec2<double> p, Vec2<double> q) { return p.x * q.y - p.y * q.x; }
 
 template <class T, class B>
 struct BoxMotion {
@@ -538,13 +542,11 @@ private:
         if (k < 0 || (towardB ? at + 1 >= n.size() : at == 0)) return false;
         const Vec2<T> f = n[towardB ? at + 1 : at - 1].p;
         if (cornerIndex(from, f) >= 0) return false;
-        using S = ScalarTraits<T>;
-        auto v = [](Vec2<T> p) { return Vec2<double>{S::toDouble(p.x), S::toDouble(p.y)}; };
-        const Vec2<double> d = v(to.lo) - v(from.lo), fd = v(f), k0 = v(cornerOf(from, k)),
-                           in = v(cornerOf(from, (k + 2) & 3));
+        const Vec2<double> d = doublesOf(to.lo) - doublesOf(from.lo), fd = doublesOf(f),
+                           k0 = doublesOf(cornerOf(from, k)), in = doublesOf(cornerOf(from, (k + 2) & 3));
         bool found = false;
         for (const int j : {(k + 1) & 3, (k + 3) & 3}) {
-            const Vec2<double> j0 = v(cornerOf(from, j));
+            const Vec2<double> j0 = doublesOf(cornerOf(from, j));
             const int o = j0.y == k0.y ? 1 : 0, a = 1 - o; // the face's line is coordinate o = k0's
             auto c = [](Vec2<double> p, int i) { return i == 0 ? p.x : p.y; };
             const double inward = c(in, o) > c(k0, o) ? 1.0 : -1.0, dO = c(d, o);
@@ -564,11 +566,8 @@ private:
     static double releaseAt(const Nodes& n, std::size_t at, bool towardB, bool inRun, Vec2<T> d) {
         if (at == 0 || at + 1 >= n.size()) return std::numeric_limits<double>::infinity();
         if (inRun) return releaseTime(n, at, towardB, d);
-        using S = ScalarTraits<T>;
-        auto v = [](Vec2<T> p) { return Vec2<double>{S::toDouble(p.x), S::toDouble(p.y)}; };
-        auto cross = [](Vec2<double> p, Vec2<double> q) { return p.x * q.y - p.y * q.x; };
-        const Vec2<double> m = v(n[at].p), b = v(n[at - 1].p), l = v(n[at + 1].p) - b, dd = v(d);
-        const double den = cross(dd, l), t = den == 0.0 ? -1.0 : -cross(m - b, l) / den;
+        const Vec2<double> m = doublesOf(n[at].p), b = doublesOf(n[at - 1].p), l = doublesOf(n[at + 1].p) - b;
+        const double den = crossOf(doublesOf(d), l), t = den == 0.0 ? -1.0 : -crossOf(m - b, l) / den;
         return t >= 0.0 && t <= 1.0 ? t : std::numeric_limits<double>::infinity();
     }
 
@@ -912,8 +911,7 @@ private:
         Vec2<T> p0{}, p1{};
         double start = 0.0;
         Vec2<double> at(double t) const {
-            using S = ScalarTraits<T>;
-            const Vec2<double> a{S::toDouble(p0.x), S::toDouble(p0.y)}, b{S::toDouble(p1.x), S::toDouble(p1.y)};
+            const Vec2<double> a = doublesOf(p0), b = doublesOf(p1);
             if (!(t > start)) return a;
             return start < 1.0 ? a + (b - a) * ((t - start) / (1.0 - start)) : b;
         }
@@ -926,8 +924,7 @@ private:
     // every point, so the corner's side of the segment is a quadratic there. In double: a
     // physics decision (the check at the end is exact).
     static bool crossesMoving(Vec2<T> c0, Vec2<T> c1, const EndPath& a, const EndPath& b, double& t) {
-        using S = ScalarTraits<T>;
-        const Vec2<double> k0{S::toDouble(c0.x), S::toDouble(c0.y)}, k1{S::toDouble(c1.x), S::toDouble(c1.y)};
+        const Vec2<double> k0 = doublesOf(c0), k1 = doublesOf(c1);
         double knots[4] = {0.0, a.start, b.start, 1.0};
         std::sort(knots, knots + 4);
         for (int i = 0; i + 1 < 4; ++i) {
@@ -948,8 +945,7 @@ private:
     // [0, span] where the corner lies on the segment strictly inside.
     static bool crossesInPiece(Vec2<double> u0, Vec2<double> du, Vec2<double> w0, Vec2<double> dw, double span,
                                double& t) {
-        auto cross = [](Vec2<double> p, Vec2<double> q) { return p.x * q.y - p.y * q.x; };
-        const double f0 = cross(u0, w0), f1 = cross(u0, dw) + cross(du, w0), f2 = cross(du, dw);
+        const double f0 = crossOf(u0, w0), f1 = crossOf(u0, dw) + crossOf(du, w0), f2 = crossOf(du, dw);
         double roots[2];
         int count = 0;
         if (f2 == 0.0) {

@@ -337,9 +337,8 @@ Vec2<T> meetingPoint(Vec2<T> p, std::size_t i, const std::vector<Box<T>>& boxes)
                           {minOf(a.hi.x, b.hi.x), minOf(a.hi.y, b.hi.y)}};
         if (j == i || both.hi.x < both.lo.x || both.hi.y < both.lo.y) continue;
         const Vec2<T> q{minOf(maxOf(p.x, both.lo.x), both.hi.x), minOf(maxOf(p.y, both.lo.y), both.hi.y)};
-        using S = ScalarTraits<T>;
-        const double dx = S::toDouble(q.x) - S::toDouble(p.x), dy = S::toDouble(q.y) - S::toDouble(p.y);
-        const double gap = dx * dx + dy * dy;
+        const Vec2<double> at = doublesOf(p);
+        const double gap = distance2(at.x, at.y, q);
         if (bestGap < 0.0 || gap < bestGap) {
             bestGap = gap;
             best = q;
