@@ -217,8 +217,16 @@ private:
     /// cuts it when even the finest split of the motion traps it (see kMaxBoxParts).
     void carryRope(std::uint32_t s);
     /// The frame's box motion split into `parts` equal moves, each box in turn within each part.
-    /// False when one traps the rope: `trap` says why, `box` which box moved.
+    /// At the finest split a part that traps the rope is split again (carryPartFiner). False
+    /// when one traps the rope: `trap` says why, `box` which box moved.
     bool carryInParts(RopeType& rope, int parts, detail::Trap<T>& trap, std::size_t& box);
+    /// One move of every box from `now` to `next` (updated in place), each box in turn, carrying
+    /// the rope. False when one traps it.
+    bool carryStep(RopeType& rope, std::vector<Box<T>>& now, const std::vector<Box<T>>& next, detail::Trap<T>& trap,
+                   std::size_t& box);
+    /// The part partStart_ → partNext_ split into up to kMaxBoxParts equal moves, from partRope_:
+    /// false when even that finest split traps the rope.
+    bool carryPartFiner(RopeType& rope);
     /// After the ropes' step: cuts each rope that now breaks the invariants beside a box
     /// (BoxMotion::stillHolds), asking only those whose bounds meet a box in the grid.
     void cutRopesBrokenByBoxes();
@@ -257,6 +265,10 @@ private:
     std::vector<Box<T>> boxesFrom_;             // where the boxes stood before this frame's box step
     std::vector<Box<T>> boxesPart_;             // where they stand part-way through it
     std::optional<RopeType> ropeBefore_;        // the rope carryRope works on, as it was
+    // A part of the finest split, split again: where the boxes start and end it, where they
+    // stand part-way through it and next, and the rope as it was at its start.
+    std::vector<Box<T>> partStart_, partNext_, subPart_, subNext_;
+    std::optional<RopeType> partRope_;
     Vec2<T> gravity_{};
     std::vector<Slot> slots_;
     std::size_t live_ = 0;

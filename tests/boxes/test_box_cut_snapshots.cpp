@@ -8,6 +8,11 @@
 //   seed14_1pxf, seed31_1pxf, seed40_100pxf, seed55_100pxf: a free end the box's face pushes
 //     and then slides off over the face's corner (the corner was judged against the chord of the
 //     push, as if the end moved from the start, and caught the line it only touched);
+//   seed22_100pxf, seed23_100pxf, seed88_100pxf_cave3: a free end a box's face pushes while
+//     the face's corner slides past it within the finest split of the motion (the end went on
+//     to the face's line beyond the corner; the part that traps the line is split again);
+//   seed88_100pxf_cave7: a box rising under a hook on its top pushes the free end above onto the
+//     hook's very point (two ends at one point were taken for a crushed line);
 //   the others: a line lying along a tile's face, met by a box's face on the same line (the
 //     sweep unwrapped the tile before the box's corner caught the line).
 #include <gtest/gtest.h>
@@ -36,7 +41,7 @@ std::vector<std::filesystem::path> cutScenes() {
 
 TEST(BoxCutScenes, AFrameOfFreeLanesCutsNothingAndKeepsEveryRopeExact) {
     const auto files = cutScenes();
-    ASSERT_EQ(files.size(), 12u);
+    ASSERT_EQ(files.size(), 16u);
     for (const auto& file : files) {
         auto loaded = loadSnapshotFile<float>(file.string());
         ASSERT_TRUE(loaded) << file << ": " << loaded.error().message;

@@ -108,8 +108,10 @@ bool onTop(const Box<T>& b, Vec2<T> p) {
 /// The finest split of one frame's box motion the world tries before it cuts a rope. A motion the
 /// box step cannot carry in one piece (events it cannot order within the frame: two boxes closing
 /// on the line, a box and a tile corner, a box and the rope's own end) is retried in 2, 4, … 64
-/// equal parts, all boxes moving together. 64 is the fair stress's reference (stress.hpp): a
-/// trap the finest split still makes is one it makes too. A real trap costs that rope 127 steps.
+/// equal parts, all boxes moving together, and a part of the finest split that still traps it is
+/// split again into as many (World::carryPartFiner). 64 is the fair stress's reference
+/// (stress.hpp): a trap the finest split still makes is one it makes too. A real trap costs that
+/// rope at most 127 + 126 steps.
 inline constexpr int kMaxBoxParts = 64;
 
 /// A box of `size` whose top-left has gone k/parts of the way from `from` to `to`, px; or, where
@@ -1106,7 +1108,13 @@ private:
     static bool holds(const Nodes& n, const TileMap& map, const BoxSet<T>& every, Trap<T>& trap) {
         for (std::size_t u = 0; u + 1 < n.size(); ++u) {
             trap = {CutReason::LineCrushed, n[u].p};
-            if (n[u].p == n[u + 1].p) return false;
+            // Two nodes at one point fold the line onto nothing, unless they are its two ends
+            // (a box brought them together: the line is a point, as when an end falls on the
+            // other, and the ends' own tests below judge it).
+            if (n[u].p == n[u + 1].p) {
+                if (n.size() > 2) return false;
+                continue;
+            }
             if (segmentMeetsBoxes(n[u].p, n[u + 1].p, every) || segmentEntersSolid(map, n[u].p, n[u + 1].p))
                 return false;
             trap.reason = CutReason::InSeam;

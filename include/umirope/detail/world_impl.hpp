@@ -367,21 +367,60 @@ void BasicWorld<T, B>::carryRope(std::uint32_t s) {
 
 template <class T, class B>
 bool BasicWorld<T, B>::carryInParts(RopeType& rope, int parts, detail::Trap<T>& trap, std::size_t& box) {
+    // Where a part of the finest split still traps the rope, a free end the box pushes may be
+    // leaving its face in it (a corner slid past the end): that part alone is split again.
+    const bool finest = parts == detail::kMaxBoxParts;
     boxesPart_ = boxesFrom_;
-    for (int k = 1; k <= parts; ++k)
-        for (std::size_t i = 0; i < boxes_.size(); ++i) {
-            const Box<T> from = boxesPart_[i];
-            boxesPart_[i] =
+    partNext_.resize(boxes_.size());
+    for (int k = 1; k <= parts; ++k) {
+        for (std::size_t i = 0; i < boxes_.size(); ++i)
+            partNext_[i] =
                 k == parts ? boxes_[i] : detail::partWay(boxesFrom_[i].lo, boxTargets_[i], boxSizes_[i], k, parts);
-            if (boxesPart_[i] == from) continue;
-            const Vec2<T> velocity = boxes_[i].lo - boxesFrom_[i].lo;
-            if (detail::BoxMotion<T, B>::apply(rope, *map_, boxesPart_, i, from, velocity, scratch_, scratchBefore_,
-                                               trap))
-                continue;
-            box = i;
-            return false;
+        if (finest) {
+            partStart_ = boxesPart_;
+            partRope_ = rope;
         }
+        if (carryStep(rope, boxesPart_, partNext_, trap, box)) continue;
+        if (!finest || !carryPartFiner(rope)) return false;
+        boxesPart_ = partNext_;
+    }
     return true;
+}
+
+template <class T, class B>
+bool BasicWorld<T, B>::carryStep(RopeType& rope, std::vector<Box<T>>& now, const std::vector<Box<T>>& next,
+                                 detail::Trap<T>& trap, std::size_t& box) {
+    for (std::size_t i = 0; i < now.size(); ++i) {
+        const Box<T> from = now[i];
+        now[i] = next[i];
+        if (now[i] == from) continue;
+        const Vec2<T> velocity = boxes_[i].lo - boxesFrom_[i].lo;
+        if (detail::BoxMotion<T, B>::apply(rope, *map_, now, i, from, velocity, scratch_, scratchBefore_, trap))
+            continue;
+        box = i;
+        return false;
+    }
+    return true;
+}
+
+template <class T, class B>
+bool BasicWorld<T, B>::carryPartFiner(RopeType& rope) {
+    detail::Trap<T> trap;
+    std::size_t box = 0;
+    subNext_.resize(partNext_.size());
+    for (int parts = 2; parts <= detail::kMaxBoxParts; parts *= 2) {
+        rope = *partRope_;
+        subPart_ = partStart_;
+        bool held = true;
+        for (int k = 1; k <= parts && held; ++k) {
+            for (std::size_t i = 0; i < partNext_.size(); ++i)
+                subNext_[i] = k == parts ? partNext_[i]
+                                         : detail::partWay(partStart_[i].lo, partNext_[i].lo, boxSizes_[i], k, parts);
+            held = carryStep(rope, subPart_, subNext_, trap, box);
+        }
+        if (held) return true;
+    }
+    return false;
 }
 
 template <class T, class B>
