@@ -255,6 +255,35 @@ TEST(MovingBox, AFreeEndOnTopRidesAndAnEndInTheWayIsPushed) {
     EXPECT_EQ(w.rope(pushed).endB().position, (Vec2<float>{410.0f, 150.0f}));
 }
 
+// A box rising under a hook on its top pushes the free end hanging straight above onto the hook's
+// very point: the line shrinks to a point, which is no trap (it was cut as crushed). The end then
+// flies on at the box's speed, the line no longer than its length.
+TEST(MovingBox, ALiftPushingTheFreeEndOntoTheHookKeepsTheLine) {
+    for (const float rise : {0.5f, 3.0f, 40.0f, 76.0f, 1000.0f}) {
+        World w = World::create(WorldDef<float>{}, TileMap::create(64, 256).value()).value();
+        const float top = 1500.0f, gap = 30.0f;
+        const BoxId lift = w.createBox(BoxDef<float>{{100.0f, top}, {17.0f, 27.0f}}).value();
+        RopeDef<float> def;
+        def.endA = {110.3125f, top};
+        def.endB = {110.3125f, top - gap};
+        def.length = 52.5f;
+        def.lockedA = true;
+        const RopeId id = w.createRope(def).value();
+        // The lift rises by `rise` a frame until it has passed where B started.
+        for (int f = 0; f < 400 && w.box(lift).value().lo.y > top - gap - rise; ++f) {
+            const Vec2<float> at = w.box(lift).value().lo;
+            ASSERT_TRUE(w.moveBox(lift, Vec2<float>{at.x, at.y - rise}));
+            w.step();
+            ASSERT_TRUE(w.cutRopes().empty()) << "rise " << rise << " frame " << f;
+            checkWorld(w, f);
+            if (::testing::Test::HasFailure()) return;
+        }
+        const Rope& r = w.rope(id);
+        EXPECT_EQ(r.endA().position.y, w.box(lift).value().lo.y) << "rise " << rise;
+        EXPECT_LE(r.endB().position.y, r.endA().position.y) << "rise " << rise;
+    }
+}
+
 TEST(MovingBox, BadBoxesAreRefusedWithAReason) {
     HangingRope s;
     const float nan = std::nanf("");
