@@ -228,7 +228,8 @@ private:
     /// false when even that finest split traps the rope.
     bool carryPartFiner(RopeType& rope);
     /// After the ropes' step: cuts each rope that now breaks the invariants beside a box
-    /// (BoxMotion::stillHolds), asking only those whose bounds meet a box in the grid.
+    /// (BoxMotion::stillHolds), asking only those of ropesBesideBoxes_ whose bounds meet a box
+    /// in the grid.
     void cutRopesBrokenByBoxes();
     /// The live slot of a box id, or an Error saying why there is none.
     Result<std::size_t> boxSlotOf(BoxId id) const;
@@ -260,11 +261,12 @@ private:
     // certificates ask it), and where they sweep in the box step, with the ropes that reach there.
     detail::BoxGrid<T> boxGrid_;
     detail::BoxGrid<T> sweptGrid_;
-    std::vector<Box<T>> swept_;                 // this frame's swept extents of the boxes that move
-    std::vector<std::uint32_t> ropesNearBoxes_; // slots whose rope one of them reaches, in slot order
-    std::vector<Box<T>> boxesFrom_;             // where the boxes stood before this frame's box step
-    std::vector<Box<T>> boxesPart_;             // where they stand part-way through it
-    std::optional<RopeType> ropeBefore_;        // the rope carryRope works on, as it was
+    std::vector<Box<T>> swept_;                   // this frame's swept extents of the boxes that move
+    std::vector<std::uint32_t> ropesNearBoxes_;   // slots whose rope one of them reaches, in slot order
+    std::vector<std::uint32_t> ropesBesideBoxes_; // slots whose rope, stepped, meets the boxes' union
+    std::vector<Box<T>> boxesFrom_;               // where the boxes stood before this frame's box step
+    std::vector<Box<T>> boxesPart_;               // where they stand part-way through it
+    std::optional<RopeType> ropeBefore_;          // the rope carryRope works on, as it was
     // A part of the finest split, split again: where the boxes start and end it, where they
     // stand part-way through it and next, and the rope as it was at its start.
     std::vector<Box<T>> partStart_, partNext_, subPart_, subNext_;

@@ -432,13 +432,11 @@ void BasicWorld<T, B>::stepBoxes() {
 
 template <class T, class B>
 void BasicWorld<T, B>::cutRopesBrokenByBoxes() {
-    if (boxGrid_.empty()) return; // clearOf passes every rope
     Vec2<T> lo, hi;
-    for (std::size_t i = 0; i < slots_.size(); ++i) {
+    for (const std::uint32_t i : ropesBesideBoxes_) {
         Slot& s = slots_[i];
-        // stillHolds' own first test, through the grid: no box near, nothing to check. The
-        // boxes' union first, from the ropes' side (rope_bounds.hpp).
-        if (!s.rope || detail::RopeBounds<T, B>::misses(*s.rope, boxGrid_.extent())) continue;
+        // stillHolds' own first test, through the grid: no box near, nothing to check.
+        if (!s.rope) continue;
         detail::BoxMotion<T, B>::bounds(*s.rope, lo, hi);
         if (boxGrid_.clearOf(lo, hi)) continue;
         detail::Trap<T> trap;
@@ -461,15 +459,22 @@ void BasicWorld<T, B>::step() {
     StepContext<T> ctx = context();
     ctx.boxGrid = &boxGrid_;
     const bool belts = map_ && map_->beltCount() != 0;
+    // stillHolds' first test, against the boxes' union, while each rope's points are in cache
+    // after its step: the ropes it passes are the only ones cutRopesBrokenByBoxes looks at.
+    const bool boxed = !boxGrid_.empty();
+    const Box<T> extent = boxed ? boxGrid_.extent() : Box<T>{};
+    ropesBesideBoxes_.clear();
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         Slot& s = slots_[i];
         if (!s.rope) continue;
         if (belts) carryEndsOnBelts(*s.rope);
         s.rope->step(ctx);
+        if (boxed && !detail::RopeBounds<T, B>::misses(*s.rope, extent))
+            ropesBesideBoxes_.push_back(static_cast<std::uint32_t>(i));
     }
     // In a pass of its own (no rope's step reads another rope, nor a cut), which keeps the grid
     // in cache: beside a still box far away this costs half what it did inside the loop above.
-    if (!boxes_.empty()) cutRopesBrokenByBoxes();
+    if (!ropesBesideBoxes_.empty()) cutRopesBrokenByBoxes();
     ++frame_;
 }
 
