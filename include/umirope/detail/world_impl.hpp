@@ -288,25 +288,24 @@ void BasicWorld<T, B>::moveBoxes() {
     ropesNearBoxes_.clear();
     swept_.clear();
     // One pass over the boxes: each one's place before, its place after, and its swept extent
-    // when it moves, with the union of those.
+    // when it moves; then the union of those (apart: no chain through the loop).
     boxesFrom_.resize(boxes_.size());
-    Box<T> all{};
     for (std::size_t i = 0; i < boxes_.size(); ++i) {
         const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]}, from = boxes_[i];
         boxesFrom_[i] = from;
         boxes_[i] = to;
         if (to == from) continue;
-        const Box<T> sw{{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
-                        {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}};
-        all = swept_.empty() ? sw
-                             : Box<T>{{minOf(all.lo.x, sw.lo.x), minOf(all.lo.y, sw.lo.y)},
-                                      {maxOf(all.hi.x, sw.hi.x), maxOf(all.hi.y, sw.hi.y)}};
-        swept_.push_back(sw);
+        swept_.push_back({{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
+                          {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}});
     }
     if (swept_.empty()) {
         boxes_ = boxesFrom_; // as they stood, to the bit (a target of −0 where +0 stands)
         return;              // no box moves: moveBoxNow would leave every rope as it is
     }
+    Box<T> all = swept_.front();
+    for (const Box<T>& sw : swept_)
+        all = {{minOf(all.lo.x, sw.lo.x), minOf(all.lo.y, sw.lo.y)},
+               {maxOf(all.hi.x, sw.hi.x), maxOf(all.hi.y, sw.hi.y)}};
     // A rope no swept box reaches is never touched by one, so its bounds hold for the whole box
     // step: BoxMotion::apply would leave it at its first test. The swept boxes' grid is made only
     // for a rope that reaches their union (its own first test).
