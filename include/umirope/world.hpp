@@ -224,9 +224,13 @@ private:
     /// the rope. False when one traps it.
     bool carryStep(RopeType& rope, std::vector<Box<T>>& now, const std::vector<Box<T>>& next, detail::Trap<T>& trap,
                    std::size_t& box);
-    /// The part partStart_ → partNext_ split into up to kMaxBoxParts equal moves, from partRope_:
-    /// false when even that finest split traps the rope.
-    bool carryPartFiner(RopeType& rope);
+    /// Part k of the finest split (its end in partNext_, the rope at its start in partRope_)
+    /// split again into up to kMaxBoxParts equal moves: false when even that traps the rope.
+    bool carryPartFiner(RopeType& rope, int k);
+    /// Where every box stands k/parts of the way from `start` to `end` (each one itself at 0 and
+    /// at `parts`, to the bit).
+    void partPoints(const std::vector<Box<T>>& start, const std::vector<Box<T>>& end, int k, int parts,
+                    std::vector<Box<T>>& at) const;
     /// After the ropes' step: cuts each rope that now breaks the invariants beside a box
     /// (BoxMotion::stillHolds), asking only those of ropesBesideBoxes_ whose bounds meet a box
     /// in the grid.

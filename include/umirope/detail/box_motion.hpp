@@ -154,9 +154,8 @@ struct BoxMotion {
         trap = {CutReason::Wound, to.lo};
         Cutoffs cutoffs;
         Pushes pushes;
-        pushes.hasA = !carriedA && pushTarget(wasA, before[1].p, from, to, pushes.toA, &pushes.fromA) >= 0;
-        pushes.hasB =
-            !carriedB && pushTarget(wasB, before[before.size() - 2].p, from, to, pushes.toB, &pushes.fromB) >= 0;
+        if (!carriedA) pushes.a = planPush(wasA, before[1].p, from, to);
+        if (!carriedB) pushes.b = planPush(wasB, before[before.size() - 2].p, from, to);
         if (!moveRuns(nodes, map, from, to, others, budget, cutoffs, pushes)) return false;
         if (!pathsClear(before, map, from, to, others, cutoffs, trap)) return false;
         settleSides(nodes);
@@ -166,7 +165,7 @@ struct BoxMotion {
         if (carriedA) rope.a_.previous = rope.a_.previous + (rope.a_.position - wasA);
         if (carriedB) rope.b_.previous = rope.b_.previous + (rope.b_.position - wasB);
         trap = {CutReason::EndPinned, to.lo};
-        if (!push(rope, map, from, to, velocity, others, before, trap)) return false;
+        if (!push(rope, map, to, velocity, others, pushes, trap)) return false;
         extract(rope, nodes);
         trap = {CutReason::Wound, to.lo};
         // A pushed end moves with the box's face: a bend beside it the line no longer turns
@@ -420,13 +419,16 @@ private:
         return true;
     }
 
-    // Where push() will put each end the box reaches (step 3), for the sweeps of step 2.
+    // Where push() will put each end the box reaches (step 3), for the sweeps of step 2 and the
+    // corner paths of step 4 (planPush).
+    struct Push {
+        int axis = -1;    // 0 x, 1 y; −1: the box never reaches the end
+        Vec2<T> target{}; // onto the leading face, along the axis
+        double met = 0.0; // when the face meets it, in fractions of the motion (it stands till then)
+        const Vec2<T>* to() const { return axis >= 0 ? &target : nullptr; }
+    };
     struct Pushes {
-        Vec2<T> toA{}, toB{};
-        bool hasA = false, hasB = false;
-        double fromA = 0.0, fromB = 0.0; // when the face meets each end, in fractions of the motion
-        const Vec2<T>* a() const { return hasA ? &toA : nullptr; }
-        const Vec2<T>* b() const { return hasB ? &toB : nullptr; }
+        Push a, b;
     };
 
     // 2. Each run of carried nodes moves rigidly; the segments from its first and last nodes to
@@ -450,13 +452,13 @@ private:
             // released the run's bend next to it (then it ran along that bend's line).
             if (last + 1 < n.size() &&
                 !boxFrameWraps(n, last, true, released.hasB ? released.b : dirOf(n[last + 1].p, lastFrom), lastFrom,
-                               from, to, map, others, budget, last + 2 == n.size() ? pushes.b() : nullptr))
+                               from, to, map, others, budget, last + 2 == n.size() ? pushes.b.to() : nullptr))
                 return false;
             // Toward B the wraps and unwraps lie past the run; toward A, before it: they move it.
             const std::size_t size = n.size();
             if (first >= 1 &&
                 !boxFrameWraps(n, first, false, released.hasA ? released.a : dirOf(n[first - 1].p, firstFrom),
-                               firstFrom, from, to, map, others, budget, first == 1 ? pushes.a() : nullptr))
+                               firstFrom, from, to, map, others, budget, first == 1 ? pushes.a.to() : nullptr))
                 return false;
             // On past the run: its nodes stand where the box put them.
             i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(last + n.size()) -
@@ -648,40 +650,36 @@ private:
 
     // 3. Ends the box ran over (inside the area it swept, not merely where it now stands: a
     // fast box passes over an end in one step): pushed to its leading face along the axis they
-    // met it by, moving with the box on that axis (at its velocity d for the frame). An end
-    // pinned against a wall stays in: trapped. Ends the box carried (`before`: the rope as the
-    // step found it) are not pushed: they rode on its face.
-    static bool push(Rope& rope, const TileMap& map, const Box<T>& from, const Box<T>& to, Vec2<T> d,
-                     const BoxSet<T>& others, const Nodes& before, Trap<T>& trap) {
+    // met it by, moving with the box on that axis (at its velocity d for the frame), as `pushes`
+    // planned them from the rope the step found. An end pinned against a wall stays in: trapped.
+    // Ends the box carried are not pushed (none planned): they rode on its face.
+    static bool push(Rope& rope, const TileMap& map, const Box<T>& to, Vec2<T> d, const BoxSet<T>& others,
+                     const Pushes& pushes, Trap<T>& trap) {
         for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
-            const bool isA = e == RopeEnd::A;
-            if ((isA ? before.front() : before.back()).onBox) continue;
-            Particle<T>& p = isA ? rope.a_ : rope.b_;
-            Vec2<T> target;
-            const int axis = pushTarget(p.position, before[isA ? 1 : before.size() - 2].p, from, to, target);
-            if (axis < 0) continue;
-            rope.moveEnd(e, target, &map, nullptr, others);
+            const Push& plan = e == RopeEnd::A ? pushes.a : pushes.b;
+            if (plan.axis < 0) continue;
+            Particle<T>& p = e == RopeEnd::A ? rope.a_ : rope.b_;
+            rope.moveEnd(e, plan.target, &map, nullptr, others);
             trap.point = p.position;
             if (segmentMeetsOpenBox(p.position, p.position, to)) return false; // pinned: trapped
             const Vec2<T> v = p.velocity();
-            p.previous = p.position - (axis == 0 ? Vec2<T>{d.x, v.y} : Vec2<T>{v.x, d.y});
+            p.previous = p.position - (plan.axis == 0 ? Vec2<T>{d.x, v.y} : Vec2<T>{v.x, d.y});
         }
         return true;
     }
 
-    // Where the box's motion pushes an end at q (its segment running to `next`): onto its leading
-    // face along the axis returned (0 x, 1 y), or −1 when the box never reaches q. `met`: when
-    // the face meets it, in fractions of the motion (it stands still until then).
-    static int pushTarget(Vec2<T> q, Vec2<T> next, const Box<T>& from, const Box<T>& to, Vec2<T>& target,
-                          double* met = nullptr) {
+    // How the box's motion pushes an end at q (its segment running to `next`): onto its leading
+    // face along the axis it met it by, or not at all (axis −1) when the box never reaches q.
+    static Push planPush(Vec2<T> q, Vec2<T> next, const Box<T>& from, const Box<T>& to) {
         const Vec2<T> d = to.lo - from.lo;
+        Push plan;
         double enter = 0.0;
-        const int axis = entryAxis(q, next, d, from, segmentMeetsOpenBox(q, q, to), enter);
-        if (met) *met = std::clamp(enter, 0.0, 1.0);
-        if (axis >= 0)
-            target =
-                axis == 0 ? Vec2<T>{d.x > T{} ? to.hi.x : to.lo.x, q.y} : Vec2<T>{q.x, d.y > T{} ? to.hi.y : to.lo.y};
-        return axis;
+        plan.axis = entryAxis(q, next, d, from, segmentMeetsOpenBox(q, q, to), enter);
+        plan.met = std::clamp(enter, 0.0, 1.0);
+        if (plan.axis >= 0)
+            plan.target = plan.axis == 0 ? Vec2<T>{d.x > T{} ? to.hi.x : to.lo.x, q.y}
+                                         : Vec2<T>{q.x, d.y > T{} ? to.hi.y : to.lo.y};
+        return plan;
     }
 
     // Seen from the box, a point q moves by −d. The axis (0 x, 1 y) of the face through which that
@@ -738,9 +736,9 @@ private:
                     if (!standsStill(n, before, u, to)) continue;
                     double t = 0.0;
                     if (!pushesInto(from, k, c0, c1, n[u].p, n[u + 1].p, u == 0, u + 2 == n.size(), t)) continue;
-                    const EndPath a{u == 0 ? before.front().p : n[u].p, n[u].p, u == 0 ? pushes.fromA : 0.0};
+                    const EndPath a{u == 0 ? before.front().p : n[u].p, n[u].p, u == 0 ? pushes.a.met : 0.0};
                     const EndPath b{u + 2 == n.size() ? before.back().p : n[u + 1].p, n[u + 1].p,
-                                    u + 2 == n.size() ? pushes.fromB : 0.0};
+                                    u + 2 == n.size() ? pushes.b.met : 0.0};
                     if ((!(a.p0 == a.p1) || !(b.p0 == b.p1)) && !crossesMoving(c0, c1, a, b, t)) continue;
                     if (!(t < best)) continue;
                     best = t;

@@ -365,22 +365,26 @@ void BasicWorld<T, B>::carryRope(std::uint32_t s) {
 }
 
 template <class T, class B>
+void BasicWorld<T, B>::partPoints(const std::vector<Box<T>>& start, const std::vector<Box<T>>& end, int k, int parts,
+                                  std::vector<Box<T>>& at) const {
+    at.resize(start.size());
+    for (std::size_t i = 0; i < start.size(); ++i)
+        at[i] = k == parts ? end[i]
+                : k == 0   ? start[i]
+                           : detail::partWay(start[i].lo, end[i].lo, boxSizes_[i], k, parts);
+}
+
+template <class T, class B>
 bool BasicWorld<T, B>::carryInParts(RopeType& rope, int parts, detail::Trap<T>& trap, std::size_t& box) {
     // Where a part of the finest split still traps the rope, a free end the box pushes may be
     // leaving its face in it (a corner slid past the end): that part alone is split again.
     const bool finest = parts == detail::kMaxBoxParts;
     boxesPart_ = boxesFrom_;
-    partNext_.resize(boxes_.size());
     for (int k = 1; k <= parts; ++k) {
-        for (std::size_t i = 0; i < boxes_.size(); ++i)
-            partNext_[i] =
-                k == parts ? boxes_[i] : detail::partWay(boxesFrom_[i].lo, boxTargets_[i], boxSizes_[i], k, parts);
-        if (finest) {
-            partStart_ = boxesPart_;
-            partRope_ = rope;
-        }
+        partPoints(boxesFrom_, boxes_, k, parts, partNext_);
+        if (finest) partRope_ = rope;
         if (carryStep(rope, boxesPart_, partNext_, trap, box)) continue;
-        if (!finest || !carryPartFiner(rope)) return false;
+        if (!finest || !carryPartFiner(rope, k)) return false;
         boxesPart_ = partNext_;
     }
     return true;
@@ -403,18 +407,16 @@ bool BasicWorld<T, B>::carryStep(RopeType& rope, std::vector<Box<T>>& now, const
 }
 
 template <class T, class B>
-bool BasicWorld<T, B>::carryPartFiner(RopeType& rope) {
+bool BasicWorld<T, B>::carryPartFiner(RopeType& rope, int k) {
     detail::Trap<T> trap;
     std::size_t box = 0;
-    subNext_.resize(partNext_.size());
+    partPoints(boxesFrom_, boxes_, k - 1, detail::kMaxBoxParts, partStart_);
     for (int parts = 2; parts <= detail::kMaxBoxParts; parts *= 2) {
         rope = *partRope_;
         subPart_ = partStart_;
         bool held = true;
-        for (int k = 1; k <= parts && held; ++k) {
-            for (std::size_t i = 0; i < partNext_.size(); ++i)
-                subNext_[i] = k == parts ? partNext_[i]
-                                         : detail::partWay(partStart_[i].lo, partNext_[i].lo, boxSizes_[i], k, parts);
+        for (int j = 1; j <= parts && held; ++j) {
+            partPoints(partStart_, partNext_, j, parts, subNext_);
             held = carryStep(rope, subPart_, subNext_, trap, box);
         }
         if (held) return true;
@@ -471,8 +473,8 @@ void BasicWorld<T, B>::step() {
         if (boxed && !detail::RopeBounds<T, B>::misses(*s.rope, extent))
             ropesBesideBoxes_.push_back(static_cast<std::uint32_t>(i));
     }
-    // In a pass of its own (no rope's step reads another rope, nor a cut), which keeps the grid
-    // in cache: beside a still box far away this costs half what it did inside the loop above.
+    // The grid's tests in a pass of their own (no rope's step reads another rope, nor a cut),
+    // which keeps the grid in cache.
     if (!ropesBesideBoxes_.empty()) cutRopesBrokenByBoxes();
     ++frame_;
 }
