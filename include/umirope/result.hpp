@@ -5,6 +5,7 @@
 /// an Error. Both test true on success (ok(), operator bool), both are [[nodiscard]], and reading
 /// the missing half throws BadResultAccess, whose what() is the error's own message.
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -60,25 +61,33 @@ private:
 };
 
 /// The result of an operation with no value: success (the default) or an Error. Tests true on
-/// success, as Result does.
+/// success, as Result does. A success holds only a null pointer: calls made every frame for
+/// every box (World::moveBox) pay nothing to build and drop it.
 class [[nodiscard]] Status {
 public:
     /// Success.
     Status() = default;
     /// Failure with this error.
-    Status(Error error) : error_(std::move(error)), failed_(true) {}
+    Status(Error error) : error_(std::make_unique<Error>(std::move(error))) {}
+    Status(const Status& other) : error_(other.error_ ? std::make_unique<Error>(*other.error_) : nullptr) {}
+    Status(Status&&) noexcept = default;
+    Status& operator=(const Status& other) {
+        if (this != &other) error_ = other.error_ ? std::make_unique<Error>(*other.error_) : nullptr;
+        return *this;
+    }
+    Status& operator=(Status&&) noexcept = default;
+    ~Status() = default;
 
-    [[nodiscard]] bool ok() const { return !failed_; }
+    [[nodiscard]] bool ok() const { return !error_; }
     explicit operator bool() const { return ok(); }
     /// The error; on a success throws BadResultAccess.
     [[nodiscard]] const Error& error() const {
-        if (!failed_) throw BadResultAccess("Status::error() called on a success");
-        return error_;
+        if (!error_) throw BadResultAccess("Status::error() called on a success");
+        return *error_;
     }
 
 private:
-    Error error_{};
-    bool failed_ = false;
+    std::unique_ptr<Error> error_{};
 };
 
 } // namespace umirope

@@ -213,6 +213,14 @@ private:
     /// Moves every box to its target, after listing in ropesNearBoxes_ the ropes some box's swept
     /// extent reaches this frame: the only ones carryRope is asked about.
     void moveBoxes();
+    /// Puts every box (at least one) at its target, boxesFrom_ keeping where they stood, and
+    /// the moved ones in boxGrid_. False when none moves (boxes_ then stands as it stood);
+    /// else `swept` is the union of the moved boxes' swept extents, px (its bits may differ in
+    /// the sign of a 0: it is only compared).
+    bool takeBoxTargets(Box<T>& swept);
+    /// swept_ and sweptGrid_ from this frame's moved boxes: made only for a rope that reaches
+    /// their union.
+    void gridSweptBoxes();
     /// Carries the rope in slot s through this frame's box motion (boxesFrom_ to boxes_), or
     /// cuts it when even the finest split of the motion traps it (see kMaxBoxParts).
     void carryRope(std::uint32_t s);
@@ -253,6 +261,7 @@ private:
     // Every box stands at its target and the grid holds them as they stand: the box step and
     // the grid's update have nothing to do. Set by step(); moveBox, createBox, destroyBox clear it.
     bool boxesSettled_ = false;
+    bool boxesMoved_ = false; // some box moved in this frame's box step (the grid holds them)
     std::vector<RopeId> cut_;
     std::vector<RopeCut<T>> cuts_;
     /// Cuts the rope in slot s for the trap, by box i (or none: SIZE_MAX).

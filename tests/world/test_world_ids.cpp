@@ -171,3 +171,26 @@ TEST(WorldIds, ValueOnAnErrorThrowsItsMessage) {
     EXPECT_TRUE(static_cast<bool>(fine));
     EXPECT_THROW((void)fine.error(), BadResultAccess);
 }
+
+TEST(Status, CopiesAndMovesKeepTheError) {
+    // A game keeps a refusal (a copy in a log, a move into a queue): the message must survive
+    // both, and the original copied from must keep its own.
+    World w = emptyWorld();
+    const Status refused = w.moveBox(BoxId{}, {0.0f, 0.0f});
+    ASSERT_FALSE(refused.ok());
+    const std::string message = refused.error().message;
+    EXPECT_NE(message.find("moveBox"), std::string::npos) << message;
+    Status copy = refused;
+    EXPECT_FALSE(copy.ok());
+    EXPECT_EQ(copy.error().message, message);
+    EXPECT_EQ(refused.error().message, message);
+    Status moved = std::move(copy);
+    EXPECT_FALSE(moved.ok());
+    EXPECT_EQ(moved.error().message, message);
+    Status assigned;
+    assigned = refused;
+    EXPECT_EQ(assigned.error().message, message);
+    assigned = Status{};
+    EXPECT_TRUE(assigned.ok());
+    EXPECT_THROW((void)assigned.error(), BadResultAccess);
+}

@@ -27,6 +27,12 @@
 
 namespace umirope::detail {
 
+/// The least box holding the closed boxes a and b, px (ties keep a's side, to the bit).
+template <class T>
+constexpr Box<T> unite(const Box<T>& a, const Box<T>& b) {
+    return {{minOf(a.lo.x, b.lo.x), minOf(a.lo.y, b.lo.y)}, {maxOf(a.hi.x, b.hi.x), maxOf(a.hi.y, b.hi.y)}};
+}
+
 /// Cells a side at most: a world's boxes spread wider share coarser cells.
 inline constexpr int kBoxGridCells = 64;
 /// The least cell side, px: cells smaller than a certificate's region would only cost lookups.
@@ -62,15 +68,22 @@ public:
     void update(std::span<const Box<T>> boxes) {
         if (generation_ != kNoBoxGeneration && std::equal(boxes.begin(), boxes.end(), boxes_.begin(), boxes_.end()))
             return;
+        Box<T> all{};
+        if (!boxes.empty()) all = boxes.front();
+        for (const Box<T>& b : boxes) all = unite(all, b);
+        place(boxes, all);
+    }
+
+    /// Takes boxes' places known to differ from the ones it holds: a copy and a new generation
+    /// (and a new epoch when one leaves the frame). all is their union, unite() from the first
+    /// box on in order, px: the caller's own pass over them made it.
+    void place(std::span<const Box<T>> boxes, const Box<T>& all) {
         const bool framed = generation_ != kNoBoxGeneration && !boxes_.empty();
         boxes_.assign(boxes.begin(), boxes.end());
         generation_ = newBoxGeneration();
         cells_.built = false;
         if (boxes_.empty()) return;
-        all_ = boxes_.front();
-        for (const Box<T>& b : boxes_)
-            all_ = {{minOf(all_.lo.x, b.lo.x), minOf(all_.lo.y, b.lo.y)},
-                    {maxOf(all_.hi.x, b.hi.x), maxOf(all_.hi.y, b.hi.y)}};
+        all_ = all;
         if (!framed || !frameHolds(all_)) newFrame();
     }
 

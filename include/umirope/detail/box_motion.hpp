@@ -233,8 +233,7 @@ private:
     // not, or pass it by, which a translation cannot change... except through the swept area,
     // which the spanning box covers).
     static bool near(const Rope& rope, const Box<T>& from, const Box<T>& to) {
-        Box<T> span{{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
-                    {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}};
+        const Box<T> span = unite(from, to);
         Vec2<T> lo, hi;
         boundsOf(rope, lo, hi);
         return !(hi.x < span.lo.x || span.hi.x < lo.x || hi.y < span.lo.y || span.hi.y < lo.y);
@@ -762,8 +761,7 @@ private:
         cornersOf(to, ct);
         std::copy(cf, cf + 4, hull);
         std::copy(ct, ct + 4, hull + 4);
-        const Box<T> swept{{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
-                           {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}};
+        const Box<T> swept = unite(from, to);
         for (std::size_t u = 0; u + 1 < n.size(); ++u) {
             bool still = false;
             for (std::size_t i = 0; i + 1 < before.size() && !still; ++i)

@@ -83,10 +83,12 @@ bool boxMoveFits(Vec2<T> position, Vec2<T> size) {
     using S = ScalarTraits<T>;
     if constexpr (!std::is_floating_point_v<T>)
         if (!S::isFinite(position.x) || !S::isFinite(position.y)) return false;
+    // The size is over 0 px (checked when the box was made) and rounding is monotone, so
+    // x <= x1: |x| < limit and |x1| < limit is -limit < x and x1 < limit.
     const double limit = kCoordinateLimit;
     const double x = S::toFloat(position.x), y = S::toFloat(position.y);
     const double x1 = x + S::toFloat(size.x), y1 = y + S::toFloat(size.y);
-    return std::abs(x) < limit && std::abs(y) < limit && std::abs(x1) < limit && std::abs(y1) < limit;
+    return -limit < x && -limit < y && x1 < limit && y1 < limit;
 }
 
 /// A box's values: finite, a size over 0 px, and all of it inside kCoordinateLimit. `what`

@@ -284,28 +284,47 @@ void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
 }
 
 template <class T, class B>
-void BasicWorld<T, B>::moveBoxes() {
-    ropesNearBoxes_.clear();
-    swept_.clear();
-    // One pass over the boxes: each one's place before, its place after, and its swept extent
-    // when it moves; then the union of those (apart: no chain through the loop).
-    boxesFrom_.resize(boxes_.size());
-    for (std::size_t i = 0; i < boxes_.size(); ++i) {
+bool BasicWorld<T, B>::takeBoxTargets(Box<T>& swept) {
+    // One pass over the boxes: each one's place before and after, the union of the places after
+    // (the grid's extent) and that of the moved boxes' places before. Locals stay in registers.
+    const std::size_t n = boxes_.size();
+    boxesFrom_.resize(n);
+    std::size_t moved = 0;
+    Box<T> placed{boxTargets_[0], boxTargets_[0] + boxSizes_[0]}, left{};
+    for (std::size_t i = 0; i < n; ++i) {
         const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]}, from = boxes_[i];
         boxesFrom_[i] = from;
         boxes_[i] = to;
+        placed = detail::unite(placed, to);
         if (to == from) continue;
-        swept_.push_back({{minOf(from.lo.x, to.lo.x), minOf(from.lo.y, to.lo.y)},
-                          {maxOf(from.hi.x, to.hi.x), maxOf(from.hi.y, to.hi.y)}});
+        left = moved++ != 0 ? detail::unite(left, from) : from;
     }
-    if (swept_.empty()) {
+    if (moved == 0) {
         boxes_ = boxesFrom_; // as they stood, to the bit (a target of −0 where +0 stands)
-        return;              // no box moves: moveBoxNow would leave every rope as it is
+        return false;        // no box moves: moveBoxNow would leave every rope as it is
     }
-    Box<T> all = swept_.front();
-    for (const Box<T>& sw : swept_)
-        all = {{minOf(all.lo.x, sw.lo.x), minOf(all.lo.y, sw.lo.y)},
-               {maxOf(all.hi.x, sw.hi.x), maxOf(all.hi.y, sw.hi.y)}};
+    // The moved boxes' places after: all of them, most often (every platform moves each frame).
+    Box<T> reached = placed;
+    if (moved != n) {
+        bool first = true;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (boxes_[i] == boxesFrom_[i]) continue;
+            reached = first ? boxes_[i] : detail::unite(reached, boxes_[i]);
+            first = false;
+        }
+    }
+    swept = detail::unite(left, reached);
+    // The certificates ask the grid which boxes stand near them (quiet_moves.hpp).
+    boxGrid_.place(boxes_, placed);
+    return true;
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::moveBoxes() {
+    ropesNearBoxes_.clear();
+    Box<T> all{};
+    boxesMoved_ = takeBoxTargets(all);
+    if (!boxesMoved_) return;
     // A rope no swept box reaches is never touched by one, so its bounds hold for the whole box
     // step: BoxMotion::apply would leave it at its first test. The swept boxes' grid is made only
     // for a rope that reaches their union (its own first test).
@@ -315,11 +334,19 @@ void BasicWorld<T, B>::moveBoxes() {
         if (!slots_[s].rope || detail::RopeBounds<T, B>::misses(*slots_[s].rope, all)) continue;
         detail::BoxMotion<T, B>::bounds(*slots_[s].rope, lo, hi);
         if (hi.x < all.lo.x || all.hi.x < lo.x || hi.y < all.lo.y || all.hi.y < lo.y) continue;
-        if (!gridded) sweptGrid_.update(swept_);
+        if (!gridded) gridSweptBoxes();
         gridded = true;
         if (!sweptGrid_.clearOf(lo, hi)) ropesNearBoxes_.push_back(static_cast<std::uint32_t>(s));
     }
     for (const std::uint32_t s : ropesNearBoxes_) carryRope(s);
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::gridSweptBoxes() {
+    swept_.clear();
+    for (std::size_t i = 0; i < boxes_.size(); ++i)
+        if (!(boxes_[i] == boxesFrom_[i])) swept_.push_back(detail::unite(boxesFrom_[i], boxes_[i]));
+    sweptGrid_.update(swept_);
 }
 
 namespace detail {
@@ -428,6 +455,7 @@ template <class T, class B>
 void BasicWorld<T, B>::stepBoxes() {
     cut_.clear();
     cuts_.clear();
+    boxesMoved_ = false;
     if (!boxes_.empty() && !boxesSettled_) moveBoxes();
 }
 
@@ -451,11 +479,11 @@ void BasicWorld<T, B>::step() {
     // Settled boxes stand at their targets and in the grid: stepBoxes moves none.
     const bool settled = boxesSettled_;
     stepBoxes();
-    if (!settled) {
-        // The certificates ask the grid which boxes stand near them (quiet_moves.hpp).
+    if (!settled && !boxesMoved_) {
+        // A box made or destroyed, or targets where the boxes stand (moved boxes are in the grid
+        // already). None will move until moveBox, createBox or destroyBox.
         boxGrid_.update(boxes_);
-        // No box moved (or none is left): none will until moveBox, createBox or destroyBox.
-        boxesSettled_ = swept_.empty();
+        boxesSettled_ = true;
     }
     StepContext<T> ctx = context();
     ctx.boxGrid = &boxGrid_;
