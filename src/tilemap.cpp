@@ -149,6 +149,7 @@ Result<float> beltDirective(std::string_view line, std::string_view where) {
 struct AsciiRow {
     std::string_view text;
     float beltSpeed = TileMap::kDefaultBeltSpeed;
+    int line = 0; // in the source, from 1
 };
 
 } // namespace
@@ -177,14 +178,25 @@ Result<TileMap> TileMap::fromAscii(std::string_view text, int tileSize, std::str
             return Error{where + ":" + std::to_string(i + 1) +
                          ": expected a tile ('#', '.', ' ', '/', '\\', '7', 'r', '<' or '>'), got '" + shown + "'"};
         }
-        rows.push_back({line, speed});
+        rows.push_back({line, speed, next->number});
     }
-    // Trailing empty rows carry no tiles; keep interior empty rows (they are empty tile rows).
+    // Trailing empty rows carry no tiles.
     while (!rows.empty() && rows.back().text.empty()) rows.pop_back();
     if (rows.empty()) return Error{std::string(sourceName) + ": no map rows (only comments or nothing)"};
-    std::size_t width = 0;
-    for (const auto& r : rows) width = r.text.size() > width ? r.text.size() : width;
+    std::size_t width = 0, widest = 0;
+    for (std::size_t y = 0; y < rows.size(); ++y)
+        if (rows[y].text.size() > width) {
+            width = rows[y].text.size();
+            widest = y;
+        }
     if (width == 0) return Error{std::string(sourceName) + ": every map row is empty"};
+    // A short row would be padded with empty tiles: one character missing from a wall's row
+    // would make a hole in it. Every row gives every tile.
+    for (const AsciiRow& r : rows)
+        if (r.text.size() != width)
+            return Error{std::string(sourceName) + ":" + std::to_string(r.line) + ": row of " +
+                         std::to_string(r.text.size()) + " tiles, but line " + std::to_string(rows[widest].line) +
+                         " has " + std::to_string(width) + ": every row needs all its tiles ('.' for empty)"};
     if (width > static_cast<std::size_t>(kMaxSide) || rows.size() > static_cast<std::size_t>(kMaxSide))
         return Error{std::string(sourceName) + ": map of " + std::to_string(width) + "x" + std::to_string(rows.size()) +
                      " tiles is too large"};

@@ -73,7 +73,7 @@ void printFairCuts(const StressDef& d, const StressReport& s) {
 int runStressCommand(const StressOptions& o) {
     const StressDef& d = o.def;
     const int caves = (d.ropes + d.ropesPerMap - 1) / d.ropesPerMap;
-    if (d.fairBoxes && d.boxes == 0) return fail("stress: --fair needs boxes to judge (--boxes N, N above 0)");
+    if (auto ok = checkStressDef(d); !ok) return fail(ok.error().message);
     if (!o.json) {
         // The header first, flushed, so a long run redirected to a file says what it is doing.
         char slopes[48] = "";

@@ -92,14 +92,11 @@ int runTrace(const TraceOptions& o) {
     auto map = TileMap::loadAscii(o.map, o.tile);
     if (!map) return fail(map.error().message);
     const TileMap& m = map.value();
-    // The anchor must be a point of the map: elsewhere the rope's length is not a px count the
-    // float can hold (1e30 squared is inf), and no tile is there to wrap.
-    const float mapW = static_cast<float>(m.width() * m.tileSize()),
-                mapH = static_cast<float>(m.height() * m.tileSize());
-    const std::string anchorRange =
-        "X,Y in px inside the map (X from 0 to " + num(mapW) + ", Y from 0 to " + num(mapH) + ")";
+    // The anchor may lie anywhere a path point may: outside the map is free space, as it is to
+    // the library. Within kCoordinateLimit the rope's length is a px count the float holds.
+    const std::string anchorRange = "X,Y in px, each under " + coordinateLimitText() + " from the origin";
     const auto anchor = parsePair(o.anchor);
-    if (!anchor || anchor->x < 0.0f || anchor->y < 0.0f || anchor->x > mapW || anchor->y > mapH)
+    if (!anchor || !(std::abs(anchor->x) < kCoordinateLimit) || !(std::abs(anchor->y) < kCoordinateLimit))
         return fail(optionError("trace", "--anchor", anchorRange, o.anchor));
     auto path = loadPath(o.pathFile);
     if (!path) return fail(path.error().message);
@@ -161,19 +158,19 @@ int runTrace(const TraceOptions& o) {
     return 0;
 }
 
-const Registrar reg{"trace", "Drive end B along a path past the scenery and print the rope each frame (JSON lines)",
-                    [](CLI::App& sub) -> Runner {
-                        auto o = std::make_shared<TraceOptions>();
-                        sub.add_option("--map", o->map,
-                                       "ASCII map file ('#' solid, '.' empty, slopes / \\ 7 r, belts < >)")
-                            ->required();
-                        addWhole(sub, "--tile", o->tile, "tile size, px", 1, TileMap::kMaxTileSize);
-                        sub.add_option("--anchor", o->anchor, "end A, locked: X,Y in px, inside the map")->required();
-                        sub.add_option("--path-file", o->pathFile, "end B's path: 'x y' lines, px")->required();
-                        addNumber(sub, "--speed", o->speed, "px of arc length per frame",
-                                  NumberRange{0.0, kMaxSpeed, true, "px/frame"});
-                        return [o] { return runTrace(*o); };
-                    }};
+const Registrar reg{
+    "trace", "Drive end B along a path past the scenery and print the rope each frame (JSON lines)",
+    [](CLI::App& sub) -> Runner {
+        auto o = std::make_shared<TraceOptions>();
+        sub.add_option("--map", o->map, "ASCII map file ('#' solid, '.' empty, slopes / \\ 7 r, belts < >)")
+            ->required();
+        addWhole(sub, "--tile", o->tile, "tile size, px", 1, TileMap::kMaxTileSize);
+        sub.add_option("--anchor", o->anchor, "end A, locked: X,Y in px (outside the map is free space)")->required();
+        sub.add_option("--path-file", o->pathFile, "end B's path: 'x y' lines, px")->required();
+        addNumber(sub, "--speed", o->speed, "px of arc length per frame",
+                  NumberRange{0.0, kMaxSpeed, true, "px/frame"});
+        return [o] { return runTrace(*o); };
+    }};
 
 } // namespace
 } // namespace umirope::cli

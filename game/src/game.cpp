@@ -177,6 +177,7 @@ Result<Game> Game::create(Level level, const Preset& preset) {
         !std::isfinite(preset.ropeDamping) || !positive(preset.ropeBreakStretch) || preset.airFrictionPeriod < 1)
         return Error{
             "preset: speeds, line lengths and the break stretch must be finite and above 0 (minLine <= maxLine)"};
+    if (preset.ropeSpring < 0.0f) return Error{"preset: ropeSpring must be at least 0 px/frame² per px of stretch"};
     Game g(std::move(level), preset);
     g.player_.position = {g.level_.start.x - preset.playerSize.x * 0.5f, g.level_.start.y - preset.playerSize.y};
     if (boxOverlapsSolid(g.level_.map, g.playerBox()))
@@ -398,14 +399,12 @@ void Game::applyRopeTension() {
         return;
     }
     if (!(s > 0.0f)) return;
-    const V b = rope()->endB().position;
-    const V towardPoint = rope()->bends().empty() ? rope()->endA().position : rope()->bends().back().point;
-    const V d = towardPoint - b;
-    const float len = lengthOf(d);
-    if (!(len > 1.0e-6f)) return;
-    const V dir = d * (1.0f / len);
+    // The line's pull toward the last bend (or the hook): the preset's spring was checked.
+    const RopePull<float> pull = world_.pull(*rope_, RopeEnd::B, preset_.ropeSpring).value();
+    const V dir = pull.direction;
+    if (dir == V{}) return; // the player on the pivot: no direction to pull in
     V& v = player_.velocity;
-    v = v + dir * (preset_.ropeSpring * s);
+    v = v + pull.pull;
     const float outward = -dot(v, dir);
     if (outward > 0.0f) v = v + dir * (outward * preset_.ropeDamping);
 }

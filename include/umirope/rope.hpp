@@ -43,6 +43,10 @@ enum class RopeMode : std::uint8_t {
 /// Names one end of a rope. A is the front of the bend deque, B the back.
 enum class RopeEnd : std::uint8_t { A, B };
 
+/// True for A and B: a RopeEnd made from any other number names no end, and every call taking an
+/// end refuses it (the rope's setLocked, which returns nothing, leaves the rope as it is).
+constexpr bool isRopeEnd(RopeEnd e) { return e == RopeEnd::A || e == RopeEnd::B; }
+
 /// A point where the rope bends, px, and the way it turns there.
 template <class T>
 struct Bend {
@@ -135,7 +139,8 @@ public:
     /// Moves an end to target as a continuous straight motion, ignoring its lock (a hook that
     /// is carried, a player who walks): with a map the end collides and the rope wraps on the
     /// way. The Verlet velocity is kept (previous moves by the same amount). Returns where the
-    /// end stopped, px. Refuses a non-finite target, leaving the rope unchanged. Moving boxes
+    /// end stopped, px. Refuses an end that is not A or B and a non-finite target, leaving the
+    /// rope unchanged. Moving boxes
     /// (with a map) collide and are wrapped around too.
     [[nodiscard]] Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map,
                                            std::span<const Box<T>> boxes = {});
@@ -147,9 +152,11 @@ public:
     [[nodiscard]] Status reel(T delta, T minLength);
     /// Sets the stiffness, in [0, 1].
     [[nodiscard]] Status setStiffness(T stiffness);
-    /// Locks or frees an end. A freed end starts at rest.
+    /// Locks or frees an end. A freed end starts at rest. An end that is not A or B changes
+    /// nothing (World::setLocked refuses it with a message).
     void setLocked(RopeEnd end, bool locked);
     /// Sets the velocity of an end, px/frame (finite, each component under kCoordinateLimit).
+    /// Refuses an end that is not A or B.
     [[nodiscard]] Status setVelocity(RopeEnd end, Vec2<T> velocity);
 
     const Particle<T>& end(RopeEnd e) const { return e == RopeEnd::A ? a_ : b_; }

@@ -57,7 +57,8 @@ public:
     /// '\\' (◣), '7' (◥), 'r' (◤), belts '>' (top face moving right) and '<' (left). Lines
     /// starting with ';' are comments; a line "@belt SPEED" sets the speed, px/frame (finite,
     /// positive, at most kMaxBeltSpeed), of the belt tiles in the rows after it (default
-    /// kDefaultBeltSpeed). Rows may differ in length (short rows are padded with empty tiles).
+    /// kDefaultBeltSpeed). Every row has the same number of tiles: a short row is refused with
+    /// its line (a character missing from a wall would otherwise make a hole in it).
     /// sourceName names the input in error messages ("cave.txt:4: ...").
     static Result<TileMap> fromAscii(std::string_view text, int tileSize = 8, std::string_view sourceName = "<map>");
 

@@ -16,6 +16,7 @@
 #include "umirope/metric.hpp"
 #include "umirope/particle.hpp"
 #include "umirope/path.hpp"
+#include "umirope/pull.hpp"
 #include "umirope/raycast.hpp"
 #include "umirope/read_file.hpp"
 #include "umirope/reciprocal.hpp"

@@ -25,6 +25,7 @@
 
 #include "umirope/box.hpp"
 #include "umirope/limits.hpp"
+#include "umirope/pull.hpp"
 #include "umirope/result.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/tilemap.hpp"
@@ -81,6 +82,9 @@ public:
     /// Frames per second of the fixed step.
     static constexpr int kFramesPerSecond = 60;
 
+    /// An empty world without scenery, with WorldDef's default gravity: what create(WorldDef<T>{})
+    /// gives, for a World held as a plain member. Assign a created world to it to give it a map.
+    BasicWorld() : gravity_(WorldDef<T>{}.gravity), tag_(detail::newWorldTag()) {}
     /// A world without scenery. Refuses a non-finite gravity or one over kMaxGravity.
     [[nodiscard]] static Result<BasicWorld> create(const WorldDef<T>& def);
     /// A world with scenery.
@@ -122,6 +126,9 @@ public:
     [[nodiscard]] Status setLocked(RopeId id, RopeEnd end, bool locked);
     /// Sets the velocity of an end, px/frame.
     [[nodiscard]] Status setVelocity(RopeId id, RopeEnd end, Vec2<T> velocity);
+    /// The line's pull at an end (pull.hpp): its pivot, direction, stretch, and the elastic pull
+    /// for `spring` px/frame² per px of stretch, for a game that moves that end itself.
+    [[nodiscard]] Result<RopePull<T>> pull(RopeId id, RopeEnd end, T spring) const;
 
     // --- Moving boxes (box.hpp; docs/wrapping.md, "Moving boxes") --------------------------
 
@@ -143,6 +150,8 @@ public:
     [[nodiscard]] Result<Box<T>> box(BoxId id) const;
     /// The live boxes' extents now, px, in creation order (the order step() moves them).
     [[nodiscard]] std::span<const Box<T>> boxes() const { return boxes_; }
+    /// The live boxes' ids, in the order of boxes() (allocates: not for the hot path).
+    [[nodiscard]] std::vector<BoxId> boxIds() const;
     /// The ropes the last step() cut because a moving box trapped them, after the box's move or
     /// the rope's own step. A box traps a rope when it would
     /// 1. carry the line into a wall, another box, or itself, or
@@ -204,7 +213,8 @@ private:
         std::optional<RopeType> rope;
         std::uint32_t generation = 0; ///< of the live rope, or of the last one (free slot)
     };
-    BasicWorld() = default;
+    struct Untagged {}; // create() takes its tag itself
+    explicit BasicWorld(Untagged) {}
     /// Drives the rope's locked ends that rest on a belt by one frame of the belt.
     void carryEndsOnBelts(RopeType& rope);
     /// The live slot id names, or an Error saying why there is none.

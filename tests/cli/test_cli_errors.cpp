@@ -254,9 +254,8 @@ TEST(CliErrors, EveryValueOutOfRangeIsRefusedInOneShape) {
                            std::string("trace --speed: must be a number above 0 and at most 100000 px/frame, got '") +
                                speed + "'");
     expectValueRefused(trace + "--tile 0", "trace --tile: must be a whole number from 1 to 4096, got '0'");
-    expectValueRefused(
-        "trace " + kBoxMap + " --anchor 1e30,1 " + kBoxPath,
-        "trace --anchor: must be X,Y in px inside the map (X from 0 to 112, Y from 0 to 80), got '1e30,1'");
+    expectValueRefused("trace " + kBoxMap + " --anchor 1e30,1 " + kBoxPath,
+                       "trace --anchor: must be X,Y in px, each under 16777216 from the origin, got '1e30,1'");
     expectValueRefused("compare --frames -5", "compare --frames: must be a whole number from 0 to 10000000, got '-5'");
     expectValueRefused("compare --stiffness nan", "compare --stiffness: must be a number from 0 to 1, got 'nan'");
     expectValueRefused("render 1 --scale 9", "render --scale: must be a whole number from 1 to 8, got '9'");
@@ -352,3 +351,25 @@ TEST(StressCli, JsonIsOneObjectWithTheReport) {
               std::string::npos)
         << text.out;
 }
+
+namespace {
+
+TEST(CliErrors, FixedPointStressRefusesSpeedsPastQ16Range) {
+    // Every value given is finite: the refusal must name Q16.16's range, not a non-finite
+    // velocity deep in the run.
+    expectBadInput("stress --fixed --speed-max 40000 --ropes 2 --frames 2", "Q16.16");
+    expectBadInput("stress --fixed --speed-max 40000 --ropes 2 --frames 2", "16384 px/frame");
+    expectBadInput("stress --fixed --boxes 2 --box-speed 20000 --ropes 2 --frames 2", "--box-speed");
+    const CliRun ok = umirope("stress --fixed --speed-max 16384 --seed 1 --ropes 4 --frames 30");
+    EXPECT_EQ(ok.code, 0) << ok.err;
+}
+
+TEST(CliErrors, TraceTakesAnAnchorOutsideTheMapAsFreeSpace) {
+    // The library treats outside the map as free space, and trace's path points may lie there:
+    // so may its anchor. The box_loop map is 112 x 80 px; the anchor is 30 px left of it.
+    const CliRun r = umirope("trace " + kBoxMap + " --anchor -30,4 " + kBoxPath);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("frame"), std::string::npos) << r.out.substr(0, 200);
+}
+
+} // namespace

@@ -192,6 +192,17 @@ elseif(MODE STREQUAL "options_off")
   endif()
   run(out ${CMAKE_COMMAND} --build ${bin} -j ${JOBS})
   run(out ${CMAKE_COMMAND} --install ${bin} --prefix ${WORK_DIR}/${MODE}/prefix)
+  # That prefix has the rope alone: a game asking for umirope::game is told why it is missing.
+  set(ask ${WORK_DIR}/${MODE}/asks-for-game)
+  file(MAKE_DIRECTORY ${ask})
+  file(WRITE ${ask}/CMakeLists.txt "cmake_minimum_required(VERSION 3.25)\nproject(asks LANGUAGES CXX)\n"
+                                   "find_package(umirope 0.2 REQUIRED COMPONENTS game)\n")
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${ask} -B ${ask}/build -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX}
+                          -DCMAKE_PREFIX_PATH=${WORK_DIR}/${MODE}/prefix
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
+  if(rc EQUAL 0 OR NOT stderr MATCHES "installed without umirope::game")
+    message(FATAL_ERROR "COMPONENTS game on a core-only install: exit ${rc}, no reason given:\n${stdout}\n${stderr}")
+  endif()
 
 elseif(MODE STREQUAL "readme")
   file(READ ${SOURCE_DIR}/README.md readme)

@@ -272,7 +272,10 @@ TEST(AsciiLevel, ErrorsNameFileLineAndProblem) {
         return r.ok() ? std::string("(loaded)") : r.error().message;
     };
     EXPECT_NE(e("####\n#SxG#\n####\n").find("b.txt:2:3: expected one of"), std::string::npos);
-    EXPECT_NE(e("####\n#..G#\n####\n").find("no player start"), std::string::npos);
+    EXPECT_NE(e("#####\n#..G#\n#####\n").find("no player start"), std::string::npos);
+    // A short row would leave a hole in the wall: refused with its line, like the rope's maps.
+    EXPECT_NE(e("#####\n#S.G\n#####\n").find("b.txt:2: row of 4 tiles, but line 1 has 5"), std::string::npos)
+        << e("#####\n#S.G\n#####\n");
     EXPECT_NE(e("#####\n#S.G#\n#####\n@path 0 1,1\n").find("b.txt:4: @path names platform 0"), std::string::npos);
     EXPECT_NE(e("#####\n#SPG#\n#####\n@path 0 1;1\n").find("b.txt:4: expected a waypoint"), std::string::npos);
     EXPECT_NE(e("#####\n#SSG#\n#####\n").find("a second player start"), std::string::npos);

@@ -81,6 +81,17 @@ Result<RopeDef<float>> drawRope(const TileMap& map, Random& rng, const StressDef
     return rd;
 }
 
+// The fastest drive, throw or box under --fixed, px/frame: a velocity and the cave position it
+// is taken from must both fit in Q16.16's ±32768 px, so half of that range.
+constexpr float kFixedSpeedMax = 16384.0f;
+
+// A setting as the user typed it: 40000, not 40000.000000.
+std::string numberText(float v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", static_cast<double>(v));
+    return text;
+}
+
 // The run's settings, checked before anything is drawn.
 Status checkDef(const StressDef& def) {
     if (def.ropes <= 0 || def.ropes > 1000000) return Error{"stress: the number of ropes must be in [1, 1000000]"};
@@ -95,6 +106,10 @@ Status checkDef(const StressDef& def) {
     if (!std::isfinite(def.boxSpeed) || !(def.boxSpeed > 0.0f) || def.boxSpeed > 100000.0f)
         return Error{"stress: --box-speed must be in (0, 100000] px/frame"};
     if (def.fairBoxes && def.boxes == 0) return Error{"stress: --fair needs boxes to judge (--boxes N, N above 0)"};
+    if (def.fixedPoint && (def.speedMax > kFixedSpeedMax || def.boxSpeed > kFixedSpeedMax))
+        return Error{"stress: --fixed runs in Q16.16, whose values stop at 32768 px: --speed-max and --box-speed "
+                     "must be at most 16384 px/frame there (got " +
+                     numberText(def.speedMax) + " and " + numberText(def.boxSpeed) + ")"};
     return {};
 }
 
@@ -648,6 +663,8 @@ Result<StressReport> runFairStress(const StressDef& def) {
 }
 
 } // namespace
+
+Status checkStressDef(const StressDef& def) { return checkDef(def); }
 
 Result<StressReport> runStress(const StressDef& def) {
     if (auto ok = checkDef(def); !ok) return ok.error();

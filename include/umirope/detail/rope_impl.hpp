@@ -449,6 +449,7 @@ template <class T, class B>
 Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileMap* map,
                                           std::span<const Box<T>> boxes) {
     using S = ScalarTraits<T>;
+    if (!isRopeEnd(e)) return Error{"drive: the end is not A or B"};
     if (!S::isFinite(target.x) || !S::isFinite(target.y)) return Error{"drive target is not finite"};
     const float limit = kCoordinateLimit;
     if (!(std::abs(S::toFloat(target.x)) < limit) || !(std::abs(S::toFloat(target.y)) < limit))
@@ -496,6 +497,7 @@ Status BasicRope<T, B>::setStiffness(T k) {
 
 template <class T, class B>
 void BasicRope<T, B>::setLocked(RopeEnd e, bool locked) {
+    if (!isRopeEnd(e)) return;
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     p.locked = locked;
     p.previous = p.position;
@@ -504,6 +506,7 @@ void BasicRope<T, B>::setLocked(RopeEnd e, bool locked) {
 template <class T, class B>
 Status BasicRope<T, B>::setVelocity(RopeEnd e, Vec2<T> v) {
     using S = ScalarTraits<T>;
+    if (!isRopeEnd(e)) return Error{"velocity: the end is not A or B"};
     if (!S::isFinite(v.x) || !S::isFinite(v.y)) return Error{"velocity is not finite"};
     if (!(std::abs(S::toFloat(v.x)) < kCoordinateLimit) || !(std::abs(S::toFloat(v.y)) < kCoordinateLimit))
         return Error{"velocity is over " + coordinateLimitText() + " px/frame"};

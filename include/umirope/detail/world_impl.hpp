@@ -19,7 +19,7 @@ Result<BasicWorld<T, B>> BasicWorld<T, B>::create(const WorldDef<T>& def) {
     if (!S::isFinite(def.gravity.x) || !S::isFinite(def.gravity.y)) return Error{"world gravity is not finite"};
     if (!(std::abs(S::toFloat(def.gravity.x)) <= kMaxGravity) || !(std::abs(S::toFloat(def.gravity.y)) <= kMaxGravity))
         return Error{"world gravity is over 4096 px/frame² (Umihara Kawase's is 0.28)"};
-    BasicWorld w;
+    BasicWorld w{Untagged{}};
     w.gravity_ = def.gravity;
     w.tag_ = detail::newWorldTag();
     return w;
@@ -107,7 +107,9 @@ template <class T, class B>
 Result<Vec2<T>> BasicWorld<T, B>::driveEnd(RopeId id, RopeEnd end, Vec2<T> target) {
     auto slot = slotOf(id);
     if (!slot) return Error{"driveEnd: " + slot.error().message};
-    return slot.value()->rope->driveEnd(end, target, map(), boxes_);
+    auto stopped = slot.value()->rope->driveEnd(end, target, map(), boxes_);
+    if (!stopped) return Error{"driveEnd: " + stopped.error().message};
+    return stopped;
 }
 
 template <class T, class B>
@@ -135,7 +137,7 @@ template <class T, class B>
 Status BasicWorld<T, B>::setLocked(RopeId id, RopeEnd end, bool locked) {
     auto slot = slotOf(id);
     if (!slot) return Error{"setLocked: " + slot.error().message};
-    if (end != RopeEnd::A && end != RopeEnd::B) return Error{"setLocked: the end is not A or B"};
+    if (!isRopeEnd(end)) return Error{"setLocked: the end is not A or B"};
     slot.value()->rope->setLocked(end, locked);
     return {};
 }
@@ -144,7 +146,16 @@ template <class T, class B>
 Status BasicWorld<T, B>::setVelocity(RopeId id, RopeEnd end, Vec2<T> velocity) {
     auto slot = slotOf(id);
     if (!slot) return Error{"setVelocity: " + slot.error().message};
-    return slot.value()->rope->setVelocity(end, velocity);
+    if (auto set = slot.value()->rope->setVelocity(end, velocity); !set)
+        return Error{"setVelocity: " + set.error().message};
+    return {};
+}
+
+template <class T, class B>
+Result<RopePull<T>> BasicWorld<T, B>::pull(RopeId id, RopeEnd end, T spring) const {
+    const RopeType* r = findRope(id);
+    if (!r) return Error{"pull: " + const_cast<BasicWorld*>(this)->slotOf(id).error().message};
+    return pullAt(*r, end, spring);
 }
 
 template <class T, class B>
@@ -153,6 +164,14 @@ std::vector<RopeId> BasicWorld<T, B>::ropeIds() const {
     ids.reserve(live_);
     for (std::size_t i = 0; i < slots_.size(); ++i)
         if (slots_[i].rope) ids.push_back(RopeId{static_cast<std::uint32_t>(i), slots_[i].generation, tag_});
+    return ids;
+}
+
+template <class T, class B>
+std::vector<BoxId> BasicWorld<T, B>::boxIds() const {
+    std::vector<BoxId> ids;
+    ids.reserve(boxSlotIndex_.size());
+    for (const std::uint32_t at : boxSlotIndex_) ids.push_back(BoxId{at, boxSlots_[at].generation, tag_});
     return ids;
 }
 

@@ -80,6 +80,10 @@ struct StressReport {
 /// Equal parts the fair stress's reference splits every box move into (StressDef::fairBoxes).
 inline constexpr int kReferenceSubSteps = 64;
 
+/// Whether the settings are in range: runStress's own first check, for a caller that prints
+/// something before the run (the command's header).
+Status checkStressDef(const StressDef& def);
+
 /// Runs the stress test. Refuses out-of-range settings.
 Result<StressReport> runStress(const StressDef& def);
 
