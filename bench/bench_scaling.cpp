@@ -195,7 +195,8 @@ void MemoryUmirope(benchmark::State& state) {
     for (auto _ : state) {
         std::optional<World> w;
         w.emplace(World::create(worldDef(), makePostMap()).value());
-        // Ropes are kept in a std::vector of slots: measure with one that never regrows.
+        // Ropes live in the world's blocks of slots: made here, before the count, so each rope
+        // adds its sizeof (below) and its heap.
         w->reserveRopes(kMemoryRopes);
         const std::uint64_t h0 = liveHeapBytes();
         const std::uint64_t a0 = allocationCount();

@@ -282,7 +282,8 @@ struct WorldSnapshotAccess {
         }
         saveBoxes(p, world);
         p.u32(static_cast<std::uint32_t>(world.slots_.size()));
-        for (const auto& slot : world.slots_) {
+        for (std::size_t i = 0; i < world.slots_.size(); ++i) {
+            const auto& slot = world.slots_[i];
             p.u32(slot.generation);
             p.u8(slot.rope ? 1 : 0);
             if (slot.rope) RopeSnapshotAccess<T, B>::save(p, *slot.rope);

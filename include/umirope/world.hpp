@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "umirope/box.hpp"
+#include "umirope/detail/stable_vector.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/pull.hpp"
 #include "umirope/result.hpp"
@@ -107,6 +108,13 @@ public:
     /// The rope with this id. An id that names no live rope here throws std::out_of_range
     /// saying so (a programming error, like a bad std::vector::at index); findRope asks
     /// without throwing, and the operations below return the refusal as an Error.
+    ///
+    /// A reference (or findRope's pointer) stays valid while that rope lives: making other
+    /// ropes never moves it, nor does destroying them. It dangles once the rope is gone:
+    /// destroyRope, destroyAllRopes, a cut (step() and destroyBox list theirs in cutRopes()), or
+    /// the world being assigned over or destroyed. A new rope may then take the same slot, so a
+    /// reference kept past its rope's end may name the new one: keep the RopeId across frames,
+    /// and look the rope up again (contains() says whether it still lives).
     [[nodiscard]] RopeType& rope(RopeId id);
     [[nodiscard]] const RopeType& rope(RopeId id) const;
 
@@ -198,7 +206,8 @@ public:
     [[nodiscard]] std::size_t ropeCount() const { return live_; }
     /// Number of slots, live or free.
     [[nodiscard]] std::size_t slotCount() const { return slots_.size(); }
-    /// Makes room for n slots, so that creating that many ropes does not reallocate.
+    /// Makes room for n slots: creating that many ropes allocates no more of them (a rope
+    /// never moves in any case).
     void reserveRopes(std::size_t n) { slots_.reserve(n); }
 
     [[nodiscard]] const TileMap* map() const { return map_ ? &*map_ : nullptr; }
@@ -295,7 +304,7 @@ private:
     std::vector<Box<T>> partStart_, partNext_, subPart_, subNext_;
     std::optional<RopeType> partRope_;
     Vec2<T> gravity_{};
-    std::vector<Slot> slots_;
+    detail::StableVector<Slot> slots_; // making a rope never moves another (references stay)
     std::size_t live_ = 0;
     std::uint32_t tag_ = 0;
     std::uint64_t frame_ = 0;
@@ -307,7 +316,7 @@ private:
 template <class T, class B>
 template <bool Const>
 class BasicWorld<T, B>::RopeRange {
-    using Slots = std::conditional_t<Const, const std::vector<Slot>, std::vector<Slot>>;
+    using Slots = std::conditional_t<Const, const detail::StableVector<Slot>, detail::StableVector<Slot>>;
     using Rope = std::conditional_t<Const, const RopeType, RopeType>;
 
 public:

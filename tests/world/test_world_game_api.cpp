@@ -188,3 +188,52 @@ TEST(TileMapAscii, AShortRowIsRefusedWithItsLine) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(WorldApi, AReferenceToARopeStaysValidAsMoreRopesAreMade) {
+    // The README's `const Rope& rope = world.rope(id)`, kept while the game makes more ropes:
+    // with the slots in a std::vector this was a heap use-after-free once it grew.
+    World world = World::create(WorldDef<float>{}).value();
+    const RopeId first = world.createRope(pulleyLine<float>(70.0f)).value();
+    const Rope& held = world.rope(first);
+    const Rope* const where = &held;
+    std::vector<RopeId> more;
+    for (int i = 0; i < 1000; ++i) {
+        RopeDef<float> def = pulleyLine<float>(70.0f);
+        def.endA.x = static_cast<float>(i);
+        more.push_back(world.createRope(def).value());
+    }
+    for (std::size_t i = 0; i < more.size(); i += 2) ASSERT_TRUE(world.destroyRope(more[i]).ok());
+    EXPECT_EQ(world.findRope(first), where);
+    EXPECT_EQ(held.endB().position, (Vec2<float>{30.0f, 40.0f}));
+    world.step(5);
+    EXPECT_EQ(&world.rope(first), where);
+    EXPECT_EQ(held.endB().position, world.rope(first).endB().position);
+}
+
+TEST(WorldApi, ACopiedWorldHasRopesOfItsOwnAndStepsAsTheOriginal) {
+    World world = World::create(WorldDef<float>{}).value();
+    std::vector<RopeId> ids;
+    for (int i = 0; i < 30; ++i) {
+        RopeDef<float> def = pulleyLine<float>(60.0f + static_cast<float>(i));
+        ids.push_back(world.createRope(def).value());
+    }
+    ASSERT_TRUE(world.destroyRope(ids[7]).ok());
+    World copy = world;
+    world.step(20);
+    copy.step(20);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        ASSERT_EQ(world.contains(ids[i]), copy.contains(ids[i])) << i;
+        if (!world.contains(ids[i])) continue;
+        EXPECT_NE(&world.rope(ids[i]), &copy.rope(ids[i]));
+        EXPECT_EQ(world.rope(ids[i]).endB().position, copy.rope(ids[i]).endB().position) << i;
+    }
+    // Assigned over, the copy keeps its own ropes too.
+    World third = World::create(WorldDef<float>{}).value();
+    third = copy;
+    EXPECT_EQ(third.ropeCount(), copy.ropeCount());
+    EXPECT_NE(&third.rope(ids[0]), &copy.rope(ids[0]));
+}
+
+} // namespace

@@ -76,7 +76,7 @@ Status BasicWorld<T, B>::destroyRope(RopeId id) {
 
 template <class T, class B>
 void BasicWorld<T, B>::destroyAllRopes() {
-    for (Slot& s : slots_) s.rope.reset();
+    for (std::size_t i = 0; i < slots_.size(); ++i) slots_[i].rope.reset();
     live_ = 0;
 }
 
@@ -195,7 +195,8 @@ Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
     const Box<T> box{def.position, def.position + def.size};
     if (!(box.lo.x < box.hi.x) || !(box.lo.y < box.hi.y)) return Error{"createBox: the size rounds to 0 px there"};
     std::vector<Vec2<T>> pts;
-    for (const Slot& s : slots_) {
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+        const Slot& s = slots_[i];
         if (!s.rope) continue;
         s.rope->points(pts);
         for (std::size_t k = 0; k < pts.size(); ++k)
@@ -349,14 +350,14 @@ void BasicWorld<T, B>::moveBoxes() {
     // for a rope that reaches their union (its own first test).
     bool gridded = false;
     Vec2<T> lo, hi;
-    for (std::size_t s = 0; s < slots_.size(); ++s) {
-        if (!slots_[s].rope || detail::RopeBounds<T, B>::misses(*slots_[s].rope, all)) continue;
-        detail::BoxMotion<T, B>::bounds(*slots_[s].rope, lo, hi);
-        if (hi.x < all.lo.x || all.hi.x < lo.x || hi.y < all.lo.y || all.hi.y < lo.y) continue;
+    slots_.forEach([&](std::size_t s, Slot& slot) {
+        if (!slot.rope || detail::RopeBounds<T, B>::misses(*slot.rope, all)) return;
+        detail::BoxMotion<T, B>::bounds(*slot.rope, lo, hi);
+        if (hi.x < all.lo.x || all.hi.x < lo.x || hi.y < all.lo.y || all.hi.y < lo.y) return;
         if (!gridded) gridSweptBoxes();
         gridded = true;
         if (!sweptGrid_.clearOf(lo, hi)) ropesNearBoxes_.push_back(static_cast<std::uint32_t>(s));
-    }
+    });
     for (const std::uint32_t s : ropesNearBoxes_) carryRope(s);
 }
 
@@ -512,14 +513,13 @@ void BasicWorld<T, B>::step() {
     const bool boxed = !boxGrid_.empty();
     const Box<T> extent = boxed ? boxGrid_.extent() : Box<T>{};
     ropesBesideBoxes_.clear();
-    for (std::size_t i = 0; i < slots_.size(); ++i) {
-        Slot& s = slots_[i];
-        if (!s.rope) continue;
+    slots_.forEach([&](std::size_t i, Slot& s) {
+        if (!s.rope) return;
         if (belts) carryEndsOnBelts(*s.rope);
         s.rope->step(ctx);
         if (boxed && !detail::RopeBounds<T, B>::misses(*s.rope, extent))
             ropesBesideBoxes_.push_back(static_cast<std::uint32_t>(i));
-    }
+    });
     // The grid's tests in a pass of their own (no rope's step reads another rope, nor a cut),
     // which keeps the grid in cache.
     if (!ropesBesideBoxes_.empty()) cutRopesBrokenByBoxes();
