@@ -9,6 +9,7 @@
 #include "umirope/belt.hpp"
 #include "umirope/bend_ring.hpp"
 #include "umirope/box.hpp"
+#include "umirope/debug_draw.hpp"
 #include "umirope/encode.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/limits.hpp"

@@ -1,0 +1,116 @@
+#pragma once
+/// @file debug_draw.hpp
+/// Debug drawing without a renderer, as Box2D's b2Draw: the world calls a game's drawer with
+/// segments and points in px, tagged with what they are, and the game draws them with whatever
+/// it has (SDL, a GPU, a log). Nothing here allocates per call except the rope's points, which
+/// drawWorld gathers in one vector it reuses.
+
+#include <cstdint>
+#include <vector>
+
+#include "umirope/box.hpp"
+#include "umirope/tilemap.hpp"
+#include "umirope/vec2.hpp"
+#include "umirope/world.hpp"
+
+namespace umirope {
+
+/// What a drawn segment or point is.
+enum class DebugKind : std::uint8_t {
+    Face,      ///< a tile's face that borders free space (a square's side, a slope's leg)
+    Slope,     ///< a slope's diagonal face
+    Belt,      ///< the top face of a conveyor belt tile
+    BoxFace,   ///< a side of a moving box
+    Segment,   ///< a straight piece of a rope, between its ends and bends
+    Bend,      ///< a bend point
+    FreeEnd,   ///< a free end
+    LockedEnd, ///< a locked end
+};
+
+/// The game's drawer: override both calls. Coordinates are px, y down.
+template <class T>
+class BasicDebugDraw {
+public:
+    virtual ~BasicDebugDraw() = default;
+    /// A straight line from a to b.
+    virtual void segment(Vec2<T> a, Vec2<T> b, DebugKind kind) = 0;
+    /// A point (draw it as a dot or a small cross).
+    virtual void point(Vec2<T> p, DebugKind kind) = 0;
+};
+
+/// The float drawer most games want.
+using DebugDraw = BasicDebugDraw<float>;
+
+namespace detail {
+// Which sides of a shape are whole (left, top, right, bottom): a square's four, a slope's two
+// legs. A slope's other two sides are only a corner.
+struct WholeSides {
+    bool left, top, right, bottom;
+};
+constexpr WholeSides wholeSides(TileShape s) {
+    switch (s) {
+    case TileShape::Full:
+        return {true, true, true, true};
+    case TileShape::SlopeBR:
+        return {false, false, true, true};
+    case TileShape::SlopeBL:
+        return {true, false, false, true};
+    case TileShape::SlopeTR:
+        return {false, true, true, false};
+    case TileShape::SlopeTL:
+        return {true, true, false, false};
+    case TileShape::Empty:
+        break;
+    }
+    return {false, false, false, false};
+}
+} // namespace detail
+
+/// The map's faces that border free space: each whole side of a tile whose neighbour across it
+/// has no whole side there (outside the map is free), and each slope's diagonal. A belt tile's
+/// top is drawn as Belt. Costs one visit per tile: for debugging, not for every frame of a big map.
+template <class T>
+void drawScenery(const TileMap& map, BasicDebugDraw<T>& draw) {
+    using S = ScalarTraits<T>;
+    const int ts = map.tileSize();
+    auto at = [&](int x, int y) { return Vec2<T>{S::fromInt(x * ts), S::fromInt(y * ts)}; };
+    for (int y = 0; y < map.height(); ++y)
+        for (int x = 0; x < map.width(); ++x) {
+            const TileShape shape = map.shape(x, y);
+            if (shape == TileShape::Empty) continue;
+            const detail::WholeSides w = detail::wholeSides(shape);
+            const Vec2<T> tl = at(x, y), tr = at(x + 1, y), bl = at(x, y + 1), br = at(x + 1, y + 1);
+            const bool belt = map.beltSpeed(x, y) != 0.0f;
+            if (w.left && !detail::wholeSides(map.shape(x - 1, y)).right) draw.segment(tl, bl, DebugKind::Face);
+            if (w.right && !detail::wholeSides(map.shape(x + 1, y)).left) draw.segment(tr, br, DebugKind::Face);
+            if (w.top && !detail::wholeSides(map.shape(x, y - 1)).bottom)
+                draw.segment(tl, tr, belt ? DebugKind::Belt : DebugKind::Face);
+            if (w.bottom && !detail::wholeSides(map.shape(x, y + 1)).top) draw.segment(bl, br, DebugKind::Face);
+            if (shape == TileShape::SlopeBR || shape == TileShape::SlopeTL) draw.segment(bl, tr, DebugKind::Slope);
+            if (shape == TileShape::SlopeBL || shape == TileShape::SlopeTR) draw.segment(tl, br, DebugKind::Slope);
+        }
+}
+
+/// The world as it stands: its map's faces (drawScenery), each box's four sides, and each rope's
+/// segments, bends and ends, in slot order.
+template <class T, class B>
+void drawWorld(const BasicWorld<T, B>& world, BasicDebugDraw<T>& draw) {
+    if (world.map()) drawScenery(*world.map(), draw);
+    for (const Box<T>& b : world.boxes()) {
+        const Vec2<T> tr{b.hi.x, b.lo.y}, bl{b.lo.x, b.hi.y};
+        draw.segment(b.lo, tr, DebugKind::BoxFace);
+        draw.segment(tr, b.hi, DebugKind::BoxFace);
+        draw.segment(b.hi, bl, DebugKind::BoxFace);
+        draw.segment(bl, b.lo, DebugKind::BoxFace);
+    }
+    std::vector<Vec2<T>> pts;
+    for (const auto& rope : world.ropes()) {
+        rope.points(pts);
+        for (std::size_t k = 0; k + 1 < pts.size(); ++k) draw.segment(pts[k], pts[k + 1], DebugKind::Segment);
+        for (const Bend<T>& bend : rope.bends()) draw.point(bend.point, DebugKind::Bend);
+        draw.point(rope.endA().position, rope.endA().locked ? DebugKind::LockedEnd : DebugKind::FreeEnd);
+        draw.point(rope.endB().position, rope.endB().locked ? DebugKind::LockedEnd : DebugKind::FreeEnd);
+    }
+}
+
+} // namespace umirope
