@@ -44,7 +44,7 @@ Result<Drive> driveAlongPath(World& world, RopeId id, Vec2<float> target) {
     const World before = world; // a copy is the same world: id names the rope in it too
     auto moved = world.driveEnd(id, RopeEnd::B, target);
     if (!moved) return moved.error();
-    if (moved.value() == target) return Drive{target, true};
+    if (moved.value().stopped == target) return Drive{target, true};
     for (int k = 1; k <= 2; ++k)
         for (const float dx : {-1.0f, 0.0f, 1.0f})
             for (const float dy : {-1.0f, 0.0f, 1.0f}) {
@@ -55,12 +55,12 @@ Result<Drive> driveAlongPath(World& world, RopeId id, Vec2<float> target) {
                 }
                 World attempt = before;
                 auto r = attempt.driveEnd(id, RopeEnd::B, t);
-                if (r && r.value() == t) {
+                if (r && r.value().stopped == t) {
                     world = std::move(attempt);
                     return Drive{t, true};
                 }
             }
-    return Drive{moved.value(), false};
+    return Drive{moved.value().stopped, false};
 }
 
 // A coordinate of a JSON line. trace has always spelled a float as num() does, the shortest text

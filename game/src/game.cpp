@@ -610,7 +610,7 @@ void Game::updateLure(Input in, bool castPressed) {
             startReturn();
             return;
         }
-        lure_.position = at.value();
+        lure_.position = at.value().stopped;
         const V miss = lure_.position - target;
         const bool stopped = lengthOf(miss) > 1.0e-3f; // the rope code stopped it on a face
         if (hit.hit || stopped) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "umirope/box.hpp"
+#include "umirope/drive.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 #include "umirope/world.hpp"
@@ -41,31 +42,6 @@ public:
 /// The float drawer most games want.
 using DebugDraw = BasicDebugDraw<float>;
 
-namespace detail {
-// Which sides of a shape are whole (left, top, right, bottom): a square's four, a slope's two
-// legs. A slope's other two sides are only a corner.
-struct WholeSides {
-    bool left, top, right, bottom;
-};
-constexpr WholeSides wholeSides(TileShape s) {
-    switch (s) {
-    case TileShape::Full:
-        return {true, true, true, true};
-    case TileShape::SlopeBR:
-        return {false, false, true, true};
-    case TileShape::SlopeBL:
-        return {true, false, false, true};
-    case TileShape::SlopeTR:
-        return {false, true, true, false};
-    case TileShape::SlopeTL:
-        return {true, true, false, false};
-    case TileShape::Empty:
-        break;
-    }
-    return {false, false, false, false};
-}
-} // namespace detail
-
 /// The map's faces that border free space: each whole side of a tile whose neighbour across it
 /// has no whole side there (outside the map is free), and each slope's diagonal. A belt tile's
 /// top is drawn as Belt. Costs one visit per tile: for debugging, not for every frame of a big map.
@@ -78,14 +54,14 @@ void drawScenery(const TileMap& map, BasicDebugDraw<T>& draw) {
         for (int x = 0; x < map.width(); ++x) {
             const TileShape shape = map.shape(x, y);
             if (shape == TileShape::Empty) continue;
-            const detail::WholeSides w = detail::wholeSides(shape);
+            const detail::WholeSidesOf w = detail::wholeSidesOf(shape);
             const Vec2<T> tl = at(x, y), tr = at(x + 1, y), bl = at(x, y + 1), br = at(x + 1, y + 1);
             const bool belt = map.beltSpeed(x, y) != 0.0f;
-            if (w.left && !detail::wholeSides(map.shape(x - 1, y)).right) draw.segment(tl, bl, DebugKind::Face);
-            if (w.right && !detail::wholeSides(map.shape(x + 1, y)).left) draw.segment(tr, br, DebugKind::Face);
-            if (w.top && !detail::wholeSides(map.shape(x, y - 1)).bottom)
+            if (w.left && !detail::wholeSidesOf(map.shape(x - 1, y)).right) draw.segment(tl, bl, DebugKind::Face);
+            if (w.right && !detail::wholeSidesOf(map.shape(x + 1, y)).left) draw.segment(tr, br, DebugKind::Face);
+            if (w.top && !detail::wholeSidesOf(map.shape(x, y - 1)).bottom)
                 draw.segment(tl, tr, belt ? DebugKind::Belt : DebugKind::Face);
-            if (w.bottom && !detail::wholeSides(map.shape(x, y + 1)).top) draw.segment(bl, br, DebugKind::Face);
+            if (w.bottom && !detail::wholeSidesOf(map.shape(x, y + 1)).top) draw.segment(bl, br, DebugKind::Face);
             if (shape == TileShape::SlopeBR || shape == TileShape::SlopeTL) draw.segment(bl, tr, DebugKind::Slope);
             if (shape == TileShape::SlopeBL || shape == TileShape::SlopeTR) draw.segment(tl, br, DebugKind::Slope);
         }

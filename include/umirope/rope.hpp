@@ -144,6 +144,9 @@ public:
     /// (with a map) collide and are wrapped around too.
     [[nodiscard]] Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map,
                                            std::span<const Box<T>> boxes = {});
+    /// driveEnd, also saying which faces took part of the motion (World::driveEnd's report).
+    [[nodiscard]] Result<Vec2<T>> driveEnd(RopeEnd end, Vec2<T> target, const TileMap* map,
+                                           std::span<const Box<T>> boxes, detail::Blocks& blocked);
 
     /// Sets the set length, px (> 0, at most ScalarTraits<T>::maxLength: 16777216, Q16.16 8192).
     [[nodiscard]] Status setLength(T length);

@@ -25,6 +25,7 @@
 
 #include "umirope/box.hpp"
 #include "umirope/detail/stable_vector.hpp"
+#include "umirope/drive.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/pull.hpp"
 #include "umirope/result.hpp"
@@ -120,9 +121,10 @@ public:
 
     // --- What a game does to a rope --------------------------------------------------------
 
-    /// Moves an end to target through the world's map (see BasicRope::driveEnd). Returns where
-    /// the end stopped, px.
-    [[nodiscard]] Result<Vec2<T>> driveEnd(RopeId id, RopeEnd end, Vec2<T> target);
+    /// Moves an end to target through the world's map and boxes (see BasicRope::driveEnd).
+    /// Reports where the end stopped, px, whether a face stopped or turned it, the face's normal,
+    /// and whose face it was: a tile (its cell and shape) or a box (drive.hpp).
+    [[nodiscard]] Result<DriveReport<T>> driveEnd(RopeId id, RopeEnd end, Vec2<T> target);
     /// Shortens (positive) or lengthens (negative) the set length by delta px, never below
     /// minLength px (see BasicRope::reel).
     [[nodiscard]] Status reel(RopeId id, T delta, T minLength);

@@ -219,8 +219,8 @@ TEST(GameLure, CastHooksASlopesDiagonalFaceNotItsEmptyHalf) {
         const RopeId id = w.createRope(def).value();
         const auto at = w.driveEnd(id, RopeEnd::A, {28.0f, 13.0f});
         ASSERT_TRUE(at.ok());
-        if (at.value().y != 13.0f)
-            GTEST_SKIP() << "the library's rope ends still stop at a slope tile's square (y = " << at.value().y
+        if (at.value().stopped.y != 13.0f)
+            GTEST_SKIP() << "the library's rope ends still stop at a slope tile's square (y = " << at.value().stopped.y
                          << "), not at its diagonal";
     }
     Game g = makeGame(room);

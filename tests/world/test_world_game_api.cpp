@@ -237,3 +237,90 @@ TEST(WorldApi, ACopiedWorldHasRopesOfItsOwnAndStepsAsTheOriginal) {
 }
 
 } // namespace
+
+namespace {
+
+// Ropes hooked above a square tile, a slope and a box, each end driven into one of them.
+struct DriveScene {
+    World world = World::create(WorldDef<float>{}, mapOf("..............\n"
+                                                         "..............\n"
+                                                         "....#.........\n"
+                                                         "..............\n"
+                                                         "......./......\n"
+                                                         "..............\n"))
+                      .value();
+    BoxId box = world.createBox({{80.0f, 20.0f}, {16.0f, 8.0f}}).value(); // x 80-96, y 20-28
+    RopeId hang(Vec2<float> hook, Vec2<float> end) {
+        RopeDef<float> def;
+        def.endA = hook;
+        def.endB = end;
+        def.length = 40.0f;
+        def.lockedA = true;
+        return world.createRope(def).value();
+    }
+};
+
+TEST(DriveReport, ReachingTheTargetReportsNoFace) {
+    DriveScene s;
+    const RopeId id = s.hang({4.0f, 4.0f}, {12.0f, 12.0f});
+    const DriveReport<float> r = s.world.driveEnd(id, RopeEnd::B, {20.0f, 4.0f}).value();
+    EXPECT_EQ(r.stopped, (Vec2<float>{20.0f, 4.0f}));
+    EXPECT_FALSE(r.blocked);
+    EXPECT_EQ(r.normal, (Vec2<float>{}));
+    EXPECT_EQ(r.hit, DriveHit::None);
+}
+
+TEST(DriveReport, ATileFaceGivesItsNormalCellAndShape) {
+    DriveScene s;
+    const RopeId id = s.hang({4.0f, 20.0f}, {20.0f, 20.0f});
+    const DriveReport<float> r = s.world.driveEnd(id, RopeEnd::B, {38.0f, 20.0f}).value();
+    EXPECT_EQ(r.stopped, (Vec2<float>{32.0f, 20.0f})); // on the square's left face
+    EXPECT_TRUE(r.blocked);
+    EXPECT_EQ(r.normal, (Vec2<float>{-1.0f, 0.0f}));
+    EXPECT_EQ(r.hit, DriveHit::Tile);
+    EXPECT_EQ(r.tileX, 4);
+    EXPECT_EQ(r.tileY, 2);
+    EXPECT_EQ(r.shape, TileShape::Full);
+    // Slanting into the face, the end slides along it: still blocked by the same face.
+    const DriveReport<float> slide = s.world.driveEnd(id, RopeEnd::B, {36.0f, 22.0f}).value();
+    EXPECT_TRUE(slide.blocked);
+    EXPECT_EQ(slide.stopped.x, 32.0f);
+    EXPECT_EQ(slide.stopped.y, 22.0f);
+    EXPECT_EQ(slide.normal, (Vec2<float>{-1.0f, 0.0f}));
+    EXPECT_EQ(slide.tileX, 4);
+}
+
+TEST(DriveReport, ASlopeGivesItsDiagonalNormal) {
+    DriveScene s;
+    // Just past the ◢'s face (x + y = 96 at x = 60 is y = 36): the end stays on the face.
+    const RopeId id = s.hang({60.0f, 4.0f}, {60.0f, 28.0f});
+    const DriveReport<float> r = s.world.driveEnd(id, RopeEnd::B, {60.0f, 37.0f}).value();
+    EXPECT_TRUE(r.blocked);
+    EXPECT_FLOAT_EQ(r.normal.x, -0.70710678f); // the face looks up and left
+    EXPECT_FLOAT_EQ(r.normal.y, -0.70710678f);
+    EXPECT_EQ(r.hit, DriveHit::Tile) << r.stopped.x << "," << r.stopped.y;
+    EXPECT_EQ(r.shape, TileShape::SlopeBR);
+    EXPECT_EQ(r.tileX, 7);
+    EXPECT_EQ(r.tileY, 4);
+    // Far past it the end slides down the face and off its lower tip: the face turned the
+    // motion (blocked, its normal), but the end rests on nothing.
+    const RopeId off = s.hang({58.0f, 4.0f}, {58.0f, 28.0f});
+    const DriveReport<float> slid = s.world.driveEnd(off, RopeEnd::B, {58.0f, 45.0f}).value();
+    EXPECT_TRUE(slid.blocked);
+    EXPECT_FLOAT_EQ(slid.normal.x, -0.70710678f);
+    EXPECT_LT(slid.stopped.x, 56.0f);
+    EXPECT_EQ(slid.hit, DriveHit::None);
+}
+
+TEST(DriveReport, ABoxFaceNamesTheBox) {
+    DriveScene s;
+    const RopeId id = s.hang({88.0f, 4.0f}, {88.0f, 12.0f});
+    const DriveReport<float> r = s.world.driveEnd(id, RopeEnd::B, {88.0f, 26.0f}).value();
+    EXPECT_EQ(r.stopped, (Vec2<float>{88.0f, 20.0f})); // on the box's top face
+    EXPECT_TRUE(r.blocked);
+    EXPECT_EQ(r.normal, (Vec2<float>{0.0f, -1.0f}));
+    EXPECT_EQ(r.hit, DriveHit::Box);
+    EXPECT_EQ(r.box, s.box);
+}
+
+} // namespace

@@ -109,7 +109,8 @@ TEST(WorldIds, ByIdOperationsReachTheirRope) {
     ASSERT_TRUE(w.setVelocity(b, RopeEnd::B, {2.0f, 0.0f}).ok());
     const auto at = w.driveEnd(a, RopeEnd::A, {5.0f, 25.0f});
     ASSERT_TRUE(at.ok());
-    EXPECT_EQ(at.value(), (Vec2<float>{5.0f, 25.0f}));
+    EXPECT_EQ(at.value().stopped, (Vec2<float>{5.0f, 25.0f}));
+    EXPECT_FALSE(at.value().blocked);
     EXPECT_EQ(w.rope(a).length(), 40.0f);
     EXPECT_EQ(w.rope(a).stiffness(), 0.5f);
     EXPECT_EQ(w.rope(b).length(), 50.0f);

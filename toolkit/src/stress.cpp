@@ -180,7 +180,7 @@ void driveRope(BasicWorld<T>& world, Driven& d, int frame, Random& rng) {
         const Vec2<T> target = toScalar<T>(Vec2<float>{static_cast<float>(b.x + d.speed * std::cos(d.heading)),
                                                        static_cast<float>(b.y + d.speed * std::sin(d.heading))});
         const auto moved = world.driveEnd(d.id, RopeEnd::B, target);
-        if (!moved || !(moved.value() == target)) d.heading += M_PI * rng.uniform(0.5, 1.5);
+        if (!moved || !(moved.value().stopped == target)) d.heading += M_PI * rng.uniform(0.5, 1.5);
     }
 }
 

@@ -448,6 +448,13 @@ void BasicRope<T, B>::step(const StepContext<T>& ctx) {
 template <class T, class B>
 Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileMap* map,
                                           std::span<const Box<T>> boxes) {
+    detail::Blocks blocked{};
+    return driveEnd(e, target, map, boxes, blocked);
+}
+
+template <class T, class B>
+Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, std::span<const Box<T>> boxes,
+                                          detail::Blocks& blocked) {
     using S = ScalarTraits<T>;
     if (!isRopeEnd(e)) return Error{"drive: the end is not A or B"};
     if (!S::isFinite(target.x) || !S::isFinite(target.y)) return Error{"drive target is not finite"};
@@ -457,7 +464,8 @@ Result<Vec2<T>> BasicRope<T, B>::driveEnd(RopeEnd e, Vec2<T> target, const TileM
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
     const Vec2<T> velocity = p.velocity();
     const Vec2<T> from = p.position;
-    moveEnd(e, target, map, nullptr, detail::BoxSet<T>{boxes});
+    blocked = {};
+    moveEnd(e, target, map, &blocked, detail::BoxSet<T>{boxes});
     UMIROPE_ASSERT(detail::endStaysOutside(map, from, p.position), detail::kEndEnteredSolid);
     p.previous = p.position - velocity;
     return p.position;

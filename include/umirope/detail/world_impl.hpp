@@ -104,12 +104,27 @@ const typename BasicWorld<T, B>::RopeType& BasicWorld<T, B>::rope(RopeId id) con
 }
 
 template <class T, class B>
-Result<Vec2<T>> BasicWorld<T, B>::driveEnd(RopeId id, RopeEnd end, Vec2<T> target) {
+Result<DriveReport<T>> BasicWorld<T, B>::driveEnd(RopeId id, RopeEnd end, Vec2<T> target) {
     auto slot = slotOf(id);
     if (!slot) return Error{"driveEnd: " + slot.error().message};
-    auto stopped = slot.value()->rope->driveEnd(end, target, map(), boxes_);
+    detail::Blocks blocks{};
+    auto stopped = slot.value()->rope->driveEnd(end, target, map(), boxes_, blocks);
     if (!stopped) return Error{"driveEnd: " + stopped.error().message};
-    return stopped;
+    DriveReport<T> report;
+    report.stopped = stopped.value();
+    report.blocked = blocks.x || blocks.y || blocks.diagX != 0;
+    if (!report.blocked) return report;
+    report.normal = detail::driveNormal(blocks.x, blocks.y, blocks.diagX, blocks.diagY, report.stopped, target);
+    // A box's face first: one may stand over tiles. The tile behind the face otherwise.
+    if (const std::size_t i = detail::boxUnderStop<T>(boxes_, report.stopped, report.normal); i < boxes_.size()) {
+        report.hit = DriveHit::Box;
+        report.box = BoxId{boxSlotIndex_[i], boxSlots_[boxSlotIndex_[i]].generation, tag_};
+    } else if (map_ && detail::tileUnderStop(*map_, report.stopped, report.normal, blocks.diagX != 0, report.tileX,
+                                             report.tileY)) {
+        report.hit = DriveHit::Tile;
+        report.shape = map_->shape(report.tileX, report.tileY);
+    }
+    return report;
 }
 
 template <class T, class B>
