@@ -201,7 +201,7 @@ TEST(WorldApi, AReferenceToARopeStaysValidAsMoreRopesAreMade) {
     std::vector<RopeId> more;
     for (int i = 0; i < 1000; ++i) {
         RopeDef<float> def = pulleyLine<float>(70.0f);
-        def.endA.x = static_cast<float>(i);
+        def.endA.x = -static_cast<float>(i); // left of the pulley: the line turns there
         more.push_back(world.createRope(def).value());
     }
     for (std::size_t i = 0; i < more.size(); i += 2) ASSERT_TRUE(world.destroyRope(more[i]).ok());
@@ -210,6 +210,21 @@ TEST(WorldApi, AReferenceToARopeStaysValidAsMoreRopesAreMade) {
     world.step(5);
     EXPECT_EQ(&world.rope(first), where);
     EXPECT_EQ(held.endB().position, world.rope(first).endB().position);
+}
+
+TEST(WorldApi, APulleyThatDoesNotTurnTheLineIsRefused) {
+    // Found by the test above under the sanitizers: with end A on the pulley (or in line with it
+    // and B) the bend has no side, and a debug build stopped on an assertion.
+    World world = World::create(WorldDef<float>{}).value();
+    for (const Vec2<float> a : {Vec2<float>{30.0f, 0.0f}, Vec2<float>{30.0f, -20.0f}}) {
+        RopeDef<float> def = pulleyLine<float>(70.0f);
+        def.endA = a;
+        const auto made = world.createRope(def);
+        ASSERT_FALSE(made.ok()) << a.x << "," << a.y;
+        EXPECT_NE(made.error().message.find("rope bend 0 at"), std::string::npos) << made.error().message;
+        EXPECT_NE(made.error().message.find("does not turn"), std::string::npos) << made.error().message;
+    }
+    EXPECT_EQ(world.ropeCount(), 0u);
 }
 
 TEST(WorldApi, ACopiedWorldHasRopesOfItsOwnAndStepsAsTheOriginal) {

@@ -130,7 +130,19 @@ Status BasicRope<T, B>::validateShape(const RopeDef<T>& def, const TileMap* map,
             if (detail::segmentMeetsOpenBox(pts[i], pts[i + 1], boxes[k]))
                 return Error{"the starting rope runs through " + box + " (segment " + std::to_string(i) + ")"};
     }
-    if (!map) return {}; // no scenery: nothing for a bend to lie on, nothing to check it against
+    if (!map) {
+        // No scenery: nothing for a bend (a pulley) to lie on, but it must turn the line, the way
+        // it says if it says: a straight one has no side.
+        for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+            const std::string bend = "rope bend " + std::to_string(i - 1) + " at " + detail::pointText(pts[i]);
+            const int turn = detail::orientSign(pts[i - 1], pts[i], pts[i + 1]);
+            if (turn == 0) return Error{bend + " does not turn (its neighbours are in line with it)"};
+            if (!sides.empty() && sides[i - 1] != turn)
+                return Error{bend + " stores side " + std::to_string(sides[i - 1]) + " but the rope turns " +
+                             std::to_string(turn) + " there"};
+        }
+        return {};
+    }
     const detail::BoxSet<T> set{boxes};
     for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
         const std::int8_t* stored = sides.empty() ? nullptr : &sides[i - 1];
