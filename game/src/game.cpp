@@ -391,7 +391,9 @@ void Game::applyControls(Input in, bool jumpPressed) {
 
 void Game::applyRopeTension() {
     if (!rope_ || lure_.state != LureState::Hooked) return;
-    const float s = rope()->currentLength() - rope()->length();
+    // The line's pull toward the last bend (or the hook): the preset's spring was checked.
+    const RopePull<float> pull = world_.pull(*rope_, RopeEnd::B, preset_.ropeSpring).value();
+    const float s = pull.stretch;
     if (s > preset_.ropeBreakStretch) {
         ++stats_.snaps;
         snaps_.push_back(Snap{stats_.frames + 1, "overstretched", rope()->endB().position, -1});
@@ -399,8 +401,6 @@ void Game::applyRopeTension() {
         return;
     }
     if (!(s > 0.0f)) return;
-    // The line's pull toward the last bend (or the hook): the preset's spring was checked.
-    const RopePull<float> pull = world_.pull(*rope_, RopeEnd::B, preset_.ropeSpring).value();
     const V dir = pull.direction;
     if (dir == V{}) return; // the player on the pivot: no direction to pull in
     V& v = player_.velocity;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "umirope/box.hpp"
-#include "umirope/drive.hpp"
+#include "umirope/detail/collide.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 #include "umirope/world.hpp"
@@ -47,23 +47,24 @@ using DebugDraw = BasicDebugDraw<float>;
 /// top is drawn as Belt. Costs one visit per tile: for debugging, not for every frame of a big map.
 template <class T>
 void drawScenery(const TileMap& map, BasicDebugDraw<T>& draw) {
-    using S = ScalarTraits<T>;
+    using detail::faceFull;
     const int ts = map.tileSize();
-    auto at = [&](int x, int y) { return Vec2<T>{S::fromInt(x * ts), S::fromInt(y * ts)}; };
+    auto at = [&](int x, int y) { return Vec2<T>{detail::tileCoord<T>(x, ts), detail::tileCoord<T>(y, ts)}; };
     for (int y = 0; y < map.height(); ++y)
         for (int x = 0; x < map.width(); ++x) {
             const TileShape shape = map.shape(x, y);
             if (shape == TileShape::Empty) continue;
-            const detail::WholeSidesOf w = detail::wholeSidesOf(shape);
             const Vec2<T> tl = at(x, y), tr = at(x + 1, y), bl = at(x, y + 1), br = at(x + 1, y + 1);
             const bool belt = map.beltSpeed(x, y) != 0.0f;
-            if (w.left && !detail::wholeSidesOf(map.shape(x - 1, y)).right) draw.segment(tl, bl, DebugKind::Face);
-            if (w.right && !detail::wholeSidesOf(map.shape(x + 1, y)).left) draw.segment(tr, br, DebugKind::Face);
-            if (w.top && !detail::wholeSidesOf(map.shape(x, y - 1)).bottom)
+            if (faceFull(map, x, y, -1, 0) && !faceFull(map, x - 1, y, 1, 0)) draw.segment(tl, bl, DebugKind::Face);
+            if (faceFull(map, x, y, 1, 0) && !faceFull(map, x + 1, y, -1, 0)) draw.segment(tr, br, DebugKind::Face);
+            if (faceFull(map, x, y, 0, -1) && !faceFull(map, x, y - 1, 0, 1))
                 draw.segment(tl, tr, belt ? DebugKind::Belt : DebugKind::Face);
-            if (w.bottom && !detail::wholeSidesOf(map.shape(x, y + 1)).top) draw.segment(bl, br, DebugKind::Face);
-            if (shape == TileShape::SlopeBR || shape == TileShape::SlopeTL) draw.segment(bl, tr, DebugKind::Slope);
-            if (shape == TileShape::SlopeBL || shape == TileShape::SlopeTR) draw.segment(tl, br, DebugKind::Slope);
+            if (faceFull(map, x, y, 0, 1) && !faceFull(map, x, y + 1, 0, -1)) draw.segment(bl, br, DebugKind::Face);
+            if (shape != TileShape::Full) {
+                const detail::Diagonal<T> d = detail::diagonalOf<T>(shape, x, y, ts);
+                draw.segment(d.a, d.b, DebugKind::Slope);
+            }
         }
 }
 

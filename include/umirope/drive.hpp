@@ -9,6 +9,7 @@
 #include <span>
 
 #include "umirope/box.hpp"
+#include "umirope/detail/collide.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
@@ -39,29 +40,6 @@ struct DriveReport {
 };
 
 namespace detail {
-/// Which sides of a tile's shape are whole (left, top, right, bottom): a square's four, a slope's
-/// two legs. A slope's other two sides are only a corner.
-struct WholeSidesOf {
-    bool left, top, right, bottom;
-};
-constexpr WholeSidesOf wholeSidesOf(TileShape s) {
-    switch (s) {
-    case TileShape::Full:
-        return {true, true, true, true};
-    case TileShape::SlopeBR:
-        return {false, false, true, true};
-    case TileShape::SlopeBL:
-        return {true, false, false, true};
-    case TileShape::SlopeTR:
-        return {false, true, true, false};
-    case TileShape::SlopeTL:
-        return {true, true, false, false};
-    case TileShape::Empty:
-        break;
-    }
-    return {false, false, false, false};
-}
-
 /// The outward normal of the faces that stopped a motion toward `target` at `stopped`: x (y) a
 /// face of constant x (y), (diagX, diagY) a slope's diagonal pointing into its solid.
 template <class T>
@@ -98,36 +76,36 @@ std::size_t boxUnderStop(std::span<const Box<T>> boxes, Vec2<T> stopped, Vec2<T>
 template <class T>
 bool tileUnderStop(const TileMap& map, Vec2<T> stopped, Vec2<T> normal, bool diagonal, int& cx, int& cy) {
     using S = ScalarTraits<T>;
-    const double ts = map.tileSize(), tol = ts / 16;
-    const double px = S::toDouble(stopped.x), py = S::toDouble(stopped.y);
-    const int sx = S::toDouble(normal.x) < 0 ? -1 : (S::toDouble(normal.x) > 0 ? 1 : 0);
-    const int sy = S::toDouble(normal.y) < 0 ? -1 : (S::toDouble(normal.y) > 0 ? 1 : 0);
+    const T zero = S::fromInt(0);
+    const int sx = normal.x < zero ? -1 : (zero < normal.x ? 1 : 0),
+              sy = normal.y < zero ? -1 : (zero < normal.y ? 1 : 0);
+    const int ts = map.tileSize();
+    const double tol = ts / 16.0;
+    const double px = S::toDouble(stopped.x), py = S::toDouble(stopped.y); // the scalar as a double
     const auto near = [&](double v, double line) { return std::abs(v - line) <= tol; };
-    const auto within = [&](double v, double lo) { return v >= lo - tol && v <= lo + ts + tol; };
-    const int x0 = static_cast<int>(std::floor(px / ts)), y0 = static_cast<int>(std::floor(py / ts));
-    for (int y = y0 - 1; y <= y0 + 1; ++y)
-        for (int x = x0 - 1; x <= x0 + 1; ++x) {
-            const TileShape shape = map.shape(x, y);
-            if (shape == TileShape::Empty) continue;
-            const double l = x * ts, t = y * ts, r = l + ts, b = t + ts;
+    const auto within = [&](double v, std::int64_t cell) { return v >= cell * ts - tol && v <= (cell + 1) * ts + tol; };
+    const std::int64_t x0 = static_cast<std::int64_t>(std::floor(px / ts));
+    const std::int64_t y0 = static_cast<std::int64_t>(std::floor(py / ts));
+    for (std::int64_t y = y0 - 1; y <= y0 + 1; ++y)
+        for (std::int64_t x = x0 - 1; x <= x0 + 1; ++x) {
             bool face = false;
             if (diagonal) {
-                // ◢ and ◤ run from bottom-left to top-right (x + y constant), ◣ and ◥ the other way.
-                const bool rising = shape == TileShape::SlopeBR || shape == TileShape::SlopeTL;
-                const int fx = shape == TileShape::SlopeBR || shape == TileShape::SlopeTR ? -1 : 1;
-                const int fy = shape == TileShape::SlopeBR || shape == TileShape::SlopeBL ? -1 : 1;
-                const bool onLine = rising ? near(px + py, l + b) : near(px - py, l - t);
-                face = shape != TileShape::Full && fx == sx && fy == sy && onLine && within(px, l) && within(py, t);
+                // A slope whose face looks along the normal (against the direction into its
+                // solid), with the point on the face's line.
+                const Diagonal<T> d = diagonalOf<T>(shapeAt(map, x, y), x, y, ts);
+                const double ax = S::toDouble(d.a.x), ay = S::toDouble(d.a.y);
+                const bool rising = (d.b.x < d.a.x) != (d.b.y < d.a.y); // x + y constant along it
+                const bool onLine = rising ? near(px + py, ax + ay) : near(px - py, ax - ay);
+                face = d.nx == -sx && d.ny == -sy && onLine && within(px, x) && within(py, y);
             } else {
-                const WholeSidesOf w = wholeSidesOf(shape);
-                face = (sx < 0 && w.left && near(px, l) && within(py, t)) ||
-                       (sx > 0 && w.right && near(px, r) && within(py, t)) ||
-                       (sy < 0 && w.top && near(py, t) && within(px, l)) ||
-                       (sy > 0 && w.bottom && near(py, b) && within(px, l));
+                face = (sx != 0 && faceFull(map, x, y, sx, 0) && near(px, double(sx < 0 ? x : x + 1) * ts) &&
+                        within(py, y)) ||
+                       (sy != 0 && faceFull(map, x, y, 0, sy) && near(py, double(sy < 0 ? y : y + 1) * ts) &&
+                        within(px, x));
             }
             if (!face) continue;
-            cx = x;
-            cy = y;
+            cx = static_cast<int>(x);
+            cy = static_cast<int>(y);
             return true;
         }
     cx = cy = -1;

@@ -197,10 +197,10 @@ private:
     static Status validateValues(const RopeDef<T>& def);
     static Status validateShape(const RopeDef<T>& def, const TileMap* map, std::span<const Box<T>> boxes,
                                 std::span<const std::int8_t> sides = {});
-    /// Invariant 3 at bend `index` (point p between a and b), against the tiles and the boxes;
-    /// `stored` is its stored side, or null for the turn itself.
+    /// Invariant 3 at bend `index` (point p between a and b), against the tiles and the boxes
+    /// (without a map, a pulley: only its turn); `stored` is its stored side, or null.
     static Status validateBend(std::size_t index, Vec2<T> a, Vec2<T> p, Vec2<T> b, const std::int8_t* stored,
-                               const TileMap& map, const detail::BoxSet<T>& boxes);
+                               const TileMap* map, const detail::BoxSet<T>& boxes);
     /// Moves one end from where it is to target through the map (when set): clipped at tile
     /// faces, sliding along them, the rope wrapping on each leg. The faces that stopped it go
     /// to *blocked (when set), for the velocity the end keeps. The boxes of the set collide and

@@ -92,27 +92,6 @@ std::string numberText(float v) {
     return text;
 }
 
-// The run's settings, checked before anything is drawn.
-Status checkDef(const StressDef& def) {
-    if (def.ropes <= 0 || def.ropes > 1000000) return Error{"stress: the number of ropes must be in [1, 1000000]"};
-    if (def.frames < 0 || def.frames > 100000000)
-        return Error{"stress: the number of frames must be in [0, 100000000]"};
-    if (!std::isfinite(def.speedMax) || !(def.speedMax > 0.0f) || def.speedMax > 100000.0f)
-        return Error{"stress: --speed-max must be in (0, 100000] px/frame"};
-    if (def.ropesPerMap <= 0) return Error{"stress: ropes per map must be above 0"};
-    if (!std::isfinite(def.slopes) || def.slopes < 0.0 || def.slopes > 1.0)
-        return Error{"stress: --slopes must be a chance in [0, 1]"};
-    if (def.boxes < 0 || def.boxes > 64) return Error{"stress: --boxes must be in [0, 64]"};
-    if (!std::isfinite(def.boxSpeed) || !(def.boxSpeed > 0.0f) || def.boxSpeed > 100000.0f)
-        return Error{"stress: --box-speed must be in (0, 100000] px/frame"};
-    if (def.fairBoxes && def.boxes == 0) return Error{"stress: --fair needs boxes to judge (--boxes N, N above 0)"};
-    if (def.fixedPoint && (def.speedMax > kFixedSpeedMax || def.boxSpeed > kFixedSpeedMax))
-        return Error{"stress: --fixed runs in Q16.16, whose values stop at 32768 px: --speed-max and --box-speed "
-                     "must be at most 16384 px/frame there (got " +
-                     numberText(def.speedMax) + " and " + numberText(def.boxSpeed) + ")"};
-    return {};
-}
-
 template <class T>
 Vec2<T> toScalar(Vec2<float> v) {
     return {ScalarTraits<T>::fromFloat(v.x), ScalarTraits<T>::fromFloat(v.y)};
@@ -664,10 +643,28 @@ Result<StressReport> runFairStress(const StressDef& def) {
 
 } // namespace
 
-Status checkStressDef(const StressDef& def) { return checkDef(def); }
+Status checkStressDef(const StressDef& def) {
+    if (def.ropes <= 0 || def.ropes > 1000000) return Error{"stress: the number of ropes must be in [1, 1000000]"};
+    if (def.frames < 0 || def.frames > 100000000)
+        return Error{"stress: the number of frames must be in [0, 100000000]"};
+    if (!std::isfinite(def.speedMax) || !(def.speedMax > 0.0f) || def.speedMax > 100000.0f)
+        return Error{"stress: --speed-max must be in (0, 100000] px/frame"};
+    if (def.ropesPerMap <= 0) return Error{"stress: ropes per map must be above 0"};
+    if (!std::isfinite(def.slopes) || def.slopes < 0.0 || def.slopes > 1.0)
+        return Error{"stress: --slopes must be a chance in [0, 1]"};
+    if (def.boxes < 0 || def.boxes > 64) return Error{"stress: --boxes must be in [0, 64]"};
+    if (!std::isfinite(def.boxSpeed) || !(def.boxSpeed > 0.0f) || def.boxSpeed > 100000.0f)
+        return Error{"stress: --box-speed must be in (0, 100000] px/frame"};
+    if (def.fairBoxes && def.boxes == 0) return Error{"stress: --fair needs boxes to judge (--boxes N, N above 0)"};
+    if (def.fixedPoint && (def.speedMax > kFixedSpeedMax || def.boxSpeed > kFixedSpeedMax))
+        return Error{"stress: --fixed runs in Q16.16, whose values stop at 32768 px: --speed-max and --box-speed "
+                     "must be at most 16384 px/frame there (got " +
+                     numberText(def.speedMax) + " and " + numberText(def.boxSpeed) + ")"};
+    return {};
+}
 
 Result<StressReport> runStress(const StressDef& def) {
-    if (auto ok = checkDef(def); !ok) return ok.error();
+    if (auto ok = checkStressDef(def); !ok) return ok.error();
     if (def.fairBoxes) return def.fixedPoint ? runFairStress<Fixed>(def) : runFairStress<float>(def);
     if (def.boxes > 0 || def.fixedPoint)
         return def.fixedPoint ? runBoxedStress<Fixed>(def) : runBoxedStress<float>(def);

@@ -130,32 +130,20 @@ Status BasicRope<T, B>::validateShape(const RopeDef<T>& def, const TileMap* map,
             if (detail::segmentMeetsOpenBox(pts[i], pts[i + 1], boxes[k]))
                 return Error{"the starting rope runs through " + box + " (segment " + std::to_string(i) + ")"};
     }
-    if (!map) {
-        // No scenery: nothing for a bend (a pulley) to lie on, but it must turn the line, the way
-        // it says if it says: a straight one has no side.
-        for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
-            const std::string bend = "rope bend " + std::to_string(i - 1) + " at " + detail::pointText(pts[i]);
-            const int turn = detail::orientSign(pts[i - 1], pts[i], pts[i + 1]);
-            if (turn == 0) return Error{bend + " does not turn (its neighbours are in line with it)"};
-            if (!sides.empty() && sides[i - 1] != turn)
-                return Error{bend + " stores side " + std::to_string(sides[i - 1]) + " but the rope turns " +
-                             std::to_string(turn) + " there"};
-        }
-        return {};
-    }
     const detail::BoxSet<T> set{boxes};
     for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
         const std::int8_t* stored = sides.empty() ? nullptr : &sides[i - 1];
-        if (Status bend = validateBend(i - 1, pts[i - 1], pts[i], pts[i + 1], stored, *map, set); !bend) return bend;
+        if (Status bend = validateBend(i - 1, pts[i - 1], pts[i], pts[i + 1], stored, map, set); !bend) return bend;
     }
     return {};
 }
 
 template <class T, class B>
 Status BasicRope<T, B>::validateBend(std::size_t index, Vec2<T> a, Vec2<T> p, Vec2<T> b, const std::int8_t* stored,
-                                     const TileMap& map, const detail::BoxSet<T>& boxes) {
+                                     const TileMap* map, const detail::BoxSet<T>& boxes) {
+    // Without scenery a bend is a pulley: nothing for it to lie on, but it must turn the line.
     const std::string bend = "rope bend " + std::to_string(index) + " at " + detail::pointText(p);
-    if (!detail::convexInScene(map, boxes, p))
+    if (map && !detail::convexInScene(*map, boxes, p))
         return Error{bend + " is not on a convex corner of the tiles" + (boxes.empty() ? "" : " and boxes")};
     const int turn = detail::orientSign(a, p, b);
     if (turn == 0) return Error{bend + " does not turn (its neighbours are in line with it)"};
@@ -164,7 +152,7 @@ Status BasicRope<T, B>::validateBend(std::size_t index, Vec2<T> a, Vec2<T> p, Ve
         return Error{bend + " stores side " + sign(*stored) + " but the rope turns " + sign(turn) + " there"};
     // Invariant 3's last part: the turn wraps solid. A convex corner the line turns away from
     // holds it on air (nothing would ever unwrap it by the corner's rules).
-    if (!detail::solidInsideTurn(map, boxes, a, p, b))
+    if (map && !detail::solidInsideTurn(*map, boxes, a, p, b))
         return Error{bend + " turns away from the solid there: no solid lies inside its turn"};
     return {};
 }

@@ -56,7 +56,7 @@ public:
     /// A default-made element at the end; no other element moves.
     V& emplace_back() {
         const Place p = place(size_);
-        if (p.block == blocks_.size()) blocks_.push_back(std::make_unique<V[]>(kFirstBlock << p.block));
+        if (p.block == blocks_.size()) addBlock();
         ++size_;
         return blocks_[p.block][p.offset];
     }
@@ -64,7 +64,7 @@ public:
     void reserve(std::size_t n) {
         if (n == 0) return;
         const Place last = place(n - 1);
-        while (blocks_.size() <= last.block) blocks_.push_back(std::make_unique<V[]>(kFirstBlock << blocks_.size()));
+        while (blocks_.size() <= last.block) addBlock();
     }
 
 private:
@@ -79,6 +79,8 @@ private:
         const std::size_t b = static_cast<std::size_t>(std::bit_width(i / kFirstBlock + 1)) - 1;
         return {b, i - kFirstBlock * ((std::size_t{1} << b) - 1)};
     }
+    // The next block, twice the last one's size.
+    void addBlock() { blocks_.push_back(std::make_unique<V[]>(kFirstBlock << blocks_.size())); }
     std::vector<std::unique_ptr<V[]>> blocks_{};
     std::size_t size_ = 0;
 };
