@@ -98,7 +98,7 @@ umirope::RopeDef<float> ropeDefFrom(const PulleyRope& p) {
     def.endB = p.endB;
     def.bends = p.bends;
     def.length = p.length;
-    def.lockedA = true;
+    def.kindA = umirope::EndKind::Hooked;
     return def;
 }
 
@@ -165,7 +165,7 @@ void caveMap(benchmark::State& state, bool spread, bool slopes = false) {
             def.endA = hooks[i];
             caveRope(int(i), hooks[i], def.endB, def.velocityB);
             def.length = kRopeLength;
-            def.lockedA = true;
+            def.kindA = umirope::EndKind::Hooked;
             auto made = w.createRope(def);
             if (!made) state.SkipWithError(("cave rope refused: " + made.error().message).c_str());
         }

@@ -232,7 +232,7 @@ struct FerryScene {
         def.endB = {kX + 22.0f - 80.0f, kY};
         def.length = 80.0f;
         def.stiffness = 1.0f;
-        def.lockedA = true;
+        def.kindA = umirope::EndKind::Hooked;
         auto made = world->createRope(def);
         if (!made) throw std::runtime_error("ferry scene: " + made.error().message);
     }

@@ -36,7 +36,7 @@ struct UmiropeScene {
             def.stiffness = S::fromInt(1);
             def.metric = metric;
             def.divide = divide;
-            def.lockedA = true;
+            def.kindA = umirope::EndKind::Hooked;
             auto made = world->createRope(def);
             if (!made) throw std::runtime_error("shared scene: " + made.error().message);
         }

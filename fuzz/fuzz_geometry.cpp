@@ -72,8 +72,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     def.endA = a;
     def.endB = b;
     def.length = std::fmax(length(b - a, Metric::Magnitude) * static_cast<float>(src.uniform(0.5, 1.2)), 1.0f);
-    def.lockedA = src.below(2) == 0;
-    def.lockedB = src.below(4) == 0;
+    def.kindA = src.below(2) == 0 ? EndKind::Hooked : EndKind::Free;
+    def.kindB = src.below(4) == 0 ? EndKind::Hooked : EndKind::Free;
     def.metric = static_cast<Metric>(src.below(3));
     def.mode = src.below(2) ? RopeMode::Rod : RopeMode::Rope;
     def.stiffness = src.below(2) ? 1.0f : 0.2f;
@@ -123,7 +123,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             what = "reel and step";
             break;
         default:
-            rope.setLocked(end, src.below(2) == 0);
+            (void)rope.setKind(end, src.below(2) == 0 ? EndKind::Hooked : EndKind::Free);
             what = "lock or free an end";
             break;
         }

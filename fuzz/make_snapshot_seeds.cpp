@@ -44,7 +44,7 @@ W world(bool withMap, bool withBoxes = false) {
     d.endA = {S::fromInt(20), S::fromInt(12)};
     d.endB = {S::fromInt(70), S::fromInt(20)};
     d.length = S::fromInt(50);
-    d.lockedA = true;
+    d.kindA = umirope::EndKind::Hooked;
     if (auto id = w.createRope(d); !id) {
         std::fprintf(stderr, "%s\n", id.error().message.c_str());
         std::exit(1);

@@ -137,7 +137,7 @@ void measureSolve(const Config& c, Measured& out) {
     def.length = K::px(50);
     def.metric = c.metric;
     def.divide = c.divide;
-    def.lockedA = c.locked;
+    def.kindA = c.locked ? EndKind::Hooked : EndKind::Free;
     auto rope = made(BasicRope<T>::create(def), "solve scene");
     const StepContext<T> ctx{};
     const OpCounts before = opCounts();
@@ -162,8 +162,8 @@ void measureWrapTests(const Config& c, const TileMap& map, Measured& out) {
     def.length = K::px(80);
     def.metric = c.metric;
     def.divide = c.divide;
-    def.lockedA = true;
-    def.lockedB = true;
+    def.kindA = EndKind::Hooked;
+    def.kindB = EndKind::Hooked;
     auto rope = made(BasicRope<T>::create(def, &map), "wrap-test scene");
     const int steps = 720;
     const OpCounts start = opCounts();
@@ -191,7 +191,7 @@ void measureFrames(const Config& c, const TileMap& map, Measured& out) {
         def.endA = K::at(100, 100);
         def.endB = K::at(40, 100);
         def.length = K::px(60);
-        def.lockedA = true;
+        def.kindA = EndKind::Hooked;
     } else {
         def.endA = K::at(130, 130);
         def.endB = K::at(190, 120);
@@ -224,7 +224,7 @@ void measureShared(const Config& c, const CycleCosts& costs, Measured& out) {
     def.endA = K::at(hook.x, hook.y);
     def.endB = K::at(hook.x + shared_scene::kRopeLength, hook.y);
     def.length = K::px(shared_scene::kRopeLength);
-    def.lockedA = c.locked;
+    def.kindA = c.locked ? EndKind::Hooked : EndKind::Free;
     auto rope = made(BasicRope<T>::create(def, &layout.map), "shared scene");
     const StepContext<T> ctx{Vec2<T>{K::px(0), K::px(kUmiharaGravity)}, &layout.map};
     const T bottom = K::px(static_cast<float>(layout.map.height() * layout.map.tileSize()));

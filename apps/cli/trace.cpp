@@ -127,11 +127,11 @@ int runTrace(const TraceOptions& o) {
     RopeDef<float> def;
     def.endA = *anchor;
     def.endB = path.value().front();
-    def.lockedA = true;
-    def.lockedB = true;
+    def.kindA = EndKind::Hooked;
+    def.kindB = EndKind::Driven;
     const float start = length(def.endB - def.endA, Metric::Magnitude);
     def.length = start > 0.0f ? start : 1.0f;
-    World world = World::create(WorldDef<float>{}, m).value(); // never stepped: both ends driven
+    World world = World::create(WorldDef<float>{}, m).value(); // never stepped: both ends held
     auto made = world.createRope(def);
     if (!made) return fail("the starting rope is blocked: " + made.error().message);
     const RopeId id = made.value();

@@ -559,7 +559,8 @@ void Game::startCast() {
     RopeDef<float> def;
     def.endA = def.endB = playerAnchor();
     def.length = preset_.maxLine;
-    def.lockedA = def.lockedB = true;
+    def.kindA = EndKind::Hooked; // the lure, carried by the platform it hangs on
+    def.kindB = EndKind::Driven; // the player's hand: the game moves it
     def.mode = RopeMode::Rope;
     auto made = world_.createRope(def);
     if (!made) return;

@@ -24,8 +24,10 @@ struct Box {
 /// What a game gives to make a moving box.
 template <class T>
 struct BoxDef {
-    Vec2<T> position{}; ///< top-left corner, px
-    Vec2<T> size{};     ///< width and height, px, each > 0 and at most kCoordinateLimit
+    Vec2<T> position{};         ///< top-left corner, px
+    Vec2<T> size{};             ///< width and height, px, each > 0 and at most kCoordinateLimit
+    std::uint64_t userData = 0; ///< the game's own value (World::boxUserData): kept, saved in
+                                ///< snapshots, never read by the library
 };
 
 /// Why a moving box cut a rope: each is a trap, where the line or an end would have to pass

@@ -18,14 +18,14 @@ namespace umirope {
 
 /// What a drawn segment or point is.
 enum class DebugKind : std::uint8_t {
-    Face,      ///< a tile's face that borders free space (a square's side, a slope's leg)
-    Slope,     ///< a slope's diagonal face
-    Belt,      ///< the top face of a conveyor belt tile
-    BoxFace,   ///< a side of a moving box
-    Segment,   ///< a straight piece of a rope, between its ends and bends
-    Bend,      ///< a bend point
-    FreeEnd,   ///< a free end
-    LockedEnd, ///< a locked end
+    Face,    ///< a tile's face that borders free space (a square's side, a slope's leg)
+    Slope,   ///< a slope's diagonal face
+    Belt,    ///< the top face of a conveyor belt tile
+    BoxFace, ///< a side of a moving box
+    Segment, ///< a straight piece of a rope, between its ends and bends
+    Bend,    ///< a bend point
+    FreeEnd, ///< a free end
+    HeldEnd, ///< a hooked or driven end
 };
 
 /// The game's drawer: override both calls. Coordinates are px, y down.
@@ -85,8 +85,8 @@ void drawWorld(const BasicWorld<T, B>& world, BasicDebugDraw<T>& draw) {
         rope.points(pts);
         for (std::size_t k = 0; k + 1 < pts.size(); ++k) draw.segment(pts[k], pts[k + 1], DebugKind::Segment);
         for (const Bend<T>& bend : rope.bends()) draw.point(bend.point, DebugKind::Bend);
-        draw.point(rope.endA().position, rope.endA().locked ? DebugKind::LockedEnd : DebugKind::FreeEnd);
-        draw.point(rope.endB().position, rope.endB().locked ? DebugKind::LockedEnd : DebugKind::FreeEnd);
+        draw.point(rope.endA().position, rope.endA().held() ? DebugKind::HeldEnd : DebugKind::FreeEnd);
+        draw.point(rope.endB().position, rope.endB().held() ? DebugKind::HeldEnd : DebugKind::FreeEnd);
     }
 }
 

@@ -44,7 +44,7 @@ enum class RopeMode : std::uint8_t {
 enum class RopeEnd : std::uint8_t { A, B };
 
 /// True for A and B: a RopeEnd made from any other number names no end, and every call taking an
-/// end refuses it (the rope's setLocked, which returns nothing, leaves the rope as it is).
+/// end refuses it.
 constexpr bool isRopeEnd(RopeEnd e) { return e == RopeEnd::A || e == RopeEnd::B; }
 
 /// A point where the rope bends, px, and the way it turns there.
@@ -68,18 +68,20 @@ struct RopeDef {
                                                   ///< [0, 1]: 1 the seed's rigid, 0.2 its bouncy
     Metric metric = Metric::Magnitude;            ///< how lengths and directions are measured
     RopeMode mode = RopeMode::Rod;                ///< rod (push and pull) or rope (pull only)
-    bool lockedA = false;                         ///< a locked end never moves unless driven
-    bool lockedB = false;                         ///< a locked end never moves unless driven
+    EndKind kindA = EndKind::Free;                ///< what moves end A: free, hooked or driven (particle.hpp)
+    EndKind kindB = EndKind::Free;                ///< what moves end B
     T inverseMassA = ScalarTraits<T>::fromInt(1); ///< 1/mass of end A, > 0; shares corrections
     T inverseMassB = ScalarTraits<T>::fromInt(1); ///< 1/mass of end B, > 0
     T friction = ScalarTraits<T>::fromInt(1);     ///< velocity kept per frame, in [0, 1]
     Divide divide = Divide::Exact;                ///< how solve() normalises: a true division, or the reciprocal
                                    ///< table (then a free end costs 4 multiplications with equal masses, 5
                                    ///< with others, no division)
-    bool certificates = true; ///< skip the exact sweep on moves proven to have no event (docs/wrapping.md,
-                              ///< "Quiet moves"): the rope ends in the same state, bit for bit, only
-                              ///< sooner. Off, every move runs the exact sweep (for comparing the two).
-                              ///< Not saved in snapshots: a loaded rope has them on.
+    bool certificates = true;   ///< skip the exact sweep on moves proven to have no event (docs/wrapping.md,
+                                ///< "Quiet moves"): the rope ends in the same state, bit for bit, only
+                                ///< sooner. Off, every move runs the exact sweep (for comparing the two).
+                                ///< Not saved in snapshots: a loaded rope has them on.
+    std::uint64_t userData = 0; ///< the game's own value (an entity id, a pointer's bits): kept,
+                                ///< saved in snapshots, never read by the library
 };
 
 /// What a step needs from the world around the rope.
@@ -136,7 +138,7 @@ public:
     /// Only the length constraint of step(): moves the free ends toward their neighbours.
     void solve(const StepContext<T>& ctx);
 
-    /// Moves an end to target as a continuous straight motion, ignoring its lock (a hook that
+    /// Moves an end to target as a continuous straight motion, whatever its kind (a hook that
     /// is carried, a player who walks): with a map the end collides and the rope wraps on the
     /// way. The Verlet velocity is kept (previous moves by the same amount). Returns where the
     /// end stopped, px. Refuses an end that is not A or B and a non-finite target, leaving the
@@ -155,9 +157,13 @@ public:
     [[nodiscard]] Status reel(T delta, T minLength);
     /// Sets the stiffness, in [0, 1].
     [[nodiscard]] Status setStiffness(T stiffness);
-    /// Locks or frees an end. A freed end starts at rest. An end that is not A or B changes
-    /// nothing (World::setLocked refuses it with a message).
-    void setLocked(RopeEnd end, bool locked);
+    /// Makes an end free, hooked or driven (particle.hpp's EndKind). An end that becomes free
+    /// starts at rest. Refuses an end that is not A or B and an unknown kind.
+    [[nodiscard]] Status setKind(RopeEnd end, EndKind kind);
+    /// Sets the game's own value (RopeDef::userData).
+    void setUserData(std::uint64_t value) { userData_ = value; }
+    /// The game's own value, as given in RopeDef::userData or setUserData.
+    std::uint64_t userData() const { return userData_; }
     /// Sets the velocity of an end, px/frame (finite, each component under kCoordinateLimit).
     /// Refuses an end that is not A or B.
     [[nodiscard]] Status setVelocity(RopeEnd end, Vec2<T> velocity);
@@ -258,8 +264,8 @@ private:
     static void eachDefField(D& def, R& r, Copy copy) {
         copy(def.endA, r.a_.position);
         copy(def.endB, r.b_.position);
-        copy(def.lockedA, r.a_.locked);
-        copy(def.lockedB, r.b_.locked);
+        copy(def.kindA, r.a_.kind);
+        copy(def.kindB, r.b_.kind);
         copy(def.inverseMassA, r.a_.inverseMass);
         copy(def.inverseMassB, r.b_.inverseMass);
         copy(def.length, r.length_);
@@ -269,8 +275,10 @@ private:
         copy(def.mode, r.mode_);
         copy(def.divide, r.divide_);
         copy(def.certificates, r.certify_);
+        copy(def.userData, r.userData_);
     }
     RopeStats stats_{};
+    std::uint64_t userData_ = 0;
     bool certify_ = true;
     std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain
     // The bends' bounding box, px, while boundsChain_ == chainGen_ (box_motion.hpp's bounds):

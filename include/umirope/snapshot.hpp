@@ -9,12 +9,15 @@
 /// gravity, the tile map (a TileShape byte a tile, or 6 and the speed's float bits for a belt),
 /// the moving boxes, and the rope slot count and, per slot, its generation u32, a live flag u8
 /// and, when live, the rope's private state (ends, bends with their stored sides, lengths,
-/// settings, mass shares, stats). The boxes: the box slot count u32 and, per slot, its
+/// settings, mass shares, stats, user value). Each end's kind is a byte: 0 free, 1 hooked,
+/// 2 driven. The boxes: the box slot count u32 and, per slot, its
 /// generation u32, a live flag u8 and, when live, its index u32 in creation order; then each
 /// live box in that order: its extent lo, hi, its size as created and the top-left moveBox set
-/// for the next step. Every scalar is its exact bits (encode.hpp's scalarBits).
-/// Older versions (read, not written): version 2 had no tag and no boxes; version 1 had, instead
-/// of the slots, a rope count and the live ropes alone.
+/// for the next step, and its user value u64. Every scalar is its exact bits (encode.hpp's
+/// scalarBits).
+/// Older versions (read, not written): version 3 had no user values, and its end byte was a lock
+/// flag (0 free, 1 locked: read as hooked, what a locked end was); version 2 had no tag and no
+/// boxes; version 1 had, instead of the slots, a rope count and the live ropes alone.
 ///
 /// Ids: a world loaded from a version 3 snapshot has the saved world's tag, as a copy of it
 /// would, so every RopeId and BoxId the game held when it saved names the same rope and box
@@ -49,9 +52,10 @@
 
 namespace umirope {
 
-/// Version of the snapshot format written by saveSnapshot: 3 adds the world's tag and its
-/// moving boxes (2 added the rope slots, a generation and a live flag each).
-inline constexpr std::uint32_t kSnapshotVersion = 3;
+/// Version of the snapshot format written by saveSnapshot: 4 adds driven ends and the ropes' and
+/// boxes' user values (3 added the world's tag and its moving boxes, 2 the rope slots, a
+/// generation and a live flag each).
+inline constexpr std::uint32_t kSnapshotVersion = 4;
 /// The oldest version loadSnapshot reads (version 1: every slot live, generation 1).
 inline constexpr std::uint32_t kOldestSnapshotVersion = 1;
 
@@ -149,7 +153,7 @@ struct RopeSnapshotAccess {
             w.vec(p->position);
             w.vec(p->previous);
             w.scalar(p->inverseMass);
-            w.u8(p->locked ? 1 : 0);
+            w.u8(static_cast<std::uint8_t>(p->kind));
         }
         w.scalar(r.length_);
         w.scalar(r.stiffness_);
@@ -164,6 +168,7 @@ struct RopeSnapshotAccess {
         w.u64(r.stats_.unwraps);
         w.u64(r.stats_.endBlocks);
         w.u64(r.stats_.bendOverflows);
+        w.u64(r.userData_);
         w.u32(static_cast<std::uint32_t>(r.bends_.size()));
         for (std::size_t i = 0; i < r.bends_.size(); ++i) {
             w.vec(r.bends_[i].point);
@@ -206,8 +211,8 @@ struct RopeSnapshotAccess {
         return {};
     }
 
-    static Result<BasicRope<T, B>> load(detail::SnapshotReader& in, std::size_t index, const TileMap* map,
-                                        std::span<const Box<T>> boxes) {
+    static Result<BasicRope<T, B>> load(detail::SnapshotReader& in, std::uint32_t version, std::size_t index,
+                                        const TileMap* map, std::span<const Box<T>> boxes) {
         using S = ScalarTraits<T>;
         const std::string where = "snapshot rope " + std::to_string(index) + ": ";
         BasicRope<T, B> r;
@@ -215,9 +220,14 @@ struct RopeSnapshotAccess {
             p->position = in.vec<T>();
             p->previous = in.vec<T>();
             p->inverseMass = in.scalar<T>();
-            const std::uint8_t locked = in.u8();
-            if (locked > 1) return Error{where + "lock flag is " + std::to_string(locked) + ", expected 0 or 1"};
-            p->locked = locked == 1;
+            // Before version 4 the byte was a lock flag, and a locked end was what a hooked one is.
+            const std::uint8_t kind = in.u8();
+            if (version < 4 && kind > 1)
+                return Error{where + "lock flag is " + std::to_string(kind) + ", expected 0 or 1"};
+            if (kind > static_cast<std::uint8_t>(EndKind::Driven))
+                return Error{where + "end kind is " + std::to_string(kind) +
+                             ", expected 0 (free), 1 (hooked) or 2 (driven)"};
+            p->kind = static_cast<EndKind>(kind);
         }
         r.length_ = in.scalar<T>();
         r.stiffness_ = in.scalar<T>();
@@ -237,6 +247,7 @@ struct RopeSnapshotAccess {
         r.stats_.unwraps = in.u64();
         r.stats_.endBlocks = in.u64();
         r.stats_.bendOverflows = in.u64();
+        if (version >= 4) r.userData_ = in.u64();
         const std::uint32_t n = in.u32();
         if (!in.ok) return Error{where + "truncated"};
         if (n > r.bends_.max_size() || n > (in.size - in.at) / 9)
@@ -385,6 +396,7 @@ struct WorldSnapshotAccess {
             p.vec(world.boxes_[i].hi);
             p.vec(world.boxSizes_[i]);
             p.vec(world.boxTargets_[i]);
+            p.u64(world.boxUserData_[i]);
         }
     }
 
@@ -422,10 +434,11 @@ struct WorldSnapshotAccess {
     }
 
     // The live boxes in creation order, each checked as createBox and moveBox check theirs.
-    static Status readBoxes(detail::SnapshotReader& in, BasicWorld<T, B>& world) {
+    static Status readBoxes(detail::SnapshotReader& in, std::uint32_t version, BasicWorld<T, B>& world) {
         if (Status slots = readBoxSlots(in, world); !slots) return slots;
         const std::size_t live = world.boxSlotIndex_.size();
-        if (live > (in.size - in.at) / 32)
+        const std::size_t boxBytes = version >= 4 ? 40 : 32; // four vectors of two floats, and the user value
+        if (live > (in.size - in.at) / boxBytes)
             return Error{"snapshot claims " + std::to_string(live) + " boxes, more than the data holds"};
         for (std::size_t i = 0; i < live; ++i) {
             const std::string where =
@@ -434,6 +447,7 @@ struct WorldSnapshotAccess {
             b.lo = in.vec<T>();
             b.hi = in.vec<T>();
             const Vec2<T> size = in.vec<T>(), target = in.vec<T>();
+            const std::uint64_t user = version >= 4 ? in.u64() : 0;
             if (!in.ok) return Error{where + " is truncated"};
             if (Status ok = detail::checkBoxPlace(b.lo, size, (where + " extent").c_str()); !ok) return ok;
             if (!(b.hi == b.lo + size)) return Error{where + " extent: its hi is not lo plus its size"};
@@ -444,6 +458,7 @@ struct WorldSnapshotAccess {
             world.boxes_.push_back(b);
             world.boxSizes_.push_back(size);
             world.boxTargets_.push_back(target);
+            world.boxUserData_.push_back(user);
         }
         return {};
     }
@@ -471,7 +486,7 @@ struct WorldSnapshotAccess {
             auto& slot = world.slots_.emplace_back();
             slot.generation = generation;
             if (!live) continue;
-            auto r = RopeSnapshotAccess<T, B>::load(in, i, map, world.boxes_);
+            auto r = RopeSnapshotAccess<T, B>::load(in, version, i, map, world.boxes_);
             if (!r) return r.error();
             slot.rope.emplace(std::move(r).value());
             ++world.live_;
@@ -504,7 +519,7 @@ struct WorldSnapshotAccess {
             return Error{"snapshot gravity is over 4096 px/frame²"};
         if (Status m = readMap(in, world); !m) return m.error();
         if (version >= 3)
-            if (Status b = readBoxes(in, world); !b) return b.error();
+            if (Status b = readBoxes(in, version, world); !b) return b.error();
         if (Status r = readSlots(in, version, world); !r) return r.error();
         if (in.at != in.size) return Error{"snapshot has " + std::to_string(in.size - in.at) + " unread payload bytes"};
         return world;

@@ -132,8 +132,11 @@ public:
     [[nodiscard]] Status setLength(RopeId id, T length);
     /// Sets the stiffness, in [0, 1].
     [[nodiscard]] Status setStiffness(RopeId id, T stiffness);
-    /// Locks or frees an end. A freed end starts at rest.
-    [[nodiscard]] Status setLocked(RopeId id, RopeEnd end, bool locked);
+    /// Makes an end free, hooked or driven (particle.hpp's EndKind); an end made free starts at
+    /// rest. Refuses an end that is not A or B and an unknown kind.
+    [[nodiscard]] Status setEndKind(RopeId id, RopeEnd end, EndKind kind);
+    /// Sets the rope's user value (RopeDef::userData; read it with rope(id).userData()).
+    [[nodiscard]] Status setUserData(RopeId id, std::uint64_t value);
     /// Sets the velocity of an end, px/frame.
     [[nodiscard]] Status setVelocity(RopeId id, RopeEnd end, Vec2<T> velocity);
     /// The line's pull at an end (pull.hpp): its pivot, direction, stretch, and the elastic pull
@@ -153,7 +156,8 @@ public:
     /// Sets where the box's top-left corner is to be after the next step(), px. step() moves it
     /// there in a straight line, at any speed: ropes wrap round its corners and unwrap off them,
     /// a bend on a corner moves with the box, ends in its way are pushed, a free end on its top
-    /// face and a locked end on any face are carried. A box is kinematic: nothing stops it, and
+    /// face and a hooked end on any face are carried; a driven end is pushed out of its way, never
+    /// carried. A box is kinematic: nothing stops it, and
     /// it may pass through tiles (a rope it would trap is cut: cutRopes()).
     [[nodiscard]] Status moveBox(BoxId id, Vec2<T> position);
     /// The box's extent now, px, or an Error for an id that names no live box of this world.
@@ -162,6 +166,10 @@ public:
     [[nodiscard]] std::span<const Box<T>> boxes() const { return boxes_; }
     /// The live boxes' ids, in the order of boxes() (allocates: not for the hot path).
     [[nodiscard]] std::vector<BoxId> boxIds() const;
+    /// The box's user value (BoxDef::userData, or what setBoxUserData last set).
+    [[nodiscard]] Result<std::uint64_t> boxUserData(BoxId id) const;
+    /// Sets the box's user value.
+    [[nodiscard]] Status setBoxUserData(BoxId id, std::uint64_t value);
     /// The ropes the last step() cut because a moving box trapped them, after the box's move or
     /// the rope's own step. A box traps a rope when it would
     /// 1. carry the line into a wall, another box, or itself, or
@@ -178,7 +186,7 @@ public:
     /// Advances every rope by one frame, in three phases:
     /// 1. Each moving box goes to where moveBox put it (a box not moved stays), carrying and
     ///    wrapping the ropes (stepBoxes()).
-    /// 2. Each rope's locked ends resting on a conveyor belt's open top face (belt.hpp) are driven
+    /// 2. Each rope's hooked ends resting on a conveyor belt's open top face (belt.hpp) are driven
     ///    (driveEnd) to carryOnBelt's point, so the rope wraps and unwraps on the way; an end
     ///    carried to the belt's end stays there. A free end is not carried (it has no friction);
     ///    maps without belts skip this phase.
@@ -226,7 +234,7 @@ private:
     };
     struct Untagged {}; // create() takes its tag itself
     explicit BasicWorld(Untagged) {}
-    /// Drives the rope's locked ends that rest on a belt by one frame of the belt.
+    /// Drives the rope's hooked ends that rest on a belt by one frame of the belt.
     void carryEndsOnBelts(RopeType& rope);
     /// The live slot id names, or an Error saying why there is none.
     Result<Slot*> slotOf(RopeId id);
@@ -278,7 +286,8 @@ private:
     std::vector<Vec2<T>> boxTargets_;         // top-left each box goes to at the next step, px
     std::vector<std::uint32_t> boxSlotIndex_; // boxes_[i]'s slot
     std::vector<BoxSlot> boxSlots_;
-    std::vector<Vec2<T>> boxSizes_; // boxes_[i]'s width and height, px, as created
+    std::vector<Vec2<T>> boxSizes_;          // boxes_[i]'s width and height, px, as created
+    std::vector<std::uint64_t> boxUserData_; // boxes_[i]'s user value
     // Every box stands at its target and the grid holds them as they stand: the box step and
     // the grid's update have nothing to do. Set by step(); moveBox, createBox, destroyBox clear it.
     bool boxesSettled_ = false;

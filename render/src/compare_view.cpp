@@ -139,7 +139,7 @@ void drawCompareGrid(Canvas& canvas, const CompareExperiment& ex, int scale) {
         startMark(canvas, view.toCanvas(scene.endB), k);
         // Where the free ends went: the path shows each metric's shape of a swing.
         for (RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
-            if (ex.rope(i).end(e).locked) continue;
+            if (ex.rope(i).end(e).held()) continue;
             ex.trail(i, e, pts);
             for (std::size_t p = 0; p + 1 < pts.size(); ++p)
                 canvas.line(view.toCanvas(pts[p]), view.toCanvas(pts[p + 1]), kTrail, kf * 0.5f);

@@ -105,7 +105,7 @@ void drawRopePolyline(Canvas& canvas, std::span<const Vec2<float>> points, bool 
 void drawRope(Canvas& canvas, const Rope& rope, const View& view, const RopeStyle& style) {
     std::vector<Vec2<float>> pts;
     rope.points(pts);
-    drawRopePolyline(canvas, pts, rope.endA().locked, rope.endB().locked, view, style);
+    drawRopePolyline(canvas, pts, rope.endA().held(), rope.endB().held(), view, style);
 }
 
 int drawLabel(Canvas& canvas, int x, int y, std::string_view text, Color ink, Color box, int scale) {

@@ -90,7 +90,7 @@ public:
         rd.endA = kHook;
         rd.endB = kStartB;
         rd.length = length;
-        rd.lockedA = true;
+        rd.kindA = EndKind::Hooked;
         rd.friction = kFriction;
         world_.emplace(World::create(WorldDef<float>{kGravity}, map_).value());
         rope_ = world_->createRope(rd).value();

@@ -64,7 +64,7 @@ public:
         def.endA = kHook;
         def.endB = kHook + Vec2<float>{kStartLength, 0.0f};
         def.length = kStartLength;
-        def.lockedA = true;
+        def.kindA = EndKind::Hooked;
         def.friction = 0.995f;
         world_.emplace(World::create(WorldDef<float>{}, map_).value()); // Umihara's gravity
         rope_ = world_->createRope(def).value();
@@ -82,7 +82,7 @@ public:
         case SceneEvent::Type::MouseDown:
             dragging_ = true;
             mouse_ = e.at;
-            (void)world_->setLocked(rope_, RopeEnd::B, true);
+            (void)world_->setEndKind(rope_, RopeEnd::B, EndKind::Driven);
             break;
         case SceneEvent::Type::KeyUp:
             break;
@@ -93,7 +93,7 @@ public:
             mouse_ = e.at;
             if (dragging_) {
                 dragging_ = false;
-                (void)world_->setLocked(rope_, RopeEnd::B, false);
+                (void)world_->setEndKind(rope_, RopeEnd::B, EndKind::Free);
                 // Let go with the hand's last motion, so a flick throws the end.
                 (void)world_->setVelocity(rope_, RopeEnd::B, fling_);
             }

@@ -187,8 +187,8 @@ struct Scene {
         d.endA = at<T>(a.x, a.y);
         d.endB = at<T>(b.x, b.y);
         d.length = num<T>(length);
-        d.lockedA = true;
-        d.lockedB = lockedB;
+        d.kindA = EndKind::Hooked;
+        d.kindB = lockedB ? EndKind::Hooked : EndKind::Free;
         rope = w.createRope(d).value();
     }
     BoxId box(Vec2<float> lo, Vec2<float> size) {
@@ -649,7 +649,7 @@ void carriedAndRiding() {
         d.endB = at<T>(120, 199);
         d.length = num<T>(400);
         d.mode = RopeMode::Rope;
-        d.lockedA = true;
+        d.kindA = EndKind::Hooked;
         s.rope = s.w.createRope(d).value();
         s.watch();
         for (int f = 0; f < 30; ++f)
@@ -733,7 +733,7 @@ void slackRope(Scene<T>& s, const View& v, Vec2<float> a, std::vector<Vec2<float
     }
     d.length = num<T>(length + std::hypot(b.x - last.x, b.y - last.y));
     d.mode = RopeMode::Rope; // slack: a rod would push the free end out to its length
-    d.lockedA = true;
+    d.kindA = EndKind::Hooked;
     auto made = s.w.createRope(d);
     ASSERT_TRUE(made) << s.name << ": " << made.error().message;
     s.rope = made.value();
@@ -860,7 +860,7 @@ void faceOntoTileFace(const View& v, float speed) {
     d.endB = p(176.75f, 208.375f); // below the box's top: the line from its corner runs into it
     d.bends = {p(109, 208.25f), p(144, 208), p(152, 208)};
     d.length = num<T>(80);
-    d.lockedA = d.lockedB = true;
+    d.kindA = d.kindB = EndKind::Hooked;
     auto made = s.w.createRope(d);
     ASSERT_TRUE(made) << s.name << ": " << made.error().message;
     s.rope = made.value();

@@ -395,8 +395,8 @@ RopeDef<float> ropeShape(Vec2<double> a, Vec2<double> b, bool freeA, bool freeB)
     RopeDef<float> d;
     d.endA = {static_cast<float>(a.x), static_cast<float>(a.y)};
     d.endB = {static_cast<float>(b.x), static_cast<float>(b.y)};
-    d.lockedA = !freeA;
-    d.lockedB = !freeB;
+    d.kindA = !freeA ? EndKind::Hooked : EndKind::Free;
+    d.kindB = !freeB ? EndKind::Hooked : EndKind::Free;
     d.mode = RopeMode::Rope; // slack: no length correction pulls a free end off its path
     d.length = 4000;
     return d;
@@ -406,8 +406,8 @@ RopeDef<T> inScalar(const RopeDef<float>& f, Vec2<T> a, Vec2<T> b) {
     RopeDef<T> d;
     d.endA = a;
     d.endB = b;
-    d.lockedA = f.lockedA;
-    d.lockedB = f.lockedB;
+    d.kindA = f.kindA;
+    d.kindB = f.kindB;
     d.mode = f.mode;
     d.length = ScalarTraits<T>::fromFloat(f.length);
     return d;

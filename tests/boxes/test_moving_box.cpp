@@ -89,8 +89,8 @@ struct HangingRope {
         def.endA = {256.0f, 64.0f};
         def.endB = {256.0f, 264.0f};
         def.length = 200.0f;
-        def.lockedA = true;
-        def.lockedB = lockedB;
+        def.kindA = EndKind::Hooked;
+        def.kindB = lockedB ? EndKind::Hooked : EndKind::Free;
         rope = world.createRope(def).value();
     }
 };
@@ -203,7 +203,7 @@ TEST(MovingBox, ABoxCarryingTheLineIntoAWallCutsIt) {
     def.endA = {300.0f, 40.0f};
     def.endB = {300.0f, 240.0f};
     def.length = 200.0f;
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     const RopeId id = w.createRope(def).value();
     const BoxId box = w.createBox(BoxDef<float>{{250.0f, 120.0f}, {40.0f, 16.0f}}).value();
     bool cut = false;
@@ -228,7 +228,7 @@ TEST(MovingBox, AFreeEndOnTopRidesAndAnEndInTheWayIsPushed) {
     def.endB = {120.0f, 199.0f};
     def.length = 400.0f; // slack: the rope pulls on nothing
     def.mode = RopeMode::Rope;
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     const RopeId id = w.createRope(def).value();
     for (int f = 0; f < 30; ++f) w.step(); // falls onto the box's top and rests
     ASSERT_EQ(w.rope(id).endB().position.y, 200.0f);
@@ -246,7 +246,7 @@ TEST(MovingBox, AFreeEndOnTopRidesAndAnEndInTheWayIsPushed) {
     in.endA = {400.0f, 40.0f};
     in.endB = {400.0f, 150.0f};
     in.length = 110.0f;
-    in.lockedA = in.lockedB = true;
+    in.kindA = in.kindB = EndKind::Hooked;
     const RopeId pushed = w.createRope(in).value();
     const BoxId pusher = w.createBox(BoxDef<float>{{300.0f, 140.0f}, {20.0f, 20.0f}}).value();
     ASSERT_TRUE(w.moveBox(pusher, Vec2<float>{390.0f, 140.0f}));
@@ -267,7 +267,7 @@ TEST(MovingBox, ALiftPushingTheFreeEndOntoTheHookKeepsTheLine) {
         def.endA = {110.3125f, top};
         def.endB = {110.3125f, top - gap};
         def.length = 52.5f;
-        def.lockedA = true;
+        def.kindA = EndKind::Hooked;
         const RopeId id = w.createRope(def).value();
         // The lift rises by `rise` a frame until it has passed where B started.
         for (int f = 0; f < 400 && w.box(lift).value().lo.y > top - gap - rise; ++f) {
@@ -329,7 +329,7 @@ TEST(MovingBox, RandomBoxesThroughRandomCavesNeverLetTheLineThrough) {
             def.endA = point();
             def.endB = def.endA + Vec2<float>{float(rng.uniform(-60, 60)), float(rng.uniform(10, 80))};
             def.length = length(def.endB - def.endA, Metric::Magnitude);
-            def.lockedA = true;
+            def.kindA = EndKind::Hooked;
             def.velocityB = {float(rng.uniform(-4, 4)), 0.0f};
             if (def.length > 1.0f) (void)w.createRope(def);
         }

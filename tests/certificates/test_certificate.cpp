@@ -70,7 +70,7 @@ RopeDef<T> sharedRope(Vec2<float> hook, Metric metric, Divide divide) {
                    .length = S::fromFloat(bench::kRopeLength),
                    .stiffness = S::fromInt(1),
                    .metric = metric,
-                   .lockedA = true,
+                   .kindA = EndKind::Hooked,
                    .divide = divide};
     return def;
 }
@@ -191,13 +191,13 @@ CaveDraw caveRope(Random& rng, const TileMap& map, RopeDef<T>& def) {
     case 0:
         break; // both ends free
     case 1:
-        def.lockedB = true;
+        def.kindB = EndKind::Hooked;
         break;
     case 5:
-        def.lockedA = def.lockedB = true;
+        def.kindA = def.kindB = EndKind::Hooked;
         break;
     default:
-        def.lockedA = true;
+        def.kindA = EndKind::Hooked;
         break;
     }
     const float speed = hardSpeed(rng) * (rng.below(2) ? 0.0001f : 1.0f);
@@ -252,7 +252,7 @@ void caveOperation(Random& rng, WorldTwin<W>& twin, std::size_t i, const TileMap
         break;
     case 3: { // lock or free an end
         const bool lock = rng.below(2) == 0;
-        twin.both(i, [&](W& w, RopeId id) { return w.setLocked(id, e, lock); });
+        twin.both(i, [&](W& w, RopeId id) { return w.setEndKind(id, e, lock ? EndKind::Hooked : EndKind::Free); });
         break;
     }
     case 4: { // reel in or out
@@ -338,8 +338,8 @@ void hardSwing(Random& rng, RopeTwin<T, B>& tw, const RopeDef<T>& def, float spe
     const Vec2<T> gravity{fromF<T>(0.0f), fromF<T>(kUmiharaGravity)};
     const bool freeA = rng.below(2) == 0;
     tw.apply("free the ends", [&](BasicRope<T, B>& r) {
-        r.setLocked(RopeEnd::B, false);
-        r.setLocked(RopeEnd::A, !freeA);
+        (void)r.setKind(RopeEnd::B, EndKind::Free);
+        (void)r.setKind(RopeEnd::A, !freeA ? EndKind::Hooked : EndKind::Free);
     });
     const float sp = std::min(speed, isFixed<T>() ? 200.0f : 100000.0f);
     const Vec2<T> v = fromF<T>(
@@ -355,8 +355,8 @@ void hardSwing(Random& rng, RopeTwin<T, B>& tw, const RopeDef<T>& def, float spe
             break;
     }
     tw.apply("lock again", [&](BasicRope<T, B>& r) {
-        r.setLocked(RopeEnd::A, def.lockedA);
-        r.setLocked(RopeEnd::B, def.lockedB);
+        (void)r.setKind(RopeEnd::A, def.kindA);
+        (void)r.setKind(RopeEnd::B, def.kindB);
     });
 }
 
@@ -382,8 +382,8 @@ std::string runHard(std::uint64_t seed, const HardScene& hs) {
     def.endA = fromF<T>(a);
     def.endB = fromF<T>(b);
     def.length = fromF<T>(std::hypot(b.x - a.x, b.y - a.y) * static_cast<float>(rng.uniform(0.8, 1.1)) + 0.5f);
-    def.lockedA = rng.below(3) != 0;
-    def.lockedB = rng.below(4) == 0;
+    def.kindA = rng.below(3) != 0 ? EndKind::Hooked : EndKind::Free;
+    def.kindB = rng.below(4) == 0 ? EndKind::Hooked : EndKind::Free;
     def.metric = rng.below(2) ? Metric::Magnitude : Metric::Manhattan;
     def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
     if (!tw.make(def)) return tw.problem.empty() ? "" : tw.where + ": " + tw.problem;
@@ -514,7 +514,7 @@ std::string runResting(std::uint64_t seed, int frames) {
     def.endB = fromF<T>(b);
     const float dist = std::hypot(b.x - a.x, b.y - a.y);
     def.length = fromF<T>(wall ? dist * static_cast<float>(rng.uniform(0.9, 1.3)) : 170.0f);
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     def.mode = wall && rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
     def.metric = rng.below(2) ? Metric::Magnitude : Metric::Manhattan;
     if (rng.below(2)) def.friction = fromF<T>(0.96f);
@@ -611,7 +611,7 @@ std::string runFaces(std::uint64_t seed, int frames) {
                (bothFree ? ", both free)" : ", hooked)");
     const float dist = std::hypot(b.x - a.x, b.y - a.y);
     def.length = fromF<T>(std::max(4.0f, dist * static_cast<float>(rng.uniform(0.8, 1.5))));
-    def.lockedA = !bothFree;
+    def.kindA = !bothFree ? EndKind::Hooked : EndKind::Free;
     def.mode = rng.below(3) ? RopeMode::Rope : RopeMode::Rod;
     def.metric = rng.below(2) ? Metric::Magnitude : Metric::Manhattan;
     def.divide = rng.below(2) ? Divide::Exact : Divide::Table;
@@ -687,7 +687,7 @@ std::string runEdits(std::uint64_t seed, const EditCase& ec) {
     def.endA = fromF<T>(Vec2<float>{192.0f, 8.0f});
     def.endB = fromF<T>(Vec2<float>{192.0f + len * (rng.below(2) ? 1.0f : -1.0f), 8.0f});
     def.length = fromF<T>(len);
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     def.metric = rng.below(2) ? Metric::Magnitude : Metric::Manhattan;
     def.mode = rng.below(2) ? RopeMode::Rod : RopeMode::Rope;
     if (!tw.make(def)) return tw.problem.empty() ? "" : tw.where + ": " + tw.problem;
@@ -905,7 +905,8 @@ TEST(Certificate, TileSetWhereAQuietEndIsGoingStopsIt) {
     TileMap map = TileMap::create(48, 36, 8).value();
     map.setSolid(24, 0, true);
     RopeTwin<float, FloatDeque> tw(map, "tile in the way");
-    RopeDef<float> def{.endA = {196.0f, 8.0f}, .endB = {196.0f + 120.0f, 8.0f}, .length = 120.0f, .lockedA = true};
+    RopeDef<float> def{
+        .endA = {196.0f, 8.0f}, .endB = {196.0f + 120.0f, 8.0f}, .length = 120.0f, .kindA = EndKind::Hooked};
     ASSERT_TRUE(tw.make(def));
     const Vec2<float> g{0.0f, kUmiharaGravity};
     for (int f = 0; f < 30; ++f) tw.step(g);
@@ -935,7 +936,7 @@ TEST(Certificate, MapSwappedUnderARopeMatchesExactSweep) {
     first.setSolid(24, 0, true);
     TileMap second = first;
     RopeTwin<float, FloatDeque> tw(first, "map swap");
-    RopeDef<float> def{.endA = {196.0f, 8.0f}, .endB = {300.0f, 8.0f}, .length = 104.0f, .lockedA = true};
+    RopeDef<float> def{.endA = {196.0f, 8.0f}, .endB = {300.0f, 8.0f}, .length = 104.0f, .kindA = EndKind::Hooked};
     ASSERT_TRUE(tw.make(def));
     const Vec2<float> g{0.0f, kUmiharaGravity};
     for (int round = 0; round < 40 && tw.problem.empty(); ++round) {
@@ -966,7 +967,7 @@ TEST(Certificate, StillEndKeepsItsNegativeZero) {
     WorldDef<float> wd;
     wd.gravity = {0.0f, 0.0f};
     WorldTwin<World> twin(wd, map);
-    RopeDef<float> def{.endA = {40.0f, 40.0f}, .endB = {-0.0f, 40.0f}, .length = 40.0f, .lockedA = true};
+    RopeDef<float> def{.endA = {40.0f, 40.0f}, .endB = {-0.0f, 40.0f}, .length = 40.0f, .kindA = EndKind::Hooked};
     ASSERT_TRUE(twin.add(def));
     for (int f = 0; f < 3; ++f) {
         twin.step();
@@ -978,7 +979,7 @@ TEST(Certificate, DriveOntoItsOwnPointWithTheOtherZeroKeepsTheBits) {
     TileMap map = TileMap::create(20, 20, 8).value();
     map.setSolid(10, 10, true);
     RopeTwin<float, FloatDeque> tw(map, "drive to -0");
-    RopeDef<float> def{.endA = {40.0f, 40.0f}, .endB = {0.0f, 40.0f}, .length = 40.0f, .lockedA = true};
+    RopeDef<float> def{.endA = {40.0f, 40.0f}, .endB = {0.0f, 40.0f}, .length = 40.0f, .kindA = EndKind::Hooked};
     ASSERT_TRUE(tw.make(def));
     tw.drive(RopeEnd::B, {-0.0f, 40.0f}, "drive B from (+0, 40) to (-0, 40)");
     tw.drive(RopeEnd::B, {0.0f, 40.0f}, "and back to (+0, 40)");
@@ -1095,7 +1096,7 @@ RopeDef<float> woundRod() {
                        .endB = {48.0f, 62.4f},
                        .bends = {{40.0f, 56.0f}, {40.0f, 64.0f}, {48.0f, 64.0f}},
                        .length = std::sqrt(20.0f * 20.0f + 16.0f * 16.0f) + 8.0f + 8.0f + 1.6f,
-                       .lockedA = true};
+                       .kindA = EndKind::Hooked};
     return def;
 }
 
@@ -1360,7 +1361,7 @@ void expectPairBesideQuiet(const char* scalar, std::uint64_t minFall, std::uint6
     TileMap map = layout.map;
     RopeTwin<T> tw(map, scalar);
     RopeDef<T> def = sharedRope<T>(layout.hooks[0], Metric::Manhattan, Divide::Table);
-    def.lockedA = false;
+    def.kindA = EndKind::Free;
     ASSERT_TRUE(tw.make(def)) << tw.where << ": " << tw.problem;
     std::uint64_t fall = 0, past = 0, bendless[2] = {0, 0};
     for (int f = 0; f < 94 && tw.problem.empty(); ++f) {

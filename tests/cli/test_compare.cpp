@@ -70,8 +70,8 @@ TEST(CompareExperiment, VariantsAreTheGridRowByRowFedTheSameData) {
         const Rope& r = ex.rope(i);
         EXPECT_EQ(r.endA().position, scene.endA);
         EXPECT_EQ(r.endB().position, scene.endB);
-        EXPECT_EQ(r.endA().locked, i >= 3);
-        EXPECT_FALSE(r.endB().locked);
+        EXPECT_EQ(r.endA().held(), i >= 3);
+        EXPECT_FALSE(r.endB().held());
         EXPECT_EQ(r.length(), scene.length());
         EXPECT_EQ(r.stiffness(), 1.0f);
         EXPECT_EQ(r.friction(), scene.friction);
@@ -168,7 +168,7 @@ TEST(CompareExperiment, RestFrameIsWhenTheEnergyStayedBelowTheThreshold) {
             // An independent sum of the free ends' |velocity|².
             float e = 0.0f;
             for (const Particle<float>* p : {&ex.rope(i).endA(), &ex.rope(i).endB()}) {
-                if (p->locked) continue;
+                if (p->held()) continue;
                 e += dot(p->velocity(), p->velocity());
             }
             EXPECT_FLOAT_EQ(ex.stats(i).kineticEnergy, e);

@@ -86,7 +86,7 @@ TEST(Belt, ALureCarriedByABeltWithTheRopeWrappingOnTheWay) {
     // then its lower-left one, and A stops at the belt's end, x = 104 px.
     World w = World::create(WorldDef<float>{{0.0f, 0.0f}}, beltUnderABlock()).value();
     RopeDef<float> def{.endA = {24.0f, 64.0f}, .endB = {90.0f, 10.0f}, .length = 200.0f};
-    def.lockedA = def.lockedB = true;
+    def.kindA = def.kindB = EndKind::Hooked;
     def.mode = RopeMode::Rope;
     const RopeId id = w.createRope(def).value();
     bool bentAtTopLeft = false;
@@ -108,8 +108,11 @@ TEST(Belt, ALureCarriedByABeltWithTheRopeWrappingOnTheWay) {
 
 TEST(Belt, FreeEndsAndMapsWithoutBeltsAreNotCarried) {
     World w = World::create(WorldDef<float>{{0.0f, 0.0f}}, beltUnderABlock()).value();
-    RopeDef<float> def{
-        .endA = {24.0f, 64.0f}, .endB = {24.0f, 20.0f}, .length = 44.0f, .lockedA = false, .lockedB = true};
+    RopeDef<float> def{.endA = {24.0f, 64.0f},
+                       .endB = {24.0f, 20.0f},
+                       .length = 44.0f,
+                       .kindA = EndKind::Free,
+                       .kindB = EndKind::Hooked};
     const RopeId id = w.createRope(def).value();
     w.step();
     EXPECT_EQ(w.rope(id).endA().position.x, 24.0f); // a free end has no friction with the belt

@@ -66,7 +66,7 @@ TEST(Particle, FrictionZeroKeepsNoVelocity) {
 
 TEST(Particle, LockedNeverMoves) {
     Particle<float> p = movingParticle();
-    p.locked = true;
+    p.kind = EndKind::Hooked;
     const Vec2<float> start = p.position;
     EXPECT_EQ(p.predicted(1.0f, Vec2<float>{0.0f, 0.28125f}), start);
     for (int i = 0; i < 1000; ++i) p.step(1.0f, Vec2<float>{3.0f, 0.28125f});

@@ -496,7 +496,7 @@ void fallsAndSlidesUnderGravity() {
     RopeDef<T> def;
     def.endA = vec<T>(120, 4);
     def.endB = vec<T>(100, 20); // above the ramp (face at y = 60 for x = 100)
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     def.mode = RopeMode::Rope;
     def.length = S::fromInt(1000); // slack: only gravity and the ramp act on end B
     auto made = BasicRope<T>::create(def, &map);
@@ -616,7 +616,7 @@ void settlesInAValley() {
                    .endB = vec<T>(11.5, 4),
                    .length = S::fromInt(1000),
                    .mode = RopeMode::Rope,
-                   .lockedA = true};
+                   .kindA = EndKind::Hooked};
     auto made = BasicRope<T>::create(def, &map);
     ASSERT_TRUE(made.ok()) << made.error().message;
     BasicRope<T> rope = std::move(made).value();
@@ -665,8 +665,8 @@ TEST(SlopeCollision, DrivenAndSwingingRopesOverSlopesStayOutOfTheSolid) {
         RopeDef<float> def{.endA = a,
                            .endB = b,
                            .length = swing ? length(b - a, Metric::Magnitude) + 1.0f : 1000.0f,
-                           .lockedA = true,
-                           .lockedB = !swing};
+                           .kindA = EndKind::Hooked,
+                           .kindB = !swing ? EndKind::Hooked : EndKind::Free};
         auto made = Rope::create(def, &map);
         ASSERT_TRUE(made.ok()) << made.error().message;
         Rope rope = std::move(made).value();

@@ -22,7 +22,7 @@ int readmeExample(std::vector<Vec2<float>>& polyline) {
     World world = World::create(WorldDef<float>{}, std::move(map).value()).value();
     RopeDef<float> def;
     def.endA = {20, 20};
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     def.endB = {100, 20};
     def.length = 80;
     RopeId id = world.createRope(def).value();

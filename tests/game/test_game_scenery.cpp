@@ -214,7 +214,7 @@ TEST(GameLure, CastHooksASlopesDiagonalFaceNotItsEmptyHalf) {
         RopeDef<float> def;
         def.endA = def.endB = {28.0f, 24.0f};
         def.length = 64.0f;
-        def.lockedA = def.lockedB = true;
+        def.kindA = def.kindB = EndKind::Hooked;
         def.mode = RopeMode::Rope;
         const RopeId id = w.createRope(def).value();
         const auto at = w.driveEnd(id, RopeEnd::A, {28.0f, 13.0f});

@@ -19,7 +19,7 @@ OpCounts solveCost(Metric m, Divide d, bool lockedA, int inverseMassB = 1) {
                    .endB = {TS::fromInt(148), TS::fromInt(76)},
                    .length = TS::fromInt(50),
                    .metric = m,
-                   .lockedA = lockedA,
+                   .kindA = lockedA ? EndKind::Hooked : EndKind::Free,
                    .inverseMassB = TS::fromInt(inverseMassB),
                    .divide = d};
     auto rope = BasicRope<T>::create(def).value();
@@ -134,14 +134,14 @@ TEST(Counted, CountingDoesNotChangeTheResult) {
                        .endB = {Fixed{40}, Fixed{40}},
                        .length = Fixed{60},
                        .metric = Metric::Octagonal,
-                       .lockedA = true,
+                       .kindA = EndKind::Hooked,
                        .divide = Divide::Table};
     RopeDef<Counted<Fixed>> cdef;
     auto c = [](Vec2<Fixed> v) { return Vec2<Counted<Fixed>>{Counted<Fixed>::of(v.x), Counted<Fixed>::of(v.y)}; };
     cdef.endA = c(def.endA);
     cdef.endB = c(def.endB);
     cdef.length = Counted<Fixed>::of(def.length);
-    cdef.lockedA = true;
+    cdef.kindA = EndKind::Hooked;
     cdef.metric = def.metric;
     cdef.divide = def.divide;
     auto plain = BasicRope<Fixed>::create(def).value();

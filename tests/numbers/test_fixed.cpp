@@ -144,7 +144,7 @@ TEST(Fixed, RopeHangsLikeTheFloatRope) {
         RopeDef<T> def{.endA = {TS::fromInt(100), TS::fromInt(20)},
                        .endB = {TS::fromInt(160), TS::fromInt(20)},
                        .length = TS::fromInt(60),
-                       .lockedA = true};
+                       .kindA = EndKind::Hooked};
         auto world = BasicWorld<T>::create(WorldDef<T>{}).value();
         const RopeId id = world.createRope(def).value();
         std::vector<float> xs;
@@ -199,7 +199,7 @@ TEST(Fixed, RetroRopeKeepsWrapInvariantsOnRandomCavesAndRetracesExactly) {
         RopeDef<Fixed> def;
         def.endA = a;
         def.endB = b;
-        def.lockedA = def.lockedB = true;
+        def.kindA = def.kindB = EndKind::Hooked;
         def.length = Fixed{1000};
         def.metric = Metric::Manhattan;
         def.divide = Divide::Table;

@@ -231,7 +231,7 @@ TEST(SceneDraw, RopeShowsItsEndsBendsAndDimmerInnerPart) {
                        .endB = {80.0f, 30.0f},
                        .bends = {{10.0f, 10.0f}, {50.0f, 10.0f}, {50.0f, 30.0f}},
                        .length = 30.0f + 40.0f + 20.0f + 30.0f,
-                       .lockedA = true};
+                       .kindA = EndKind::Hooked};
     auto rope = Rope::create(def);
     ASSERT_TRUE(rope.ok());
     Canvas c(100, 60);
@@ -280,7 +280,7 @@ TEST(CompareView, GridDrawsEachRopeWhereTheSimulationHasIt) {
         const Vec2<float> a = view.toCanvas(ex.rope(i).endA().position);
         const Vec2<float> b = view.toCanvas(ex.rope(i).endB().position);
         const Color atA = c.pixel(static_cast<int>(a.x), static_cast<int>(a.y));
-        EXPECT_EQ(atA, ex.rope(i).endA().locked ? style.lockedEnd : style.freeEnd) << i;
+        EXPECT_EQ(atA, ex.rope(i).endA().held() ? style.lockedEnd : style.freeEnd) << i;
         EXPECT_EQ(c.pixel(static_cast<int>(b.x), static_cast<int>(b.y)), style.freeEnd) << i;
         // Every bend (pulley) is drawn where it is.
         for (const auto& bend : ex.rope(i).bends()) {

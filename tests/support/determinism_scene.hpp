@@ -37,7 +37,7 @@ BasicWorld<T, B> makeWorld() {
     hook.endA = at(100, 100);
     hook.endB = at(40, 100);
     hook.length = S::fromInt(60);
-    hook.lockedA = true;
+    hook.kindA = EndKind::Hooked;
     hook.metric = Metric::Manhattan;
     hook.divide = Divide::Table;
     (void)w.createRope(hook).value();
@@ -53,7 +53,7 @@ BasicWorld<T, B> makeWorld() {
     bouncy.endA = at(200, 40);
     bouncy.endB = at(260, 40);
     bouncy.length = S::fromInt(70);
-    bouncy.lockedA = true;
+    bouncy.kindA = EndKind::Hooked;
     bouncy.stiffness = S::fromFloat(0.2f);
     bouncy.friction = S::fromFloat(0.99f);
     bouncy.metric = Metric::Octagonal;

@@ -54,7 +54,7 @@ Result<BasicRope<T>> straightRope(const TileMap& map, Vec2<T> a, Vec2<T> b) {
     RopeDef<T> def;
     def.endA = a;
     def.endB = b;
-    def.lockedA = def.lockedB = true;
+    def.kindA = def.kindB = EndKind::Hooked;
     def.length = ScalarTraits<T>::fromInt(1000);
     return BasicRope<T>::create(def, &map);
 }
@@ -92,7 +92,7 @@ inline std::string traceChecked(const TileMap& map, Vec2<float> anchor, const st
     RopeDef<float> def;
     def.endA = anchor;
     def.endB = path.front();
-    def.lockedA = def.lockedB = true;
+    def.kindA = def.kindB = EndKind::Hooked;
     const float start = length(def.endB - def.endA, Metric::Magnitude);
     def.length = start > 0.0f ? start : 1.0f;
     auto made = Rope::create(def, &map);

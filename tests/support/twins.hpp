@@ -63,7 +63,7 @@ std::vector<std::uint64_t> ropeState(const BasicRope<T, B>& r) {
         s.push_back(bitsOf(p->position.y));
         s.push_back(bitsOf(p->previous.x));
         s.push_back(bitsOf(p->previous.y));
-        s.push_back(p->locked ? 1 : 0);
+        s.push_back(p->held() ? 1 : 0);
     }
     s.push_back(bitsOf(r.length()));
     s.push_back(bitsOf(r.innerLength()));
@@ -91,7 +91,7 @@ std::string stateText(const BasicRope<T, B>& r) {
         out.append(vecText(r.end(e).position));
         out.append(" prev ");
         out.append(vecText(r.end(e).previous));
-        if (r.end(e).locked) out.append(" locked");
+        if (r.end(e).held()) out.append(" locked");
     }
     out.append("; bends");
     for (std::size_t i = 0; i < r.bends().size(); ++i) {

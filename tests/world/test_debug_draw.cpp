@@ -69,7 +69,7 @@ TEST(DebugDraw, TheWorldDrawsBoxesAndEachRopesSegmentsBendsAndEnds) {
     def.endA = {4.0f, 4.0f};
     def.endB = {40.0f, 20.0f};
     def.length = 50.0f;
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     (void)world.createRope(def).value();
     Recorder r;
     drawWorld(world, r);
@@ -78,7 +78,7 @@ TEST(DebugDraw, TheWorldDrawsBoxesAndEachRopesSegmentsBendsAndEnds) {
     ASSERT_EQ(r.count(DebugKind::Segment), 1u);
     EXPECT_EQ(r.segments[DebugKind::Segment][0].first, def.endA);
     EXPECT_EQ(r.segments[DebugKind::Segment][0].second, def.endB);
-    EXPECT_EQ(r.points[DebugKind::LockedEnd].size(), 1u);
+    EXPECT_EQ(r.points[DebugKind::HeldEnd].size(), 1u);
     EXPECT_EQ(r.points[DebugKind::FreeEnd].size(), 1u);
     EXPECT_EQ(r.points.count(DebugKind::Bend), 0u);
 }
@@ -90,7 +90,7 @@ TEST(DebugDraw, APulleyLineDrawsTwoSegmentsAndItsBend) {
     def.bends = {{30.0f, 0.0f}};
     def.endB = {30.0f, 40.0f};
     def.length = 70.0f;
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     (void)world.createRope(def).value();
     Recorder r;
     drawWorld(world, r);

@@ -116,7 +116,7 @@ struct RopeState {
             put(r.end(e).position);
             put(r.end(e).previous);
             values.push_back(r.end(e).inverseMass);
-            flags.push_back(r.end(e).locked ? 1 : 0);
+            flags.push_back(r.end(e).held() ? 1 : 0);
         }
         for (std::size_t i = 0; i < r.bends().size(); ++i) {
             put(r.bends()[i].point);
@@ -238,8 +238,8 @@ void hammerCreateRope(Hostile& h, W& world, const std::vector<Vec2<float>>& corn
     d.metric = static_cast<Metric>(h.rng().below(h.chance(0.02) ? 8 : 3));
     d.mode = static_cast<RopeMode>(h.rng().below(h.chance(0.02) ? 8 : 2));
     d.divide = h.chance(0.5) ? Divide::Exact : Divide::Table;
-    d.lockedA = h.chance(0.6);
-    d.lockedB = h.chance(0.2);
+    d.kindA = h.chance(0.6) ? EndKind::Hooked : EndKind::Free;
+    d.kindB = h.chance(0.2) ? EndKind::Hooked : EndKind::Free;
     const std::size_t before = world.ropeCount();
     auto id = world.createRope(d);
     if (!id) {
@@ -347,7 +347,7 @@ Status hammerRopeCall(Hostile& h, R& rope, const TileMap& map, const StepContext
     }
     case 12:
         what = "setLocked";
-        rope.setLocked(end, h.chance(0.5));
+        (void)rope.setKind(end, h.chance(0.5) ? EndKind::Hooked : EndKind::Free);
         return {};
     case 13:
         what = "step";
@@ -424,7 +424,7 @@ void hammer(std::uint64_t seed, std::uint64_t calls, std::size_t bendCapacity, T
 }
 
 RopeDef<float> plainDef() {
-    RopeDef<float> d{.endA = {0, 0}, .endB = {0, 50}, .length = 50, .lockedA = true};
+    RopeDef<float> d{.endA = {0, 0}, .endB = {0, 50}, .length = 50, .kindA = EndKind::Hooked};
     return d;
 }
 

@@ -112,7 +112,7 @@ TEST(LongRun, BusyRopesDoNotGrowMemory) {
                 segmentCrossesSolid(map, {rd.endA.x, rd.endA.y}, {rd.endB.x, rd.endB.y}, 0.0))
                 continue;
             rd.length = len;
-            rd.lockedA = true;
+            rd.kindA = EndKind::Hooked;
             rd.stiffness = world.ropeCount() % 2 ? 1.0f : 0.2f;
             rd.mode = world.ropeCount() % 3 ? RopeMode::Rod : RopeMode::Rope;
             ASSERT_TRUE(world.createRope(rd).ok());

@@ -10,6 +10,7 @@
 
 #include "checkers/exact_check.hpp"
 #include "support/determinism_scene.hpp"
+#include "support/scenes.hpp"
 #include "umirope/snapshot.hpp"
 
 using namespace umirope;
@@ -193,14 +194,14 @@ struct BoxScene {
         still = world.createBox({at<T>(200, 40), at<T>(8, 8)}).value();
         RopeDef<T> d; // A left of the lift, bent on its two top corners, B to its right
         d.endA = at<T>(100, 100);
-        d.lockedA = true;
+        d.kindA = EndKind::Hooked;
         d.bends = {at<T>(120, 80), at<T>(152, 80)};
         d.endB = at<T>(180, 110);
         d.length = ScalarTraits<T>::fromFloat(101.28f);
         draped = world.createRope(d).value();
         RopeDef<T> h; // hung from a hook right of the pillar, falls onto its top
         h.endA = at<T>(290, 130);
-        h.lockedA = true;
+        h.kindA = EndKind::Hooked;
         h.endB = at<T>(230, 110);
         h.length = ScalarTraits<T>::fromInt(60);
         h.metric = Metric::Octagonal;
@@ -241,14 +242,17 @@ std::string loadMessage(const std::vector<std::uint8_t>& bytes) {
     return r.ok() ? std::string("(loaded)") : r.error().message;
 }
 
-// Where the fields of a version 3 snapshot lie (file offsets), found by walking its payload: a
+// Where the fields of a version 4 snapshot lie (file offsets), found by walking its payload: a
 // reader of the format written from its description in snapshot.hpp, not the product's.
 struct Layout {
     std::size_t boxSlots = 0;             // the box slot count
     std::vector<std::size_t> slotRecords; // each box slot's generation (flag and index follow)
-    std::vector<std::size_t> boxRecords;  // each live box's lo.x (lo.y, hi, size, target follow)
+    std::vector<std::size_t> boxRecords;  // each live box's lo.x (lo.y, hi, size, target, user follow)
     std::vector<std::size_t> bendRecords; // each bend's point.x (point.y, side byte follow)
+    std::vector<std::size_t> ropeRecords; // each live rope's end A position.x
+    std::vector<std::size_t> userValues;  // each live rope's user value (u64)
 };
+constexpr std::size_t kBoxRecord = 32 + 8; // four vectors and the user value
 
 Layout layoutOf(const std::vector<std::uint8_t>& b) {
     auto u32 = [&](std::size_t at) {
@@ -273,14 +277,17 @@ Layout layoutOf(const std::vector<std::uint8_t>& b) {
         at += isLive ? 9 : 5;
         live += isLive ? 1 : 0;
     }
-    for (std::size_t i = 0; i < live; ++i, at += 32) l.boxRecords.push_back(at);
+    for (std::size_t i = 0; i < live; ++i, at += kBoxRecord) l.boxRecords.push_back(at);
     const std::uint32_t slots = u32(at);
     at += 4;
     for (std::uint32_t i = 0; i < slots; ++i) {
         const bool isLive = b[at + 4] == 1;
         at += 5;
         if (!isLive) continue;
+        l.ropeRecords.push_back(at);
         at += 2 * 21 + 6 * 4 + 3 + 4 * 8; // ends, scalars, enums, stats
+        l.userValues.push_back(at);
+        at += 8;
         const std::uint32_t n = u32(at);
         at += 4;
         for (std::uint32_t k = 0; k < n; ++k, at += 9) l.bendRecords.push_back(at);
@@ -475,21 +482,102 @@ TEST(Snapshot, OldVersionFilesStillLoad) {
     check(Fixed{}, "snapshot_v2_fixed_500.bin");
 }
 
+// The snapshot without the bytes at `cuts` (offset and length each, in ascending order).
+std::vector<std::uint8_t> without(const std::vector<std::uint8_t>& b,
+                                  const std::vector<std::pair<std::size_t, std::size_t>>& cuts) {
+    std::vector<std::uint8_t> out;
+    std::size_t from = 0;
+    for (const auto& [at, n] : cuts) {
+        out.insert(out.end(), b.begin() + static_cast<std::ptrdiff_t>(from),
+                   b.begin() + static_cast<std::ptrdiff_t>(at));
+        from = at + n;
+    }
+    out.insert(out.end(), b.begin() + static_cast<std::ptrdiff_t>(from), b.end());
+    return out;
+}
+
+// Version 4's payload less the ropes' user values (all 0 here) and the boxes' (`boxUser`): a
+// version 3 payload.
+std::vector<std::pair<std::size_t, std::size_t>> userValueCuts(const Layout& l, bool boxUser) {
+    std::vector<std::pair<std::size_t, std::size_t>> cuts;
+    if (boxUser)
+        for (const std::size_t b : l.boxRecords) cuts.emplace_back(b + 32, 8);
+    for (const std::size_t u : l.userValues) cuts.emplace_back(u, 8);
+    return cuts;
+}
+
 TEST(Snapshot, CraftedVersion2PayloadLoadsWithNoBoxes) {
-    // A version 3 payload of a world without boxes, less its tag and its (empty) box table, is a
-    // version 2 payload.
+    // A version 4 payload of a world without boxes, less its tag, its (empty) box table and the
+    // ropes' user values, is a version 2 payload.
     auto w = scene::makeWorld<float>();
     for (int f = 0; f < 300; ++f) scene::stepScript(w);
-    const std::vector<std::uint8_t> v3 = saveSnapshot(w);
-    const Layout l = layoutOf(v3);
-    std::vector<std::uint8_t> v2(v3.begin(), v3.begin() + 25);
-    v2.insert(v2.end(), v3.begin() + 29, v3.begin() + static_cast<std::ptrdiff_t>(l.boxSlots));
-    v2.insert(v2.end(), v3.begin() + static_cast<std::ptrdiff_t>(l.boxSlots) + 4, v3.end());
+    const std::vector<std::uint8_t> v4 = saveSnapshot(w);
+    const Layout l = layoutOf(v4);
+    std::vector<std::pair<std::size_t, std::size_t>> cuts{{25, 4}, {l.boxSlots, 4}};
+    for (const auto& c : userValueCuts(l, false)) cuts.push_back(c);
+    const std::vector<std::uint8_t> v2 = without(v4, cuts);
+    ASSERT_EQ(v2.size() + 8 + 8 * l.userValues.size(), v4.size());
     auto back = loadSnapshot<float>(resealed<float>(v2, 2));
     ASSERT_TRUE(back.ok()) << back.error().message;
     EXPECT_EQ(stateHash(back.value()), stateHash(w));
     // The same payload read as version 3 is refused, not misread.
     EXPECT_NE(loadMessage<float>(resealed<float>(v2, 3)), "(loaded)");
+}
+
+// A world with a box, a rope hooked at A and driven at B, and user values on both.
+World kindsAndUserValues(std::uint64_t ropeUser, std::uint64_t boxUser) {
+    World w = World::create(WorldDef<float>{{0.0f, 0.25f}}, umirope::testing::mapOf("..........\n"
+                                                                                    "..........\n"
+                                                                                    "..........\n"
+                                                                                    "##########\n"))
+                  .value();
+    const BoxId box = w.createBox(BoxDef<float>{{40.0f, 8.0f}, {8.0f, 8.0f}, boxUser}).value();
+    RopeDef<float> d{.endA = {4.0f, 4.0f}, .endB = {30.0f, 20.0f}, .length = 40.0f};
+    d.kindA = EndKind::Hooked;
+    d.kindB = EndKind::Driven;
+    d.userData = ropeUser;
+    (void)w.createRope(d).value();
+    EXPECT_TRUE(w.moveBox(box, {44.0f, 8.0f}).ok());
+    w.step(3);
+    return w;
+}
+
+TEST(Snapshot, KeepsEndKindsAndUserValues) {
+    const World w = kindsAndUserValues(0xfeedface12345678ull, 77);
+    auto back = loadSnapshot<float>(saveSnapshot(w));
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    const Rope& r = *back.value().ropes().begin();
+    EXPECT_EQ(r.endA().kind, EndKind::Hooked);
+    EXPECT_EQ(r.endB().kind, EndKind::Driven);
+    EXPECT_EQ(r.userData(), 0xfeedface12345678ull);
+    EXPECT_EQ(back.value().boxUserData(back.value().boxIds()[0]).value(), 77u);
+    EXPECT_EQ(saveSnapshot(back.value()), saveSnapshot(w));
+}
+
+TEST(Snapshot, RefusesAnUnknownEndKind) {
+    std::vector<std::uint8_t> b = saveSnapshot(kindsAndUserValues(1, 2));
+    const Layout l = layoutOf(b);
+    b[l.ropeRecords[0] + 20] = 3; // end A's kind byte, after position, previous and inverse mass
+    EXPECT_NE(loadMessage<float>(resealed<float>(b)).find("end kind is 3"), std::string::npos)
+        << loadMessage<float>(resealed<float>(b));
+}
+
+TEST(Snapshot, CraftedVersion3PayloadLoadsAsHookedEndsWithNoUserValues) {
+    // Version 3 wrote a lock flag where version 4 writes the kind (1 then meant what hooked means
+    // now) and no user values: version 4's payload of a world whose user values are 0 and whose
+    // held ends are hooked, less those values, is version 3's.
+    World w = kindsAndUserValues(0, 0);
+    ASSERT_TRUE(w.setEndKind(w.ropeIds()[0], RopeEnd::B, EndKind::Hooked).ok());
+    const std::vector<std::uint8_t> v4 = saveSnapshot(w);
+    const Layout l = layoutOf(v4);
+    auto back = loadSnapshot<float>(resealed<float>(without(v4, userValueCuts(l, true)), 3));
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(saveSnapshot(back.value()), v4);
+    // A kind of 2 (driven) is no lock flag: version 3 refuses it.
+    std::vector<std::uint8_t> driven = v4;
+    driven[l.ropeRecords[0] + 21 + 20] = 2;
+    EXPECT_NE(loadMessage<float>(resealed<float>(without(driven, userValueCuts(l, true)), 3)).find("lock flag is 2"),
+              std::string::npos);
 }
 
 TEST(Snapshot, RefusesABendWhoseStoredSideIsNotItsTurn) {

@@ -24,7 +24,7 @@ std::vector<RopeDef<float>> sampleRopes() {
     defs[0].bends = {{140.0f, 40.0f}};
     defs[0].endB = {200.0f, 60.0f};
     defs[0].length = 140.0f;
-    defs[0].lockedA = true;
+    defs[0].kindA = EndKind::Hooked;
     defs[0].friction = 0.99f;
 
     defs[1].endA = {20.0f, 120.0f};
@@ -39,7 +39,7 @@ std::vector<RopeDef<float>> sampleRopes() {
     defs[2].endB = {330.0f, 50.0f};
     defs[2].velocityB = {2.0f, 0.0f};
     defs[2].length = 90.0f;
-    defs[2].lockedA = true;
+    defs[2].kindA = EndKind::Hooked;
     defs[2].metric = Metric::Octagonal;
     defs[2].mode = RopeMode::Rope;
     return defs;

@@ -29,7 +29,7 @@ RopeDef<T> pulleyLine(float length) {
     def.bends = {{S::fromInt(30), S::fromInt(0)}};
     def.endB = {S::fromInt(30), S::fromInt(40)};
     def.length = S::fromFloat(length);
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     return def;
 }
 
@@ -123,12 +123,12 @@ TEST(WorldApi, AnEndThatIsNotAOrBIsRefusedAndChangesNothing) {
     const Status velocity = world.setVelocity(id, bad, {3.0f, 3.0f});
     ASSERT_FALSE(velocity.ok());
     EXPECT_NE(velocity.error().message.find("not A or B"), std::string::npos) << velocity.error().message;
-    EXPECT_FALSE(world.setLocked(id, bad, true).ok());
+    EXPECT_FALSE(world.setEndKind(id, bad, EndKind::Hooked).ok());
     const Particle<float> after = world.rope(id).endB();
     EXPECT_EQ(after.position, before.position);
     EXPECT_EQ(after.previous, before.previous);
-    EXPECT_EQ(after.locked, before.locked);
-    EXPECT_FALSE(world.rope(id).endA().locked);
+    EXPECT_EQ(after.held(), before.held());
+    EXPECT_FALSE(world.rope(id).endA().held());
 }
 
 struct GameWithAWorld {
@@ -270,7 +270,7 @@ struct DriveScene {
         def.endA = hook;
         def.endB = end;
         def.length = 40.0f;
-        def.lockedA = true;
+        def.kindA = EndKind::Hooked;
         return world.createRope(def).value();
     }
 };

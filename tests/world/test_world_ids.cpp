@@ -16,7 +16,7 @@ using namespace umirope;
 namespace {
 
 RopeDef<float> hanging(float x, float length) {
-    RopeDef<float> d{.endA = {x, 20.0f}, .endB = {x + 30.0f, 40.0f}, .length = length, .lockedA = true};
+    RopeDef<float> d{.endA = {x, 20.0f}, .endB = {x + 30.0f, 40.0f}, .length = length, .kindA = EndKind::Hooked};
     return d;
 }
 
@@ -45,7 +45,7 @@ TEST(WorldIds, DestroyRemovesTheRopeAndRefusesItsId) {
     EXPECT_TRUE(
         says(w.setLength(a, 10.0f), "setLength: rope id {index 0, generation 1} names a rope that was destroyed"));
     EXPECT_TRUE(says(w.reel(a, 1.0f, 1.0f), "destroyed"));
-    EXPECT_TRUE(says(w.setLocked(a, RopeEnd::B, true), "destroyed"));
+    EXPECT_TRUE(says(w.setEndKind(a, RopeEnd::B, EndKind::Hooked), "destroyed"));
     EXPECT_TRUE(says(w.setVelocity(a, RopeEnd::B, {1.0f, 0.0f}), "destroyed"));
     EXPECT_TRUE(says(w.setStiffness(a, 0.5f), "destroyed"));
     EXPECT_TRUE(says(w.driveEnd(a, RopeEnd::A, {1.0f, 1.0f}), "destroyed"));
@@ -105,7 +105,7 @@ TEST(WorldIds, ByIdOperationsReachTheirRope) {
     ASSERT_TRUE(w.setLength(a, 40.0f).ok());
     ASSERT_TRUE(w.reel(b, 10.0f, 1.0f).ok());
     ASSERT_TRUE(w.setStiffness(a, 0.5f).ok());
-    ASSERT_TRUE(w.setLocked(b, RopeEnd::A, false).ok());
+    ASSERT_TRUE(w.setEndKind(b, RopeEnd::A, EndKind::Free).ok());
     ASSERT_TRUE(w.setVelocity(b, RopeEnd::B, {2.0f, 0.0f}).ok());
     const auto at = w.driveEnd(a, RopeEnd::A, {5.0f, 25.0f});
     ASSERT_TRUE(at.ok());
@@ -114,7 +114,7 @@ TEST(WorldIds, ByIdOperationsReachTheirRope) {
     EXPECT_EQ(w.rope(a).length(), 40.0f);
     EXPECT_EQ(w.rope(a).stiffness(), 0.5f);
     EXPECT_EQ(w.rope(b).length(), 50.0f);
-    EXPECT_FALSE(w.rope(b).endA().locked);
+    EXPECT_FALSE(w.rope(b).endA().held());
     EXPECT_EQ(w.rope(b).endB().velocity(), (Vec2<float>{2.0f, 0.0f}));
     EXPECT_TRUE(says(w.setLength(a, -1.0f), "length")); // the rope's own refusal comes through
 }

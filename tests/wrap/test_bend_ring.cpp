@@ -71,7 +71,7 @@ TEST(BendRing, FullRingHoldsTheEndBackInsteadOfPassingThroughAWall) {
     TileMap map = TileMap::create(20, 20, 8).value();
     map.setSolid(10, 10, true); // px 80..88
     using SmallRope = BasicRope<float, BendRing<Bend<float>, 2>>;
-    RopeDef<float> def{.endA = {84, 40}, .endB = {84, 60}, .length = 20, .lockedA = true};
+    RopeDef<float> def{.endA = {84, 40}, .endB = {84, 60}, .length = 20, .kindA = EndKind::Hooked};
     auto rope = SmallRope::create(def, &map).value();
     std::size_t violations = 0;
     bool wasHeld = false;

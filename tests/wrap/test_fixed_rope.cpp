@@ -83,7 +83,7 @@ struct Hanging {
         def.endA = at<T>(256, 64);
         def.endB = at<T>(start.x, start.y);
         def.length = ScalarTraits<T>::fromInt(200);
-        def.lockedA = true;
+        def.kindA = EndKind::Hooked;
         def.metric = m;
         def.divide = d;
         id = w.createRope(def).value();
@@ -174,7 +174,7 @@ void sweepLengthsAndStarts() {
                         RopeDef<T> def;
                         def.endB = at<T>(s.k * length * std::cos(s.angle), s.k * length * std::sin(s.angle));
                         def.length = ScalarTraits<T>::fromFloat(length);
-                        def.lockedA = true;
+                        def.kindA = EndKind::Hooked;
                         def.metric = m;
                         def.divide = d;
                         def.mode = mode;

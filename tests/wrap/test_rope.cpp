@@ -109,7 +109,7 @@ RopeDef<float> pendulum(float length, float theta0) {
                      .stiffness = 1.0f,
                      .metric = Metric::Magnitude,
                      .mode = RopeMode::Rod,
-                     .lockedA = true,
+                     .kindA = EndKind::Hooked,
                      .friction = 1.0f};
     return d;
 }
@@ -139,7 +139,7 @@ TEST(Rope, RigidSolveWithLockedEndRestoresSetLength) {
                              .endB = {200.0f + actual * static_cast<float>(std::cos(a)),
                                       150.0f + actual * static_cast<float>(std::sin(a))},
                              .length = setLength,
-                             .lockedA = true};
+                             .kindA = EndKind::Hooked};
             Rope r = makeRope(d);
             r.solve(gravityOf(0.0f));
             EXPECT_NEAR(euclideanLength(r), setLength, 1e-4) << deg << " deg, from " << actual << " px";
@@ -160,7 +160,7 @@ TEST(Rope, RigidSolveWithLockedEndRestoresSetLengthThroughPulleys) {
             RopeDef<float> d{.endA = {10.0f, 10.0f},
                              .endB = bends.back() + Vec2<float>{0.0f, 50.0f},
                              .bends = bends,
-                             .lockedA = true};
+                             .kindA = EndKind::Hooked};
             d.length = static_cast<float>(polylineLength(d.endA, d.bends, d.endB)) - off; // B `off` px too far
             Rope r = makeRope(d);
             r.solve(gravityOf(0.0f));
@@ -188,7 +188,7 @@ TEST(Rope, RigidSolveRestoresSetLengthUnderItsOwnMetric) {
                          .bends = {{50.0f, 30.0f}},
                          .length = 120.0f,
                          .metric = m,
-                         .lockedA = true};
+                         .kindA = EndKind::Hooked};
         Rope r = makeRope(d);
         r.solve(gravityOf(0.0f));
         const Vec2<float> bend{50.0f, 30.0f};
@@ -201,7 +201,7 @@ TEST(Rope, RigidSolveRestoresSetLengthUnderItsOwnMetric) {
 TEST(Rope, StiffnessFixesThatShareOfTheError) {
     for (float k : {0.0f, 0.2f, 0.5f, 1.0f}) {
         RopeDef<float> d{
-            .endA = {0.0f, 0.0f}, .endB = {0.0f, 150.0f}, .length = 100.0f, .stiffness = k, .lockedA = true};
+            .endA = {0.0f, 0.0f}, .endB = {0.0f, 150.0f}, .length = 100.0f, .stiffness = k, .kindA = EndKind::Hooked};
         Rope r = makeRope(d);
         r.solve(gravityOf(0.0f));
         EXPECT_NEAR(euclideanLength(r), 150.0 - 50.0 * k, 1e-4) << "stiffness " << k;
@@ -271,8 +271,8 @@ TEST(Rope, LockedEndAbsorbsNothingAndFreeEndTakesWholeCorrection) {
         d.endA = {50.0f, 50.0f};
         d.endB = {110.0f, 130.0f}; // 100 px away
         d.length = 80.0f;
-        d.lockedA = locked == RopeEnd::A;
-        d.lockedB = locked == RopeEnd::B;
+        d.kindA = locked == RopeEnd::A ? EndKind::Hooked : EndKind::Free;
+        d.kindB = locked == RopeEnd::B ? EndKind::Hooked : EndKind::Free;
         d.inverseMassA = 0.25f; // masses do not matter when one end is locked
         d.inverseMassB = 4.0f;
         Rope r = makeRope(d);
@@ -292,7 +292,7 @@ TEST(Rope, BothEndsLockedNothingMovesOverManySteps) {
     d.velocityA = {2.0f, -1.0f}; // a locked end ignores a given velocity
     d.velocityB = {-3.0f, 4.0f};
     d.length = 50.0f; // far too short: the constraint wants to move both ends
-    d.lockedA = d.lockedB = true;
+    d.kindA = d.kindB = EndKind::Hooked;
     Rope r = makeRope(d);
     const StepContext<float> ctx = gravityOf(0.28125f);
     for (int i = 0; i < 10000; ++i) r.step(ctx);
@@ -311,7 +311,7 @@ TEST(Rope, RodModeCorrectsCompression) {
     d.endA = {0.0f, 0.0f};
     d.endB = {30.0f, 40.0f}; // 50 px, set 100: compressed
     d.length = 100.0f;
-    d.lockedA = true;
+    d.kindA = EndKind::Hooked;
     d.mode = RopeMode::Rod;
     Rope r = makeRope(d);
     r.solve(gravityOf(0.0f));
@@ -333,7 +333,7 @@ TEST(Rope, RopeModeCorrectsStretch) {
     d.endA = {0.0f, 0.0f};
     d.endB = {90.0f, 120.0f}; // 150 px, set 100: stretched
     d.length = 100.0f;
-    d.lockedA = true;
+    d.kindA = EndKind::Hooked;
     d.mode = RopeMode::Rope;
     Rope r = makeRope(d);
     r.solve(gravityOf(0.0f));
@@ -344,8 +344,11 @@ TEST(Rope, SlackRopeEndFallsFreelyUntilTaut) {
     // A slack Rope-mode end is a free particle: y_n = y_0 + g·n(n+1)/2 (Verlet from rest) until
     // the rope is taut, then it hangs at the set length. A Rod would push it out at frame 1.
     const float g = 0.25f;
-    RopeDef<float> d{
-        .endA = {0.0f, 0.0f}, .endB = {0.0f, 20.0f}, .length = 100.0f, .mode = RopeMode::Rope, .lockedA = true};
+    RopeDef<float> d{.endA = {0.0f, 0.0f},
+                     .endB = {0.0f, 20.0f},
+                     .length = 100.0f,
+                     .mode = RopeMode::Rope,
+                     .kindA = EndKind::Hooked};
     Rope r = makeRope(d);
     // y_24 = 20 + 0.25·300 = 95 px (still slack); y_25 would be 101.25 px. All exact in float.
     for (int n = 1; n <= 24; ++n) {
@@ -487,7 +490,7 @@ TEST(Rope, ManhattanRopeAt45DegreesIsShorterBySqrt2) {
             d.endA = {0.0f, 0.0f};
             d.endB = {150.0f * static_cast<float>(std::cos(a)), 150.0f * static_cast<float>(std::sin(a))};
             d.length = setLength;
-            d.lockedA = true;
+            d.kindA = EndKind::Hooked;
             d.metric = m;
             Rope r = makeRope(d);
             r.solve(gravityOf(0.0f));
@@ -505,7 +508,7 @@ TEST(Rope, ManhattanRopeAt45DegreesIsShorterBySqrt2) {
                      .endB = {80.0f, 80.0f},
                      .length = setLength,
                      .metric = Metric::Manhattan,
-                     .lockedA = true};
+                     .kindA = EndKind::Hooked};
     Rope r = makeRope(d);
     r.solve(gravityOf(0.0f));
     EXPECT_NEAR(r.trueLength(), setLength / std::sqrt(2.0f), 1e-4f);
@@ -532,7 +535,7 @@ TEST(Rope, ManhattanHangingFromDiagonalPulleyIsShorterByItsDiagonalShare) {
         d.bends = {{100.0f, 100.0f}};
         d.endB = {130.0f, 180.0f}; // released off the vertical
         d.length = 300.0f;
-        d.lockedA = true;
+        d.kindA = EndKind::Hooked;
         d.metric = c.metric;
         d.friction = 0.98f;
         Rope r = makeRope(d);
@@ -556,7 +559,7 @@ TEST(Rope, BouncyStretchOscillationDecaysAsClosedForm) {
     // Rigid (k = 1) gives x_1 = 0: the error is gone in one frame.
     for (float k : {0.2f, 0.5f, 1.0f}) {
         RopeDef<float> d{
-            .endA = {0.0f, 0.0f}, .endB = {0.0f, 140.0f}, .length = 100.0f, .stiffness = k, .lockedA = true};
+            .endA = {0.0f, 0.0f}, .endB = {0.0f, 140.0f}, .length = 100.0f, .stiffness = k, .kindA = EndKind::Hooked};
         Rope r = makeRope(d);
         const double x0 = 40.0;
         const double phi = std::acos(std::sqrt(1.0 - k));
@@ -574,7 +577,7 @@ TEST(Rope, BouncyRopeHangsStretchedByOneMinusKGOverK) {
     const float g = 0.25f;
     for (float k : {0.2f, 0.5f, 1.0f}) {
         RopeDef<float> d{
-            .endA = {0.0f, 0.0f}, .endB = {0.0f, 100.0f}, .length = 100.0f, .stiffness = k, .lockedA = true};
+            .endA = {0.0f, 0.0f}, .endB = {0.0f, 100.0f}, .length = 100.0f, .stiffness = k, .kindA = EndKind::Hooked};
         Rope r = makeRope(d);
         for (int i = 0; i < 2000; ++i) r.step(gravityOf(g));
         EXPECT_NEAR(r.endB().position.y, 100.0 + (1.0 - k) * g / k, 1e-3) << "k " << k;
@@ -586,7 +589,7 @@ TEST(Rope, BouncyTakesMoreFramesToComeToRestThanRigid) {
     // straight below A, g = 0.25 px/frame², friction 1. Rest: kinetic energy of the ends below
     // 1e-6 px²/frame² from that frame to the end of the run.
     RopeDef<float> d{
-        .endA = {0.0f, 0.0f}, .endB = {0.0f, 140.0f}, .length = 100.0f, .stiffness = 1.0f, .lockedA = true};
+        .endA = {0.0f, 0.0f}, .endB = {0.0f, 140.0f}, .length = 100.0f, .stiffness = 1.0f, .kindA = EndKind::Hooked};
     const StepContext<float> ctx = gravityOf(0.25f);
     const int rigid = restFrame(makeRope(d), ctx, 1e-6, 2000);
     d.stiffness = 0.2f;
@@ -655,7 +658,7 @@ RopeDef<float> zigzag(int bends) {
     for (int i = 0; i < bends; ++i)
         d.bends.push_back({20.0f + 4.0f * static_cast<float>(i), (i % 2 == 0) ? 0.0f : 3.0f});
     d.endB = {d.bends.back().x + 20.0f, 60.0f};
-    d.lockedA = true;
+    d.kindA = EndKind::Hooked;
     return d;
 }
 

@@ -377,7 +377,7 @@ void flushWhileSwinging() {
         ASSERT_EQ(drive(rope, map, RopeEnd::B, fromF<T>(Vec2<float>{44, 4}), 3.0f), "");
         ASSERT_EQ(rope.bends().size(), 0u) << exact::ropeText(rope);
         ASSERT_TRUE(rope.setLength(rope.currentLength()).ok());
-        rope.setLocked(RopeEnd::B, false);
+        (void)rope.setKind(RopeEnd::B, EndKind::Free);
         ASSERT_TRUE(rope.setVelocity(RopeEnd::B, fromF<T>(Vec2<float>{static_cast<float>(rng.uniform(-20, 20)),
                                                                       static_cast<float>(rng.uniform(-20, 20))}))
                         .ok());
@@ -483,7 +483,7 @@ void restsOnARamp(const char* text, Vec2<float> anchor, Vec2<float> start, bool 
                    .endB = fromF<T>(start),
                    .length = fromF<T>(length(start - anchor, Metric::Magnitude)),
                    .mode = RopeMode::Rope,
-                   .lockedA = lockedA};
+                   .kindA = lockedA ? EndKind::Hooked : EndKind::Free};
     auto made = BasicRope<T>::create(def, &map);
     ASSERT_TRUE(made.ok()) << made.error().message;
     BasicRope<T> rope = std::move(made).value();

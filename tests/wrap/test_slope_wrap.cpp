@@ -33,7 +33,7 @@ Rope lockedRope(const TileMap& map, Vec2<float> a, Vec2<float> b, Metric metric 
     RopeDef<float> def;
     def.endA = a;
     def.endB = b;
-    def.lockedA = def.lockedB = true;
+    def.kindA = def.kindB = EndKind::Hooked;
     def.length = 1000.0f;
     def.metric = metric;
     auto r = Rope::create(def, &map);
@@ -212,7 +212,7 @@ TEST(SlopeWrap, RopeRestingOverARampIsShorterWithManhattanThanWithMagnitude) {
         // Analytic: on the 45° face the metric's length is 48·sqrt(2) (Magnitude) or 96 (Manhattan).
         EXPECT_NEAR(rope.currentLength(), i == 0 ? 48.0f * std::sqrt(2.0f) : 96.0f, 1e-3f);
         ASSERT_TRUE(rope.setLength(48.0f * std::sqrt(2.0f)).ok());
-        rope.setLocked(RopeEnd::B, false);
+        (void)rope.setKind(RopeEnd::B, EndKind::Free);
         StepContext<float> ctx;
         ctx.map = &map;
         ctx.gravity = {0.0f, 0.28125f};

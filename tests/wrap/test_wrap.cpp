@@ -19,7 +19,7 @@ Rope kinematicRope(const TileMap& map, Vec2<float> a, Vec2<float> b) {
     RopeDef<float> def;
     def.endA = a;
     def.endB = b;
-    def.lockedA = def.lockedB = true;
+    def.kindA = def.kindB = EndKind::Hooked;
     def.length = 1000.0f;
     auto r = Rope::create(def, &map);
     EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
@@ -158,7 +158,7 @@ TEST(Wrap, EndNeverEntersASolidTileAtAnySpeed) {
                            .velocityB = {speed, 0.0f},
                            .length = 500.0f,
                            .mode = RopeMode::Rope,
-                           .lockedA = true};
+                           .kindA = EndKind::Hooked};
         auto made = Rope::create(def, &map);
         ASSERT_TRUE(made.ok());
         Rope rope = std::move(made).value();
@@ -177,7 +177,7 @@ TEST(Wrap, StoppingAtAWallKeepsTheSlidingVelocity) {
                        .velocityB = {20.0f, 6.0f},
                        .length = 500.0f,
                        .mode = RopeMode::Rope,
-                       .lockedA = true};
+                       .kindA = EndKind::Hooked};
     Rope rope = std::move(Rope::create(def, &map)).value();
     rope.step(StepContext<float>{{0.0f, 0.0f}, &map});
     EXPECT_EQ(rope.endB().position.x, 32.0f);
@@ -197,7 +197,7 @@ TEST(Wrap, EndsDoNotSlideIntoTheCrackBetweenTwoSolidTiles) {
                        .velocityB = {10.0f, 6.0f},
                        .length = 500.0f,
                        .mode = RopeMode::Rope,
-                       .lockedA = true};
+                       .kindA = EndKind::Hooked};
     Rope rope = std::move(Rope::create(def, &map)).value();
     rope.step(StepContext<float>{{0.0f, 0.0f}, &map});
     EXPECT_LE(rope.endB().position.x, 24.0f);

@@ -21,7 +21,7 @@ const std::string kRepro = std::string(UMIROPE_SOURCE_DIR) + "/tests/data/repro/
 // A rope from def's points (bends given), both ends locked; the test fails if create() refuses.
 Rope ropeThrough(const TileMap& map, Vec2<float> a, std::vector<Vec2<float>> bends, Vec2<float> b) {
     RopeDef<float> def{.endA = a, .endB = b, .bends = std::move(bends)};
-    def.lockedA = def.lockedB = true;
+    def.kindA = def.kindB = EndKind::Hooked;
     def.length = 1000.0f;
     auto r = Rope::create(def, &map);
     EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
@@ -128,7 +128,7 @@ TEST(WrapExact, SolvePullingAnEndOverATangentCornerDoesNotFold) {
     RopeDef<float> def;
     def.endA = {0x1.9039fp+4f, 0x1.5d6862p+5f};  // (25.0141449, 43.6759682)
     def.endB = {0x1.771e86p+5f, 0x1.c74232p+2f}; // (46.889904, 7.11341524)
-    def.lockedA = true;
+    def.kindA = EndKind::Hooked;
     def.length = 0x1.00e104p+3f; // 8.02746773 px
     auto made = Rope::create(def, &map);
     ASSERT_TRUE(made.ok()) << made.error().message;

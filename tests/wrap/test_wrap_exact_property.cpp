@@ -94,8 +94,8 @@ std::string runHardCase(std::uint64_t seed, const HardCase& hc) {
         if (!p.empty())
             return where + "motion " + std::to_string(m) + " at " + std::to_string(speed) + " px/frame: " + p;
         if (hc.dynamic && rng.below(2) == 0) {
-            rope.setLocked(RopeEnd::B, false);
-            if (hc.bothEnds) rope.setLocked(RopeEnd::A, rng.below(2) == 0);
+            (void)rope.setKind(RopeEnd::B, EndKind::Free);
+            if (hc.bothEnds) (void)rope.setKind(RopeEnd::A, rng.below(2) == 0 ? EndKind::Hooked : EndKind::Free);
             // A length near the rope's own (the drives left it at 1000 px), then a reel.
             const float now = toF(rope.currentLength());
             (void)rope.setLength(fromF<T>(std::max(1.0f, now * static_cast<float>(rng.uniform(0.7, 1.05)))));
@@ -109,8 +109,8 @@ std::string runHardCase(std::uint64_t seed, const HardCase& hc) {
                 p = exactProblem(map, rope, "dynamic frame " + std::to_string(f));
                 if (!p.empty()) return where + "after motion " + std::to_string(m) + ": " + p;
             }
-            rope.setLocked(RopeEnd::A, true);
-            rope.setLocked(RopeEnd::B, true);
+            (void)rope.setKind(RopeEnd::A, EndKind::Hooked);
+            (void)rope.setKind(RopeEnd::B, EndKind::Hooked);
             (void)rope.setLength(fromF<T>(1000.0f));
         }
     }

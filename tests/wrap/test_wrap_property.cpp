@@ -47,7 +47,7 @@ void randomWalkRetrace(std::uint64_t seed, int frames, std::int64_t& checkedFram
     RopeDef<float> def;
     def.endA = a;
     def.endB = b;
-    def.lockedA = def.lockedB = true;
+    def.kindA = def.kindB = EndKind::Hooked;
     def.length = 1000.0f;
     auto made = Rope::create(def, &map);
     ASSERT_TRUE(made.ok()) << made.error().message;

@@ -52,8 +52,8 @@ Result<Chain> Chain::create(const ChainDef& def, const TileMap* map) {
             return Error{"chain particle " + std::to_string(i) +
                          " starts inside a solid tile; start the chain in open space"};
     }
-    c.particles_.front().locked = def.lockedA;
-    c.particles_.back().locked = def.lockedB;
+    c.particles_.front().kind = def.lockedA ? EndKind::Hooked : EndKind::Free;
+    c.particles_.back().kind = def.lockedB ? EndKind::Hooked : EndKind::Free;
     if (def.lockedA) c.particles_.front().previous = c.particles_.front().position;
     if (def.lockedB) c.particles_.back().previous = c.particles_.back().position;
     return c;
@@ -84,7 +84,7 @@ void Chain::step(Vec2<float> gravity, const TileMap* map) {
     const float subFriction = std::pow(friction_, 1.0f / n);
     velocity_.resize(particles_.size());
     for (std::size_t i = 0; i < particles_.size(); ++i)
-        velocity_[i] = particles_[i].locked ? Vec2<float>{} : particles_[i].velocity() * (1.0f / n);
+        velocity_[i] = particles_[i].held() ? Vec2<float>{} : particles_[i].velocity() * (1.0f / n);
     auto move = [&](std::size_t i, Vec2<float> delta, bool integrating) {
         Particle<float>& p = particles_[i];
         const Vec2<float> from = p.position;
@@ -103,13 +103,13 @@ void Chain::step(Vec2<float> gravity, const TileMap* map) {
     for (int sub = 0; sub < iterations_; ++sub) {
         // Verlet: each free particle keeps its velocity (times friction) and falls.
         for (std::size_t i = 0; i < particles_.size(); ++i)
-            if (!particles_[i].locked) move(i, velocity_[i] * subFriction + subGravity, true);
+            if (!particles_[i].held()) move(i, velocity_[i] * subFriction + subGravity, true);
         // Relax each link toward its rest length, sharing the correction by inverse mass.
         for (std::size_t i = 0; i + 1 < particles_.size(); ++i) {
             const Particle<float>& p = particles_[i];
             const Particle<float>& q = particles_[i + 1];
-            const float wp = p.locked ? 0.0f : p.inverseMass;
-            const float wq = q.locked ? 0.0f : q.inverseMass;
+            const float wp = p.held() ? 0.0f : p.inverseMass;
+            const float wq = q.held() ? 0.0f : q.inverseMass;
             const float wsum = wp + wq;
             if (!(wsum > 0.0f)) continue;
             const Vec2<float> d = q.position - p.position;

@@ -41,7 +41,7 @@ Result<CompareExperiment> CompareExperiment::create(const CompareDef& def) {
             rd.stiffness = def.stiffness;
             rd.metric = m;
             rd.mode = RopeMode::Rod;
-            rd.lockedA = ends == CompareEnds::Locked;
+            rd.kindA = ends == CompareEnds::Locked ? EndKind::Hooked : EndKind::Free;
             rd.friction = s.friction;
             auto id = ex.world_.createRope(rd);
             if (!id) return id.error();
@@ -72,7 +72,7 @@ void CompareExperiment::measure() {
         if (std::fabs(stretch) > std::fabs(st.maxStretch)) st.maxStretch = stretch;
         float energy = 0.0f;
         for (const Particle<float>* p : {&r.endA(), &r.endB()}) {
-            if (p->locked) continue;
+            if (p->held()) continue;
             const Vec2<float> v = p->velocity();
             energy += dot(v, v);
         }

@@ -50,10 +50,10 @@ Result<Spring> Spring::create(const SpringDef& def, const TileMap* map) {
     Spring s;
     s.a_.position = def.endA;
     s.a_.previous = def.lockedA ? def.endA : def.endA - def.velocityA;
-    s.a_.locked = def.lockedA;
+    s.a_.kind = def.lockedA ? EndKind::Hooked : EndKind::Free;
     s.b_.position = def.endB;
     s.b_.previous = def.lockedB ? def.endB : def.endB - def.velocityB;
-    s.b_.locked = def.lockedB;
+    s.b_.kind = def.lockedB ? EndKind::Hooked : EndKind::Free;
     s.rest_ = def.restLength;
     s.stiffness_ = def.stiffness;
     s.damping_ = def.damping;
@@ -82,12 +82,12 @@ Vec2<float> Spring::pullOnB() const {
 
 void Spring::step(Vec2<float> gravity, const TileMap* map) {
     const Vec2<float> pull = pullOnB();
-    const bool bothFree = !a_.locked && !b_.locked;
+    const bool bothFree = !a_.held() && !b_.held();
     // Two free ends of equal mass share the pull; a single free end takes all of it.
     const Vec2<float> onB = bothFree ? pull * 0.5f : pull;
     const Vec2<float> onA = bothFree ? pull * -0.5f : pull * -1.0f;
     for (Particle<float>* p : {&a_, &b_}) {
-        if (p->locked) {
+        if (p->held()) {
             p->previous = p->position;
             continue;
         }

@@ -70,7 +70,7 @@ Result<RopeDef<float>> drawRope(const TileMap& map, Random& rng, const StressDef
     rd.metric = static_cast<Metric>(rng.below(3));
     rd.mode = rng.uniform() < 0.5 ? RopeMode::Rod : RopeMode::Rope;
     rd.friction = static_cast<float>(rng.uniform(0.98, 1.0));
-    rd.lockedA = kind != Kind::BothFree;
+    rd.kindA = kind != Kind::BothFree ? EndKind::Hooked : EndKind::Free;
     const double throwAngle = rng.uniform(0, 2 * M_PI);
     const double throwSpeed = rng.uniform(0, def.speedMax);
     rd.velocityB = {static_cast<float>(throwSpeed * std::cos(throwAngle)),
@@ -130,8 +130,8 @@ Status placeRopes(BasicWorld<T>& world, Random& rng, const StressDef& def, int m
         td.metric = rd.metric;
         td.mode = rd.mode;
         td.friction = Tr::fromFloat(rd.friction);
-        td.lockedA = rd.lockedA;
-        td.lockedB = lockDriven && kind == Kind::Driven;
+        td.kindA = rd.kindA;
+        td.kindB = lockDriven && kind == Kind::Driven ? EndKind::Driven : EndKind::Free;
         td.velocityA = toScalar<T>(rd.velocityA);
         td.velocityB = toScalar<T>(rd.velocityB);
         auto id = world.createRope(td);

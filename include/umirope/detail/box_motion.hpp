@@ -3,7 +3,8 @@
 // rope follows, exactly. docs/wrapping.md, "Moving boxes", says why each part keeps the rope out
 // of the solid. In order:
 //  1. what the box carries moves with it, as one rigid run per stretch: bends on its corners, a
-//     locked end on any face, a free end on its top face (each kept on its face exactly);
+//     hooked end on any face, a free end on its top face (each kept on its face exactly; a
+//     driven end is the game's to move, never the box's);
 //  2. the segments from each run's outer nodes to their fixed neighbours sweep about those
 //     neighbours (wrap.hpp's sweep, the node playing the moving end); a run's outer bend is
 //     released where the line leaves it during the motion (the sweep stops on its line), and
@@ -283,12 +284,24 @@ private:
         nodes.push_back({rope.b_.position, 0});
     }
 
-    // What moves with the box: bends on its corners, a locked end on any face, a free end on its
-    // top face (it rests there; a free end on a side face only touches it).
+    // What moves with the box: bends on its corners, a hooked end on any face, a free end on its
+    // top face (it rests there; a free end on a side face only touches it). A driven end is never
+    // carried: the game moves it, and the box pushes it when it runs into it.
+    static bool carries(const Particle<T>& p, const Box<T>& from) {
+        switch (p.kind) {
+        case EndKind::Hooked:
+            return onBoundary(from, p.position);
+        case EndKind::Free:
+            return onTop(from, p.position);
+        case EndKind::Driven:
+            return false;
+        }
+        return false;
+    }
     static void markCarried(const Rope& rope, Nodes& n, const Box<T>& from) {
         for (std::size_t i = 1; i + 1 < n.size(); ++i) n[i].onBox = cornerIndex(from, n[i].p) >= 0;
-        n.front().onBox = rope.a_.locked ? onBoundary(from, rope.a_.position) : onTop(from, rope.a_.position);
-        n.back().onBox = rope.b_.locked ? onBoundary(from, rope.b_.position) : onTop(from, rope.b_.position);
+        n.front().onBox = carries(rope.a_, from);
+        n.back().onBox = carries(rope.b_, from);
     }
 
     // Where a carried point goes: a corner to the same corner, a point on a face to the same face

@@ -124,7 +124,7 @@ bool QuietMoves<T>::tryHarder(const Key& key, Vec2<T> s, Vec2<T>& t, const TileM
     // A rekeyable cone's corners hold wherever the other end goes: when that end has only left
     // the region the cone was narrowed for, it is narrowed afresh for where the end is now.
     const bool rekey =
-        c.rekeyable && c.cone && c.stamp == map.stamp() && c.chain == key.chain() && key.bends() == 1 && !other.locked;
+        c.rekeyable && c.cone && c.stamp == map.stamp() && c.chain == key.chain() && key.bends() == 1 && !other.held();
     if (!holds && rekey && keyCone(key, c, s)) {
         holds = true;
         if (c.box) c.boxInCone = boxFitsCone(c, c.lo, c.hi);
@@ -232,7 +232,7 @@ template <class Key>
 bool QuietMoves<T>::makeCone(const Key& key, EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t) {
     const std::size_t n = key.bends();
     const Particle<T>& other = key.other();
-    if (n == 0 && !other.locked) {
+    if (n == 0 && !other.held()) {
         if (!buildPairAfterFree(key, c, map, s, t)) return false;
     } else {
         // Q, the point before the bend: a bend, or the other end.
@@ -246,11 +246,11 @@ bool QuietMoves<T>::makeCone(const Key& key, EndCertificate<T>& c, const TileMap
             std::swap(c, spare);
         } else {
             if (c.built) spare = c;
-            if (!(n == 1 && !other.locked ? buildConeAfterFree(key, c, map, s, t)
+            if (!(n == 1 && !other.held() ? buildConeAfterFree(key, c, map, s, t)
                                           : buildCone(c, map, s, t, key.pivot(), n > 0, q, q)))
                 return false;
         }
-        if (c.rekeyable && n == 1 && !other.locked) {
+        if (c.rekeyable && n == 1 && !other.held()) {
             if (!keyCone(key, c, s)) return false;
         } else if (c.rekeyable) {
             if (!narrowForRegion(c, q, q)) return false;

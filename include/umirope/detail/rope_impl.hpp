@@ -87,6 +87,7 @@ Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {
     if (def.metric != Metric::Magnitude && def.metric != Metric::Manhattan && def.metric != Metric::Octagonal)
         return Error{"rope metric is not one of magnitude, manhattan, octagonal"};
     if (def.mode != RopeMode::Rod && def.mode != RopeMode::Rope) return Error{"rope mode is not rod or rope"};
+    if (!isEndKind(def.kindA) || !isEndKind(def.kindB)) return Error{"rope end kind is not free, hooked or driven"};
     if (def.divide != Divide::Exact && def.divide != Divide::Table) return Error{"rope divide is not exact or table"};
     const std::size_t room = B{}.max_size();
     if (def.bends.size() > room)
@@ -372,7 +373,7 @@ template <class T, class B>
 void BasicRope<T, B>::integrate(const StepContext<T>& ctx) {
     for (RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
         Particle<T>& p = e == RopeEnd::A ? a_ : b_;
-        if (p.locked) {
+        if (p.held()) {
             p.previous = p.position;
             continue;
         }
@@ -390,8 +391,8 @@ template <class T, class B>
 void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     using S = ScalarTraits<T>;
     const T zero = S::fromInt(0);
-    const T wa = a_.locked ? zero : a_.inverseMass;
-    const T wb = b_.locked ? zero : b_.inverseMass;
+    const T wa = a_.held() ? zero : a_.inverseMass;
+    const T wb = b_.held() ? zero : b_.inverseMass;
     const T wsum = wa + wb;
     if (!(zero < wsum)) return;
     // The end segments' lengths (the seed's CalcRopeLength); the inner part is cached. Each end's
@@ -409,32 +410,32 @@ void BasicRope<T, B>::solve(const StepContext<T>& ctx) {
     if (correction == zero) return;
     // Direction from each end toward its neighbouring point (the seed's normalisation), by a
     // division or by the reciprocal table (reciprocal.hpp).
-    // A locked end does not move, so it needs no direction. The end segments' lengths are
+    // A held end does not move, so it needs no direction. The end segments' lengths are
     // already known: normalising divides by them (or multiplies by their table reciprocals).
-    const Vec2<T> dirA = a_.locked ? Vec2<T>{} : normalizedByLength(toA, lenA, divide_);
-    const Vec2<T> dirB = b_.locked ? Vec2<T>{} : normalizedByLength(toB, lenB, divide_);
+    const Vec2<T> dirA = a_.held() ? Vec2<T>{} : normalizedByLength(toA, lenA, divide_);
+    const Vec2<T> dirB = b_.held() ? Vec2<T>{} : normalizedByLength(toB, lenB, divide_);
     // With the table the mass shares come from create(), so a free end needs no division, and
     // equal masses' 1/2 no multiplication (timesShare).
     const bool table = divide_ == Divide::Table;
     const T shareA =
-        a_.locked
+        a_.held()
             ? zero
-            : (b_.locked ? correction
+            : (b_.held() ? correction
                          : (table ? timesShare(correction, massShareA_, shareExpA_) : S::mulDiv(correction, wa, wsum)));
     const T shareB =
-        b_.locked
+        b_.held()
             ? zero
-            : (a_.locked ? correction
+            : (a_.held() ? correction
                          : (table ? timesShare(correction, massShareB_, shareExpB_) : S::mulDiv(correction, wb, wsum)));
     // An end pulled toward its neighbour stops on it rather than passing through the bend:
     // the rest of the correction is left for the next frame (so a fast reel-in never swings an
     // end through its corner).
-    const Vec2<T> moveA = a_.locked ? Vec2<T>{} : dirA * (lenA < shareA ? lenA : shareA);
-    const Vec2<T> moveB = b_.locked ? Vec2<T>{} : dirB * (lenB < shareB ? lenB : shareB);
+    const Vec2<T> moveA = a_.held() ? Vec2<T>{} : dirA * (lenA < shareA ? lenA : shareA);
+    const Vec2<T> moveB = b_.held() ? Vec2<T>{} : dirB * (lenB < shareB ? lenB : shareB);
     const detail::BoxSet<T> boxes = boxesOf(ctx);
     const Vec2<T> fromA = a_.position, fromB = b_.position;
-    if (!a_.locked) moveEnd(RopeEnd::A, a_.position + moveA, ctx.map, nullptr, boxes);
-    if (!b_.locked) moveEnd(RopeEnd::B, b_.position + moveB, ctx.map, nullptr, boxes);
+    if (!a_.held()) moveEnd(RopeEnd::A, a_.position + moveA, ctx.map, nullptr, boxes);
+    if (!b_.held()) moveEnd(RopeEnd::B, b_.position + moveB, ctx.map, nullptr, boxes);
     UMIROPE_ASSERT(detail::endStaysOutside(ctx.map, fromA, a_.position), detail::kEndEnteredSolid);
     UMIROPE_ASSERT(detail::endStaysOutside(ctx.map, fromB, b_.position), detail::kEndEnteredSolid);
 }
@@ -504,11 +505,13 @@ Status BasicRope<T, B>::setStiffness(T k) {
 }
 
 template <class T, class B>
-void BasicRope<T, B>::setLocked(RopeEnd e, bool locked) {
-    if (!isRopeEnd(e)) return;
+Status BasicRope<T, B>::setKind(RopeEnd e, EndKind kind) {
+    if (!isRopeEnd(e)) return Error{"end kind: the end is not A or B"};
+    if (!isEndKind(kind)) return Error{"end kind is not free, hooked or driven"};
     Particle<T>& p = e == RopeEnd::A ? a_ : b_;
-    p.locked = locked;
-    p.previous = p.position;
+    p.kind = kind;
+    p.previous = p.position; // at rest: a held end has no velocity to keep
+    return {};
 }
 
 template <class T, class B>

@@ -149,11 +149,18 @@ Status BasicWorld<T, B>::setStiffness(RopeId id, T stiffness) {
 }
 
 template <class T, class B>
-Status BasicWorld<T, B>::setLocked(RopeId id, RopeEnd end, bool locked) {
+Status BasicWorld<T, B>::setEndKind(RopeId id, RopeEnd end, EndKind kind) {
     auto slot = slotOf(id);
-    if (!slot) return Error{"setLocked: " + slot.error().message};
-    if (!isRopeEnd(end)) return Error{"setLocked: the end is not A or B"};
-    slot.value()->rope->setLocked(end, locked);
+    if (!slot) return Error{"setEndKind: " + slot.error().message};
+    if (auto set = slot.value()->rope->setKind(end, kind); !set) return Error{"setEndKind: " + set.error().message};
+    return {};
+}
+
+template <class T, class B>
+Status BasicWorld<T, B>::setUserData(RopeId id, std::uint64_t value) {
+    auto slot = slotOf(id);
+    if (!slot) return Error{"setUserData: " + slot.error().message};
+    slot.value()->rope->setUserData(value);
     return {};
 }
 
@@ -188,6 +195,21 @@ std::vector<BoxId> BasicWorld<T, B>::boxIds() const {
     ids.reserve(boxSlotIndex_.size());
     for (const std::uint32_t at : boxSlotIndex_) ids.push_back(BoxId{at, boxSlots_[at].generation, tag_});
     return ids;
+}
+
+template <class T, class B>
+Result<std::uint64_t> BasicWorld<T, B>::boxUserData(BoxId id) const {
+    auto at = boxSlotOf(id);
+    if (!at) return Error{"boxUserData: " + at.error().message};
+    return boxUserData_[at.value()];
+}
+
+template <class T, class B>
+Status BasicWorld<T, B>::setBoxUserData(BoxId id, std::uint64_t value) {
+    auto at = boxSlotOf(id);
+    if (!at) return Error{"setBoxUserData: " + at.error().message};
+    boxUserData_[at.value()] = value;
+    return {};
 }
 
 template <class T, class B>
@@ -229,6 +251,7 @@ Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
     boxesSettled_ = false;
     boxTargets_.push_back(def.position);
     boxSizes_.push_back(def.size);
+    boxUserData_.push_back(def.userData);
     boxSlotIndex_.push_back(static_cast<std::uint32_t>(at));
     return BoxId{static_cast<std::uint32_t>(at), slot.generation, tag_};
 }
@@ -244,6 +267,7 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
     boxesSettled_ = false;
     boxTargets_.erase(boxTargets_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSizes_.erase(boxSizes_.begin() + static_cast<std::ptrdiff_t>(i));
+    boxUserData_.erase(boxUserData_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSlotIndex_.erase(boxSlotIndex_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSlots_[id.index].dense = -1;
     for (std::size_t k = i; k < boxSlotIndex_.size(); ++k)
@@ -312,7 +336,7 @@ template <class T, class B>
 void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
     for (const RopeEnd end : {RopeEnd::A, RopeEnd::B}) {
         const Particle<T>& p = end == RopeEnd::A ? rope.endA() : rope.endB();
-        if (!p.locked) continue;
+        if (p.kind != EndKind::Hooked) continue; // a driven end goes where the game puts it
         const Vec2<T> to = carryOnBelt(*map_, p.position);
         if (!(to == p.position)) (void)rope.driveEnd(end, to, map(), boxes_); // a finite target: never refused
     }

@@ -22,7 +22,7 @@ void hashRope(StateHash& h, const BasicRope<T, B>& r) {
         h.vec(p->position);
         h.vec(p->previous);
         h.scalar(p->inverseMass);
-        h.byte(p->locked ? 1 : 0);
+        h.byte(static_cast<std::uint8_t>(p->kind));
     }
     h.u32(static_cast<std::uint32_t>(r.bends().size()));
     for (std::size_t i = 0; i < r.bends().size(); ++i) {
