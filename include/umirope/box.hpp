@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <span>
 
+#include "umirope/ids.hpp"
 #include "umirope/vec2.hpp"
 
 namespace umirope {
@@ -59,13 +60,5 @@ constexpr const char* describe(CutReason r) {
     }
     return "unknown";
 }
-
-/// Names a moving box of one world. The default id names no box.
-struct BoxId {
-    std::uint32_t index = 0;      ///< slot in the world
-    std::uint32_t generation = 0; ///< the slot's use; 0 never names a box
-    std::uint32_t world = 0;      ///< tag of the world that made it
-    friend bool operator==(BoxId, BoxId) = default;
-};
 
 } // namespace umirope

@@ -10,18 +10,12 @@
 
 #include "umirope/box.hpp"
 #include "umirope/detail/collide.hpp"
+#include "umirope/events.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 
 namespace umirope {
-
-/// What the face that stopped a driven end belongs to.
-enum class DriveHit : std::uint8_t {
-    None, ///< nothing stopped it: it reached the target
-    Tile, ///< a tile's face (tileX, tileY, shape)
-    Box,  ///< a moving box's face (box)
-};
 
 /// A driven end's motion, as World::driveEnd made it.
 template <class T>
@@ -110,6 +104,33 @@ bool tileUnderStop(const TileMap& map, Vec2<T> stopped, Vec2<T> normal, bool dia
         }
     cx = cy = -1;
     return false;
+}
+/// The face a motion toward `target` stopped on at `stopped` (with `blocks` from the clip): its
+/// normal, and whose it is. A box's face first (one may stand over tiles; box `skip` of `boxes`
+/// is not asked), the tile behind the face otherwise. `box` is the box's index in `boxes`.
+template <class T>
+struct StopFace {
+    Vec2<T> normal{};
+    DriveHit hit = DriveHit::None;
+    int tileX = -1;
+    int tileY = -1;
+    TileShape shape = TileShape::Empty;
+    std::size_t box = static_cast<std::size_t>(-1);
+};
+template <class T>
+StopFace<T> stopFace(const TileMap* map, std::span<const Box<T>> boxes, std::size_t skip, Vec2<T> stopped,
+                     Vec2<T> target, const Blocks& blocks) {
+    StopFace<T> f;
+    f.normal = driveNormal(blocks.x, blocks.y, blocks.diagX, blocks.diagY, stopped, target);
+    const std::size_t i = boxUnderStop<T>(boxes, stopped, f.normal);
+    if (i < boxes.size() && i != skip) {
+        f.hit = DriveHit::Box;
+        f.box = i;
+    } else if (map && tileUnderStop(*map, stopped, f.normal, blocks.diagX != 0, f.tileX, f.tileY)) {
+        f.hit = DriveHit::Tile;
+        f.shape = map->shape(f.tileX, f.tileY);
+    }
+    return f;
 }
 } // namespace detail
 

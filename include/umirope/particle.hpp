@@ -8,6 +8,13 @@
 
 namespace umirope {
 
+/// Names one end of a rope. A is the front of the bend deque, B the back.
+enum class RopeEnd : std::uint8_t { A, B };
+
+/// True for A and B: a RopeEnd made from any other number names no end, and every call taking an
+/// end refuses it.
+constexpr bool isRopeEnd(RopeEnd e) { return e == RopeEnd::A || e == RopeEnd::B; }
+
 /// What moves a rope end. The solver moves Free ends only; the other two are held.
 enum class EndKind : std::uint8_t {
     Free,   ///< moves under gravity and the rope, colliding; a moving box carries it only while

@@ -2,7 +2,7 @@
 /// @file rope.hpp
 /// The stiff rope of Umihara Kawase: two Verlet ends and the bends between them.
 ///
-/// Sections: RopeMode and RopeEnd · Bend · RopeDef · StepContext · BasicRope · aliases.
+/// Sections: RopeMode · Bend · RopeDef · StepContext · BasicRope · aliases.
 ///
 /// The rope is straight between consecutive points (A, bends..., B). It is solved as one
 /// constraint on its total length (the seed's cheap Verlet solver): only the two ends move, each
@@ -18,6 +18,7 @@
 #include "umirope/box.hpp"
 #include "umirope/detail/boxes.hpp"
 #include "umirope/detail/quiet_moves.hpp"
+#include "umirope/events.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/particle.hpp"
 #include "umirope/reciprocal.hpp"
@@ -26,6 +27,9 @@
 #include "umirope/vec2.hpp"
 
 namespace umirope {
+
+template <class T, class B>
+class BasicWorld;
 
 namespace detail {
 template <class T, class B>
@@ -39,13 +43,6 @@ enum class RopeMode : std::uint8_t {
     Rod,  ///< stretch and compression (the seed's solver): the rope is a rigid rod
     Rope, ///< stretch only: a rope shorter than its set length is slack and not corrected
 };
-
-/// Names one end of a rope. A is the front of the bend deque, B the back.
-enum class RopeEnd : std::uint8_t { A, B };
-
-/// True for A and B: a RopeEnd made from any other number names no end, and every call taking an
-/// end refuses it.
-constexpr bool isRopeEnd(RopeEnd e) { return e == RopeEnd::A || e == RopeEnd::B; }
 
 /// A point where the rope bends, px, and the way it turns there.
 template <class T>
@@ -224,6 +221,13 @@ private:
     static detail::BoxSet<T> boxesOf(const StepContext<T>& ctx) {
         return detail::BoxSet<T>{ctx.boxes, detail::BoxSet<T>::kNoSkip, ctx.boxGrid};
     }
+    /// The event of a bend pushed (Wrapped) or about to be popped (Unwrapped) at `corner`, by the
+    /// motion of end e, into log_ (set: the world is listening).
+    void logBend(EventKind kind, RopeEnd e, Vec2<T> corner);
+    /// The event of end e's motion toward target stopped on a face at `stopped` (blocks from the
+    /// clip), with the face's normal and owner, into log_.
+    void logBlock(RopeEnd e, Vec2<T> stopped, Vec2<T> target, const detail::Blocks& blocks, const TileMap* map,
+                  const detail::BoxSet<T>& boxes);
     /// False (and a bendOverflows count) when the bend store is full.
     bool pushBend(RopeEnd e, Vec2<T> corner, int side);
     void popBend(RopeEnd e);
@@ -279,6 +283,10 @@ private:
     }
     RopeStats stats_{};
     std::uint64_t userData_ = 0;
+    // Where events go while the world works on this rope (null otherwise: a rope alone, or
+    // between the world's calls). Every count in stats_ comes with its event there.
+    detail::EventLog<T>* log_ = nullptr;
+
     bool certify_ = true;
     std::uint64_t chainGen_ = 0; // counts pushes and pops: a certificate holds for one chain
     // The bends' bounding box, px, while boundsChain_ == chainGen_ (box_motion.hpp's bounds):
@@ -295,6 +303,8 @@ private:
     friend struct detail::BoxMotion; // box_motion.hpp: moves the bends and ends a moving box carries
     template <class, class>
     friend struct detail::RopeBounds; // rope_bounds.hpp: reads the ends and the bends' cached box
+    template <class, class>
+    friend class BasicWorld; // world.hpp: hands the rope its event log for each call
 };
 
 /// The float rope with a std::deque of bends: what most games want.

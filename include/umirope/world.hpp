@@ -2,7 +2,7 @@
 /// @file world.hpp
 /// A fixed-step world: a tile map (optional), gravity, and the ropes stepped in it at 60 Hz.
 ///
-/// Sections: WorldDef · RopeId · BasicWorld (create, ropes by id, the operations a game needs,
+/// Sections: WorldDef · RopeCut · BasicWorld (create, ropes by id, the operations a game needs,
 /// moving boxes, stepping, iteration) · World.
 ///
 /// The world owns its scenery and its ropes; a game names a rope by the RopeId createRope gave
@@ -26,6 +26,8 @@
 #include "umirope/box.hpp"
 #include "umirope/detail/stable_vector.hpp"
 #include "umirope/drive.hpp"
+#include "umirope/events.hpp"
+#include "umirope/ids.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/pull.hpp"
 #include "umirope/result.hpp"
@@ -39,14 +41,6 @@ template <class T>
 struct WorldDef {
     Vec2<T> gravity{ScalarTraits<T>::fromInt(0), ScalarTraits<T>::fromFloat(kUmiharaGravity)};
     ///< px/frame², y down; the default is Umihara Kawase's 18/64
-};
-
-/// Names a rope of one world. The default id names no rope.
-struct RopeId {
-    std::uint32_t index = 0;      ///< slot in the world
-    std::uint32_t generation = 0; ///< the slot's use; 0 never names a rope
-    std::uint32_t world = 0;      ///< tag of the world that made it; 0 never names a world
-    friend bool operator==(RopeId, RopeId) = default;
 };
 
 /// A rope a moving box cut, and why (docs/wrapping.md, "Traps").
@@ -75,7 +69,7 @@ std::string describe(RopeId id);
 /// creation order until a rope is destroyed (a new rope takes the lowest free slot). Ropes do not
 /// touch each other, so the order changes no rope's motion; it fixes the order of iteration and
 /// of hashes. The hot path never allocates once the ropes exist, except when a std::deque of
-/// bends grows past what it had.
+/// bends grows past what it had, or the events list (events()) past the most a frame made.
 template <class T, class BendStore = std::deque<Bend<T>>>
 class BasicWorld {
 public:
@@ -181,6 +175,16 @@ public:
     /// The same cuts with their reasons and places, in the same order.
     [[nodiscard]] const std::vector<RopeCut<T>>& cuts() const { return cuts_; }
 
+    // --- Events (events.hpp) -------------------------------------------------------------------
+
+    /// What happened to the ropes, in order: the events of the calls made between the last two
+    /// steps (driveEnd, destroyBox), then those of the last step() (or stepBoxes()); before the
+    /// first step, those of the calls so far. Read after each step(), every event is seen once. Each count a rope's
+    /// stats() makes comes with its event here (wraps: Wrapped, unwraps: Unwrapped, endBlocks: EndBlocked); a box's
+    /// carrying and pushing is one event per end and box a frame, where the end is after it. Valid until the next call
+    /// that changes the world.
+    [[nodiscard]] const std::vector<RopeEvent<T>>& events() const { return log_.events; }
+
     // --- Stepping ----------------------------------------------------------------------------
 
     /// Advances every rope by one frame, in three phases:
@@ -233,6 +237,22 @@ private:
         std::uint32_t generation = 0; ///< of the live rope, or of the last one (free slot)
     };
     struct Untagged {}; // create() takes its tag itself
+    /// The events' frame: step() and stepBoxes() drop the events of the frame before (those of
+    /// the calls made since it ended stay), and mark where the next frame's begin.
+    void beginFrame();
+    void endFrame();
+    /// Makes rope `r` (slot s) write its events to log_, with this cause, until unlisten.
+    void listen(RopeType& r, std::size_t s, EventCause cause);
+    static void unlisten(RopeType& r) { r.log_ = nullptr; }
+    /// Gives the events since log_.firstPending their boxes' ids (the ropes name boxes by index).
+    void resolveEventBoxes();
+    /// Of the EndCarried and EndPushed events from `from` on, keeps each end and box's last: a
+    /// box step split into parts carries an end once a part.
+    void keepLastEndEvents(std::size_t from);
+    /// The id of the box at index i of boxes_.
+    BoxId boxIdAt(std::size_t i) const { return BoxId{boxSlotIndex_[i], boxSlots_[boxSlotIndex_[i]].generation, tag_}; }
+    /// The first phase of step() and all of stepBoxes(): the boxes move.
+    void boxPhase();
     explicit BasicWorld(Untagged) {}
     /// Drives the rope's hooked ends that rest on a belt by one frame of the belt.
     void carryEndsOnBelts(RopeType& rope);
@@ -294,8 +314,10 @@ private:
     bool boxesMoved_ = false; // some box moved in this frame's box step (the grid holds them)
     std::vector<RopeId> cut_;
     std::vector<RopeCut<T>> cuts_;
-    /// Cuts the rope in slot s for the trap, by box i (or none: SIZE_MAX).
-    void cutRope(std::size_t s, const detail::Trap<T>& trap, std::size_t box);
+    detail::EventLog<T> log_;
+    std::size_t frameEvents_ = 0; // log_.events from here on are the last frame's and after
+    /// Cuts the rope in slot s for the trap, by box i (or none: SIZE_MAX), with the cause.
+    void cutRope(std::size_t s, const detail::Trap<T>& trap, std::size_t box, EventCause cause = EventCause::Box);
     /// The first box whose closed extent holds p, or SIZE_MAX.
     [[nodiscard]] std::size_t boxAt(Vec2<T> p) const;
     std::vector<detail::PolyNode<T>> scratch_;       // a rope's polyline while a box moves it
@@ -314,6 +336,7 @@ private:
     // stand part-way through it and next, and the rope as it was at its start.
     std::vector<Box<T>> partStart_, partNext_, subPart_, subNext_;
     std::optional<RopeType> partRope_;
+    std::size_t partEvents_ = 0; // log_'s size when partRope_ was taken
     Vec2<T> gravity_{};
     detail::StableVector<Slot> slots_; // making a rope never moves another (references stay)
     std::size_t live_ = 0;

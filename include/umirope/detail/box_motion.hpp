@@ -167,6 +167,7 @@ struct BoxMotion {
         if (carriedB) rope.b_.previous = rope.b_.previous + (rope.b_.position - wasB);
         trap = {CutReason::EndPinned, to.lo};
         if (!push(rope, map, to, velocity, others, pushes, trap)) return false;
+        if (rope.log_) logEnds(rope, at, carriedA, carriedB, pushes);
         extract(rope, nodes);
         trap = {CutReason::Wound, to.lo};
         // A pushed end moves with the box's face: a bend beside it the line no longer turns
@@ -257,9 +258,18 @@ private:
         for (std::size_t i = 0; i < rope.bends_.size(); ++i) grow(lo, hi, rope.bends_[i].point);
     }
 
+    // A wrap or unwrap the box made at bend k of n nodes: the end nearer it along the line.
+    static void logBend(Rope& rope, EventKind kind, std::size_t k, std::size_t n, Vec2<T> corner) {
+        RopeEvent<T> ev;
+        ev.kind = kind;
+        ev.end = 2 * k <= n - 1 ? RopeEnd::A : RopeEnd::B;
+        ev.point = corner;
+        rope.log_->add(ev);
+    }
+
     // The box's wraps and unwraps in the rope's stats: the bends after the step that no bend
     // before it became (a carried bend counts where the box took it), and the bends before it
-    // that became none after.
+    // that became none after. Each count comes with its event, when the world listens.
     static void tally(Rope& rope, const Nodes& before, const Nodes& after, const Box<T>& from, const Box<T>& to) {
         auto moved = [&](const PolyNode<T>& q) { return q.onBox ? targetOf(q.p, from, to) : q.p; };
         auto hasBend = [](const Nodes& n, Vec2<T> p) {
@@ -270,10 +280,15 @@ private:
         for (std::size_t k = 1; k + 1 < after.size(); ++k) {
             bool was = false;
             for (std::size_t i = 1; i + 1 < before.size() && !was; ++i) was = moved(before[i]) == after[k].p;
-            if (!was) ++rope.stats_.wraps;
+            if (was) continue;
+            ++rope.stats_.wraps;
+            if (rope.log_) logBend(rope, EventKind::Wrapped, k, after.size(), after[k].p);
         }
-        for (std::size_t i = 1; i + 1 < before.size(); ++i)
-            if (!hasBend(after, moved(before[i]))) ++rope.stats_.unwraps;
+        for (std::size_t i = 1; i + 1 < before.size(); ++i) {
+            if (hasBend(after, moved(before[i]))) continue;
+            ++rope.stats_.unwraps;
+            if (rope.log_) logBend(rope, EventKind::Unwrapped, i, before.size(), before[i].p);
+        }
     }
 
     static void extract(const Rope& rope, Nodes& nodes) {
@@ -442,6 +457,21 @@ private:
     struct Pushes {
         Push a, b;
     };
+
+    // The ends box `at` carried or pushed, as events (the world keeps each end's last of a frame).
+    static void logEnds(Rope& rope, std::size_t at, bool carriedA, bool carriedB, const Pushes& pushes) {
+        for (const RopeEnd e : {RopeEnd::A, RopeEnd::B}) {
+            const bool carried = e == RopeEnd::A ? carriedA : carriedB;
+            const bool pushed = (e == RopeEnd::A ? pushes.a : pushes.b).axis >= 0;
+            if (!carried && !pushed) continue;
+            RopeEvent<T> ev;
+            ev.kind = carried ? EventKind::EndCarried : EventKind::EndPushed;
+            ev.end = e;
+            ev.point = (e == RopeEnd::A ? rope.a_ : rope.b_).position;
+            ev.box = EventLog<T>::boxAt(at);
+            rope.log_->add(ev);
+        }
+    }
 
     // 2. Each run of carried nodes moves rigidly; the segments from its first and last nodes to
     // their fixed neighbours sweep about those neighbours, through everything but the box itself

@@ -17,6 +17,7 @@
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/quiet_moves.hpp"
 #include "umirope/detail/wrap.hpp"
+#include "umirope/drive.hpp"
 #include "umirope/inline.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/rope.hpp"
@@ -239,11 +240,40 @@ bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
     else
         bends_.push_front(bend);
     ++stats_.wraps;
+    if (log_) logBend(EventKind::Wrapped, e, corner);
     return true;
 }
 
 template <class T, class B>
+UMIROPE_NOINLINE void BasicRope<T, B>::logBend(EventKind kind, RopeEnd e, Vec2<T> corner) {
+    RopeEvent<T> ev;
+    ev.kind = kind;
+    ev.end = e;
+    ev.point = corner;
+    log_->add(ev);
+}
+
+template <class T, class B>
+UMIROPE_NOINLINE void BasicRope<T, B>::logBlock(RopeEnd e, Vec2<T> stopped, Vec2<T> target,
+                                                const detail::Blocks& blocks, const TileMap* map,
+                                                const detail::BoxSet<T>& boxes) {
+    const detail::StopFace<T> face = detail::stopFace<T>(map, boxes.all, boxes.skip, stopped, target, blocks);
+    RopeEvent<T> ev;
+    ev.kind = EventKind::EndBlocked;
+    ev.end = e;
+    ev.point = stopped;
+    ev.normal = face.normal;
+    ev.hit = face.hit;
+    ev.tileX = face.tileX;
+    ev.tileY = face.tileY;
+    ev.shape = face.shape;
+    if (face.hit == DriveHit::Box) ev.box = detail::EventLog<T>::boxAt(face.box);
+    log_->add(ev);
+}
+
+template <class T, class B>
 void BasicRope<T, B>::popBend(RopeEnd e) {
+    if (log_) logBend(EventKind::Unwrapped, e, e == RopeEnd::B ? bends_.back().point : bends_.front().point);
     ++chainGen_;
     const std::size_t n = bends_.size();
     if (n >= 2) {
@@ -299,7 +329,10 @@ UMIROPE_INLINE void BasicRope<T, B>::moveEnd(RopeEnd e, Vec2<T> target, const Ti
         if (quiet_.tryMove(EndKey{*this, e}, end.position, landed, *map, boxes, faced)) {
             // The same counts and blocks as the exact path's (a stop on a face: faceStop).
             ++quietMoves_;
-            if (faced.x || faced.y) ++stats_.endBlocks;
+            if (faced.x || faced.y) {
+                ++stats_.endBlocks;
+                if (log_) logBlock(e, landed, target, faced, map, boxes);
+            }
             if (blocked) *blocked = faced;
             end.position = landed;
             return;
@@ -341,7 +374,8 @@ UMIROPE_NOINLINE void BasicRope<T, B>::moveExactly(RopeEnd e, Vec2<T> target, co
     if (target == start) return;
     const detail::ClippedMotion<T> motion = detail::clipMotion(*map, start, target, boxes);
     detail::Blocks blocks = motion.blocks();
-    if (motion.blockedX || motion.blockedY || motion.blockedDiag) ++stats_.endBlocks;
+    const bool faced = motion.blockedX || motion.blockedY || motion.blockedDiag;
+    if (faced) ++stats_.endBlocks;
     const detail::BoxSet<T> near = boxesNearSweep(motion, boxes);
     // A store that can fill up is copied before each leg, so that a leg whose wrap finds it full
     // is undone whole and the end held where the leg began (bend_ring.hpp).
@@ -356,16 +390,19 @@ UMIROPE_NOINLINE void BasicRope<T, B>::moveExactly(RopeEnd e, Vec2<T> target, co
         const B savedBends = bends_;
         const T savedInner = inner_;
         const RopeStats savedStats = stats_;
+        const std::size_t savedEvents = log_ ? log_->events.size() : 0;
         if (!detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg], near)) {
             bends_ = savedBends;
             inner_ = savedInner;
             stats_ = savedStats;
+            if (log_) log_->events.resize(savedEvents);
             ++stats_.bendOverflows;
             blocks.x = blocks.y = true;
             break;
         }
         end.position = motion.legEnd[leg];
     }
+    if (faced && log_) logBlock(e, end.position, target, motion.blocks(), map, boxes);
     if (blocked) *blocked = blocks;
 }
 

@@ -108,22 +108,24 @@ Result<DriveReport<T>> BasicWorld<T, B>::driveEnd(RopeId id, RopeEnd end, Vec2<T
     auto slot = slotOf(id);
     if (!slot) return Error{"driveEnd: " + slot.error().message};
     detail::Blocks blocks{};
-    auto stopped = slot.value()->rope->driveEnd(end, target, map(), boxes_, blocks);
+    RopeType& rope = *slot.value()->rope;
+    listen(rope, id.index, EventCause::EndMove);
+    auto stopped = rope.driveEnd(end, target, map(), boxes_, blocks);
+    unlisten(rope);
+    resolveEventBoxes();
     if (!stopped) return Error{"driveEnd: " + stopped.error().message};
     DriveReport<T> report;
     report.stopped = stopped.value();
     report.blocked = blocks.x || blocks.y || blocks.diagX != 0;
     if (!report.blocked) return report;
-    report.normal = detail::driveNormal(blocks.x, blocks.y, blocks.diagX, blocks.diagY, report.stopped, target);
-    // A box's face first: one may stand over tiles. The tile behind the face otherwise.
-    if (const std::size_t i = detail::boxUnderStop<T>(boxes_, report.stopped, report.normal); i < boxes_.size()) {
-        report.hit = DriveHit::Box;
-        report.box = BoxId{boxSlotIndex_[i], boxSlots_[boxSlotIndex_[i]].generation, tag_};
-    } else if (map_ && detail::tileUnderStop(*map_, report.stopped, report.normal, blocks.diagX != 0, report.tileX,
-                                             report.tileY)) {
-        report.hit = DriveHit::Tile;
-        report.shape = map_->shape(report.tileX, report.tileY);
-    }
+    const detail::StopFace<T> face =
+        detail::stopFace<T>(map(), boxes_, static_cast<std::size_t>(-1), report.stopped, target, blocks);
+    report.normal = face.normal;
+    report.hit = face.hit;
+    report.tileX = face.tileX;
+    report.tileY = face.tileY;
+    report.shape = face.shape;
+    if (face.hit == DriveHit::Box) report.box = boxIdAt(face.box);
     return report;
 }
 
@@ -274,10 +276,17 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
         boxSlots_[boxSlotIndex_[k]].dense = static_cast<std::int64_t>(k);
     // The line lets go of the corners that are gone.
     for (std::size_t s = 0; s < slots_.size(); ++s) {
-        if (!slots_[s].rope || detail::BoxMotion<T, B>::letGo(*slots_[s].rope, *map_, boxes_, gone, scratch_)) continue;
+        if (!slots_[s].rope) continue;
+        RopeType& rope = *slots_[s].rope;
+        listen(rope, s, EventCause::Box);
+        const bool held = detail::BoxMotion<T, B>::letGo(rope, *map_, boxes_, gone, scratch_);
+        unlisten(rope);
+        if (held) continue;
         cutRope(s, detail::Trap<T>{CutReason::Wound, gone.lo}, static_cast<std::size_t>(-1));
         cuts_.back().box = goneId;
+        log_.events.back().box = goneId;
     }
+    resolveEventBoxes();
     return {};
 }
 
@@ -318,24 +327,76 @@ std::size_t BasicWorld<T, B>::boxAt(Vec2<T> p) const {
 }
 
 template <class T, class B>
-void BasicWorld<T, B>::cutRope(std::size_t s, const detail::Trap<T>& trap, std::size_t box) {
+void BasicWorld<T, B>::cutRope(std::size_t s, const detail::Trap<T>& trap, std::size_t box, EventCause cause) {
     Slot& slot = slots_[s];
     const RopeId id{static_cast<std::uint32_t>(s), slot.generation, tag_};
-    BoxId boxId{};
-    if (box < boxes_.size()) {
-        const std::uint32_t at = boxSlotIndex_[box];
-        boxId = BoxId{at, boxSlots_[at].generation, tag_};
-    }
+    const BoxId boxId = box < boxes_.size() ? boxIdAt(box) : BoxId{};
     cut_.push_back(id);
     cuts_.push_back(RopeCut<T>{id, trap.reason, boxId, trap.point});
+    RopeEvent<T> ev;
+    ev.kind = EventKind::Cut;
+    ev.point = trap.point;
+    ev.box = boxId;
+    ev.reason = trap.reason;
+    log_.rope = id;
+    log_.cause = cause;
+    log_.add(ev);
     slot.rope.reset();
     --live_;
 }
 
 template <class T, class B>
+void BasicWorld<T, B>::listen(RopeType& r, std::size_t s, EventCause cause) {
+    log_.rope = RopeId{static_cast<std::uint32_t>(s), slots_[s].generation, tag_};
+    log_.cause = cause;
+    r.log_ = &log_;
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::resolveEventBoxes() {
+    for (std::size_t k = log_.firstPending; k < log_.events.size(); ++k) {
+        BoxId& b = log_.events[k].box;
+        if (b.world == 0 && (log_.events[k].hit == DriveHit::Box || log_.events[k].kind == EventKind::EndCarried ||
+                             log_.events[k].kind == EventKind::EndPushed))
+            b = b.index < boxes_.size() ? boxIdAt(b.index) : BoxId{};
+    }
+    log_.firstPending = log_.events.size();
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::keepLastEndEvents(std::size_t from) {
+    auto& ev = log_.events;
+    auto isEnd = [](const RopeEvent<T>& e) {
+        return e.kind == EventKind::EndCarried || e.kind == EventKind::EndPushed;
+    };
+    std::size_t out = from;
+    for (std::size_t k = from; k < ev.size(); ++k) {
+        bool later = false;
+        for (std::size_t j = k + 1; j < ev.size() && isEnd(ev[k]) && !later; ++j)
+            later = isEnd(ev[j]) && ev[j].end == ev[k].end && ev[j].box == ev[k].box;
+        if (!later) ev[out++] = ev[k];
+    }
+    ev.resize(out);
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::beginFrame() {
+    // The last frame's events go; those of the calls made since it ended stay, first.
+    log_.events.erase(log_.events.begin(), log_.events.begin() + static_cast<std::ptrdiff_t>(frameEvents_));
+    log_.firstPending = log_.events.size();
+    frameEvents_ = 0;
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::endFrame() {
+    resolveEventBoxes();
+    frameEvents_ = log_.events.size();
+}
+
+template <class T, class B>
 void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
     for (const RopeEnd end : {RopeEnd::A, RopeEnd::B}) {
-        const Particle<T>& p = end == RopeEnd::A ? rope.endA() : rope.endB();
+        const Particle<T>& p = end == RopeEnd::A ? rope.endA() : rope.endB(); // rope listens (step())
         if (p.kind != EndKind::Hooked) continue; // a driven end goes where the game puts it
         const Vec2<T> to = carryOnBelt(*map_, p.position);
         if (!(to == p.position)) (void)rope.driveEnd(end, to, map(), boxes_); // a finite target: never refused
@@ -436,15 +497,24 @@ Vec2<T> meetingPoint(Vec2<T> p, std::size_t i, const std::vector<Box<T>>& boxes)
 template <class T, class B>
 void BasicWorld<T, B>::carryRope(std::uint32_t s) {
     RopeType& rope = *slots_[s].rope;
+    listen(rope, s, EventCause::Box);
     ropeBefore_ = rope;
+    const std::size_t events = log_.events.size(); // a split tried again starts from here
     // The cut names the whole motion's trap: the boxes where they end the frame.
     detail::Trap<T> trap, finer;
     std::size_t box = 0, finerBox = 0;
-    if (carryInParts(rope, 1, trap, box)) return;
-    for (int parts = 2; parts <= detail::kMaxBoxParts; parts *= 2) {
+    bool held = carryInParts(rope, 1, trap, box);
+    for (int parts = 2; parts <= detail::kMaxBoxParts && !held; parts *= 2) {
         rope = *ropeBefore_;
-        if (carryInParts(rope, parts, finer, finerBox)) return;
+        log_.events.resize(events);
+        held = carryInParts(rope, parts, finer, finerBox);
     }
+    unlisten(rope);
+    if (held) {
+        keepLastEndEvents(events);
+        return;
+    }
+    log_.events.resize(events); // the rope is cut: what the box did to it on the way is undone
     if (trap.reason == CutReason::LineCrushed || trap.reason == CutReason::InSeam)
         trap.point = detail::meetingPoint(trap.point, box, boxes_);
     cutRope(s, trap, box);
@@ -468,7 +538,10 @@ bool BasicWorld<T, B>::carryInParts(RopeType& rope, int parts, detail::Trap<T>& 
     boxesPart_ = boxesFrom_;
     for (int k = 1; k <= parts; ++k) {
         partPoints(boxesFrom_, boxes_, k, parts, partNext_);
-        if (finest) partRope_ = rope;
+        if (finest) {
+            partRope_ = rope;
+            partEvents_ = log_.events.size();
+        }
         if (carryStep(rope, boxesPart_, partNext_, trap, box)) continue;
         if (!finest || !carryPartFiner(rope, k)) return false;
         boxesPart_ = partNext_;
@@ -499,6 +572,7 @@ bool BasicWorld<T, B>::carryPartFiner(RopeType& rope, int k) {
     partPoints(boxesFrom_, boxes_, k - 1, detail::kMaxBoxParts, partStart_);
     for (int parts = 2; parts <= detail::kMaxBoxParts; parts *= 2) {
         rope = *partRope_;
+        log_.events.resize(partEvents_);
         subPart_ = partStart_;
         bool held = true;
         for (int j = 1; j <= parts && held; ++j) {
@@ -511,11 +585,18 @@ bool BasicWorld<T, B>::carryPartFiner(RopeType& rope, int k) {
 }
 
 template <class T, class B>
-void BasicWorld<T, B>::stepBoxes() {
+void BasicWorld<T, B>::boxPhase() {
     cut_.clear();
     cuts_.clear();
     boxesMoved_ = false;
     if (!boxes_.empty() && !boxesSettled_) moveBoxes();
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::stepBoxes() {
+    beginFrame();
+    boxPhase();
+    endFrame();
 }
 
 template <class T, class B>
@@ -537,7 +618,8 @@ template <class T, class B>
 void BasicWorld<T, B>::step() {
     // Settled boxes stand at their targets and in the grid: stepBoxes moves none.
     const bool settled = boxesSettled_;
-    stepBoxes();
+    beginFrame();
+    boxPhase();
     if (!settled && !boxesMoved_) {
         // A box made or destroyed, or targets where the boxes stand (moved boxes are in the grid
         // already). None will move until moveBox, createBox or destroyBox.
@@ -552,16 +634,22 @@ void BasicWorld<T, B>::step() {
     const bool boxed = !boxGrid_.empty();
     const Box<T> extent = boxed ? boxGrid_.extent() : Box<T>{};
     ropesBesideBoxes_.clear();
+    log_.cause = EventCause::EndMove;
     slots_.forEach([&](std::size_t i, Slot& s) {
         if (!s.rope) return;
-        if (belts) carryEndsOnBelts(*s.rope);
-        s.rope->step(ctx);
+        RopeType& rope = *s.rope;
+        log_.rope = RopeId{static_cast<std::uint32_t>(i), s.generation, tag_}; // listen(), with the slot at hand
+        rope.log_ = &log_;
+        if (belts) carryEndsOnBelts(rope);
+        rope.step(ctx);
+        unlisten(rope);
         if (boxed && !detail::RopeBounds<T, B>::misses(*s.rope, extent))
             ropesBesideBoxes_.push_back(static_cast<std::uint32_t>(i));
     });
     // The grid's tests in a pass of their own (no rope's step reads another rope, nor a cut),
     // which keeps the grid in cache.
     if (!ropesBesideBoxes_.empty()) cutRopesBrokenByBoxes();
+    endFrame();
     ++frame_;
 }
 

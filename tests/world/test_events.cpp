@@ -1,0 +1,247 @@
+// World::events(): what a game reads after a step. Each case makes one thing happen and checks
+// the event that says so (kind, cause, end, place, what was hit); the sweep checks that the
+// events and every rope's RopeStats tell the same story, frame by frame, among moving boxes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "support/scenes.hpp"
+#include "umirope/umirope.hpp"
+#include "umirope_tools/cave.hpp"
+
+namespace {
+
+using namespace umirope;
+using umirope::testing::mapOf;
+
+std::vector<RopeEvent<float>> ofKind(const World& w, EventKind k) {
+    std::vector<RopeEvent<float>> out;
+    for (const RopeEvent<float>& e : w.events())
+        if (e.kind == k) out.push_back(e);
+    return out;
+}
+
+// A block of 2 x 2 tiles at (32..48, 32..48) px in a 12 x 12 room of 8 px tiles, walled below.
+TileMap blockRoom() {
+    return mapOf("............\n"
+                 "............\n"
+                 "............\n"
+                 "............\n"
+                 "....##......\n"
+                 "....##......\n"
+                 "............\n"
+                 "............\n"
+                 "............\n"
+                 "............\n"
+                 "............\n"
+                 "############\n");
+}
+
+TEST(Events, ADrivenEndWrapsACornerAndUnwrapsOffItWithTheEndMoveAsCause) {
+    World w = World::create(WorldDef<float>{}, blockRoom()).value();
+    RopeDef<float> d{.endA = {40.0f, 20.0f}, .endB = {60.0f, 20.0f}, .length = 200.0f, .mode = RopeMode::Rope};
+    d.kindA = EndKind::Hooked;
+    d.kindB = EndKind::Driven;
+    const RopeId id = w.createRope(d).value();
+    // B goes down to the right of the block: the line from A catches its top-right corner.
+    ASSERT_TRUE(w.driveEnd(id, RopeEnd::B, {60.0f, 60.0f}).ok());
+    const auto wraps = ofKind(w, EventKind::Wrapped);
+    ASSERT_EQ(wraps.size(), 1u);
+    EXPECT_EQ(wraps[0].rope, id);
+    EXPECT_EQ(wraps[0].end, RopeEnd::B);
+    EXPECT_EQ(wraps[0].cause, EventCause::EndMove);
+    EXPECT_EQ(wraps[0].point, (Vec2<float>{48.0f, 32.0f}));
+    // A call's events stay for the step after it, then go with that step's.
+    w.step();
+    EXPECT_EQ(ofKind(w, EventKind::Wrapped).size(), 1u);
+    w.step();
+    EXPECT_TRUE(ofKind(w, EventKind::Wrapped).empty());
+    ASSERT_TRUE(w.driveEnd(id, RopeEnd::B, {60.0f, 20.0f}).ok());
+    const auto unwraps = ofKind(w, EventKind::Unwrapped);
+    ASSERT_EQ(unwraps.size(), 1u);
+    EXPECT_EQ(unwraps[0].point, (Vec2<float>{48.0f, 32.0f}));
+    EXPECT_EQ(unwraps[0].end, RopeEnd::B);
+    EXPECT_EQ(w.rope(id).stats().wraps, 1u);
+    EXPECT_EQ(w.rope(id).stats().unwraps, 1u);
+}
+
+TEST(Events, AFallingEndStoppedByTheFloorSaysWhichTileAndItsNormal) {
+    World w = World::create(WorldDef<float>{{0.0f, 0.5f}}, blockRoom()).value();
+    RopeDef<float> d{.endA = {84.0f, 4.0f}, .endB = {84.0f, 40.0f}, .length = 200.0f, .mode = RopeMode::Rope};
+    d.kindA = EndKind::Hooked;
+    const RopeId id = w.createRope(d).value();
+    std::vector<RopeEvent<float>> blocks;
+    for (int f = 0; f < 60 && blocks.empty(); ++f) {
+        w.step();
+        blocks = ofKind(w, EventKind::EndBlocked);
+    }
+    ASSERT_EQ(blocks.size(), 1u);
+    EXPECT_EQ(blocks[0].rope, id);
+    EXPECT_EQ(blocks[0].end, RopeEnd::B);
+    EXPECT_EQ(blocks[0].point, (Vec2<float>{84.0f, 88.0f})); // on the floor's top, y = 11 tiles
+    EXPECT_EQ(blocks[0].normal, (Vec2<float>{0.0f, -1.0f}));
+    EXPECT_EQ(blocks[0].hit, DriveHit::Tile);
+    EXPECT_EQ(blocks[0].tileX, 10);
+    EXPECT_EQ(blocks[0].tileY, 11);
+    EXPECT_EQ(blocks[0].shape, TileShape::Full);
+    EXPECT_EQ(w.rope(id).endB().position, blocks[0].point);
+}
+
+// A 16 x 8 px box at (80, 40) in an open room, and a line from (20, 20) to `b`.
+struct BoxScene {
+    World w = World::create(WorldDef<float>{}, TileMap::create(30, 20).value()).value();
+    BoxId box{};
+    RopeId rope{};
+    BoxScene(Vec2<float> b, EndKind kind) {
+        box = w.createBox(BoxDef<float>{{80.0f, 40.0f}, {16.0f, 8.0f}}).value();
+        RopeDef<float> d{.endA = {20.0f, 20.0f}, .endB = b, .length = 200.0f, .mode = RopeMode::Rope};
+        d.kindA = EndKind::Hooked;
+        d.kindB = kind;
+        rope = w.createRope(d).value();
+    }
+};
+
+TEST(Events, ABoxCarryingAHookedEndAndPushingADrivenOneSaysSoOnceAFrame) {
+    BoxScene hooked({80.0f, 44.0f}, EndKind::Hooked);
+    // A fast box: its step is split into parts, but the end is carried once this frame.
+    ASSERT_TRUE(hooked.w.moveBox(hooked.box, {200.0f, 40.0f}).ok());
+    hooked.w.step();
+    const auto carried = ofKind(hooked.w, EventKind::EndCarried);
+    ASSERT_EQ(carried.size(), 1u);
+    EXPECT_EQ(carried[0].box, hooked.box);
+    EXPECT_EQ(carried[0].end, RopeEnd::B);
+    EXPECT_EQ(carried[0].cause, EventCause::Box);
+    EXPECT_EQ(carried[0].point, (Vec2<float>{200.0f, 44.0f}));
+
+    BoxScene driven({76.0f, 44.0f}, EndKind::Driven);
+    ASSERT_TRUE(driven.w.moveBox(driven.box, {72.0f, 40.0f}).ok());
+    driven.w.step();
+    const auto pushed = ofKind(driven.w, EventKind::EndPushed);
+    ASSERT_EQ(pushed.size(), 1u);
+    EXPECT_EQ(pushed[0].box, driven.box);
+    EXPECT_EQ(pushed[0].point, (Vec2<float>{72.0f, 44.0f}));
+    EXPECT_TRUE(ofKind(driven.w, EventKind::EndCarried).empty());
+}
+
+TEST(Events, ABoxSweepingIntoTheLineWrapsItWithTheBoxAsCause) {
+    World w = World::create(WorldDef<float>{}, TileMap::create(200, 64).value()).value();
+    RopeDef<float> d{.endA = {256.0f, 64.0f}, .endB = {256.0f, 264.0f}, .length = 200.0f};
+    d.kindA = d.kindB = EndKind::Hooked;
+    const RopeId id = w.createRope(d).value();
+    const BoxId box = w.createBox(BoxDef<float>{{200.0f, 150.0f}, {32.0f, 24.0f}}).value();
+    ASSERT_TRUE(w.moveBox(box, {280.0f, 150.0f}).ok());
+    w.step();
+    const auto wraps = ofKind(w, EventKind::Wrapped);
+    ASSERT_GE(wraps.size(), 1u);
+    for (const auto& e : wraps) EXPECT_EQ(e.cause, EventCause::Box);
+    EXPECT_EQ(wraps.size(), w.rope(id).stats().wraps);
+    // The bend the line keeps is one the events named.
+    ASSERT_GE(w.rope(id).bends().size(), 1u);
+    bool named = false;
+    for (const auto& e : wraps) named = named || e.point == w.rope(id).bends()[0].point;
+    EXPECT_TRUE(named);
+}
+
+TEST(Events, ACutSaysWhyWhereAndWhichBox) {
+    TileMap m = TileMap::create(64, 64).value();
+    for (int cy = 0; cy < 64; ++cy) m.setSolid(40, cy, true); // a wall from x = 320 px
+    World w = World::create(WorldDef<float>{}, m).value();
+    RopeDef<float> d{.endA = {300.0f, 40.0f}, .endB = {300.0f, 240.0f}, .length = 200.0f};
+    d.kindA = EndKind::Hooked;
+    const RopeId id = w.createRope(d).value();
+    const BoxId box = w.createBox(BoxDef<float>{{250.0f, 120.0f}, {40.0f, 16.0f}}).value();
+    std::vector<RopeEvent<float>> cuts;
+    for (int f = 0; f < 40 && cuts.empty(); ++f) {
+        ASSERT_TRUE(w.moveBox(box, w.box(box).value().lo + Vec2<float>{4.0f, 0.0f}).ok());
+        w.step();
+        cuts = ofKind(w, EventKind::Cut);
+    }
+    ASSERT_EQ(cuts.size(), 1u);
+    ASSERT_EQ(w.cuts().size(), 1u);
+    EXPECT_EQ(cuts[0].rope, id);
+    EXPECT_EQ(cuts[0].box, box);
+    EXPECT_EQ(cuts[0].reason, w.cuts()[0].reason);
+    EXPECT_EQ(cuts[0].point, w.cuts()[0].point);
+    EXPECT_EQ(cuts[0].cause, EventCause::Box);
+    // Nothing the box did to the line on the way to the cut is listed: the rope is gone.
+    for (const auto& e : w.events()) EXPECT_TRUE(e.kind == EventKind::Cut || e.cause == EventCause::EndMove);
+}
+
+// Per rope, what the events counted: wraps, unwraps, end blocks.
+struct Tally {
+    std::uint64_t wraps = 0, unwraps = 0, blocks = 0;
+};
+
+TEST(Events, AgreeWithEveryRopesStatsAmongMovingBoxes) {
+    std::uint64_t checked = 0, carried = 0, pushed = 0, cut = 0;
+    for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+        CaveDef cave;
+        cave.width = 40;
+        cave.height = 30;
+        cave.density = 0.25;
+        cave.slopes = 0.3;
+        World w = World::create(WorldDef<float>{}, randomCave(seed, cave).value()).value();
+        Random rng(seed * 104729);
+        auto point = [&] { return Vec2<float>{float(rng.uniform(8, 312)), float(rng.uniform(8, 232))}; };
+        for (int tries = 0; tries < 300 && w.ropeCount() < 8; ++tries) {
+            RopeDef<float> d;
+            d.endA = point();
+            d.endB = d.endA + Vec2<float>{float(rng.uniform(-60, 60)), float(rng.uniform(10, 80))};
+            d.length = length(d.endB - d.endA, Metric::Magnitude);
+            d.kindA = rng.below(4) == 0 ? EndKind::Free : EndKind::Hooked;
+            d.kindB = static_cast<EndKind>(rng.below(3));
+            d.velocityB = {float(rng.uniform(-6, 6)), 0.0f};
+            if (d.length > 1.0f) (void)w.createRope(d);
+        }
+        std::vector<BoxId> boxes;
+        for (int tries = 0; tries < 200 && boxes.size() < 3; ++tries)
+            if (auto b = w.createBox(BoxDef<float>{point(), {float(8 + rng.below(25)), float(8 + rng.below(25))}}))
+                boxes.push_back(b.value());
+        std::map<std::uint32_t, Tally> seen; // by slot: a slot holds one rope here (none is made later)
+        for (int f = 0; f < 200; ++f) {
+            for (const BoxId b : boxes) {
+                const Vec2<float> at = w.box(b).value().lo;
+                ASSERT_TRUE(w.moveBox(b, at + Vec2<float>{float(rng.uniform(-6, 6)), float(rng.uniform(-6, 6))}));
+            }
+            for (const RopeId id : w.ropeIds()) {
+                if (w.rope(id).endB().kind != EndKind::Driven || rng.below(2) != 0) continue;
+                const Vec2<float> step{float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5))};
+                ASSERT_TRUE(w.driveEnd(id, RopeEnd::B, w.rope(id).endB().position + step));
+            }
+            w.step();
+            for (const RopeEvent<float>& e : w.events()) {
+                Tally& t = seen[e.rope.index];
+                t.wraps += e.kind == EventKind::Wrapped;
+                t.unwraps += e.kind == EventKind::Unwrapped;
+                t.blocks += e.kind == EventKind::EndBlocked;
+                carried += e.kind == EventKind::EndCarried;
+                pushed += e.kind == EventKind::EndPushed;
+                cut += e.kind == EventKind::Cut;
+                const bool names =
+                    e.kind == EventKind::EndCarried || e.kind == EventKind::EndPushed || e.hit == DriveHit::Box;
+                if (names) {
+                    EXPECT_TRUE(w.box(e.box).ok()) << "seed " << seed << " frame " << f << ": " << describe(e.kind);
+                }
+            }
+            for (const RopeId id : w.ropeIds()) {
+                const RopeStats& s = w.rope(id).stats();
+                const Tally& t = seen[id.index];
+                ASSERT_EQ(t.wraps, s.wraps) << "seed " << seed << " frame " << f;
+                ASSERT_EQ(t.unwraps, s.unwraps) << "seed " << seed << " frame " << f;
+                ASSERT_EQ(t.blocks, s.endBlocks) << "seed " << seed << " frame " << f;
+                ++checked;
+            }
+        }
+    }
+    // The sweep saw what it is for: boxes carrying and pushing ends, and lines cut.
+    EXPECT_GT(carried, 0u);
+    EXPECT_GT(pushed, 0u);
+    std::printf("events: %llu rope-frames agree; %llu carried, %llu pushed, %llu cut\n",
+                static_cast<unsigned long long>(checked), static_cast<unsigned long long>(carried),
+                static_cast<unsigned long long>(pushed), static_cast<unsigned long long>(cut));
+}
+
+} // namespace
