@@ -1,5 +1,6 @@
 // umirope stress: random caves, dynamic ropes, every rope checked every frame.
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -36,7 +37,11 @@ nlohmann::ordered_json toJson(const StressDef& d, const StressReport& s) {
                    {"bend_not_taut", s.violations[3]},
                    {"end_inside_tile", s.endsInSolid},
                    {"non_finite", s.violations[0]}};
-    if (d.boxes > 0 || d.fixedPoint) {
+    if (d.tileEdits > 0) {
+        j["tile_edits"] = s.tileEdits;
+        j["tile_cuts"] = s.tileCuts;
+    }
+    if (d.boxes > 0 || d.fixedPoint || d.tileEdits > 0) {
         j["boxes"] = d.boxes;
         j["box_speed"] = d.boxSpeed;
         j["scalar"] = d.fixedPoint ? "fixed" : "float";
@@ -85,6 +90,9 @@ int runStressCommand(const StressOptions& o) {
         else if (d.boxes > 0 || d.fixedPoint)
             std::snprintf(boxes, sizeof boxes, ", %d moving boxes a cave at up to %g px/frame%s", d.boxes,
                           double(d.boxSpeed), d.fixedPoint ? ", Q16.16" : "");
+        if (d.tileEdits > 0)
+            std::snprintf(boxes + std::strlen(boxes), sizeof boxes - std::strlen(boxes),
+                          ", up to %d tile edits a frame", d.tileEdits);
         std::printf("stress: seed %llu, %d ropes in %d caves, %d frames, speed up to %g px/frame%s%s\n",
                     static_cast<unsigned long long>(d.seed), d.ropes, caves, d.frames, double(d.speedMax), slopes,
                     boxes);
@@ -111,9 +119,12 @@ int runStressCommand(const StressOptions& o) {
                 static_cast<unsigned long long>(s.endsInSolid), static_cast<unsigned long long>(s.violations[0]));
     if (d.fairBoxes)
         printFairCuts(d, s);
-    else if (d.boxes > 0 || d.fixedPoint)
+    else if (d.boxes > 0 || d.fixedPoint || d.tileEdits > 0)
         std::printf("cut: %llu (ropes a moving box trapped, cut by the trap rule; not broken; %llu boxes placed)\n",
-                    static_cast<unsigned long long>(s.cut), static_cast<unsigned long long>(s.boxes));
+                    static_cast<unsigned long long>(s.cut - s.tileCuts), static_cast<unsigned long long>(s.boxes));
+    if (d.tileEdits > 0)
+        std::printf("tile edits: %llu tiles changed next to ropes; %llu ropes cut by a tile placed across them\n",
+                    static_cast<unsigned long long>(s.tileEdits), static_cast<unsigned long long>(s.tileCuts));
     for (const auto& p : s.firstProblems) std::printf("  %s\n", p.c_str());
     return s.broken() == 0 ? 0 : 1;
 }
@@ -135,6 +146,9 @@ const Registrar reg{
                  64);
         addNumber(sub, "--box-speed", d.boxSpeed, "fastest a moving box goes (--fair: the speed of every box)",
                   NumberRange{0.0, 100000.0, true, "px/frame"});
+        addWhole(sub, "--tile-edits", d.tileEdits,
+                 "tile edits tried a frame per cave next to the ropes, each with chance 1/8 (docs/cli.md); 0: none", 0,
+                 64);
         sub.add_flag("--fixed", d.fixedPoint, "run the world in Q16.16 (BasicWorld<Fixed>); goes the moving-box way");
         sub.add_flag("--fair", d.fairBoxes,
                      "with --boxes: boxes in free lanes at --box-speed; counts the cuts a run with 64 sub-steps "

@@ -31,8 +31,8 @@ struct BoxDef {
                                 ///< snapshots, never read by the library
 };
 
-/// Why a moving box cut a rope: each is a trap, where the line or an end would have to pass
-/// through solid to follow the box (docs/wrapping.md, "Traps").
+/// Why the world cut a rope: a trap, where the line or an end would have to pass through solid
+/// to follow a moving box (docs/wrapping.md, "Traps"), or a tile placed on the line.
 enum class CutReason : std::uint8_t {
     LineCrushed, ///< a segment the box carries (along its face) met a tile or another box
     EndCrushed,  ///< an end the box carries met a tile or another box on its way
@@ -40,6 +40,7 @@ enum class CutReason : std::uint8_t {
     InSeam,      ///< the line or an end lies in the seam between the box and another solid
     Wound,       ///< more wraps in one box step than any real line makes (wound round and round)
     Unheld,      ///< the line would be left bent on a corner with no solid inside its turn
+    TilePlaced,  ///< a tile was placed across the line or on an end (World::setTile)
 };
 
 /// A short name for a reason, for messages and JSON ("line crushed", ...).
@@ -57,6 +58,8 @@ constexpr const char* describe(CutReason r) {
         return "wound";
     case CutReason::Unheld:
         return "unheld";
+    case CutReason::TilePlaced:
+        return "tile placed";
     }
     return "unknown";
 }

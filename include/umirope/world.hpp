@@ -137,6 +137,20 @@ public:
     /// for `spring` px/frame² per px of stretch, for a game that moves that end itself.
     [[nodiscard]] Result<RopePull<T>> pull(RopeId id, RopeEnd end, T spring) const;
 
+    // --- Changing tiles ---------------------------------------------------------------------
+
+    /// Gives tile (cx, cy) of the world's map a new shape (a belt on it goes; tilemap.hpp). Each
+    /// rope then follows, exactly: a bend whose corner is gone, or no longer turns round solid,
+    /// lets go and the line tightens onto whatever it meets (Unwrapped and Wrapped events, cause
+    /// TileEdit); a rope the new solid lies across (a segment or an end in it) is cut with
+    /// CutReason::TilePlaced, and listed by cutRopes(), cuts() and events() until the next step.
+    /// A hooked end on a face that is gone stays where it is (the game decides: setEndKind).
+    /// Refuses a world without a map, a cell outside it, and an unknown shape.
+    [[nodiscard]] Status setTile(int cx, int cy, TileShape shape);
+    /// Makes tile (cx, cy) a belt moving at speed px/frame (a full tile; speed 0: a full tile
+    /// without a belt), the ropes following as setTile says. Refuses what TileMap::setBelt does.
+    [[nodiscard]] Status setBelt(int cx, int cy, float speed);
+
     // --- Moving boxes (box.hpp; docs/wrapping.md, "Moving boxes") --------------------------
 
     /// Adds a moving box at def.position. Needs a map (the world's scenery). Refuses non-finite
@@ -253,6 +267,8 @@ private:
     BoxId boxIdAt(std::size_t i) const { return BoxId{boxSlotIndex_[i], boxSlots_[boxSlotIndex_[i]].generation, tag_}; }
     /// The first phase of step() and all of stepBoxes(): the boxes move.
     void boxPhase();
+    /// After tile (cx, cy) changed: every rope follows (BoxMotion::afterTileEdit), or is cut.
+    void followTileEdit(int cx, int cy);
     explicit BasicWorld(Untagged) {}
     /// Drives the rope's hooked ends that rest on a belt by one frame of the belt.
     void carryEndsOnBelts(RopeType& rope);

@@ -373,3 +373,20 @@ TEST(CliErrors, TraceTakesAnAnchorOutsideTheMapAsFreeSpace) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(StressCli, TileEditsNextToTheRopesBreakNothingAndSayWhatTheyCut) {
+    const CliRun r = run("stress --ropes 32 --frames 200 --seed 3 --tile-edits 8 --slopes 0.3 --json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["broken"]["total"].get<std::uint64_t>(), 0u) << r.out;
+    EXPECT_GT(j["tile_edits"].get<std::uint64_t>(), 50u);
+    EXPECT_GT(j["unwraps"].get<std::uint64_t>(), 0u);
+    EXPECT_LE(j["tile_cuts"].get<std::uint64_t>(), j["cut"].get<std::uint64_t>());
+    expectBadInput("stress --tile-edits 65", "--tile-edits");
+    expectBadInput("stress --tile-edits -1", "--tile-edits");
+    expectBadInput("stress --boxes 2 --fair --tile-edits 1 --ropes 2 --frames 2", "--tile-edits");
+}
+
+} // namespace

@@ -399,6 +399,38 @@ Status stepMovers(BasicWorld<T>& world, std::vector<Mover>& movers, Random& boxR
     return {};
 }
 
+// Up to def.tileEdits cells of the world changed, each with chance 1/8 a frame, next to a point of
+// a live rope (its own tile or one of the eight round it): a solid one made empty, or (one time
+// in 16 it is empty) given a random shape (World::setTile). Mostly removals, so the ropes
+// live long enough to wrap what is left and to lose it again; a placed tile often cuts.
+template <class T>
+Status editTiles(BasicWorld<T>& world, const CaveRopes& c, Random& editRng, const StressDef& def,
+                 StressReport& report) {
+    using Tr = ScalarTraits<T>;
+    std::vector<Vec2<T>> pts;
+    for (int k = 0; k < def.tileEdits; ++k) {
+        if (editRng.below(8) != 0) continue;
+        std::vector<std::size_t> live;
+        for (std::size_t r = 0; r < c.ropes.size(); ++r)
+            if (c.alive(r) && world.contains(c.ropes[r].id)) live.push_back(r);
+        if (live.empty()) return {};
+        world.rope(c.ropes[live[editRng.below(live.size())]].id).points(pts);
+        const Vec2<T> p = pts[editRng.below(pts.size())];
+        const int ts = world.map()->tileSize();
+        const int cx = static_cast<int>(std::floor(Tr::toFloat(p.x) / ts)) + static_cast<int>(editRng.below(3)) - 1;
+        const int cy = static_cast<int>(std::floor(Tr::toFloat(p.y) / ts)) + static_cast<int>(editRng.below(3)) - 1;
+        if (cx < 0 || cy < 0 || cx >= world.map()->width() || cy >= world.map()->height()) continue;
+        const bool solid = world.map()->shape(cx, cy) != TileShape::Empty;
+        if (!solid && editRng.below(16) != 0) continue;
+        const auto next = solid ? TileShape::Empty : static_cast<TileShape>(1 + editRng.below(kTileShapeCount - 1));
+        const std::size_t before = world.cuts().size();
+        if (Status ok = world.setTile(cx, cy, next); !ok) return Error{"stress: setTile: " + ok.error().message};
+        ++report.tileEdits;
+        report.tileCuts += world.cuts().size() - before;
+    }
+    return {};
+}
+
 // The stress run with moving boxes, in float or Q16.16: the caves and ropes are the ones the
 // run without boxes makes from the seed (the same draws), the boxes come from their own stream.
 // Every frame moves each box one step of its leg (moveBox), then World::step() moves the boxes
@@ -408,6 +440,7 @@ Result<StressReport> runBoxedStress(const StressDef& def) {
     StressReport report;
     Random rng(def.seed);
     Random boxRng(def.seed ^ 0xB0C5B0C5B0C5B0C5ull);
+    Random editRng(def.seed ^ 0xED175ED175ED175Eull);
     for (int made = 0; made < def.ropes; made += def.ropesPerMap) {
         CaveRopes c;
         auto wm = boxedCave<T>(rng, def, made, report, c);
@@ -419,6 +452,7 @@ Result<StressReport> runBoxedStress(const StressDef& def) {
             for (std::size_t r = 0; r < c.ropes.size(); ++r)
                 if (c.alive(r)) driveRope(world, c.ropes[r], f, rng);
             world.step();
+            if (auto ok = editTiles(world, c, editRng, def, report); !ok) return ok.error();
             endFrame(world, c, f, def, report);
         }
         for (std::size_t r = 0; r < c.ropes.size(); ++r)
@@ -653,6 +687,9 @@ Status checkStressDef(const StressDef& def) {
     if (!std::isfinite(def.slopes) || def.slopes < 0.0 || def.slopes > 1.0)
         return Error{"stress: --slopes must be a chance in [0, 1]"};
     if (def.boxes < 0 || def.boxes > 64) return Error{"stress: --boxes must be in [0, 64]"};
+    if (def.tileEdits < 0 || def.tileEdits > 64) return Error{"stress: --tile-edits must be in [0, 64]"};
+    if (def.fairBoxes && def.tileEdits > 0)
+        return Error{"stress: --fair judges box moves against sub-steps; --tile-edits goes without it"};
     if (!std::isfinite(def.boxSpeed) || !(def.boxSpeed > 0.0f) || def.boxSpeed > 100000.0f)
         return Error{"stress: --box-speed must be in (0, 100000] px/frame"};
     if (def.fairBoxes && def.boxes == 0) return Error{"stress: --fair needs boxes to judge (--boxes N, N above 0)"};
@@ -666,7 +703,7 @@ Status checkStressDef(const StressDef& def) {
 Result<StressReport> runStress(const StressDef& def) {
     if (auto ok = checkStressDef(def); !ok) return ok.error();
     if (def.fairBoxes) return def.fixedPoint ? runFairStress<Fixed>(def) : runFairStress<float>(def);
-    if (def.boxes > 0 || def.fixedPoint)
+    if (def.boxes > 0 || def.fixedPoint || def.tileEdits > 0)
         return def.fixedPoint ? runBoxedStress<Fixed>(def) : runBoxedStress<float>(def);
     return runUnboxedStress(def);
 }

@@ -202,6 +202,41 @@ struct BoxMotion {
         return true;
     }
 
+    /// Tile `cell` (its closed extent, px) of the map changed. A segment or an end the new solid
+    /// enters traps the rope (TilePlaced: the caller cuts it). Each bend that is no longer a
+    /// convex corner of the scene turning round solid lets go, and the line tightens onto
+    /// whatever it meets, as a bend a box releases; false when that fails to hold (trap says why).
+    static bool afterTileEdit(Rope& rope, const TileMap& map, std::span<const Box<T>> all, const Box<T>& cell,
+                              Nodes& nodes, Trap<T>& trap) {
+        if (!near(rope, cell, cell)) return true;
+        extract(rope, nodes);
+        for (std::size_t u = 0; u + 1 < nodes.size(); ++u) {
+            trap = {CutReason::TilePlaced, nodes[u].p};
+            if (segmentEntersSolid(map, nodes[u].p, nodes[u + 1].p)) return false;
+        }
+        for (const std::size_t e : {std::size_t{0}, nodes.size() - 1}) {
+            trap = {CutReason::TilePlaced, nodes[e].p};
+            if (insideSolid(map, nodes[e].p)) return false;
+        }
+        const BoxSet<T> every{all};
+        bool any = false;
+        for (std::size_t k = 1; k + 1 < nodes.size(); ++k)
+            if (!convexInScene(map, every, nodes[k].p) ||
+                !solidInsideTurn(map, every, nodes[k - 1].p, nodes[k].p, nodes[k + 1].p)) {
+                nodes[k].side = 0; // turns no way it stores: releaseLoose takes it
+                any = true;
+            }
+        if (!any) return true;
+        int budget = kWrapBudget;
+        const Nodes was = nodes;
+        trap = {CutReason::Wound, cell.lo};
+        if (!releaseLoose(nodes, map, every, budget)) return false;
+        if (!holds(nodes, map, every, trap)) return false;
+        if (!store(rope, nodes)) return false;
+        tally(rope, was, nodes, cell, cell);
+        return true;
+    }
+
     /// The closed bounding box of the rope's ends and bends, px: what a box's broad phase is
     /// asked about. The bends' part is cached in the rope for its chain, so most calls read the
     /// two ends and the cache alone.

@@ -200,6 +200,48 @@ std::vector<BoxId> BasicWorld<T, B>::boxIds() const {
 }
 
 template <class T, class B>
+Status BasicWorld<T, B>::setTile(int cx, int cy, TileShape shape) {
+    if (!map_) return Error{"setTile: the world has no map"};
+    if (cx < 0 || cy < 0 || cx >= map_->width() || cy >= map_->height())
+        return Error{"setTile: tile (" + std::to_string(cx) + ", " + std::to_string(cy) + ") is outside the " +
+                     std::to_string(map_->width()) + " x " + std::to_string(map_->height()) + " map"};
+    if (static_cast<int>(shape) >= kTileShapeCount) return Error{"setTile: the shape is not a TileShape"};
+    const std::uint64_t before = map_->stamp();
+    map_->setShape(cx, cy, shape);
+    if (map_->stamp() != before) followTileEdit(cx, cy);
+    return {};
+}
+
+template <class T, class B>
+Status BasicWorld<T, B>::setBelt(int cx, int cy, float speed) {
+    if (!map_) return Error{"setBelt: the world has no map"};
+    const TileShape was = map_->shape(cx, cy); // Empty outside the map, which setBelt refuses
+    if (Status set = map_->setBelt(cx, cy, speed); !set) return Error{"setBelt: " + set.error().message};
+    if (was != TileShape::Full) followTileEdit(cx, cy);
+    return {};
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::followTileEdit(int cx, int cy) {
+    using S = ScalarTraits<T>;
+    const int ts = map_->tileSize();
+    const Box<T> cell{{S::fromInt(cx * ts), S::fromInt(cy * ts)},
+                      {S::fromInt((cx + 1) * ts), S::fromInt((cy + 1) * ts)}};
+    for (std::size_t s = 0; s < slots_.size(); ++s) {
+        if (!slots_[s].rope) continue;
+        RopeType& rope = *slots_[s].rope;
+        listen(rope, s, EventCause::TileEdit);
+        const std::size_t events = log_.events.size();
+        detail::Trap<T> trap;
+        const bool held = detail::BoxMotion<T, B>::afterTileEdit(rope, *map_, boxes_, cell, scratch_, trap);
+        unlisten(rope);
+        if (held) continue;
+        log_.events.resize(events); // cut: what the edit did to the line on the way is undone
+        cutRope(s, trap, static_cast<std::size_t>(-1), EventCause::TileEdit);
+    }
+}
+
+template <class T, class B>
 Result<std::uint64_t> BasicWorld<T, B>::boxUserData(BoxId id) const {
     auto at = boxSlotOf(id);
     if (!at) return Error{"boxUserData: " + at.error().message};

@@ -38,6 +38,10 @@ struct StressDef {
     float boxSpeed = 100.0f; ///< px/frame, fastest a box moves, (0, 100000]; each leg of a box's path
                              ///< gets a speed up to it (fairBoxes: every box goes at it)
     bool fixedPoint = false; ///< with boxes: the world in Q16.16 (BasicWorld<Fixed>) instead of float
+    int tileEdits = 0;       ///< tile edits tried a frame per cave (World::setTile), [0, 64], each with
+                             ///< chance 1/8, next to a point of a live rope: a solid cell made empty, an
+                             ///< empty one (one time in 16) a random shape; goes the moving-box
+                             ///< way (a World), with its own random stream
     /// The boxes (boxes > 0 needed) go only through free space, in lanes 1 px clear of every tile
     /// and every other lane, each at exactly boxSpeed px/frame, and every cave is also run as the
     /// reference (kReferenceSubSteps); the ropes are those of the boxed run, the boxes differ.
@@ -63,6 +67,8 @@ struct StressReport {
     int maps = 0;                               ///< caves made
     std::uint64_t boxes = 0;                    ///< boxes placed (a cave may have no room for one)
     std::uint64_t cut = 0;                      ///< ropes the trap rule cut (World::cutRopes): not broken
+    std::uint64_t tileEdits = 0;                ///< tiles changed (StressDef::tileEdits)
+    std::uint64_t tileCuts = 0;                 ///< of the cuts, ropes a placed tile lay across
     std::uint64_t judged = 0;                   ///< problems StressDef's judge found
     /// Fair boxes: rope-frames the reference checked (its broken checks are in the counts above,
     /// its problems marked "reference: "), ropes it cut, and the run's cuts it did not make on the
