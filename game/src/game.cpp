@@ -150,7 +150,7 @@ float slopeSurface(TileShape s, int cx, int cy, float x, float ts) {
 } // namespace
 
 namespace {
-// Both ends of the line are locked and driven (the lure by its flight, the player by the box), so
+// Both ends of the line are held (the lure hooked, moved by its flight; the player's driven), so
 // the world's gravity is never read and a rope's own step changes nothing; the game steps the
 // world once a frame for its moving boxes (the platforms) and its belts.
 World lineWorld(const TileMap& map) { return World::create(WorldDef<float>{{0.0f, 0.0f}}, map).value(); }
@@ -489,14 +489,17 @@ bool Game::followFloorDown(float reach, bool held) {
 }
 
 void Game::stepWorld() {
-    // The boxes move (a lure hooked on a platform's face is carried: a locked end on a box's
-    // face), then a locked end on a belt's top is carried along it (the lure: the player's end,
-    // the box's centre, is never on a face); both ends are locked, so the rope's step is a no-op.
+    // The boxes move (a lure hooked on a platform's face is carried: a hooked end on a box's
+    // face), then a hooked end on a belt's top is carried along it (the lure; the player's end is
+    // driven, which neither carries); both ends are held, so the rope's step is a no-op. A cut
+    // comes as an event with its reason.
     world_.step();
     if (!rope_) return;
-    const auto& cuts = world_.cuts();
-    const auto cut = std::find_if(cuts.begin(), cuts.end(), [&](const RopeCut<float>& c) { return c.rope == *rope_; });
-    if (cut != cuts.end()) {
+    const auto& events = world_.events();
+    const auto cut = std::find_if(events.begin(), events.end(), [&](const RopeEvent<float>& e) {
+        return e.kind == EventKind::Cut && e.rope == *rope_;
+    });
+    if (cut != events.end()) {
         // A platform trapped the line (docs/wrapping.md, "Traps"): the world cut it. The line snaps.
         const auto box = std::find(boxes_.begin(), boxes_.end(), cut->box);
         const int platform = box == boxes_.end() ? -1 : static_cast<int>(box - boxes_.begin());

@@ -6,6 +6,7 @@
 /// drawWorld gathers in one vector it reuses.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "umirope/box.hpp"
@@ -18,14 +19,15 @@ namespace umirope {
 
 /// What a drawn segment or point is.
 enum class DebugKind : std::uint8_t {
-    Face,    ///< a tile's face that borders free space (a square's side, a slope's leg)
-    Slope,   ///< a slope's diagonal face
-    Belt,    ///< the top face of a conveyor belt tile
-    BoxFace, ///< a side of a moving box
-    Segment, ///< a straight piece of a rope, between its ends and bends
-    Bend,    ///< a bend point
-    FreeEnd, ///< a free end
-    HeldEnd, ///< a hooked or driven end
+    Face,         ///< a tile's face that borders free space (a square's side, a slope's leg)
+    Slope,        ///< a slope's diagonal face
+    Belt,         ///< the top face of a conveyor belt tile
+    BoxFace,      ///< a side of a moving box
+    Segment,      ///< a straight piece of a rope from an end to its neighbouring point (they move)
+    InnerSegment, ///< a piece between two bends: the inner part, whose length the rope caches
+    Bend,         ///< a bend point
+    FreeEnd,      ///< a free end
+    HeldEnd,      ///< a hooked or driven end
 };
 
 /// The game's drawer: override both calls. Coordinates are px, y down.
@@ -68,6 +70,26 @@ void drawScenery(const TileMap& map, BasicDebugDraw<T>& draw) {
         }
 }
 
+/// A rope's polyline `pts` (A, bends..., B; at least two points): its segments (the inner ones
+/// apart), then its bends, then its ends, each end held (`heldA`, `heldB`) or free.
+template <class T>
+void drawRopePolyline(std::span<const Vec2<T>> pts, bool heldA, bool heldB, BasicDebugDraw<T>& draw) {
+    const std::size_t n = pts.size();
+    if (n < 2) return;
+    for (std::size_t k = 0; k + 1 < n; ++k)
+        draw.segment(pts[k], pts[k + 1], k > 0 && k + 2 < n ? DebugKind::InnerSegment : DebugKind::Segment);
+    for (std::size_t k = 1; k + 1 < n; ++k) draw.point(pts[k], DebugKind::Bend);
+    draw.point(pts[0], heldA ? DebugKind::HeldEnd : DebugKind::FreeEnd);
+    draw.point(pts[n - 1], heldB ? DebugKind::HeldEnd : DebugKind::FreeEnd);
+}
+
+/// One rope as drawWorld draws it; `pts` is scratch space for its points.
+template <class T, class B>
+void drawRopePoints(const BasicRope<T, B>& rope, std::vector<Vec2<T>>& pts, BasicDebugDraw<T>& draw) {
+    rope.points(pts);
+    drawRopePolyline<T>(pts, rope.endA().held(), rope.endB().held(), draw);
+}
+
 /// The world as it stands: its map's faces (drawScenery), each box's four sides, and each rope's
 /// segments, bends and ends, in slot order.
 template <class T, class B>
@@ -81,13 +103,7 @@ void drawWorld(const BasicWorld<T, B>& world, BasicDebugDraw<T>& draw) {
         draw.segment(bl, b.lo, DebugKind::BoxFace);
     }
     std::vector<Vec2<T>> pts;
-    for (const auto& rope : world.ropes()) {
-        rope.points(pts);
-        for (std::size_t k = 0; k + 1 < pts.size(); ++k) draw.segment(pts[k], pts[k + 1], DebugKind::Segment);
-        for (const Bend<T>& bend : rope.bends()) draw.point(bend.point, DebugKind::Bend);
-        draw.point(rope.endA().position, rope.endA().held() ? DebugKind::HeldEnd : DebugKind::FreeEnd);
-        draw.point(rope.endB().position, rope.endB().held() ? DebugKind::HeldEnd : DebugKind::FreeEnd);
-    }
+    for (const auto& rope : world.ropes()) drawRopePoints(rope, pts, draw);
 }
 
 } // namespace umirope

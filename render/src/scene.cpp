@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "umirope/debug_draw.hpp"
+
 namespace umirope::render {
 
 bool shapeCovers(TileShape shape, float u, float v) {
@@ -82,24 +84,35 @@ void drawEnd(Canvas& canvas, Vec2<float> at, bool locked, const RopeStyle& style
     }
 }
 
+// The core's debug drawing (debug_draw.hpp) onto the canvas: the end segments awake, the inner
+// part (whose length the rope caches) "asleep", bends as dots, held ends as squares.
+class CanvasRopeDraw final : public DebugDraw {
+public:
+    CanvasRopeDraw(Canvas& canvas, const View& view, const RopeStyle& style)
+        : canvas_(canvas), view_(view), style_(style) {}
+    void segment(Vec2<float> a, Vec2<float> b, DebugKind kind) override {
+        canvas_.line(view_.toCanvas(a), view_.toCanvas(b),
+                     kind == DebugKind::InnerSegment ? style_.asleep : style_.rope, style_.thickness * view_.scale);
+    }
+    void point(Vec2<float> p, DebugKind kind) override {
+        if (kind == DebugKind::Bend)
+            canvas_.fillCircle(view_.toCanvas(p), style_.bendRadius * view_.scale, style_.bend);
+        else
+            drawEnd(canvas_, view_.toCanvas(p), kind == DebugKind::HeldEnd, style_, view_.scale);
+    }
+
+private:
+    Canvas& canvas_;
+    const View& view_;
+    const RopeStyle& style_;
+};
+
 } // namespace
 
 void drawRopePolyline(Canvas& canvas, std::span<const Vec2<float>> points, bool lockedA, bool lockedB, const View& view,
                       const RopeStyle& style) {
-    const std::size_t n = points.size();
-    if (n < 2) return;
-    const float thickness = style.thickness * view.scale;
-    // Segments: 0 (A to the first bend) and n−2 (the last bend to B) are awake; the ones in
-    // between form the inner part whose length the rope caches ("asleep").
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        const bool inner = i > 0 && i + 2 < n;
-        canvas.line(view.toCanvas(points[i]), view.toCanvas(points[i + 1]), inner ? style.asleep : style.rope,
-                    thickness);
-    }
-    for (std::size_t i = 1; i + 1 < n; ++i)
-        canvas.fillCircle(view.toCanvas(points[i]), style.bendRadius * view.scale, style.bend);
-    drawEnd(canvas, view.toCanvas(points[0]), lockedA, style, view.scale);
-    drawEnd(canvas, view.toCanvas(points[n - 1]), lockedB, style, view.scale);
+    CanvasRopeDraw draw(canvas, view, style);
+    umirope::drawRopePolyline<float>(points, lockedA, lockedB, draw);
 }
 
 void drawRope(Canvas& canvas, const Rope& rope, const View& view, const RopeStyle& style) {

@@ -25,6 +25,7 @@ endfunction()
 # The install is a fixture: find_package and pkg-config both read the prefix it fills.
 umirope_consumer_test(Consumer.InstallsPackageIntoPrefix install FIXTURES_SETUP umirope_prefix)
 umirope_consumer_test(Consumer.FindPackageFromPrefixAsCxx17 find_package FIXTURES_REQUIRED umirope_prefix)
+umirope_consumer_test(Consumer.PlayerOnARopeThroughFindPackage player FIXTURES_REQUIRED umirope_prefix)
 umirope_consumer_test(Consumer.PkgConfigCflagsLibsAlone pkgconfig FIXTURES_REQUIRED umirope_prefix
                       SKIP_REGULAR_EXPRESSION "SKIP: ")
 umirope_consumer_test(Consumer.AddSubdirectoryWithGame add_subdirectory)

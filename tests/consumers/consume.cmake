@@ -5,6 +5,8 @@
 # Modes:
 #   install           cmake --install the main build into WORK_DIR/prefix and check what is there
 #   find_package      find_package/ against that prefix (asks for C++17)
+#   player            player/ against that prefix: a player on a driven end, platforms, tile
+#                     edits, events and debug drawing, every check asserted (player.cpp)
 #   pkgconfig         swing.cpp compiled with `pkg-config --cflags --libs umirope` alone
 #   add_subdirectory  add_subdirectory/ with the checkout as third_party/umirope (links umirope::game)
 #   fetchcontent      fetchcontent/ with FETCHCONTENT_SOURCE_DIR_UMIROPE = the checkout: nothing
@@ -118,6 +120,16 @@ elseif(MODE STREQUAL "find_package")
   endif()
   check_fp_contract(swing.cpp)
   check_swing(${WORK_DIR}/${MODE}/build/swing)
+
+elseif(MODE STREQUAL "player")
+  assemble(player player.cpp)
+  configure_and_build(-DCMAKE_PREFIX_PATH=${PREFIX})
+  check_fp_contract(player.cpp)
+  run(out ${WORK_DIR}/${MODE}/build/player) # exits 1, naming each check that failed
+  message(STATUS "player:\n${out}")
+  if(NOT out MATCHES "player: all [0-9]+ checks passed")
+    message(FATAL_ERROR "expected 'player: all N checks passed', got:\n${out}")
+  endif()
 
 elseif(MODE STREQUAL "pkgconfig")
   find_program(PKG_CONFIG NAMES pkg-config pkgconf)
