@@ -29,12 +29,12 @@ void check(const std::vector<std::uint8_t>& bytes) {
     auto& world = made.value();
     // A file of the current version loads bit for bit; an older one (version 1) saves as the
     // current version, which must load back to the same bytes again.
-    const std::vector<std::uint8_t> saved = umirope::saveSnapshot(world);
+    const std::vector<std::uint8_t> saved = umirope::saveSnapshot(world).value();
     std::uint32_t version = 0;
     for (int i = 0; i < 4; ++i) version |= std::uint32_t{bytes[8 + i]} << (8 * i); // after the magic
     if (version == umirope::kSnapshotVersion && saved != bytes) std::abort();
     auto again = umirope::loadSnapshot<T, B>(saved);
-    if (!again || umirope::saveSnapshot(again.value()) != saved) std::abort();
+    if (!again || umirope::saveSnapshot(again.value()).value() != saved) std::abort();
     if (world.ropeCount() > 64) return; // keep each run short
     world.step(4);
 }

@@ -90,16 +90,16 @@ W world(bool withMap, bool withBoxes = false) {
 int main() {
     using Retro = umirope::RetroWorld;
     for (bool map : {false, true}) {
-        const auto f = umirope::saveSnapshot(world<umirope::World>(map));
-        const auto r = umirope::saveSnapshot(world<Retro>(map));
+        const auto f = umirope::saveSnapshot(world<umirope::World>(map)).value();
+        const auto r = umirope::saveSnapshot(world<Retro>(map)).value();
         const std::string tag = map ? "_map" : "_open";
         write("float" + tag, 0, f);
         write("float" + tag + "_payload", 2, f);
         write("retro" + tag, 1, r);
         write("retro" + tag + "_payload", 3, r);
     }
-    const auto f = umirope::saveSnapshot(world<umirope::World>(true, true));
-    const auto r = umirope::saveSnapshot(world<Retro>(true, true));
+    const auto f = umirope::saveSnapshot(world<umirope::World>(true, true)).value();
+    const auto r = umirope::saveSnapshot(world<Retro>(true, true)).value();
     write("float_boxes", 0, f);
     write("float_boxes_payload", 2, f);
     write("retro_boxes", 1, r);

@@ -1,7 +1,7 @@
 #include "umirope/path.hpp"
+#include "umirope/detail/lines.hpp"
+#include "umirope/detail/read_file.hpp"
 #include "umirope/limits.hpp"
-#include "umirope/lines.hpp"
-#include "umirope/read_file.hpp"
 
 #include <charconv>
 #include <cmath>

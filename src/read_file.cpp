@@ -1,4 +1,4 @@
-#include "umirope/read_file.hpp"
+#include "umirope/detail/read_file.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,5 +1,5 @@
 #include "umirope/snapshot.hpp"
-#include "umirope/read_file.hpp"
+#include "umirope/detail/read_file.hpp"
 
 #include <fstream>
 #include <iterator>

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "umirope/detail/lines.hpp"
+#include "umirope/detail/read_file.hpp"
 #include "umirope/limits.hpp"
-#include "umirope/lines.hpp"
-#include "umirope/read_file.hpp"
 
 namespace umirope {
 

@@ -1,9 +1,9 @@
 // Level loading: Tiled JSON (.tmj) and the ASCII fallback. Every error names the source and
 // what is wrong; malformed input never throws out of here.
 #include "umirope_game/level.hpp"
+#include "umirope/detail/lines.hpp"
+#include "umirope/detail/read_file.hpp"
 #include "umirope/limits.hpp"
-#include "umirope/lines.hpp"
-#include "umirope/read_file.hpp"
 
 #include <nlohmann/json.hpp>
 

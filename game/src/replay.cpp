@@ -3,8 +3,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "umirope/lines.hpp"
-#include "umirope/read_file.hpp"
+#include "umirope/detail/lines.hpp"
+#include "umirope/detail/read_file.hpp"
 #include "umirope_game/input.hpp"
 
 namespace umirope::game {

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "umirope/inline.hpp"
+#include "umirope/detail/inline.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/vec2.hpp"
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "umirope/exact_sign.hpp"
+#include "umirope/detail/exact_sign.hpp"
 #include "umirope/limits.hpp"
 
 namespace umirope {

@@ -39,12 +39,14 @@
 #include <cmath>
 #include <cstdint>
 #include <deque>
+#include <new>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
-#include "umirope/encode.hpp"
+#include "umirope/detail/encode.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/result.hpp"
 #include "umirope/rope.hpp"
@@ -527,10 +529,16 @@ struct WorldSnapshotAccess {
 };
 
 /// The world's full state as bytes (see the file comment for the format), its moving boxes
-/// included.
+/// included. An Error when the bytes cannot be had (no memory for them).
 template <class T, class B>
-std::vector<std::uint8_t> saveSnapshot(const BasicWorld<T, B>& world) {
-    return WorldSnapshotAccess<T, B>::save(world);
+Result<std::vector<std::uint8_t>> saveSnapshot(const BasicWorld<T, B>& world) {
+    try {
+        return WorldSnapshotAccess<T, B>::save(world);
+    } catch (const std::bad_alloc&) {
+        return Error{"saveSnapshot: no memory for the snapshot's bytes"};
+    } catch (const std::length_error&) {
+        return Error{"saveSnapshot: the snapshot is larger than a byte vector holds"};
+    }
 }
 
 /// A world from bytes made by saveSnapshot with the same T and B; refuses anything else.
@@ -547,7 +555,9 @@ Result<std::vector<std::uint8_t>> readSnapshotFile(const std::string& path);
 /// Saves world to the file at path. The error names the file.
 template <class T, class B>
 Status saveSnapshotFile(const BasicWorld<T, B>& world, const std::string& path) {
-    return writeSnapshotFile(path, saveSnapshot(world));
+    auto bytes = saveSnapshot(world);
+    if (!bytes) return Error{path + ": " + bytes.error().message};
+    return writeSnapshotFile(path, bytes.value());
 }
 
 /// Loads a world from the file at path; errors start with the path.

@@ -1,6 +1,6 @@
 #include "umirope_render/scenes.hpp"
-#include "umirope/lines.hpp"
-#include "umirope/read_file.hpp"
+#include "umirope/detail/lines.hpp"
+#include "umirope/detail/read_file.hpp"
 
 #include <SDL.h>
 

@@ -300,7 +300,7 @@ TEST(MovingBox, BadBoxesAreRefusedWithAReason) {
     EXPECT_FALSE(s.world.box(b));
     // Snapshots hold boxes (version 3): the box comes back, under the same id.
     const BoxId kept = s.world.createBox(BoxDef<float>{{0.0f, 0.0f}, {8.0f, 8.0f}}).value();
-    const World back = loadSnapshot<float>(saveSnapshot(s.world)).value();
+    const World back = loadSnapshot<float>(saveSnapshot(s.world).value()).value();
     EXPECT_EQ(back.box(kept).value(), s.world.box(kept).value());
     const Status saved = saveSnapshotFile(s.world, "/nonexistent-dir/x.snap");
     ASSERT_FALSE(saved);

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "umirope/bend_ring.hpp"
+#include "umirope/detail/read_file.hpp"
 #include "umirope/path.hpp"
-#include "umirope/read_file.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope_tools/hash.hpp"
@@ -135,13 +135,13 @@ bool readSnapshotLike(const std::vector<std::uint8_t>& body, bool sealed) {
     auto& world = r.value();
     // A snapshot of the current version saves back to its own bytes; an older one (the version
     // 1 seeds) saves as the current version, which then round-trips.
-    const std::vector<std::uint8_t> saved = saveSnapshot(world);
+    const std::vector<std::uint8_t> saved = saveSnapshot(world).value();
     const bool current = bytes.size() >= 12 && bytes[8] == (kSnapshotVersion & 0xffu) && bytes[9] == 0 &&
                          bytes[10] == 0 && bytes[11] == 0;
     if (current && saved != bytes) return false;
     if (!current) {
         auto again = loadSnapshot<T, B>(saved);
-        if (!again.ok() || saveSnapshot(again.value()) != saved) return false;
+        if (!again.ok() || saveSnapshot(again.value()).value() != saved) return false;
     }
     if (world.ropeCount() > 64) return true;
     world.step(4);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "support/cli_run.hpp"
-#include "umirope/lines.hpp"
+#include "umirope/detail/lines.hpp"
 
 namespace umirope {
 namespace {

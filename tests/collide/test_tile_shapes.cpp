@@ -121,18 +121,18 @@ TEST(TileShape, SetBeltRefusesBadSpeedsAndTilesOffTheMap) {
 
 TEST(TileShape, SnapshotsKeepShapesAndBeltsAndOldMapsKeepTheirBytes) {
     const World plain = World::create({}, mapOf("#.\n.#\n")).value();
-    const auto plainBytes = saveSnapshot(plain);
+    const auto plainBytes = saveSnapshot(plain).value();
     // Full and empty tiles are still the bytes 1 and 0.
     const World again = loadSnapshot<float>(plainBytes).value();
-    EXPECT_EQ(saveSnapshot(again), plainBytes);
+    EXPECT_EQ(saveSnapshot(again).value(), plainBytes);
 
     const World shaped = World::create({}, mapOf("/\\7r\n@belt 0.75\n<>#.\n")).value();
-    const auto bytes = saveSnapshot(shaped);
+    const auto bytes = saveSnapshot(shaped).value();
     const World loaded = loadSnapshot<float>(bytes).value();
     ASSERT_NE(loaded.map(), nullptr);
     EXPECT_EQ(loaded.map()->toAscii(), shaped.map()->toAscii());
     EXPECT_EQ(loaded.map()->beltSpeed(1, 1), 0.75f);
-    EXPECT_EQ(saveSnapshot(loaded), bytes);
+    EXPECT_EQ(saveSnapshot(loaded).value(), bytes);
 }
 
 // emptyRect reads bit rows and columns kept by setShape; a tile-by-tile read is the reference.

@@ -18,7 +18,7 @@ template <class T>
 void write(const char* path) {
     auto w = scene::makeWorld<T>();
     for (int f = 0; f < 500; ++f) scene::stepScript(w);
-    const auto bytes = saveSnapshot(w);
+    const auto bytes = saveSnapshot(w).value();
     std::ofstream(path, std::ios::binary)
         .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     std::printf("%s: %zu bytes, hash %016llx\n", path, bytes.size(), static_cast<unsigned long long>(stateHash(w)));

@@ -4,7 +4,7 @@
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
-#include "umirope/exact_sign.hpp"
+#include "umirope/detail/exact_sign.hpp"
 #include "umirope_tools/cave.hpp"
 
 using umirope::detail::exactSignFloat;

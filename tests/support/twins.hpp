@@ -140,7 +140,7 @@ inline std::uint64_t& quietTally() {
 /// first 4 bytes, snapshot.hpp; twins built apart have their own) and the checksum over it.
 template <class W>
 std::vector<std::uint8_t> stateBytes(const W& w) {
-    std::vector<std::uint8_t> b = saveSnapshot(w);
+    std::vector<std::uint8_t> b = saveSnapshot(w).value();
     std::fill(b.begin() + 25, b.begin() + 29, std::uint8_t{0});
     b.resize(b.size() - 8);
     return b;

@@ -283,7 +283,7 @@ template <class W>
 bool hammerSnapshot(Hostile& h, const W& world, Tally& t) {
     using R = typename W::RopeType;
     using Store = std::remove_cvref_t<decltype(world.ropes().begin()->bends())>;
-    std::vector<std::uint8_t> bytes = saveSnapshot(world);
+    std::vector<std::uint8_t> bytes = saveSnapshot(world).value();
     const std::size_t header = 25, payload = bytes.size() - header - 8;
     const std::size_t at = header + h.rng().below(payload - 3);
     const std::uint32_t bits = h.chance(0.7) ? scalarBits(h.nasty()) : static_cast<std::uint32_t>(h.rng().next());

@@ -20,12 +20,12 @@ template <class T, class B = std::deque<Bend<T>>>
 void expectContinuesBitForBit(int before, int after) {
     auto uninterrupted = scene::makeWorld<T, B>();
     for (int f = 0; f < before; ++f) scene::stepScript(uninterrupted);
-    const std::vector<std::uint8_t> bytes = saveSnapshot(uninterrupted);
+    const std::vector<std::uint8_t> bytes = saveSnapshot(uninterrupted).value();
     auto loaded = loadSnapshot<T, B>(bytes);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     BasicWorld<T, B> resumed = std::move(loaded).value();
     EXPECT_EQ(stateHash(resumed), stateHash(uninterrupted));
-    EXPECT_EQ(saveSnapshot(resumed), bytes); // nothing lost: it saves to the same bytes
+    EXPECT_EQ(saveSnapshot(resumed).value(), bytes); // nothing lost: it saves to the same bytes
     for (int f = 0; f < after; ++f) {
         scene::stepScript(uninterrupted);
         scene::stepScript(resumed);
@@ -64,7 +64,7 @@ TEST(Snapshot, RoundTripsThroughAFile) {
 TEST(Snapshot, RefusesDamagedOrTruncatedData) {
     auto w = scene::makeWorld<float>();
     for (int f = 0; f < 100; ++f) scene::stepScript(w);
-    const std::vector<std::uint8_t> good = saveSnapshot(w);
+    const std::vector<std::uint8_t> good = saveSnapshot(w).value();
     ASSERT_EQ(loadError(good), "(loaded)");
 
     auto flipped = good;
@@ -125,7 +125,7 @@ std::vector<std::uint8_t> withFloat(std::vector<std::uint8_t> bytes, std::size_t
 TEST(Snapshot, RefusesRopesThatCreateWouldRefuseEvenWithAValidChecksum) {
     auto w = scene::makeWorld<float>();
     for (int f = 0; f < 100; ++f) scene::stepScript(w);
-    const std::vector<std::uint8_t> good = saveSnapshot(w);
+    const std::vector<std::uint8_t> good = saveSnapshot(w).value();
     ASSERT_EQ(loadError(good), "(loaded)");
     // The offsets are right: rewriting the stored stiffness with its own value still loads.
     ASSERT_EQ(loadError(withFloat(good, kRope0Stiffness, w.ropes().begin()->stiffness())), "(loaded)");
@@ -155,7 +155,7 @@ TEST(Snapshot, RefusesARopeThroughAWall) {
     def.endB = {30, 20};
     def.length = 10;
     ASSERT_TRUE(w.createRope(def).ok());
-    const std::vector<std::uint8_t> good = saveSnapshot(w);
+    const std::vector<std::uint8_t> good = saveSnapshot(w).value();
     // tag, frame, gravity, map; box slot count, rope slot count, slot 0's generation and flag
     const std::size_t endAX = kHeader + 4 + 8 + 8 + 1 + 12 + 10 * 10 + 4 + 4 + 5;
     ASSERT_EQ(loadError(withFloat(good, endAX, 25.0f)), "(loaded)");
@@ -327,17 +327,17 @@ TYPED_TEST(SnapshotWithBoxes, SavedMidWrapContinuesAsTheWorldNeverSaved) {
     const auto& bends = s.world.rope(s.draped).bends();
     ASSERT_GE(bends.size(), 2u);
     EXPECT_TRUE(cornerOf(lift, bends[0].point) && cornerOf(lift, bends[1].point));
-    const std::vector<std::uint8_t> bytes = saveSnapshot(s.world);
+    const std::vector<std::uint8_t> bytes = saveSnapshot(s.world).value();
     auto loaded = loadSnapshot<T>(bytes);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     BasicWorld<T> back = std::move(loaded).value();
-    ASSERT_EQ(saveSnapshot(back), bytes);
+    ASSERT_EQ(saveSnapshot(back).value(), bytes);
     int bentOnLift = 0;
     for (int f = 0; f < 600; ++f) {
         s.frame();
         BoxScene<T>::frame(back, s.lift, s.far, s.hook); // the ids made before the save
-        const std::vector<std::uint8_t> now = saveSnapshot(s.world);
-        ASSERT_EQ(saveSnapshot(back), now) << "frame " << s.world.frame();
+        const std::vector<std::uint8_t> now = saveSnapshot(s.world).value();
+        ASSERT_EQ(saveSnapshot(back).value(), now) << "frame " << s.world.frame();
         // Every state the world reaches passes the load's validation.
         const auto again = loadSnapshot<T>(now);
         ASSERT_TRUE(again.ok()) << "frame " << s.world.frame() << ": " << again.error().message;
@@ -352,7 +352,7 @@ TYPED_TEST(SnapshotWithBoxes, IdsFromBeforeTheSaveNameTheSameBoxesAndRopes) {
     using T = TypeParam;
     BoxScene<T> s;
     for (int f = 0; f < 50; ++f) s.frame();
-    BasicWorld<T> back = loadSnapshot<T>(saveSnapshot(s.world)).value();
+    BasicWorld<T> back = loadSnapshot<T>(saveSnapshot(s.world).value()).value();
     ASSERT_EQ(back.boxes().size(), 3u);
     for (const BoxId id : {s.lift, s.far, s.still}) {
         ASSERT_TRUE(back.box(id).ok()) << back.box(id).error().message;
@@ -382,7 +382,7 @@ TYPED_TEST(SnapshotWithBoxes, EditedBoxFieldsAreRefusedWithAReason) {
     using T = TypeParam;
     BoxScene<T> s;
     for (int f = 0; f < 20; ++f) s.frame();
-    const std::vector<std::uint8_t> good = saveSnapshot(s.world);
+    const std::vector<std::uint8_t> good = saveSnapshot(s.world).value();
     const Layout l = layoutOf(good);
     // Slots: 0 the still box (made last), 1 the lift, 2 the far box; boxes in creation order.
     ASSERT_EQ(l.slotRecords.size(), 3u);
@@ -474,9 +474,9 @@ TEST(Snapshot, OldVersionFilesStillLoad) {
         }
         EXPECT_EQ(stateHash(back), stateHash(uninterrupted));
         // It saves as the current version, which loads back to the same bytes.
-        const std::vector<std::uint8_t> v3 = saveSnapshot(back);
+        const std::vector<std::uint8_t> v3 = saveSnapshot(back).value();
         EXPECT_EQ(v3[8], kSnapshotVersion);
-        EXPECT_EQ(saveSnapshot(loadSnapshot<T>(v3).value()), v3);
+        EXPECT_EQ(saveSnapshot(loadSnapshot<T>(v3).value()).value(), v3);
     };
     check(0.0f, "snapshot_v2_float_500.bin");
     check(Fixed{}, "snapshot_v2_fixed_500.bin");
@@ -511,7 +511,7 @@ TEST(Snapshot, CraftedVersion2PayloadLoadsWithNoBoxes) {
     // ropes' user values, is a version 2 payload.
     auto w = scene::makeWorld<float>();
     for (int f = 0; f < 300; ++f) scene::stepScript(w);
-    const std::vector<std::uint8_t> v4 = saveSnapshot(w);
+    const std::vector<std::uint8_t> v4 = saveSnapshot(w).value();
     const Layout l = layoutOf(v4);
     std::vector<std::pair<std::size_t, std::size_t>> cuts{{25, 4}, {l.boxSlots, 4}};
     for (const auto& c : userValueCuts(l, false)) cuts.push_back(c);
@@ -544,18 +544,18 @@ World kindsAndUserValues(std::uint64_t ropeUser, std::uint64_t boxUser) {
 
 TEST(Snapshot, KeepsEndKindsAndUserValues) {
     const World w = kindsAndUserValues(0xfeedface12345678ull, 77);
-    auto back = loadSnapshot<float>(saveSnapshot(w));
+    auto back = loadSnapshot<float>(saveSnapshot(w).value());
     ASSERT_TRUE(back.ok()) << back.error().message;
     const Rope& r = *back.value().ropes().begin();
     EXPECT_EQ(r.endA().kind, EndKind::Hooked);
     EXPECT_EQ(r.endB().kind, EndKind::Driven);
     EXPECT_EQ(r.userData(), 0xfeedface12345678ull);
     EXPECT_EQ(back.value().boxUserData(back.value().boxIds()[0]).value(), 77u);
-    EXPECT_EQ(saveSnapshot(back.value()), saveSnapshot(w));
+    EXPECT_EQ(saveSnapshot(back.value()).value(), saveSnapshot(w).value());
 }
 
 TEST(Snapshot, RefusesAnUnknownEndKind) {
-    std::vector<std::uint8_t> b = saveSnapshot(kindsAndUserValues(1, 2));
+    std::vector<std::uint8_t> b = saveSnapshot(kindsAndUserValues(1, 2)).value();
     const Layout l = layoutOf(b);
     b[l.ropeRecords[0] + 20] = 3; // end A's kind byte, after position, previous and inverse mass
     EXPECT_NE(loadMessage<float>(resealed<float>(b)).find("end kind is 3"), std::string::npos)
@@ -568,11 +568,11 @@ TEST(Snapshot, CraftedVersion3PayloadLoadsAsHookedEndsWithNoUserValues) {
     // held ends are hooked, less those values, is version 3's.
     World w = kindsAndUserValues(0, 0);
     ASSERT_TRUE(w.setEndKind(w.ropeIds()[0], RopeEnd::B, EndKind::Hooked).ok());
-    const std::vector<std::uint8_t> v4 = saveSnapshot(w);
+    const std::vector<std::uint8_t> v4 = saveSnapshot(w).value();
     const Layout l = layoutOf(v4);
     auto back = loadSnapshot<float>(resealed<float>(without(v4, userValueCuts(l, true)), 3));
     ASSERT_TRUE(back.ok()) << back.error().message;
-    EXPECT_EQ(saveSnapshot(back.value()), v4);
+    EXPECT_EQ(saveSnapshot(back.value()).value(), v4);
     // A kind of 2 (driven) is no lock flag: version 3 refuses it.
     std::vector<std::uint8_t> driven = v4;
     driven[l.ropeRecords[0] + 21 + 20] = 2;
@@ -583,7 +583,7 @@ TEST(Snapshot, CraftedVersion3PayloadLoadsAsHookedEndsWithNoUserValues) {
 TEST(Snapshot, RefusesABendWhoseStoredSideIsNotItsTurn) {
     auto w = scene::makeWorld<float>();
     for (int f = 0; f < 100; ++f) scene::stepScript(w);
-    const std::vector<std::uint8_t> good = saveSnapshot(w);
+    const std::vector<std::uint8_t> good = saveSnapshot(w).value();
     const Layout l = layoutOf(good);
     // The first rope with a bend, and where its first bend lies among the saved bends.
     std::size_t rope = 0;
@@ -641,7 +641,7 @@ struct EditTally {
 template <class T>
 void editBends(const BasicWorld<T>& world, std::uint64_t seed, int count, EditTally& tally) {
     using S = ScalarTraits<T>;
-    const std::vector<std::uint8_t> good = saveSnapshot(world);
+    const std::vector<std::uint8_t> good = saveSnapshot(world).value();
     const Layout l = layoutOf(good);
     if (l.bendRecords.empty()) return;
     ++tally.worldsWithBends;

@@ -126,14 +126,14 @@ TEST(WorldIds, SnapshotKeepsHolesAndGenerations) {
     const RopeId c = w.createRope(hanging(200.0f, 70.0f)).value();
     ASSERT_TRUE(w.destroyRope(b).ok());
     w.step(30);
-    const std::vector<std::uint8_t> bytes = saveSnapshot(w);
+    const std::vector<std::uint8_t> bytes = saveSnapshot(w).value();
     auto loaded = loadSnapshot<float>(bytes);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     World back = std::move(loaded).value();
     EXPECT_EQ(back.slotCount(), 3u);
     EXPECT_EQ(back.ropeCount(), 2u);
     EXPECT_EQ(stateHash(back), stateHash(w));
-    EXPECT_EQ(saveSnapshot(back), bytes);
+    EXPECT_EQ(saveSnapshot(back).value(), bytes);
     // A loaded world has the saved world's tag (snapshot version 3): the ids the game held name
     // the same ropes, and its own ids keep the slots and generations.
     ASSERT_NE(back.findRope(a), nullptr);

@@ -30,8 +30,8 @@
 
 #include "umirope/detail/box_grid.hpp"
 #include "umirope/detail/collide.hpp"
+#include "umirope/detail/inline.hpp"
 #include "umirope/detail/predicates.hpp"
-#include "umirope/inline.hpp"
 #include "umirope/tilemap.hpp"
 #include "umirope/vec2.hpp"
 

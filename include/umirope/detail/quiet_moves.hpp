@@ -18,7 +18,7 @@
 #include "umirope/detail/box_grid.hpp"
 #include "umirope/detail/boxes.hpp"
 #include "umirope/detail/certificate.hpp"
-#include "umirope/inline.hpp"
+#include "umirope/detail/inline.hpp"
 #include "umirope/particle.hpp"
 
 namespace umirope::detail {

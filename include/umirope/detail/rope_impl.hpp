@@ -15,10 +15,10 @@
 #include "umirope/detail/assert.hpp"
 #include "umirope/detail/clip.hpp"
 #include "umirope/detail/collide.hpp"
+#include "umirope/detail/inline.hpp"
 #include "umirope/detail/quiet_moves.hpp"
 #include "umirope/detail/wrap.hpp"
 #include "umirope/drive.hpp"
-#include "umirope/inline.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/rope.hpp"
 

@@ -3,13 +3,13 @@
 /// A state hash for determinism checks: 64-bit FNV-1a over the exact bit patterns of every
 /// rope's ends, bends, lengths and settings (and the world's frame count and gravity).
 /// Two runs are the same run exactly when their hashes agree (barring a 2^-64 collision).
-/// The bytes and the FNV-1a itself are the core's (umirope/encode.hpp, which the snapshot
+/// The bytes and the FNV-1a itself are the core's (umirope/detail/encode.hpp, which the snapshot
 /// format uses); this header adds what a rope and a world feed into it.
 
 #include <cstddef>
 #include <cstdint>
 
-#include "umirope/encode.hpp"
+#include "umirope/detail/encode.hpp"
 #include "umirope/rope.hpp"
 #include "umirope/world.hpp"
 

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "umirope/inline.hpp"
+#include "umirope/detail/inline.hpp"
 
 namespace umirope::detail {
 
