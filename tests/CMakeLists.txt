@@ -51,3 +51,8 @@ foreach(case Ignored Used)
                    ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/ignored_result.cpp)
 endforeach()
 set_tests_properties(NoDiscard.IgnoredResultCompiles PROPERTIES WILL_FAIL TRUE)
+# The public surface carries no algorithm (issue 33): a file that includes world.hpp or rope.hpp
+# compiles no collision, wrap, certificate or box-step header (support/include_graph.cmake).
+add_test(NAME PublicSurface.WorldHppCompilesNoAlgorithmHeader
+         COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} -DINCLUDE_DIR=${CMAKE_SOURCE_DIR}/include
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/include-graph -P ${CMAKE_CURRENT_SOURCE_DIR}/support/include_graph.cmake)

@@ -16,8 +16,7 @@
 #include <vector>
 
 #include "umirope/box.hpp"
-#include "umirope/detail/boxes.hpp"
-#include "umirope/detail/quiet_moves.hpp"
+#include "umirope/detail/quiet_moves_state.hpp"
 #include "umirope/events.hpp"
 #include "umirope/metric.hpp"
 #include "umirope/particle.hpp"
@@ -32,6 +31,14 @@ template <class T, class B>
 class BasicWorld;
 
 namespace detail {
+// The algorithms' types the rope names in its declarations; rope_impl.hpp includes them.
+template <class T>
+class BoxGrid;
+template <class T>
+struct BoxSet;
+template <class T>
+struct ClippedMotion;
+struct Blocks;
 template <class T, class B>
 struct BoxMotion;
 template <class T, class B>
@@ -210,7 +217,7 @@ private:
     /// are wrapped around like tiles. It returns nothing: no caller needs the motion, and its
     /// subtractions would be paid on every move (docs/retro.md, "What the numbers say").
     void moveEnd(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
-                 const detail::BoxSet<T>& boxes = {});
+                 const detail::BoxSet<T>& boxes);
     /// moveEnd's exact path: every move the quiet moves (quiet_moves.hpp) do not answer.
     void moveExactly(RopeEnd e, Vec2<T> target, const TileMap* map, detail::Blocks* blocked,
                      const detail::BoxSet<T>& boxes);
@@ -218,9 +225,7 @@ private:
     /// meets the bounding box of the rope's points and the motion's legs (the grid tells).
     detail::BoxSet<T> boxesNearSweep(const detail::ClippedMotion<T>& motion, const detail::BoxSet<T>& boxes) const;
     /// The boxes of a step, with the world's broad phase when it has one.
-    static detail::BoxSet<T> boxesOf(const StepContext<T>& ctx) {
-        return detail::BoxSet<T>{ctx.boxes, detail::BoxSet<T>::kNoSkip, ctx.boxGrid};
-    }
+    static detail::BoxSet<T> boxesOf(const StepContext<T>& ctx);
     /// The event of a bend pushed (Wrapped) or about to be popped (Unwrapped) at `corner`, by the
     /// motion of end e, into log_ (set: the world is listening).
     void logBend(EventKind kind, RopeEnd e, Vec2<T> corner);

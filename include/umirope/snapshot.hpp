@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "umirope/bend_ring.hpp"
+#include "umirope/detail/boxes.hpp"
 #include "umirope/detail/encode.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/result.hpp"

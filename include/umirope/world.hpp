@@ -24,6 +24,8 @@
 #include <vector>
 
 #include "umirope/box.hpp"
+#include "umirope/detail/box_grid.hpp"
+#include "umirope/detail/box_state.hpp"
 #include "umirope/detail/stable_vector.hpp"
 #include "umirope/drive.hpp"
 #include "umirope/events.hpp"

@@ -32,6 +32,7 @@
 #include "support/scenes.hpp"
 #include "support/twins.hpp"
 #include "umirope/bend_ring.hpp"
+#include "umirope/detail/certificate.hpp"
 #include "umirope/snapshot.hpp"
 #include "umirope/world.hpp"
 #include "umirope_tools/cave.hpp"

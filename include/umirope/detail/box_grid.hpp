@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "umirope/box.hpp"
+#include "umirope/detail/certificate_state.hpp" // kNoBoxGeneration
 #include "umirope/scalar.hpp"
 #include "umirope/vec2.hpp"
 
@@ -37,9 +38,6 @@ constexpr Box<T> unite(const Box<T>& a, const Box<T>& b) {
 inline constexpr int kBoxGridCells = 64;
 /// The least cell side, px: cells smaller than a certificate's region would only cost lookups.
 inline constexpr double kBoxGridMinCell = 64.0;
-
-/// A generation no grid ever has: a certificate's cache holding it is empty.
-inline constexpr std::uint64_t kNoBoxGeneration = 0;
 
 // A new generation, unique over every grid of the process (copied worlds share their grid's, and
 // a rope never meets another world's generation by chance).

@@ -14,6 +14,7 @@
 
 #include "umirope/box.hpp"
 #include "umirope/detail/box_grid.hpp"
+#include "umirope/detail/box_state.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/predicates.hpp"
 #include "umirope/limits.hpp"
@@ -39,22 +40,6 @@ struct BoxSet {
         for (std::size_t i = 0; i < all.size(); ++i)
             if (i != skip) f(all[i]);
     }
-};
-
-/// A point of the working polyline: an end (index 0 or last) or a bend with the turn it stores
-/// (orientSign(previous, point, next), as Bend::side).
-template <class T>
-struct PolyNode {
-    Vec2<T> p{};
-    int side = 0;
-    bool onBox = false; ///< moves with the box being stepped (a bend on its corner, an end it carries)
-};
-
-/// Why a box step failed, for the cut it makes.
-template <class T>
-struct Trap {
-    CutReason reason = CutReason::Unheld;
-    Vec2<T> point{}; ///< where, px
 };
 
 /// What is wrong with a box's values (checkBoxPlace), if anything.

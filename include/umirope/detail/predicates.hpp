@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "umirope/detail/dir.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/vec2.hpp"
@@ -36,13 +37,6 @@ struct ExactSign {
             return (W{} < v) ? 1 : ((v < W{}) ? -1 : 0);
         }
     }
-};
-
-/// A direction: the vector to − from between two stored points (or exact constants).
-template <class T>
-struct Dir {
-    Vec2<T> to{};
-    Vec2<T> from{};
 };
 
 template <class T>

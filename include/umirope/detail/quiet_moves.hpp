@@ -19,6 +19,7 @@
 #include "umirope/detail/boxes.hpp"
 #include "umirope/detail/certificate.hpp"
 #include "umirope/detail/inline.hpp"
+#include "umirope/detail/quiet_moves_state.hpp"
 #include "umirope/particle.hpp"
 
 namespace umirope::detail {
@@ -57,56 +58,28 @@ UMIROPE_INLINE bool boxesClear(EndCertificate<T>& c, const BoxSet<T>& boxes) {
     return boxesClearNow(c, boxes);
 }
 
-/// A rope's two end certificates, and the cones each end left last (for a swing back). Plain
-/// data: copying a rope copies them. The rope's chain as the moving end sees it comes in as a
-/// Key: index() (0 A, 1 B), chain() (the chain generation), bends(), pivot() (the neighbour of
-/// the end), beforePivot() (Q: the bend before the pivot, else the other end), other() (the
-/// other end's Particle).
 template <class T>
-class QuietMoves {
-public:
-    /// True when end key.index()'s certificate proves the move s→t quiet beside the tiles and the
-    /// boxes of the set (building it when it can): the exact path would only move the end. A move
-    /// into the face the end lies on is answered too: t becomes the point the exact code stops it
-    /// on, and the face it stopped on goes to blocks (left untouched otherwise).
-    template <class Key>
-    UMIROPE_INLINE bool tryMove(const Key& key, Vec2<T> s, Vec2<T>& t, const TileMap& map, const BoxSet<T>& boxes,
-                                Blocks& blocks) {
-        // The common quiet move, inline: a certificate that holds, with s strictly inside its box
-        // (no face to stop on) and t in it (nothing to build). The rest is tryHarder's.
-        EndCertificate<T>& c = certs_[key.index()];
-        if (c.box && c.inOpenBox(s) && c.inBox(t) && !(t == s) &&
-            c.holdsFor(map.stamp(), key.chain(), key.other().position)) {
-            if (quietWithin(c, s, t)) return boxesClear(c, boxes);
-            // Out of the cone (tryHarder would find the same): it was built around another
-            // direction; the next move rebuilds it, and this one takes the exact path. A
-            // rekeyable cone may be narrowed afresh for it.
-            if (!c.rekeyable) {
-                c.cone = false;
-                return false;
-            }
+template <class Key>
+UMIROPE_INLINE bool QuietMoves<T>::tryMove(const Key& key, Vec2<T> s, Vec2<T>& t, const TileMap& map,
+                                           const BoxSet<T>& boxes, Blocks& blocks) {
+    // The common quiet move, inline: a certificate that holds, with s strictly inside its box
+    // (no face to stop on) and t in it (nothing to build). The rest is tryHarder's.
+    EndCertificate<T>& c = certs_[key.index()];
+    if (c.box && c.inOpenBox(s) && c.inBox(t) && !(t == s) &&
+        c.holdsFor(map.stamp(), key.chain(), key.other().position)) {
+        if (quietWithin(c, s, t)) return boxesClear(c, boxes);
+        // Out of the cone (tryHarder would find the same): it was built around another
+        // direction; the next move rebuilds it, and this one takes the exact path. A
+        // rekeyable cone may be narrowed afresh for it.
+        if (!c.rekeyable) {
+            c.cone = false;
+            return false;
         }
-        // A move to its own start (as a value: −0 and +0 are one) stores nothing: the exact path's.
-        if (t == s) return false;
-        return tryHarder(key, s, t, map, boxes, blocks);
     }
-
-private:
-    template <class Key>
-    UMIROPE_NOINLINE bool tryHarder(const Key& key, Vec2<T> s, Vec2<T>& t, const TileMap& map, const BoxSet<T>& boxes,
-                                    Blocks& blocks);
-    template <class Key>
-    bool makeCone(const Key& key, EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t);
-    template <class Key>
-    bool buildConeAfterFree(const Key& key, EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t);
-    template <class Key>
-    bool buildPairAfterFree(const Key& key, EndCertificate<T>& c, const TileMap& map, Vec2<T> s, Vec2<T> t);
-    template <class Key>
-    bool keyCone(const Key& key, EndCertificate<T>& c, Vec2<T> w);
-
-    EndCertificate<T> certs_[2]{};  // A, B
-    EndCertificate<T> spares_[2]{}; // the cone each end left last, for a swing back
-};
+    // A move to its own start (as a value: −0 and +0 are one) stores nothing: the exact path's.
+    if (t == s) return false;
+    return tryHarder(key, s, t, map, boxes, blocks);
+}
 
 // Every move tryMove's inline check does not answer.
 template <class T>

@@ -13,10 +13,12 @@
 #include <string>
 
 #include "umirope/detail/assert.hpp"
+#include "umirope/detail/boxes.hpp"
 #include "umirope/detail/clip.hpp"
 #include "umirope/detail/collide.hpp"
 #include "umirope/detail/inline.hpp"
 #include "umirope/detail/quiet_moves.hpp"
+#include "umirope/detail/stop_face.hpp"
 #include "umirope/detail/wrap.hpp"
 #include "umirope/drive.hpp"
 #include "umirope/limits.hpp"
@@ -49,6 +51,11 @@ bool endStaysOutside(const TileMap* map, Vec2<T> from, Vec2<T> to) {
 inline constexpr const char* kEndEnteredSolid = "a move took a rope end from outside the solid tiles into them";
 
 } // namespace detail
+
+template <class T, class B>
+detail::BoxSet<T> BasicRope<T, B>::boxesOf(const StepContext<T>& ctx) {
+    return detail::BoxSet<T>{ctx.boxes, detail::BoxSet<T>::kNoSkip, ctx.boxGrid};
+}
 
 template <class T, class B>
 Status BasicRope<T, B>::validateValues(const RopeDef<T>& def) {

@@ -9,6 +9,7 @@
 #include "umirope/belt.hpp"
 #include "umirope/detail/box_motion.hpp"
 #include "umirope/detail/rope_bounds.hpp"
+#include "umirope/detail/stop_face.hpp"
 #include "umirope/world.hpp"
 
 namespace umirope {
