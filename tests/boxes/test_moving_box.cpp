@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "support/scenes.hpp"
 #include "umirope/umirope.hpp"
 #include "umirope_tools/cave.hpp"
 #include "umirope_tools/check.hpp"
@@ -316,23 +317,10 @@ TEST(MovingBox, BadBoxesAreRefusedWithAReason) {
 TEST(MovingBox, RandomBoxesThroughRandomCavesNeverLetTheLineThrough) {
     int cut = 0, ropes = 0, bentOnBoxes = 0;
     for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-        CaveDef cave;
-        cave.width = 40;
-        cave.height = 30;
-        cave.density = 0.30;
-        cave.slopes = 0.3;
-        World w = World::create(WorldDef<float>{}, randomCave(seed, cave).value()).value();
+        World w = umirope::testing::caveWorld(seed, 40, 30, 0.30, 0.3);
         Random rng(seed * 7919);
         auto point = [&] { return Vec2<float>{float(rng.uniform(8, 312)), float(rng.uniform(8, 232))}; };
-        for (int tries = 0; tries < 200 && w.ropeCount() < 6; ++tries) {
-            RopeDef<float> def;
-            def.endA = point();
-            def.endB = def.endA + Vec2<float>{float(rng.uniform(-60, 60)), float(rng.uniform(10, 80))};
-            def.length = length(def.endB - def.endA, Metric::Magnitude);
-            def.kindA = EndKind::Hooked;
-            def.velocityB = {float(rng.uniform(-4, 4)), 0.0f};
-            if (def.length > 1.0f) (void)w.createRope(def);
-        }
+        umirope::testing::hangingRopes(w, rng, {});
         std::vector<BoxId> boxes;
         std::vector<Vec2<float>> goals;
         std::vector<float> speeds;

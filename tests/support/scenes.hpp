@@ -7,12 +7,14 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
 #include "support/exact_harness.hpp"
 #include "umirope/box.hpp"
 #include "umirope/tilemap.hpp"
+#include "umirope/world.hpp"
 #include "umirope_tools/cave.hpp"
 
 namespace umirope::testing {
@@ -92,6 +94,47 @@ bool randomFreeSpot(Random& rng, const TileMap& map, Vec2<float>& out) {
         }
     }
     return false;
+}
+
+/// A float world (the default gravity) in random cave `seed` of w x h tiles of 8 px, with the
+/// given density and chance of slopes (CaveDef).
+inline World caveWorld(std::uint64_t seed, int w, int h, double density, double slopes) {
+    CaveDef cave;
+    cave.width = w;
+    cave.height = h;
+    cave.density = density;
+    cave.slopes = slopes;
+    return World::create(WorldDef<float>{}, randomCave(seed, cave).value()).value();
+}
+
+/// How hangingRopes draws a rope: end A at a random point at least 8 px inside the map, end B
+/// `spread` px either side of it and 10 to `drop` px below, thrown sideways at up to `throwSpeed`
+/// px/frame; A hooked, unless `kinds` (called between the length and the throw, so its draws come
+/// in that order) says otherwise.
+struct HangingRopes {
+    int count = 6;
+    int tries = 200;
+    float spread = 60.0f;
+    float drop = 80.0f;
+    float throwSpeed = 4.0f;
+    std::function<void(RopeDef<float>&, Random&)> kinds{};
+};
+
+/// Adds up to spec.count ropes (in spec.tries draws) that createRope takes: ends in free space,
+/// the segment between them clear.
+inline void hangingRopes(World& w, Random& rng, const HangingRopes& spec) {
+    const double xMax = w.map()->width() * 8.0 - 8.0, yMax = w.map()->height() * 8.0 - 8.0;
+    auto point = [&] { return Vec2<float>{float(rng.uniform(8, xMax)), float(rng.uniform(8, yMax))}; };
+    for (int tries = 0; tries < spec.tries && w.ropeCount() < static_cast<std::size_t>(spec.count); ++tries) {
+        RopeDef<float> d;
+        d.endA = point();
+        d.endB = d.endA + Vec2<float>{float(rng.uniform(-spec.spread, spec.spread)), float(rng.uniform(10, spec.drop))};
+        d.length = length(d.endB - d.endA, Metric::Magnitude);
+        d.kindA = EndKind::Hooked;
+        if (spec.kinds) spec.kinds(d, rng);
+        d.velocityB = {float(rng.uniform(-spec.throwSpeed, spec.throwSpeed)), 0.0f};
+        if (d.length > 1.0f) (void)w.createRope(d);
+    }
 }
 
 } // namespace umirope::testing

@@ -178,24 +178,15 @@ struct Tally {
 TEST(Events, AgreeWithEveryRopesStatsAmongMovingBoxes) {
     std::uint64_t checked = 0, carried = 0, pushed = 0, cut = 0;
     for (std::uint64_t seed = 1; seed <= 24; ++seed) {
-        CaveDef cave;
-        cave.width = 40;
-        cave.height = 30;
-        cave.density = 0.25;
-        cave.slopes = 0.3;
-        World w = World::create(WorldDef<float>{}, randomCave(seed, cave).value()).value();
+        World w = umirope::testing::caveWorld(seed, 40, 30, 0.25, 0.3);
         Random rng(seed * 104729);
         auto point = [&] { return Vec2<float>{float(rng.uniform(8, 312)), float(rng.uniform(8, 232))}; };
-        for (int tries = 0; tries < 300 && w.ropeCount() < 8; ++tries) {
-            RopeDef<float> d;
-            d.endA = point();
-            d.endB = d.endA + Vec2<float>{float(rng.uniform(-60, 60)), float(rng.uniform(10, 80))};
-            d.length = length(d.endB - d.endA, Metric::Magnitude);
-            d.kindA = rng.below(4) == 0 ? EndKind::Free : EndKind::Hooked;
-            d.kindB = static_cast<EndKind>(rng.below(3));
-            d.velocityB = {float(rng.uniform(-6, 6)), 0.0f};
-            if (d.length > 1.0f) (void)w.createRope(d);
-        }
+        umirope::testing::HangingRopes ropes{.count = 8, .tries = 300, .throwSpeed = 6.0f};
+        ropes.kinds = [](RopeDef<float>& d, Random& r) {
+            d.kindA = r.below(4) == 0 ? EndKind::Free : EndKind::Hooked;
+            d.kindB = static_cast<EndKind>(r.below(3));
+        };
+        umirope::testing::hangingRopes(w, rng, ropes);
         std::vector<BoxId> boxes;
         for (int tries = 0; tries < 200 && boxes.size() < 3; ++tries)
             if (auto b = w.createBox(BoxDef<float>{point(), {float(8 + rng.below(25)), float(8 + rng.below(25))}}))

@@ -144,23 +144,10 @@ TEST(TileEdit, BadEditsAreRefusedWithAReason) {
 TEST(TileEdit, CellsToggledBesideTheRopesKeepEveryInvariant) {
     int edits = 0, released = 0, cut = 0, checked = 0;
     for (std::uint64_t seed = 1; seed <= 30; ++seed) {
-        CaveDef cave;
-        cave.width = 32;
-        cave.height = 24;
-        cave.density = 0.3;
-        cave.slopes = 0.3;
-        World w = World::create(WorldDef<float>{}, randomCave(seed, cave).value()).value();
+        World w = umirope::testing::caveWorld(seed, 32, 24, 0.3, 0.3);
         Random rng(seed * 7717);
         auto point = [&] { return Vec2<float>{float(rng.uniform(8, 248)), float(rng.uniform(8, 184))}; };
-        for (int tries = 0; tries < 300 && w.ropeCount() < 6; ++tries) {
-            RopeDef<float> d;
-            d.endA = point();
-            d.endB = d.endA + Vec2<float>{float(rng.uniform(-50, 50)), float(rng.uniform(10, 60))};
-            d.length = length(d.endB - d.endA, Metric::Magnitude);
-            d.kindA = EndKind::Hooked;
-            d.velocityB = {float(rng.uniform(-5, 5)), 0.0f};
-            if (d.length > 1.0f) (void)w.createRope(d);
-        }
+        umirope::testing::hangingRopes(w, rng, {.tries = 300, .spread = 50.0f, .drop = 60.0f, .throwSpeed = 5.0f});
         for (int tries = 0; tries < 50 && w.boxes().size() < 2; ++tries)
             (void)w.createBox(BoxDef<float>{point(), {16.0f, 8.0f}});
         const std::vector<BoxId> boxes = w.boxIds();
