@@ -209,7 +209,7 @@ void SharedUmiropeBoxesMoving(benchmark::State& state) {
 }
 
 // A rope wrapped over a moving box (level 6's ferry): Ferry/umirope/moving and /still. A 32 × 8
-// px platform in open space; the rope's end A locked on its top face, 22 px from its left corner,
+// px platform in open space; the rope's end A hooked on its top face, 22 px from its left corner,
 // end B free, 80 px of rope laid along the top and off the corner, falling and wrapping round the
 // corner, then swinging under it. The moving ferry travels 64 px to the right and back at 1 px a
 // frame (carrying A and the bend); the still one stays. One rope (N = 1); kBlockRopes scenes per
