@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/scenes.hpp"
@@ -168,6 +169,39 @@ TEST(Events, ACutSaysWhyWhereAndWhichBox) {
     EXPECT_EQ(cuts[0].cause, EventCause::Box);
     // Nothing the box did to the line on the way to the cut is listed: the rope is gone.
     for (const auto& e : w.events()) EXPECT_TRUE(e.kind == EventKind::Cut || e.cause == EventCause::EndMove);
+}
+
+TEST(Events, ThreeCausesInOneFrameComeInTheOrderTheyHappened) {
+    // Between two steps the hand walks round a block (a wrap on its top-right corner (48, 32), its
+    // move the cause) and the tile under that corner breaks (the tile edit: the line lets go and
+    // catches the corners behind, (40, 32) and then (48, 40) below it); the step then moves the lift the lure hangs
+    // under (a carry, the box). After the step the list holds them all, in that order, once.
+    World w = World::create(WorldDef<float>{}, blockRoom()).value();
+    const BoxId lift = w.createBox(BoxDef<float>{{8.0f, 8.0f}, {16.0f, 8.0f}}).value();
+    RopeDef<float> d{.endA = {20.0f, 16.0f}, .endB = {60.0f, 20.0f}, .length = 200.0f, .mode = RopeMode::Rope};
+    d.kindA = EndKind::Hooked; // on the lift's bottom face
+    d.kindB = EndKind::Driven;
+    const RopeId id = w.createRope(d).value();
+    w.step();
+    ASSERT_TRUE(w.driveEnd(id, RopeEnd::B, {60.0f, 60.0f}).ok());
+    ASSERT_TRUE(w.setTile(5, 4, TileShape::Empty).ok());
+    ASSERT_TRUE(w.moveBox(lift, {10.0f, 8.0f}).ok());
+    w.step();
+    std::vector<std::pair<EventKind, EventCause>> seen;
+    for (const RopeEvent<float>& e : w.events())
+        if (e.kind != EventKind::EndBlocked) seen.emplace_back(e.kind, e.cause);
+    const std::vector<std::pair<EventKind, EventCause>> expected{{EventKind::Wrapped, EventCause::EndMove},
+                                                                 {EventKind::Unwrapped, EventCause::TileEdit},
+                                                                 {EventKind::Wrapped, EventCause::TileEdit},
+                                                                 {EventKind::Wrapped, EventCause::TileEdit},
+                                                                 {EventKind::EndCarried, EventCause::Box}};
+    EXPECT_EQ(seen, expected);
+    ASSERT_EQ(w.rope(id).bends().size(), 2u);
+    EXPECT_EQ(w.rope(id).bends()[0].point, (Vec2<float>{40.0f, 32.0f}));
+    EXPECT_EQ(w.rope(id).bends()[1].point, (Vec2<float>{48.0f, 40.0f}));
+    EXPECT_EQ(w.rope(id).endA().position, (Vec2<float>{22.0f, 16.0f}));
+    w.step();
+    EXPECT_TRUE(w.events().empty());
 }
 
 // Per rope, what the events counted: wraps, unwraps, end blocks.

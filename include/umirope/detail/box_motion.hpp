@@ -304,7 +304,8 @@ private:
 
     // The box's wraps and unwraps in the rope's stats: the bends after the step that no bend
     // before it became (a carried bend counts where the box took it), and the bends before it
-    // that became none after. Each count comes with its event, when the world listens.
+    // that became none after. Each count comes with its event, when the world listens: the
+    // corners let go of first, then those caught (a line released onto the tile behind).
     static void tally(Rope& rope, const Nodes& before, const Nodes& after, const Box<T>& from, const Box<T>& to) {
         auto moved = [&](const PolyNode<T>& q) { return q.onBox ? targetOf(q.p, from, to) : q.p; };
         auto hasBend = [](const Nodes& n, Vec2<T> p) {
@@ -312,17 +313,17 @@ private:
                 if (n[k].p == p) return true;
             return false;
         };
+        for (std::size_t i = 1; i + 1 < before.size(); ++i) {
+            if (hasBend(after, moved(before[i]))) continue;
+            ++rope.stats_.unwraps;
+            if (rope.log_) logBend(rope, EventKind::Unwrapped, i, before.size(), before[i].p);
+        }
         for (std::size_t k = 1; k + 1 < after.size(); ++k) {
             bool was = false;
             for (std::size_t i = 1; i + 1 < before.size() && !was; ++i) was = moved(before[i]) == after[k].p;
             if (was) continue;
             ++rope.stats_.wraps;
             if (rope.log_) logBend(rope, EventKind::Wrapped, k, after.size(), after[k].p);
-        }
-        for (std::size_t i = 1; i + 1 < before.size(); ++i) {
-            if (hasBend(after, moved(before[i]))) continue;
-            ++rope.stats_.unwraps;
-            if (rope.log_) logBend(rope, EventKind::Unwrapped, i, before.size(), before[i].p);
         }
     }
 
