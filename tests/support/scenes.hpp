@@ -96,6 +96,30 @@ bool randomFreeSpot(Random& rng, const TileMap& map, Vec2<float>& out) {
     return false;
 }
 
+/// The events of one kind in world.events(), in order.
+inline std::vector<RopeEvent<float>> eventsOfKind(const World& world, EventKind kind) {
+    std::vector<RopeEvent<float>> out;
+    for (const RopeEvent<float>& e : world.events())
+        if (e.kind == kind) out.push_back(e);
+    return out;
+}
+
+/// In `world`: a 16 x 8 px box at (80, 40) and a slack line of 200 px from (20, 20), hooked, to
+/// `b`, end B of `kind`.
+struct BoxAndLine {
+    World world;
+    BoxId box{};
+    RopeId rope{};
+    BoxAndLine(World w, Vec2<float> b, EndKind kind) : world(std::move(w)) {
+        box = world.createBox(BoxDef<float>{{80.0f, 40.0f}, {16.0f, 8.0f}}).value();
+        RopeDef<float> d{.endA = {20.0f, 20.0f}, .endB = b, .length = 200.0f, .mode = RopeMode::Rope};
+        d.kindA = EndKind::Hooked;
+        d.kindB = kind;
+        rope = world.createRope(d).value();
+    }
+    Vec2<float> endB() const { return world.rope(rope).endB().position; }
+};
+
 /// A float world (the default gravity) in random cave `seed` of w x h tiles of 8 px, with the
 /// given density and chance of slopes (CaveDef).
 inline World caveWorld(std::uint64_t seed, int w, int h, double density, double slopes) {

@@ -28,20 +28,10 @@ TileMap openRoom() {
                  "####################\n");
 }
 
-// A line from a point in the air at (20, 20) to `b`, end B of kind `kind`, beside a 16 x 8 px box
-// at (80, 40).
-struct BoxAndLine {
-    World world = World::create(WorldDef<float>{{0.0f, 0.25f}}, openRoom()).value();
-    BoxId box{};
-    RopeId rope{};
-    BoxAndLine(Vec2<float> b, EndKind kind) {
-        box = world.createBox(BoxDef<float>{{80.0f, 40.0f}, {16.0f, 8.0f}}).value();
-        RopeDef<float> d{.endA = {20.0f, 20.0f}, .endB = b, .length = 200.0f, .mode = RopeMode::Rope};
-        d.kindA = EndKind::Hooked;
-        d.kindB = kind;
-        rope = world.createRope(d).value();
-    }
-    Vec2<float> endB() const { return world.rope(rope).endB().position; }
+// BoxAndLine in the open room, under a gravity of 0.25 px/frame² (which held ends ignore).
+struct BoxAndLine : umirope::testing::BoxAndLine {
+    BoxAndLine(Vec2<float> b, EndKind kind)
+        : umirope::testing::BoxAndLine(World::create(WorldDef<float>{{0.0f, 0.25f}}, openRoom()).value(), b, kind) {}
 };
 
 TEST(EndKind, ABoxCarriesAHookedEndOnItsTrailingFaceButLeavesADrivenOne) {

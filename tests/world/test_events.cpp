@@ -16,14 +16,8 @@
 namespace {
 
 using namespace umirope;
+using umirope::testing::eventsOfKind;
 using umirope::testing::mapOf;
-
-std::vector<RopeEvent<float>> ofKind(const World& w, EventKind k) {
-    std::vector<RopeEvent<float>> out;
-    for (const RopeEvent<float>& e : w.events())
-        if (e.kind == k) out.push_back(e);
-    return out;
-}
 
 // A block of 2 x 2 tiles at (32..48, 32..48) px in a 12 x 12 room of 8 px tiles, walled below.
 TileMap blockRoom() {
@@ -49,7 +43,7 @@ TEST(Events, ADrivenEndWrapsACornerAndUnwrapsOffItWithTheEndMoveAsCause) {
     const RopeId id = w.createRope(d).value();
     // B goes down to the right of the block: the line from A catches its top-right corner.
     ASSERT_TRUE(w.driveEnd(id, RopeEnd::B, {60.0f, 60.0f}).ok());
-    const auto wraps = ofKind(w, EventKind::Wrapped);
+    const auto wraps = eventsOfKind(w, EventKind::Wrapped);
     ASSERT_EQ(wraps.size(), 1u);
     EXPECT_EQ(wraps[0].rope, id);
     EXPECT_EQ(wraps[0].end, RopeEnd::B);
@@ -57,11 +51,11 @@ TEST(Events, ADrivenEndWrapsACornerAndUnwrapsOffItWithTheEndMoveAsCause) {
     EXPECT_EQ(wraps[0].point, (Vec2<float>{48.0f, 32.0f}));
     // A call's events stay for the step after it, then go with that step's.
     w.step();
-    EXPECT_EQ(ofKind(w, EventKind::Wrapped).size(), 1u);
+    EXPECT_EQ(eventsOfKind(w, EventKind::Wrapped).size(), 1u);
     w.step();
-    EXPECT_TRUE(ofKind(w, EventKind::Wrapped).empty());
+    EXPECT_TRUE(eventsOfKind(w, EventKind::Wrapped).empty());
     ASSERT_TRUE(w.driveEnd(id, RopeEnd::B, {60.0f, 20.0f}).ok());
-    const auto unwraps = ofKind(w, EventKind::Unwrapped);
+    const auto unwraps = eventsOfKind(w, EventKind::Unwrapped);
     ASSERT_EQ(unwraps.size(), 1u);
     EXPECT_EQ(unwraps[0].point, (Vec2<float>{48.0f, 32.0f}));
     EXPECT_EQ(unwraps[0].end, RopeEnd::B);
@@ -77,7 +71,7 @@ TEST(Events, AFallingEndStoppedByTheFloorSaysWhichTileAndItsNormal) {
     std::vector<RopeEvent<float>> blocks;
     for (int f = 0; f < 60 && blocks.empty(); ++f) {
         w.step();
-        blocks = ofKind(w, EventKind::EndBlocked);
+        blocks = eventsOfKind(w, EventKind::EndBlocked);
     }
     ASSERT_EQ(blocks.size(), 1u);
     EXPECT_EQ(blocks[0].rope, id);
@@ -91,40 +85,31 @@ TEST(Events, AFallingEndStoppedByTheFloorSaysWhichTileAndItsNormal) {
     EXPECT_EQ(w.rope(id).endB().position, blocks[0].point);
 }
 
-// A 16 x 8 px box at (80, 40) in an open room, and a line from (20, 20) to `b`.
-struct BoxScene {
-    World w = World::create(WorldDef<float>{}, TileMap::create(30, 20).value()).value();
-    BoxId box{};
-    RopeId rope{};
-    BoxScene(Vec2<float> b, EndKind kind) {
-        box = w.createBox(BoxDef<float>{{80.0f, 40.0f}, {16.0f, 8.0f}}).value();
-        RopeDef<float> d{.endA = {20.0f, 20.0f}, .endB = b, .length = 200.0f, .mode = RopeMode::Rope};
-        d.kindA = EndKind::Hooked;
-        d.kindB = kind;
-        rope = w.createRope(d).value();
-    }
-};
+// BoxAndLine in an open room of 30 x 20 tiles.
+umirope::testing::BoxAndLine boxScene(Vec2<float> b, EndKind kind) {
+    return {World::create(WorldDef<float>{}, TileMap::create(30, 20).value()).value(), b, kind};
+}
 
 TEST(Events, ABoxCarryingAHookedEndAndPushingADrivenOneSaysSoOnceAFrame) {
-    BoxScene hooked({80.0f, 44.0f}, EndKind::Hooked);
+    umirope::testing::BoxAndLine hooked = boxScene({80.0f, 44.0f}, EndKind::Hooked);
     // A fast box: its step is split into parts, but the end is carried once this frame.
-    ASSERT_TRUE(hooked.w.moveBox(hooked.box, {200.0f, 40.0f}).ok());
-    hooked.w.step();
-    const auto carried = ofKind(hooked.w, EventKind::EndCarried);
+    ASSERT_TRUE(hooked.world.moveBox(hooked.box, {200.0f, 40.0f}).ok());
+    hooked.world.step();
+    const auto carried = eventsOfKind(hooked.world, EventKind::EndCarried);
     ASSERT_EQ(carried.size(), 1u);
     EXPECT_EQ(carried[0].box, hooked.box);
     EXPECT_EQ(carried[0].end, RopeEnd::B);
     EXPECT_EQ(carried[0].cause, EventCause::Box);
     EXPECT_EQ(carried[0].point, (Vec2<float>{200.0f, 44.0f}));
 
-    BoxScene driven({76.0f, 44.0f}, EndKind::Driven);
-    ASSERT_TRUE(driven.w.moveBox(driven.box, {72.0f, 40.0f}).ok());
-    driven.w.step();
-    const auto pushed = ofKind(driven.w, EventKind::EndPushed);
+    umirope::testing::BoxAndLine driven = boxScene({76.0f, 44.0f}, EndKind::Driven);
+    ASSERT_TRUE(driven.world.moveBox(driven.box, {72.0f, 40.0f}).ok());
+    driven.world.step();
+    const auto pushed = eventsOfKind(driven.world, EventKind::EndPushed);
     ASSERT_EQ(pushed.size(), 1u);
     EXPECT_EQ(pushed[0].box, driven.box);
     EXPECT_EQ(pushed[0].point, (Vec2<float>{72.0f, 44.0f}));
-    EXPECT_TRUE(ofKind(driven.w, EventKind::EndCarried).empty());
+    EXPECT_TRUE(eventsOfKind(driven.world, EventKind::EndCarried).empty());
 }
 
 TEST(Events, ABoxSweepingIntoTheLineWrapsItWithTheBoxAsCause) {
@@ -135,7 +120,7 @@ TEST(Events, ABoxSweepingIntoTheLineWrapsItWithTheBoxAsCause) {
     const BoxId box = w.createBox(BoxDef<float>{{200.0f, 150.0f}, {32.0f, 24.0f}}).value();
     ASSERT_TRUE(w.moveBox(box, {280.0f, 150.0f}).ok());
     w.step();
-    const auto wraps = ofKind(w, EventKind::Wrapped);
+    const auto wraps = eventsOfKind(w, EventKind::Wrapped);
     ASSERT_GE(wraps.size(), 1u);
     for (const auto& e : wraps) EXPECT_EQ(e.cause, EventCause::Box);
     EXPECT_EQ(wraps.size(), w.rope(id).stats().wraps);
@@ -158,7 +143,7 @@ TEST(Events, ACutSaysWhyWhereAndWhichBox) {
     for (int f = 0; f < 40 && cuts.empty(); ++f) {
         ASSERT_TRUE(w.moveBox(box, w.box(box).value().lo + Vec2<float>{4.0f, 0.0f}).ok());
         w.step();
-        cuts = ofKind(w, EventKind::Cut);
+        cuts = eventsOfKind(w, EventKind::Cut);
     }
     ASSERT_EQ(cuts.size(), 1u);
     ASSERT_EQ(w.cuts().size(), 1u);

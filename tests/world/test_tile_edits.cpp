@@ -17,13 +17,7 @@
 namespace {
 
 using namespace umirope;
-
-std::vector<RopeEvent<float>> ofKind(const World& w, EventKind k) {
-    std::vector<RopeEvent<float>> out;
-    for (const RopeEvent<float>& e : w.events())
-        if (e.kind == k) out.push_back(e);
-    return out;
-}
+using umirope::testing::eventsOfKind;
 
 std::string violations(const World& w) {
     std::string out;
@@ -60,7 +54,7 @@ TEST(TileEdit, ABendWhoseTileIsRemovedLetsGoAndTheLineRunsStraight) {
     ASSERT_EQ(s.rope().bends()[0].point, (Vec2<float>{40.0f, 32.0f}));
     ASSERT_TRUE(s.w.setTile(4, 4, TileShape::Empty).ok());
     EXPECT_TRUE(s.rope().bends().empty());
-    const auto unwraps = ofKind(s.w, EventKind::Unwrapped);
+    const auto unwraps = eventsOfKind(s.w, EventKind::Unwrapped);
     ASSERT_EQ(unwraps.size(), 1u);
     EXPECT_EQ(unwraps[0].point, (Vec2<float>{40.0f, 32.0f}));
     EXPECT_EQ(unwraps[0].cause, EventCause::TileEdit);
@@ -76,11 +70,11 @@ TEST(TileEdit, TheLineTightensOntoTheTileBehindTheOneRemoved) {
     ASSERT_TRUE(s.w.setTile(4, 4, TileShape::Empty).ok());
     ASSERT_EQ(s.rope().bends().size(), 1u);
     EXPECT_EQ(s.rope().bends()[0].point, (Vec2<float>{40.0f, 48.0f}));
-    const auto wraps = ofKind(s.w, EventKind::Wrapped);
+    const auto wraps = eventsOfKind(s.w, EventKind::Wrapped);
     ASSERT_EQ(wraps.size(), 1u);
     EXPECT_EQ(wraps[0].point, (Vec2<float>{40.0f, 48.0f}));
     EXPECT_EQ(wraps[0].cause, EventCause::TileEdit);
-    EXPECT_EQ(ofKind(s.w, EventKind::Unwrapped).size(), 1u);
+    EXPECT_EQ(eventsOfKind(s.w, EventKind::Unwrapped).size(), 1u);
     EXPECT_TRUE(s.w.cutRopes().empty());
     EXPECT_EQ(violations(s.w), "");
 }
@@ -93,7 +87,7 @@ TEST(TileEdit, ATilePlacedAcrossTheLineOrOnAnEndCutsItWithThatReason) {
         ASSERT_EQ(s.w.cuts().size(), 1u);
         EXPECT_EQ(s.w.cuts()[0].reason, CutReason::TilePlaced);
         EXPECT_EQ(s.w.cuts()[0].box, BoxId{});
-        const auto cuts = ofKind(s.w, EventKind::Cut);
+        const auto cuts = eventsOfKind(s.w, EventKind::Cut);
         ASSERT_EQ(cuts.size(), 1u);
         EXPECT_EQ(cuts[0].cause, EventCause::TileEdit);
         EXPECT_EQ(cuts[0].reason, CutReason::TilePlaced);
@@ -168,7 +162,7 @@ TEST(TileEdit, CellsToggledBesideTheRopesKeepEveryInvariant) {
                 now != TileShape::Empty ? TileShape::Empty : static_cast<TileShape>(1 + rng.below(5));
             ASSERT_TRUE(w.setTile(cx, cy, next).ok());
             ++edits;
-            released += static_cast<int>(ofKind(w, EventKind::Unwrapped).size());
+            released += static_cast<int>(eventsOfKind(w, EventKind::Unwrapped).size());
             for (const RopeCut<float>& c : w.cuts()) EXPECT_EQ(c.reason, CutReason::TilePlaced) << "seed " << seed;
             cut += static_cast<int>(w.cuts().size());
             ASSERT_EQ(violations(w), "") << "seed " << seed << " frame " << f << " cell " << cx << ", " << cy;

@@ -293,14 +293,8 @@ private:
         for (std::size_t i = 0; i < rope.bends_.size(); ++i) grow(lo, hi, rope.bends_[i].point);
     }
 
-    // A wrap or unwrap the box made at bend k of n nodes: the end nearer it along the line.
-    static void logBend(Rope& rope, EventKind kind, std::size_t k, std::size_t n, Vec2<T> corner) {
-        RopeEvent<T> ev;
-        ev.kind = kind;
-        ev.end = 2 * k <= n - 1 ? RopeEnd::A : RopeEnd::B;
-        ev.point = corner;
-        rope.log_->add(ev);
-    }
+    // The end a wrap or unwrap at node k of n is named for: the nearer one along the line.
+    static RopeEnd nearerEnd(std::size_t k, std::size_t n) { return 2 * k <= n - 1 ? RopeEnd::A : RopeEnd::B; }
 
     // The box's wraps and unwraps in the rope's stats: the bends after the step that no bend
     // before it became (a carried bend counts where the box took it), and the bends before it
@@ -316,14 +310,14 @@ private:
         for (std::size_t i = 1; i + 1 < before.size(); ++i) {
             if (hasBend(after, moved(before[i]))) continue;
             ++rope.stats_.unwraps;
-            if (rope.log_) logBend(rope, EventKind::Unwrapped, i, before.size(), before[i].p);
+            if (rope.log_) rope.logBend(EventKind::Unwrapped, nearerEnd(i, before.size()), before[i].p);
         }
         for (std::size_t k = 1; k + 1 < after.size(); ++k) {
             bool was = false;
             for (std::size_t i = 1; i + 1 < before.size() && !was; ++i) was = moved(before[i]) == after[k].p;
             if (was) continue;
             ++rope.stats_.wraps;
-            if (rope.log_) logBend(rope, EventKind::Wrapped, k, after.size(), after[k].p);
+            if (rope.log_) rope.logBend(EventKind::Wrapped, nearerEnd(k, after.size()), after[k].p);
         }
     }
 
