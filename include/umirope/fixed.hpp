@@ -228,6 +228,8 @@ struct ScalarTraits<Fixed> {
     static constexpr float largest = 32767.0f;
     /// The longest set length a rope may have, px (limits.hpp's kFixedMaxLength).
     static constexpr float maxLength = kFixedMaxLength;
+    /// The largest value: min(v, highest()) is v for every value.
+    static constexpr Fixed highest() { return Fixed::highest(); }
     static constexpr Fixed fromFloat(float v) { return Fixed::fromFloat(static_cast<double>(v)); }
     static constexpr Fixed fromInt(int v) { return Fixed{v}; }
     static constexpr float toFloat(Fixed v) { return v.toFloat(); }

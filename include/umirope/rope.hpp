@@ -12,7 +12,9 @@
 
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "umirope/box.hpp"
@@ -244,9 +246,29 @@ private:
     /// A bend store with at most this much room left is copied before each leg of a motion, so
     /// that a leg whose wrap finds it full can be undone (a deque never fills; a ring is small).
     static constexpr std::size_t kUndoableStore = 4096;
+    /// Above every coordinate (ScalarTraits::highest): the empty quick box's corners are it and
+    /// its negation.
+    static T far() { return ScalarTraits<T>::highest(); }
+    /// Grows the quick box by a pushed bend's point.
+    void growQuick(Vec2<T> p) {
+        quickLo_ = {minOf(quickLo_.x, p.x), minOf(quickLo_.y, p.y)};
+        quickHi_ = {maxOf(quickHi_.x, p.x), maxOf(quickHi_.y, p.y)};
+    }
+    /// Makes the quick box afresh from the bends (after the chain is written whole).
+    void resetQuick() {
+        quickLo_ = {far(), far()};
+        quickHi_ = {-far(), -far()};
+        for (std::size_t i = 0; i < bends_.size(); ++i) growQuick(bends_[i].point);
+    }
 
     Particle<T> a_{};
     Particle<T> b_{};
+    // A box holding every bend, px, beside the ends: the broad phase's test against the boxes
+    // (rope_bounds.hpp) reads these lines alone, which the step has in cache. Pushes grow it,
+    // pops leave it (still holding the rest), a chain written afresh remakes it (resetQuick).
+    // With no bends it is empty: min and max with any point give the point.
+    Vec2<T> quickLo_{far(), far()};
+    Vec2<T> quickHi_{-far(), -far()};
     BendStore bends_{};
     T length_{};
     T stiffness_{};

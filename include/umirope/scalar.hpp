@@ -26,6 +26,8 @@ struct ScalarTraits<float> {
     static constexpr float largest = kCoordinateLimit;
     /// The longest set length a rope may have, px: the library's limit itself.
     static constexpr float maxLength = kCoordinateLimit;
+    /// Above every value but itself: min(v, highest()) is v for every coordinate.
+    static constexpr float highest() { return std::numeric_limits<float>::infinity(); }
     static constexpr float fromFloat(float v) { return v; }
     static constexpr float fromInt(int v) { return static_cast<float>(v); }
     static constexpr float toFloat(float v) { return v; }

@@ -263,6 +263,7 @@ struct RopeSnapshotAccess {
             if (!S::isFinite(b.point.x) || !S::isFinite(b.point.y)) return Error{where + "bend is not finite"};
             r.bends_.push_back(b);
         }
+        r.resetQuick();
         if (!in.ok) return Error{where + "truncated"};
         for (const T v : {r.a_.position.x, r.a_.position.y, r.a_.previous.x, r.a_.previous.y, r.b_.position.x,
                           r.b_.position.y, r.b_.previous.x, r.b_.previous.y, r.length_, r.stiffness_, r.friction_,

@@ -267,7 +267,7 @@ private:
     void keepLastEndEvents(std::size_t from);
     /// The id of the box at index i of boxes_.
     BoxId boxIdAt(std::size_t i) const { return BoxId{boxSlotIndex_[i], boxSlots_[boxSlotIndex_[i]].generation, tag_}; }
-    /// The first phase of step() and all of stepBoxes(): the boxes move.
+    /// All of stepBoxes(): the boxes move (step() does the same rope by rope).
     void boxPhase();
     /// After tile (cx, cy) changed: every rope follows (BoxMotion::afterTileEdit), or is cut.
     void followTileEdit(int cx, int cy);
@@ -288,6 +288,12 @@ private:
     /// swept_ and sweptGrid_ from this frame's moved boxes: made only for a rope that reaches
     /// their union.
     void gridSweptBoxes();
+    /// True when some box's swept extent this frame (`all` is their union) meets the rope's
+    /// bounds: the rope carryRope is asked about. Grids the swept boxes on the first such rope.
+    bool reachedBySweep(RopeType& rope, const Box<T>& all, bool& gridded);
+    /// Puts the frame's box-step events (from index `from` on) before the ropes' own, each kind
+    /// in its order: step() runs the two phases rope by rope.
+    void boxEventsFirst(std::size_t from);
     /// Carries the rope in slot s through this frame's box motion (boxesFrom_ to boxes_), or
     /// cuts it when even the finest split of the motion traps it (see kMaxBoxParts).
     void carryRope(std::uint32_t s);
@@ -346,6 +352,7 @@ private:
     detail::BoxGrid<T> sweptGrid_;
     std::vector<Box<T>> swept_;                   // this frame's swept extents of the boxes that move
     std::vector<std::uint32_t> ropesNearBoxes_;   // slots whose rope one of them reaches, in slot order
+    std::vector<RopeEvent<T>> laterEvents_;       // boxEventsFirst's buffer
     std::vector<std::uint32_t> ropesBesideBoxes_; // slots whose rope, stepped, meets the boxes' union
     std::vector<Box<T>> boxesFrom_;               // where the boxes stood before this frame's box step
     std::vector<Box<T>> boxesPart_;               // where they stand part-way through it

@@ -254,4 +254,70 @@ TEST(Events, AgreeWithEveryRopesStatsAmongMovingBoxes) {
                 static_cast<unsigned long long>(pushed), static_cast<unsigned long long>(cut));
 }
 
+// step() runs each rope's box step and then its own, rope by rope. That must be the two phases
+// run one after the other (stepBoxes(), then step() with the boxes where they went): the same
+// ropes to the bit, and the same events in the same order, the box steps' first.
+TEST(Events, StepIsTheBoxPhaseThenTheRopesOwnPhase) {
+    std::uint64_t frames = 0, boxEvents = 0;
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+        World one = umirope::testing::caveWorld(seed, 40, 30, 0.25, 0.3);
+        Random rng(seed * 7919);
+        auto point = [&] { return Vec2<float>{float(rng.uniform(8, 312)), float(rng.uniform(8, 232))}; };
+        umirope::testing::HangingRopes ropes{.count = 8, .tries = 300, .throwSpeed = 6.0f};
+        ropes.kinds = [](RopeDef<float>& d, Random& r) {
+            d.kindA = r.below(4) == 0 ? EndKind::Free : EndKind::Hooked;
+            d.kindB = static_cast<EndKind>(r.below(3));
+        };
+        umirope::testing::hangingRopes(one, rng, ropes);
+        std::vector<BoxId> boxes;
+        for (int tries = 0; tries < 200 && boxes.size() < 3; ++tries)
+            if (auto b = one.createBox(BoxDef<float>{point(), {float(8 + rng.below(25)), float(8 + rng.below(25))}}))
+                boxes.push_back(b.value());
+        World two = one;
+        for (int f = 0; f < 150; ++f) {
+            for (const BoxId b : boxes) {
+                const Vec2<float> at =
+                    one.box(b).value().lo + Vec2<float>{float(rng.uniform(-6, 6)), float(rng.uniform(-6, 6))};
+                ASSERT_TRUE(one.moveBox(b, at));
+                ASSERT_TRUE(two.moveBox(b, at));
+            }
+            for (const RopeId id : one.ropeIds()) {
+                if (one.rope(id).endB().kind != EndKind::Driven || rng.below(2) != 0) continue;
+                const Vec2<float> to =
+                    one.rope(id).endB().position + Vec2<float>{float(rng.uniform(-5, 5)), float(rng.uniform(-5, 5))};
+                ASSERT_TRUE(one.driveEnd(id, RopeEnd::B, to));
+                ASSERT_TRUE(two.driveEnd(id, RopeEnd::B, to));
+            }
+            one.step();
+            two.stepBoxes();
+            std::vector<RopeEvent<float>> phased(two.events().begin(), two.events().end());
+            two.step();
+            phased.insert(phased.end(), two.events().begin(), two.events().end());
+            ASSERT_EQ(one.events().size(), phased.size()) << "seed " << seed << " frame " << f;
+            for (std::size_t k = 0; k < phased.size(); ++k) {
+                const RopeEvent<float>& a = one.events()[k];
+                const RopeEvent<float>& b = phased[k];
+                ASSERT_TRUE(a.kind == b.kind && a.cause == b.cause && a.rope == b.rope && a.end == b.end &&
+                            a.point == b.point && a.box == b.box)
+                    << "seed " << seed << " frame " << f << " event " << k << ": " << describe(a.kind) << " vs "
+                    << describe(b.kind);
+                boxEvents += a.cause == EventCause::Box;
+            }
+            ASSERT_EQ(one.ropeIds(), two.ropeIds()) << "seed " << seed << " frame " << f;
+            for (const RopeId id : one.ropeIds()) {
+                std::vector<Vec2<float>> p, q;
+                one.rope(id).points(p);
+                two.rope(id).points(q);
+                const bool same = p == q && one.rope(id).endA().previous == two.rope(id).endA().previous &&
+                                  one.rope(id).endB().previous == two.rope(id).endB().previous;
+                ASSERT_TRUE(same) << "seed " << seed << " frame " << f;
+            }
+            ++frames;
+        }
+    }
+    EXPECT_GT(boxEvents, 0u); // the boxes did reach the ropes
+    std::printf("phases: %llu frames alike, %llu box events\n", static_cast<unsigned long long>(frames),
+                static_cast<unsigned long long>(boxEvents));
+}
+
 } // namespace

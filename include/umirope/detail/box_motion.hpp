@@ -247,6 +247,8 @@ struct BoxMotion {
             rope.bendsLo_ = blo;
             rope.bendsHi_ = bhi;
             rope.boundsChain_ = rope.chainGen_;
+            rope.quickLo_ = blo; // the bends' own box: what pops left in it goes
+            rope.quickHi_ = bhi;
         }
         boundsOf(rope, lo, hi);
     }
@@ -473,6 +475,7 @@ private:
         }
         rope.inner_ = inner;
         ++rope.chainGen_;
+        rope.resetQuick();
         return true;
     }
 

@@ -19,14 +19,12 @@ namespace umirope::detail {
 template <class T, class B>
 struct RopeBounds {
     /// True when the rope's closed bounding box, px, provably misses the closed box b: each of
-    /// its points lies on the far side of one of b's sides. False also when that is not known
-    /// cheaply (bends whose cached box is stale): the caller then asks BoxMotion::bounds.
+    /// its points lies on the far side of one of b's sides. It reads the ends and the quick box
+    /// of the bends (rope.hpp), which holds them all and may be larger: false then only means
+    /// not known cheaply, and the caller asks BoxMotion::bounds.
     template <class Rope>
     static bool misses(const Rope& rope, const Box<T>& b) {
-        const Vec2<T> a = rope.a_.position, e = rope.b_.position;
-        if (rope.bends_.empty()) return separated(a, e, a, e, b);
-        if (rope.boundsChain_ != rope.chainGen_) return false;
-        return separated(a, e, rope.bendsLo_, rope.bendsHi_, b);
+        return separated(rope.a_.position, rope.b_.position, rope.quickLo_, rope.quickHi_, b);
     }
 
 private:

@@ -194,6 +194,7 @@ Result<BasicRope<T, B>> BasicRope<T, B>::create(const RopeDef<T>& def, const Til
         UMIROPE_ASSERT(side == 1 || side == -1, "a validated bend turns, so its side is +1 or -1");
         r.bends_.push_back(Bend<T>{pts[i], static_cast<std::int8_t>(side)});
     }
+    r.resetQuick();
     T inner = S::fromInt(0);
     for (std::size_t i = 1; i + 2 < pts.size(); ++i) inner = inner + umirope::length(pts[i + 1] - pts[i], r.metric_);
     r.inner_ = inner;
@@ -246,6 +247,7 @@ bool BasicRope<T, B>::pushBend(RopeEnd e, Vec2<T> corner, int side) {
         bends_.push_back(bend);
     else
         bends_.push_front(bend);
+    growQuick(corner);
     ++stats_.wraps;
     if (log_) logBend(EventKind::Wrapped, e, corner);
     return true;
@@ -400,6 +402,7 @@ UMIROPE_NOINLINE void BasicRope<T, B>::moveExactly(RopeEnd e, Vec2<T> target, co
         const std::size_t savedEvents = log_ ? log_->events.size() : 0;
         if (!detail::sweepLeg(chain, *map, end.position, motion.legEnd[leg], near)) {
             bends_ = savedBends;
+            resetQuick();
             inner_ = savedInner;
             stats_ = savedStats;
             if (log_) log_->events.resize(savedEvents);

@@ -448,19 +448,17 @@ void BasicWorld<T, B>::carryEndsOnBelts(RopeType& rope) {
 
 template <class T, class B>
 bool BasicWorld<T, B>::takeBoxTargets(Box<T>& swept) {
-    // One pass over the boxes: each one's place before and after, the union of the places after
-    // (the grid's extent) and that of the moved boxes' places before. Locals stay in registers.
+    // Passes a compiler can vectorize: where each box stood and goes, the union of where they
+    // go (the grid's extent), and that of the moved boxes' places before.
     const std::size_t n = boxes_.size();
-    boxesFrom_.resize(n);
+    boxesFrom_.assign(boxes_.begin(), boxes_.end());
+    for (std::size_t i = 0; i < n; ++i) boxes_[i] = Box<T>{boxTargets_[i], boxTargets_[i] + boxSizes_[i]};
+    Box<T> placed = boxes_[0], left{};
+    for (std::size_t i = 1; i < n; ++i) placed = detail::unite(placed, boxes_[i]);
     std::size_t moved = 0;
-    Box<T> placed{boxTargets_[0], boxTargets_[0] + boxSizes_[0]}, left{};
     for (std::size_t i = 0; i < n; ++i) {
-        const Box<T> to{boxTargets_[i], boxTargets_[i] + boxSizes_[i]}, from = boxes_[i];
-        boxesFrom_[i] = from;
-        boxes_[i] = to;
-        placed = detail::unite(placed, to);
-        if (to == from) continue;
-        left = moved++ != 0 ? detail::unite(left, from) : from;
+        if (boxes_[i] == boxesFrom_[i]) continue;
+        left = moved++ != 0 ? detail::unite(left, boxesFrom_[i]) : boxesFrom_[i];
     }
     if (moved == 0) {
         boxes_ = boxesFrom_; // as they stood, to the bit (a target of −0 where +0 stands)
@@ -488,20 +486,41 @@ void BasicWorld<T, B>::moveBoxes() {
     Box<T> all{};
     boxesMoved_ = takeBoxTargets(all);
     if (!boxesMoved_) return;
+    bool gridded = false;
+    slots_.forEach([&](std::size_t s, Slot& slot) {
+        if (slot.rope && reachedBySweep(*slot.rope, all, gridded))
+            ropesNearBoxes_.push_back(static_cast<std::uint32_t>(s));
+    });
+    for (const std::uint32_t s : ropesNearBoxes_) carryRope(s);
+}
+
+template <class T, class B>
+bool BasicWorld<T, B>::reachedBySweep(RopeType& rope, const Box<T>& all, bool& gridded) {
     // A rope no swept box reaches is never touched by one, so its bounds hold for the whole box
     // step: BoxMotion::apply would leave it at its first test. The swept boxes' grid is made only
     // for a rope that reaches their union (its own first test).
-    bool gridded = false;
+    if (detail::RopeBounds<T, B>::misses(rope, all)) return false;
     Vec2<T> lo, hi;
-    slots_.forEach([&](std::size_t s, Slot& slot) {
-        if (!slot.rope || detail::RopeBounds<T, B>::misses(*slot.rope, all)) return;
-        detail::BoxMotion<T, B>::bounds(*slot.rope, lo, hi);
-        if (hi.x < all.lo.x || all.hi.x < lo.x || hi.y < all.lo.y || all.hi.y < lo.y) return;
-        if (!gridded) gridSweptBoxes();
-        gridded = true;
-        if (!sweptGrid_.clearOf(lo, hi)) ropesNearBoxes_.push_back(static_cast<std::uint32_t>(s));
-    });
-    for (const std::uint32_t s : ropesNearBoxes_) carryRope(s);
+    detail::BoxMotion<T, B>::bounds(rope, lo, hi);
+    if (hi.x < all.lo.x || all.hi.x < lo.x || hi.y < all.lo.y || all.hi.y < lo.y) return false;
+    if (!gridded) gridSweptBoxes();
+    gridded = true;
+    return !sweptGrid_.clearOf(lo, hi);
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::boxEventsFirst(std::size_t from) {
+    // Stable, in a buffer kept between frames: a frame whose boxes carry ropes allocates nothing.
+    auto& ev = log_.events;
+    laterEvents_.clear();
+    std::size_t out = from;
+    for (std::size_t k = from; k < ev.size(); ++k) {
+        if (ev[k].cause == EventCause::Box)
+            ev[out++] = ev[k];
+        else
+            laterEvents_.push_back(ev[k]);
+    }
+    std::copy(laterEvents_.begin(), laterEvents_.end(), ev.begin() + static_cast<std::ptrdiff_t>(out));
 }
 
 template <class T, class B>
@@ -659,10 +678,13 @@ void BasicWorld<T, B>::cutRopesBrokenByBoxes() {
 
 template <class T, class B>
 void BasicWorld<T, B>::step() {
-    // Settled boxes stand at their targets and in the grid: stepBoxes moves none.
+    // Settled boxes stand at their targets and in the grid: no box moves.
     const bool settled = boxesSettled_;
     beginFrame();
-    boxPhase();
+    cut_.clear();
+    cuts_.clear();
+    Box<T> swept{};
+    boxesMoved_ = !boxes_.empty() && !settled && takeBoxTargets(swept);
     if (!settled && !boxesMoved_) {
         // A box made or destroyed, or targets where the boxes stand (moved boxes are in the grid
         // already). None will move until moveBox, createBox or destroyBox.
@@ -677,11 +699,21 @@ void BasicWorld<T, B>::step() {
     const bool boxed = !boxGrid_.empty();
     const Box<T> extent = boxed ? boxGrid_.extent() : Box<T>{};
     ropesBesideBoxes_.clear();
-    log_.cause = EventCause::EndMove;
+    // Each rope's box step, then its own (the two phases of step(), rope by rope: no rope's box
+    // step reads another rope, and the box step reads the boxes alone). The box steps' events
+    // are then put before the ropes' own, as the phases would have listed them.
+    const std::size_t frameStart = log_.events.size();
+    bool gridded = false, carried = false;
     slots_.forEach([&](std::size_t i, Slot& s) {
         if (!s.rope) return;
+        if (boxesMoved_ && reachedBySweep(*s.rope, swept, gridded)) {
+            carryRope(static_cast<std::uint32_t>(i));
+            carried = true;
+            if (!s.rope) return; // cut
+        }
         RopeType& rope = *s.rope;
         log_.rope = RopeId{static_cast<std::uint32_t>(i), s.generation, tag_}; // listen(), with the slot at hand
+        log_.cause = EventCause::EndMove;
         rope.log_ = &log_;
         if (belts) carryEndsOnBelts(rope);
         rope.step(ctx);
@@ -689,6 +721,7 @@ void BasicWorld<T, B>::step() {
         if (boxed && !detail::RopeBounds<T, B>::misses(*s.rope, extent))
             ropesBesideBoxes_.push_back(static_cast<std::uint32_t>(i));
     });
+    if (carried) boxEventsFirst(frameStart);
     // The grid's tests in a pass of their own (no rope's step reads another rope, nor a cut),
     // which keeps the grid in cache.
     if (!ropesBesideBoxes_.empty()) cutRopesBrokenByBoxes();

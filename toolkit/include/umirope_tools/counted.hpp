@@ -130,6 +130,7 @@ struct ScalarTraits<Counted<S>> {
     static constexpr const char* name = "counted";
     static constexpr float largest = Base::largest;
     static constexpr float maxLength = Base::maxLength;
+    static C highest() { return C::of(Base::highest()); }
     static C fromFloat(float v) { return C::of(Base::fromFloat(v)); }
     static C fromInt(int v) { return C::of(Base::fromInt(v)); }
     static float toFloat(C v) { return Base::toFloat(v.v); }
