@@ -158,7 +158,10 @@ void SharedUmirope(benchmark::State& state) {
 //   Shared/umirope_box_still/N    one 16 × 8 px box 400 px below the map, never moved;
 //   Shared/umirope_boxes_moving/N 100 boxes of 4 × 4 px in four rows under the map (from 64 px
 //                                 below it, spread over its width), each sliding 1 px a frame
-//                                 back and forth over 16 px: out of every rope's reach.
+//                                 back and forth over 16 px: out of every rope's reach. Moved as
+//                                 a game moves kinematic platforms: a velocity, set where the
+//                                 path turns (setBoxVelocity);
+//   Shared/umirope_boxes_moved/N  the same boxes moved by moveBox to each frame's place.
 // Each is the umirope scene of the same N with the boxes added; the ratio to Shared/umirope/N is
 // what the boxes cost.
 constexpr int kMovingBoxes = 100;
@@ -172,7 +175,10 @@ struct BoxedScene : UmiropeScene<float> {
     std::vector<umirope::Vec2<float>> homes; // px: each box's left end of travel
     int frame = 0;
 
-    BoxedScene(const SharedLayout& l, bool moving) : UmiropeScene<float>(l, umirope::Metric::Magnitude) {
+    bool byVelocity = false; // setBoxVelocity where the path turns, else moveBox every frame
+
+    BoxedScene(const SharedLayout& l, bool moving, bool velocity = false)
+        : UmiropeScene<float>(l, umirope::Metric::Magnitude), byVelocity(velocity) {
         const float w = float(l.map.width() * l.map.tileSize()), h = float(l.map.height() * l.map.tileSize());
         if (!moving) {
             add({w / 2, h + kBoxBelowStill}, {16.0f, 8.0f});
@@ -189,11 +195,15 @@ struct BoxedScene : UmiropeScene<float> {
         homes.push_back(at);
     }
     void step() {
-        if (homes.size() > 1) {
-            // A triangle wave of kBoxSwing px, 1 px a frame.
-            const int phase = frame % (2 * kBoxSwing), along = phase < kBoxSwing ? phase : 2 * kBoxSwing - phase;
+        // A triangle wave of kBoxSwing px, 1 px a frame.
+        const int phase = frame % (2 * kBoxSwing), along = phase < kBoxSwing ? phase : 2 * kBoxSwing - phase;
+        if (homes.size() > 1 && !byVelocity)
             for (std::size_t i = 0; i < boxes.size(); ++i)
                 (void)world->moveBox(boxes[i], {homes[i].x + float(along), homes[i].y});
+        if (homes.size() > 1 && byVelocity && phase % kBoxSwing == 0) {
+            // Where the path turns: this step goes (along + 1) - along px.
+            const float v = phase < kBoxSwing ? 1.0f : -1.0f;
+            for (std::size_t i = 0; i < boxes.size(); ++i) (void)world->setBoxVelocity(boxes[i], {v, 0.0f});
         }
         world->step();
         ++frame;
@@ -205,7 +215,12 @@ void SharedUmiropeBoxStill(benchmark::State& state) {
 }
 
 void SharedUmiropeBoxesMoving(benchmark::State& state) {
-    runShared<BoxedScene>(state, "umirope_boxes_moving", [](const SharedLayout& l) { return BoxedScene(l, true); });
+    runShared<BoxedScene>(state, "umirope_boxes_moving",
+                          [](const SharedLayout& l) { return BoxedScene(l, true, true); });
+}
+
+void SharedUmiropeBoxesMoved(benchmark::State& state) {
+    runShared<BoxedScene>(state, "umirope_boxes_moved", [](const SharedLayout& l) { return BoxedScene(l, true); });
 }
 
 // A rope wrapped over a moving box (level 6's ferry): Ferry/umirope/moving and /still. A 32 × 8
@@ -332,6 +347,7 @@ void boxedArgs(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(SharedUmiropeBoxStill)->Name("Shared/umirope_box_still")->Apply(boxedArgs);
 BENCHMARK(SharedUmiropeBoxesMoving)->Name("Shared/umirope_boxes_moving")->Apply(boxedArgs);
+BENCHMARK(SharedUmiropeBoxesMoved)->Name("Shared/umirope_boxes_moved")->Apply(boxedArgs);
 void ferryArgs(benchmark::internal::Benchmark* b) {
     b->Arg(1)->UseManualTime()->Unit(benchmark::kMillisecond)->Repetitions(kSharedRepeats);
 }

@@ -1,6 +1,7 @@
 // Writes the seed corpus of fuzz_snapshot (fuzz/corpus/snapshot/): small float and retro worlds,
-// with and without a map, and with moving boxes (one destroyed, one moving, one still), saved
-// after some frames. (The v2_* seeds are version 2 files kept from before version 3.) Each seed is the fuzzer's mode
+// with and without a map, and with moving boxes (one destroyed, one moved, one still, one on a
+// velocity, and a moveBox pending), saved after some frames. (The v2_* and v3_* seeds are files
+// of those versions, kept from before version 5.) Each seed is the fuzzer's mode
 // byte (bit 0: retro world, bit 1: payload only, the target adds header and checksum) and the bytes. Build and run from
 // the repository root with the library of any Release build, e.g.:
 //   g++ -std=c++20 -Iinclude fuzz/make_snapshot_seeds.cpp build-harden/lib/libumirope.a -o /tmp/seeds && /tmp/seeds
@@ -63,7 +64,7 @@ W world(bool withMap, bool withBoxes = false) {
         return w;
     }
     // A box made and destroyed (a free slot), a lift the first rope lies across moving back and
-    // forth, and a still box the lift's slot order passes.
+    // forth, a still box the lift's slot order passes, and a drifting one.
     auto box = [&](float x, float y, float wd, float ht) {
         auto id = w.createBox({{S::fromFloat(x), S::fromFloat(y)}, {S::fromFloat(wd), S::fromFloat(ht)}});
         if (!id) {
@@ -76,12 +77,16 @@ W world(bool withMap, bool withBoxes = false) {
     const umirope::BoxId lift = box(30, 30, 16, 8);
     if (!w.destroyBox(gone)) std::exit(1);
     (void)box(80, 8, 8, 8);
+    // A box on a velocity (snapshot version 5), and a moveBox left pending at the save.
+    const umirope::BoxId drifter = box(96, 40, 8, 8);
+    if (!w.setBoxVelocity(drifter, {S::fromFloat(0.25f), S::fromFloat(-0.125f)})) std::exit(1);
     for (int f = 0; f < 90; ++f) {
         const int t = f % 16;
         if (!w.moveBox(lift, {S::fromFloat(30.0f + static_cast<float>(t < 8 ? t : 16 - t)), S::fromInt(30)}))
             std::exit(1);
         w.step();
     }
+    if (!w.moveBox(lift, {S::fromInt(31), S::fromInt(30)})) std::exit(1);
     return w;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// @file box.hpp
-/// A moving solid: a kinematic axis-aligned box whose position the game sets each frame.
+/// A moving solid: a kinematic axis-aligned box whose position the game sets each frame, or
+/// that moves by its own velocity each step (World::setBoxVelocity).
 ///
 /// The box is solid like a tile: its interior (lo, hi), open, is what no rope segment and no end
 /// may enter; its faces are free (a rope lies flush along them, an end rests on them). Its four
@@ -29,6 +30,7 @@ struct BoxDef {
     Vec2<T> size{};             ///< width and height, px, each > 0 and at most kCoordinateLimit
     std::uint64_t userData = 0; ///< the game's own value (World::boxUserData): kept, saved in
                                 ///< snapshots, never read by the library
+    Vec2<T> velocity{};         ///< px/frame: step() moves the box by it (World::setBoxVelocity)
 };
 
 /// Why the world cut a rope: a trap, where the line or an end would have to pass through solid

@@ -13,13 +13,14 @@
 /// 2 driven. The boxes: the box slot count u32 and, per slot, its
 /// generation u32, a live flag u8 and, when live, its index u32 in creation order; then each
 /// live box in that order: its extent lo, hi, its size as created and the top-left moveBox set
-/// for the next step, and its user value u64. Every scalar is its exact bits (encode.hpp's
-/// scalarBits).
-/// Older versions (read, not written): version 3 had no user values, and its end byte was a lock
+/// for the next step, its user value u64, its velocity, and a u8 that is 1 when moveBox set its
+/// target since the last step. Every scalar is its exact bits (encode.hpp's scalarBits).
+/// Older versions (read, not written): version 4 had no box velocities (read as 0, and no
+/// moveBox flag); version 3 had no user values, and its end byte was a lock
 /// flag (0 free, 1 locked: read as hooked, what a locked end was); version 2 had no tag and no
 /// boxes; version 1 had, instead of the slots, a rope count and the live ropes alone.
 ///
-/// Ids: a world loaded from a version 3 snapshot has the saved world's tag, as a copy of it
+/// Ids: a world loaded from a version 3 or later snapshot has the saved world's tag, as a copy of it
 /// would, so every RopeId and BoxId the game held when it saved names the same rope and box
 /// after the load (in a rollback, and in a later run that kept its ids in the save). The cost:
 /// two worlds built alike save the same bytes but for the tag (stateHash compares states), and
@@ -58,7 +59,7 @@ namespace umirope {
 /// Version of the snapshot format written by saveSnapshot: 4 adds driven ends and the ropes' and
 /// boxes' user values (3 added the world's tag and its moving boxes, 2 the rope slots, a
 /// generation and a live flag each).
-inline constexpr std::uint32_t kSnapshotVersion = 4;
+inline constexpr std::uint32_t kSnapshotVersion = 5;
 /// The oldest version loadSnapshot reads (version 1: every slot live, generation 1).
 inline constexpr std::uint32_t kOldestSnapshotVersion = 1;
 
@@ -401,6 +402,8 @@ struct WorldSnapshotAccess {
             p.vec(world.boxSizes_[i]);
             p.vec(world.boxTargets_[i]);
             p.u64(world.boxUserData_[i]);
+            p.vec(world.boxVelocities_[i]);
+            p.u8(world.boxTargeted_[i]);
         }
     }
 
@@ -441,7 +444,8 @@ struct WorldSnapshotAccess {
     static Status readBoxes(detail::SnapshotReader& in, std::uint32_t version, BasicWorld<T, B>& world) {
         if (Status slots = readBoxSlots(in, world); !slots) return slots;
         const std::size_t live = world.boxSlotIndex_.size();
-        const std::size_t boxBytes = version >= 4 ? 40 : 32; // four vectors of two floats, and the user value
+        // Four vectors of two floats, the user value (4 on), the velocity and the moveBox flag (5 on).
+        const std::size_t boxBytes = version >= 5 ? 49 : version >= 4 ? 40 : 32;
         if (live > (in.size - in.at) / boxBytes)
             return Error{"snapshot claims " + std::to_string(live) + " boxes, more than the data holds"};
         for (std::size_t i = 0; i < live; ++i) {
@@ -452,7 +456,12 @@ struct WorldSnapshotAccess {
             b.hi = in.vec<T>();
             const Vec2<T> size = in.vec<T>(), target = in.vec<T>();
             const std::uint64_t user = version >= 4 ? in.u64() : 0;
+            const Vec2<T> velocity = version >= 5 ? in.vec<T>() : Vec2<T>{};
+            const std::uint8_t targeted = version >= 5 ? in.u8() : 0;
             if (!in.ok) return Error{where + " is truncated"};
+            if (Status ok = detail::checkBoxVelocity(velocity, where.c_str()); !ok) return ok;
+            if (targeted > 1)
+                return Error{where + " moveBox flag is " + std::to_string(targeted) + ", expected 0 or 1"};
             if (Status ok = detail::checkBoxPlace(b.lo, size, (where + " extent").c_str()); !ok) return ok;
             if (!(b.hi == b.lo + size)) return Error{where + " extent: its hi is not lo plus its size"};
             if (!(b.lo.x < b.hi.x) || !(b.lo.y < b.hi.y)) return Error{where + " extent: its size rounds to 0 px"};
@@ -463,6 +472,9 @@ struct WorldSnapshotAccess {
             world.boxSizes_.push_back(size);
             world.boxTargets_.push_back(target);
             world.boxUserData_.push_back(user);
+            world.boxVelocities_.push_back(velocity);
+            world.boxTargeted_.push_back(targeted);
+            world.movingBoxes_ += !(velocity == Vec2<T>{}) ? 1 : 0;
         }
         return {};
     }

@@ -169,7 +169,17 @@ public:
     /// face and a hooked end on any face are carried; a driven end is pushed out of its way, never
     /// carried. A box is kinematic: nothing stops it, and
     /// it may pass through tiles (a rope it would trap is cut: cutRopes()).
+    /// That target wins over the box's velocity for that step.
     [[nodiscard]] Status moveBox(BoxId id, Vec2<T> position);
+    /// Sets the box's velocity, px/frame: each step() moves it by that much (a kinematic body,
+    /// as in Box2D), as moveBox to its place plus the velocity would, until set again. A platform
+    /// on a path sets it where the path turns, not every frame. A step whose move would take the
+    /// box past kCoordinateLimit leaves it where it is and sets its velocity to 0. stepBoxes()
+    /// moves only to moveBox targets. Refuses values that are not finite or over
+    /// kCoordinateLimit.
+    [[nodiscard]] Status setBoxVelocity(BoxId id, Vec2<T> velocity);
+    /// The box's velocity, px/frame (BoxDef::velocity, or what setBoxVelocity last set).
+    [[nodiscard]] Result<Vec2<T>> boxVelocity(BoxId id) const;
     /// The box's extent now, px, or an Error for an id that names no live box of this world.
     [[nodiscard]] Result<Box<T>> box(BoxId id) const;
     /// The live boxes' extents now, px, in creation order (the order step() moves them).
@@ -332,6 +342,11 @@ private:
     std::vector<BoxSlot> boxSlots_;
     std::vector<Vec2<T>> boxSizes_;          // boxes_[i]'s width and height, px, as created
     std::vector<std::uint64_t> boxUserData_; // boxes_[i]'s user value
+    std::vector<Vec2<T>> boxVelocities_;     // boxes_[i]'s velocity, px/frame
+    std::vector<std::uint8_t> boxTargeted_;  // 1: moveBox set boxes_[i]'s target since the last step
+    std::size_t movingBoxes_ = 0;            // boxes whose velocity is not 0
+    /// Turns each moving box's velocity into its target for this step (one moveBox did not set).
+    void takeBoxVelocities();
     // Every box stands at its target and the grid holds them as they stand: the box step and
     // the grid's update have nothing to do. Set by step(); moveBox, createBox, destroyBox clear it.
     bool boxesSettled_ = false;

@@ -242,7 +242,7 @@ std::string loadMessage(const std::vector<std::uint8_t>& bytes) {
     return r.ok() ? std::string("(loaded)") : r.error().message;
 }
 
-// Where the fields of a version 4 snapshot lie (file offsets), found by walking its payload: a
+// Where the fields of a version 5 snapshot lie (file offsets), found by walking its payload: a
 // reader of the format written from its description in snapshot.hpp, not the product's.
 struct Layout {
     std::size_t boxSlots = 0;             // the box slot count
@@ -252,7 +252,7 @@ struct Layout {
     std::vector<std::size_t> ropeRecords; // each live rope's end A position.x
     std::vector<std::size_t> userValues;  // each live rope's user value (u64)
 };
-constexpr std::size_t kBoxRecord = 32 + 8; // four vectors and the user value
+constexpr std::size_t kBoxRecord = 32 + 8 + 8 + 1; // four vectors, the user value, velocity, moveBox flag
 
 Layout layoutOf(const std::vector<std::uint8_t>& b) {
     auto u32 = [&](std::size_t at) {
@@ -496,18 +496,28 @@ std::vector<std::uint8_t> without(const std::vector<std::uint8_t>& b,
     return out;
 }
 
-// Version 4's payload less the ropes' user values (all 0 here) and the boxes' (`boxUser`): a
-// version 3 payload.
+// Version 5's payload less the boxes' velocities and moveBox flags (all 0 here): a version 4
+// payload.
+std::vector<std::pair<std::size_t, std::size_t>> velocityCuts(const Layout& l) {
+    std::vector<std::pair<std::size_t, std::size_t>> cuts;
+    for (const std::size_t b : l.boxRecords) cuts.emplace_back(b + 40, 9);
+    return cuts;
+}
+
+// Version 5's payload less the velocities, the ropes' user values (all 0 here) and the boxes'
+// (`boxUser`): a version 3 payload.
 std::vector<std::pair<std::size_t, std::size_t>> userValueCuts(const Layout& l, bool boxUser) {
     std::vector<std::pair<std::size_t, std::size_t>> cuts;
-    if (boxUser)
-        for (const std::size_t b : l.boxRecords) cuts.emplace_back(b + 32, 8);
+    for (const std::size_t b : l.boxRecords) {
+        if (boxUser) cuts.emplace_back(b + 32, 8);
+        cuts.emplace_back(b + 40, 9);
+    }
     for (const std::size_t u : l.userValues) cuts.emplace_back(u, 8);
     return cuts;
 }
 
 TEST(Snapshot, CraftedVersion2PayloadLoadsWithNoBoxes) {
-    // A version 4 payload of a world without boxes, less its tag, its (empty) box table and the
+    // A version 5 payload of a world without boxes, less its tag, its (empty) box table and the
     // ropes' user values, is a version 2 payload.
     auto w = scene::makeWorld<float>();
     for (int f = 0; f < 300; ++f) scene::stepScript(w);
@@ -564,8 +574,8 @@ TEST(Snapshot, RefusesAnUnknownEndKind) {
 
 TEST(Snapshot, CraftedVersion3PayloadLoadsAsHookedEndsWithNoUserValues) {
     // Version 3 wrote a lock flag where version 4 writes the kind (1 then meant what hooked means
-    // now) and no user values: version 4's payload of a world whose user values are 0 and whose
-    // held ends are hooked, less those values, is version 3's.
+    // now), no user values and no velocities: version 5's payload of a world whose user values
+    // and velocities are 0 and whose held ends are hooked, less those values, is version 3's.
     World w = kindsAndUserValues(0, 0);
     ASSERT_TRUE(w.setEndKind(w.ropeIds()[0], RopeEnd::B, EndKind::Hooked).ok());
     const std::vector<std::uint8_t> v4 = saveSnapshot(w).value();
@@ -578,6 +588,25 @@ TEST(Snapshot, CraftedVersion3PayloadLoadsAsHookedEndsWithNoUserValues) {
     driven[l.ropeRecords[0] + 21 + 20] = 2;
     EXPECT_NE(loadMessage<float>(resealed<float>(without(driven, userValueCuts(l, true)), 3)).find("lock flag is 2"),
               std::string::npos);
+}
+
+TEST(Snapshot, CraftedVersion4PayloadLoadsWithBoxesThatHaveNoVelocity) {
+    // Version 4 wrote no box velocity and no moveBox flag: version 5's payload of a world whose
+    // boxes have neither, less those bytes, is version 4's.
+    const World w = kindsAndUserValues(5, 6);
+    const std::vector<std::uint8_t> v5 = saveSnapshot(w).value();
+    const Layout l = layoutOf(v5);
+    ASSERT_EQ(l.boxRecords.size(), 1u);
+    auto back = loadSnapshot<float>(resealed<float>(without(v5, velocityCuts(l)), 4));
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    EXPECT_EQ(back.value().boxVelocity(back.value().boxIds()[0]).value(), (Vec2<float>{0.0f, 0.0f}));
+    EXPECT_EQ(saveSnapshot(back.value()).value(), v5);
+    // A moveBox flag of 2 is refused, naming the box.
+    std::vector<std::uint8_t> bad = v5;
+    bad[l.boxRecords[0] + 48] = 2;
+    EXPECT_NE(loadMessage<float>(resealed<float>(bad)).find("snapshot box 0 (slot 0) moveBox flag is 2"),
+              std::string::npos)
+        << loadMessage<float>(resealed<float>(bad));
 }
 
 TEST(Snapshot, RefusesABendWhoseStoredSideIsNotItsTurn) {

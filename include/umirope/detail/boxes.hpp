@@ -42,6 +42,18 @@ struct BoxSet {
     }
 };
 
+/// A box velocity's check, px/frame: finite, each part at most kCoordinateLimit (a box moving
+/// faster leaves the accepted range in one step).
+template <class T>
+Status checkBoxVelocity(Vec2<T> v, const char* what) {
+    using S = ScalarTraits<T>;
+    if (!S::isFinite(v.x) || !S::isFinite(v.y)) return Error{std::string(what) + ": the velocity is not finite"};
+    const double limit = kCoordinateLimit;
+    if (!(std::abs(S::toDouble(v.x)) <= limit) || !(std::abs(S::toDouble(v.y)) <= limit))
+        return Error{std::string(what) + ": the velocity is over 2^24 px/frame (kCoordinateLimit)"};
+    return {};
+}
+
 /// What is wrong with a box's values (checkBoxPlace), if anything.
 enum class BoxPlaceFault : std::uint8_t { None, PositionNotFinite, SizeNotFinite, SizeNotPositive, PastLimit };
 
@@ -74,6 +86,18 @@ bool boxMoveFits(Vec2<T> position, Vec2<T> size) {
     const double x = S::toFloat(position.x), y = S::toFloat(position.y);
     const double x1 = x + S::toFloat(size.x), y1 = y + S::toFloat(size.y);
     return -limit < x && -limit < y && x1 < limit && y1 < limit;
+}
+
+/// boxMoveFits(to, size) for far = to + size as the scalar rounds it; in float, two comparisons
+/// with half the limit answer most boxes: the sum in doubles is then within the limit, for it
+/// is at most far rounded up by one ulp.
+template <class T>
+bool boxStepFits(Vec2<T> to, Vec2<T> far, Vec2<T> size) {
+    if constexpr (std::is_floating_point_v<T>) {
+        constexpr T half = static_cast<T>(kCoordinateLimit / 2);
+        if (-half < to.x && -half < to.y && far.x < half && far.y < half) return true;
+    }
+    return boxMoveFits(to, size);
 }
 
 /// A box's values: finite, a size over 0 px, and all of it inside kCoordinateLimit. `what`

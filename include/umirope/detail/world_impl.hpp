@@ -1,6 +1,7 @@
 #pragma once
 // The world's implementation. Implementation, not API: include it only to instantiate the world
 // for a new scalar or bend store (`template class BasicWorld<T, MyStore>;`), as rope_impl.hpp.
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -276,6 +277,7 @@ Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
     if (auto ok = detail::checkBoxPlace(def.position, def.size, "createBox"); !ok) return ok.error();
     const Box<T> box{def.position, def.position + def.size};
     if (!(box.lo.x < box.hi.x) || !(box.lo.y < box.hi.y)) return Error{"createBox: the size rounds to 0 px there"};
+    if (auto ok = detail::checkBoxVelocity(def.velocity, "createBox"); !ok) return ok.error();
     std::vector<Vec2<T>> pts;
     for (std::size_t i = 0; i < slots_.size(); ++i) {
         const Slot& s = slots_[i];
@@ -297,6 +299,9 @@ Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
     boxTargets_.push_back(def.position);
     boxSizes_.push_back(def.size);
     boxUserData_.push_back(def.userData);
+    boxVelocities_.push_back(def.velocity);
+    boxTargeted_.push_back(0);
+    movingBoxes_ += !(def.velocity == Vec2<T>{}) ? 1 : 0;
     boxSlotIndex_.push_back(static_cast<std::uint32_t>(at));
     return BoxId{static_cast<std::uint32_t>(at), slot.generation, tag_};
 }
@@ -313,6 +318,9 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
     boxTargets_.erase(boxTargets_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSizes_.erase(boxSizes_.begin() + static_cast<std::ptrdiff_t>(i));
     boxUserData_.erase(boxUserData_.begin() + static_cast<std::ptrdiff_t>(i));
+    movingBoxes_ -= !(boxVelocities_[i] == Vec2<T>{}) ? 1 : 0;
+    boxVelocities_.erase(boxVelocities_.begin() + static_cast<std::ptrdiff_t>(i));
+    boxTargeted_.erase(boxTargeted_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSlotIndex_.erase(boxSlotIndex_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSlots_[id.index].dense = -1;
     for (std::size_t k = i; k < boxSlotIndex_.size(); ++k)
@@ -351,8 +359,45 @@ Status BasicWorld<T, B>::moveBox(BoxId id, Vec2<T> position) {
     const Box<T> to{position, position + size};
     if (!(to.lo.x < to.hi.x) || !(to.lo.y < to.hi.y)) return Error{"moveBox: the box's size rounds to 0 px there"};
     boxTargets_[at] = position;
+    boxTargeted_[at] = 1;
     boxesSettled_ = false;
     return {};
+}
+
+template <class T, class B>
+Status BasicWorld<T, B>::setBoxVelocity(BoxId id, Vec2<T> velocity) {
+    auto at = boxSlotOf(id);
+    if (!at) return Error{"setBoxVelocity: " + at.error().message};
+    if (auto ok = detail::checkBoxVelocity(velocity, "setBoxVelocity"); !ok) return ok;
+    Vec2<T>& v = boxVelocities_[at.value()];
+    movingBoxes_ = movingBoxes_ - (!(v == Vec2<T>{}) ? 1 : 0) + (!(velocity == Vec2<T>{}) ? 1 : 0);
+    v = velocity;
+    boxesSettled_ = false;
+    return {};
+}
+
+template <class T, class B>
+Result<Vec2<T>> BasicWorld<T, B>::boxVelocity(BoxId id) const {
+    auto at = boxSlotOf(id);
+    if (!at) return Error{"boxVelocity: " + at.error().message};
+    return boxVelocities_[at.value()];
+}
+
+template <class T, class B>
+void BasicWorld<T, B>::takeBoxVelocities() {
+    // A box not moved by moveBox stands at its target: the velocity goes on from there.
+    for (std::size_t i = 0; i < boxes_.size(); ++i) {
+        const Vec2<T> v = boxVelocities_[i];
+        if (boxTargeted_[i] || v == Vec2<T>{}) continue;
+        const Vec2<T> to = boxTargets_[i] + v, size = boxSizes_[i];
+        const Vec2<T> far = to + size;
+        if (detail::boxStepFits(to, far, size) && to.x < far.x && to.y < far.y) {
+            boxTargets_[i] = to;
+            continue;
+        }
+        boxVelocities_[i] = Vec2<T>{}; // the edge of the accepted range: the box stops there
+        --movingBoxes_;
+    }
 }
 
 template <class T, class B>
@@ -679,7 +724,12 @@ void BasicWorld<T, B>::cutRopesBrokenByBoxes() {
 template <class T, class B>
 void BasicWorld<T, B>::step() {
     // Settled boxes stand at their targets and in the grid: no box moves.
+    if (movingBoxes_ != 0) {
+        takeBoxVelocities();
+        boxesSettled_ = false;
+    }
     const bool settled = boxesSettled_;
+    std::fill(boxTargeted_.begin(), boxTargeted_.end(), std::uint8_t{0});
     beginFrame();
     cut_.clear();
     cuts_.clear();
