@@ -7,22 +7,33 @@
 /// u8 (0 float, 1 fixed) · bend capacity u32 (0 for std::deque) · payload size u64 · payload ·
 /// FNV-1a 64 of the payload u64. The payload holds the world's tag u32, the frame count,
 /// gravity, the tile map (a TileShape byte a tile, or 6 and the speed's float bits for a belt),
-/// the moving boxes, and the rope slot count and, per slot, its generation u32, a live flag u8
-/// and, when live, the rope's private state (ends, bends with their stored sides, lengths,
-/// settings, mass shares, stats, user value). Each end's kind is a byte: 0 free, 1 hooked,
-/// 2 driven. The boxes: the box slot count u32 and, per slot, its
-/// generation u32, a live flag u8 and, when live, its index u32 in creation order; then each
-/// live box in that order: its extent lo, hi, its size as created and the top-left moveBox set
-/// for the next step, its user value u64, its velocity, and a u8 that is 1 when moveBox set its
-/// target since the last step. Every scalar is its exact bits (encode.hpp's scalarBits).
-/// Older versions (read, not written): version 4 had no box velocities (read as 0, and no
-/// moveBox flag); version 3 had no user values, and its end byte was a lock
-/// flag (0 free, 1 locked: read as hooked, what a locked end was); version 2 had no tag and no
-/// boxes; version 1 had, instead of the slots, a rope count and the live ropes alone.
+/// the id table, the moving boxes and the rope cells.
+/// - The id table, shared by ropes and boxes (detail/slot_pool.hpp): its entry count u32 and,
+///   per entry, its generation u32 and what it names, u8: 0 nothing, 1 a rope, 2 a box.
+/// - The boxes: the live box count u32 and, per box in creation order, its id entry u32, its
+///   extent lo, hi, its size as created and the top-left moveBox set for the next step, its
+///   user value u64, its velocity, and a u8 that is 1 when moveBox set its target since the last
+///   step.
+/// - The rope cells: the cell count u32 and, per cell, a live flag u8 and, when live, its id
+///   entry u32 and the rope's private state (ends, bends with their stored sides, lengths,
+///   settings, mass shares, stats, user value). Each end's kind is a byte: 0 free, 1 hooked,
+///   2 driven.
+/// Every live entry is named by exactly one box or cell. Every scalar is its exact bits
+/// (encode.hpp's scalarBits).
+/// Older versions (read, not written) kept a table of rope slots and one of box slots: the rope
+/// slot count and, per slot, its generation, a live flag and the rope; before it the box slot
+/// count and, per slot, its generation, a live flag and, when live, its index in creation
+/// order, then the boxes without their id. Loaded, the rope slots are the id table's first
+/// entries and the box slots follow (a box id's index grows by the rope slot count). Version 4
+/// had no box velocities (read as 0, and no moveBox flag); version 3 had no user values, and its
+/// end byte was a lock flag (0 free, 1 locked: read as hooked, what a locked end was); version 2
+/// had no tag and no boxes; version 1 had, instead of the slots, a rope count and the live ropes
+/// alone.
 ///
-/// Ids: a world loaded from a version 3 or later snapshot has the saved world's tag, as a copy of it
-/// would, so every RopeId and BoxId the game held when it saved names the same rope and box
-/// after the load (in a rollback, and in a later run that kept its ids in the save). The cost:
+/// Ids: a world loaded from a version 5 snapshot has the saved world's tag and id table, as a
+/// copy of it would, so every RopeId and BoxId the game held when it saved names the same rope
+/// and box after the load (versions 3 and 4 keep the tag and the rope ids; their box ids move
+/// up as said above), in a rollback and in a later run that kept its ids in the save. The cost:
 /// two worlds built alike save the same bytes but for the tag (stateHash compares states), and
 /// a snapshot loaded in a later process may carry the tag of a world made there before it (tags
 /// count from 1 in each process): ids of those two are not told apart. Worlds made after the
@@ -296,13 +307,19 @@ struct WorldSnapshotAccess {
                     if (belt != 0.0f) p.u32(std::bit_cast<std::uint32_t>(belt));
                 }
         }
+        p.u32(static_cast<std::uint32_t>(world.ids_.size()));
+        for (std::size_t i = 0; i < world.ids_.size(); ++i) {
+            p.u32(world.ids_[i].generation);
+            p.u8(static_cast<std::uint8_t>(world.ids_[i].kind));
+        }
         saveBoxes(p, world);
         p.u32(static_cast<std::uint32_t>(world.slots_.size()));
         for (std::size_t i = 0; i < world.slots_.size(); ++i) {
             const auto& slot = world.slots_[i];
-            p.u32(slot.generation);
             p.u8(slot.rope ? 1 : 0);
-            if (slot.rope) RopeSnapshotAccess<T, B>::save(p, *slot.rope);
+            if (!slot.rope) continue;
+            p.u32(slot.id);
+            RopeSnapshotAccess<T, B>::save(p, *slot.rope);
         }
 
         return detail::sealSnapshot<T, B>(p.out.data(), p.out.size());
@@ -387,16 +404,12 @@ struct WorldSnapshotAccess {
         return {};
     }
 
-    // The boxes: the slots (a generation, a live flag and, when live, the box's index in
-    // creation order), then the live boxes in that order (extent, size as created, target).
+    // The live boxes in creation order: each one's id entry, extent, size as created, target,
+    // user value, velocity and pending-moveBox flag.
     static void saveBoxes(detail::SnapshotWriter& p, const BasicWorld<T, B>& world) {
-        p.u32(static_cast<std::uint32_t>(world.boxSlots_.size()));
-        for (const auto& slot : world.boxSlots_) {
-            p.u32(slot.generation);
-            p.u8(slot.dense >= 0 ? 1 : 0);
-            if (slot.dense >= 0) p.u32(static_cast<std::uint32_t>(slot.dense));
-        }
+        p.u32(static_cast<std::uint32_t>(world.boxes_.size()));
         for (std::size_t i = 0; i < world.boxes_.size(); ++i) {
+            p.u32(world.boxSlotIndex_[i]);
             p.vec(world.boxes_[i].lo);
             p.vec(world.boxes_[i].hi);
             p.vec(world.boxSizes_[i]);
@@ -407,8 +420,46 @@ struct WorldSnapshotAccess {
         }
     }
 
-    // The box slots; each live one's index in creation order must be one of 0..live-1, once.
-    static Status readBoxSlots(detail::SnapshotReader& in, BasicWorld<T, B>& world) {
+    // Version 5's id table: a generation and what the entry names (0 free, 1 rope, 2 box).
+    static Status readIds(detail::SnapshotReader& in, BasicWorld<T, B>& world) {
+        const std::uint32_t n = in.u32();
+        if (!in.ok) return Error{"snapshot is truncated before its ids"};
+        if (n > (in.size - in.at) / 5)
+            return Error{"snapshot claims " + std::to_string(n) + " ids, more than the data holds"};
+        auto& entries = world.ids_.entries();
+        for (std::uint32_t i = 0; i < n; ++i) {
+            detail::PoolEntry e;
+            e.generation = in.u32();
+            const std::uint8_t kind = in.u8();
+            const std::string where = "snapshot id " + std::to_string(i);
+            if (!in.ok) return Error{where + " is truncated"};
+            if (kind > 2) return Error{where + " kind is " + std::to_string(kind) + ", expected 0, 1 or 2"};
+            e.kind = static_cast<detail::SlotKind>(kind);
+            if (e.kind != detail::SlotKind::Free && e.generation == 0)
+                return Error{where + " names a " + (kind == 1 ? "rope" : "box") + " of generation 0"};
+            e.at = 0xffffffffu; // claimed by the box or rope cell that names it
+            entries.push_back(e);
+        }
+        return {};
+    }
+
+    // The entry a saved box or rope cell names: a live one of `kind` no other claimed.
+    static Status claimId(BasicWorld<T, B>& world, std::uint32_t id, detail::SlotKind kind, std::uint32_t at,
+                          const std::string& where) {
+        auto& entries = world.ids_.entries();
+        const char* noun = kind == detail::SlotKind::Rope ? "rope" : "box";
+        if (id >= entries.size() || entries[id].kind != kind)
+            return Error{where + " names id " + std::to_string(id) + ", which is no " + noun + " in the id table"};
+        if (entries[id].at != 0xffffffffu)
+            return Error{where + " names id " + std::to_string(id) + ", which another " + noun + " names too"};
+        entries[id].at = at;
+        return {};
+    }
+
+    // Versions 3 and 4: the box slots (a generation, a live flag and, when live, the box's index
+    // in creation order); they become id entries after the rope slots' (readLegacyIds).
+    static Status readBoxSlots(detail::SnapshotReader& in, BasicWorld<T, B>& world,
+                               std::vector<detail::PoolEntry>& slotsRead) {
         const std::uint32_t slots = in.u32();
         if (!in.ok) return Error{"snapshot is truncated before its boxes"};
         if (slots > (in.size - in.at) / 5)
@@ -417,23 +468,23 @@ struct WorldSnapshotAccess {
         std::size_t live = 0;
         for (std::uint32_t i = 0; i < slots; ++i) {
             const std::string where = "snapshot box slot " + std::to_string(i);
-            auto& slot = world.boxSlots_.emplace_back();
+            detail::PoolEntry& slot = slotsRead.emplace_back();
             slot.generation = in.u32();
             const std::uint8_t flag = in.u8();
-            if (flag == 1) slot.dense = in.u32();
+            if (flag == 1) slot.at = in.u32();
             if (!in.ok) return Error{where + " is truncated"};
             if (flag > 1) return Error{where + " live flag is " + std::to_string(flag) + ", expected 0 or 1"};
             if (flag == 1 && slot.generation == 0) return Error{where + " holds a box of generation 0"};
+            slot.kind = flag == 1 ? detail::SlotKind::Box : detail::SlotKind::Free;
             live += flag;
         }
         world.boxSlotIndex_.assign(live, 0xffffffffu);
         for (std::uint32_t i = 0; i < slots; ++i) {
-            const std::int64_t d = world.boxSlots_[i].dense;
-            if (d < 0) continue;
+            if (slotsRead[i].kind != detail::SlotKind::Box) continue;
+            const std::uint32_t d = slotsRead[i].at;
             const std::string where = "snapshot box slot " + std::to_string(i) + " has index " + std::to_string(d);
-            if (static_cast<std::size_t>(d) >= live)
-                return Error{where + ", out of range for " + std::to_string(live) + " live boxes"};
-            std::uint32_t& owner = world.boxSlotIndex_[static_cast<std::size_t>(d)];
+            if (d >= live) return Error{where + ", out of range for " + std::to_string(live) + " live boxes"};
+            std::uint32_t& owner = world.boxSlotIndex_[d];
             if (owner != 0xffffffffu) return Error{where + ", which slot " + std::to_string(owner) + " has too"};
             owner = i;
         }
@@ -441,16 +492,35 @@ struct WorldSnapshotAccess {
     }
 
     // The live boxes in creation order, each checked as createBox and moveBox check theirs.
-    static Status readBoxes(detail::SnapshotReader& in, std::uint32_t version, BasicWorld<T, B>& world) {
-        if (Status slots = readBoxSlots(in, world); !slots) return slots;
-        const std::size_t live = world.boxSlotIndex_.size();
-        // Four vectors of two floats, the user value (4 on), the velocity and the moveBox flag (5 on).
-        const std::size_t boxBytes = version >= 5 ? 49 : version >= 4 ? 40 : 32;
+    // Version 5 names each box's id entry; versions 3 and 4 took it from their slot table.
+    static Status readBoxes(detail::SnapshotReader& in, std::uint32_t version, BasicWorld<T, B>& world,
+                            std::vector<detail::PoolEntry>& slotsRead) {
+        std::size_t live = 0;
+        if (version >= 5) {
+            const std::uint32_t n = in.u32();
+            if (!in.ok) return Error{"snapshot is truncated before its boxes"};
+            if (n != 0 && !world.map_) return Error{"snapshot has boxes but no map (boxes live in its scenery)"};
+            live = n;
+        } else {
+            if (Status slots = readBoxSlots(in, world, slotsRead); !slots) return slots;
+            live = world.boxSlotIndex_.size();
+        }
+        // Four vectors of two floats, the user value (4 on), the id, velocity and flag (5 on).
+        const std::size_t boxBytes = version >= 5 ? 53 : version >= 4 ? 40 : 32;
         if (live > (in.size - in.at) / boxBytes)
             return Error{"snapshot claims " + std::to_string(live) + " boxes, more than the data holds"};
         for (std::size_t i = 0; i < live; ++i) {
-            const std::string where =
-                "snapshot box " + std::to_string(i) + " (slot " + std::to_string(world.boxSlotIndex_[i]) + ")";
+            std::string where = "snapshot box " + std::to_string(i);
+            if (version >= 5) {
+                const std::uint32_t id = in.u32();
+                if (!in.ok) return Error{where + " is truncated"};
+                if (Status c = claimId(world, id, detail::SlotKind::Box, static_cast<std::uint32_t>(i), where); !c)
+                    return c;
+                world.boxSlotIndex_.push_back(id);
+                where += " (id " + std::to_string(id) + ")";
+            } else {
+                where += " (slot " + std::to_string(world.boxSlotIndex_[i]) + ")";
+            }
             Box<T> b;
             b.lo = in.vec<T>();
             b.hi = in.vec<T>();
@@ -459,15 +529,15 @@ struct WorldSnapshotAccess {
             const Vec2<T> velocity = version >= 5 ? in.vec<T>() : Vec2<T>{};
             const std::uint8_t targeted = version >= 5 ? in.u8() : 0;
             if (!in.ok) return Error{where + " is truncated"};
-            if (Status ok = detail::checkBoxVelocity(velocity, where.c_str()); !ok) return ok;
-            if (targeted > 1)
-                return Error{where + " moveBox flag is " + std::to_string(targeted) + ", expected 0 or 1"};
             if (Status ok = detail::checkBoxPlace(b.lo, size, (where + " extent").c_str()); !ok) return ok;
             if (!(b.hi == b.lo + size)) return Error{where + " extent: its hi is not lo plus its size"};
             if (!(b.lo.x < b.hi.x) || !(b.lo.y < b.hi.y)) return Error{where + " extent: its size rounds to 0 px"};
             if (Status ok = detail::checkBoxPlace(target, size, (where + " target").c_str()); !ok) return ok;
             const Box<T> to{target, target + size};
             if (!(to.lo.x < to.hi.x) || !(to.lo.y < to.hi.y)) return Error{where + " target: its size rounds to 0 px"};
+            if (Status ok = detail::checkBoxVelocity(velocity, where.c_str()); !ok) return ok;
+            if (targeted > 1)
+                return Error{where + " moveBox flag is " + std::to_string(targeted) + ", expected 0 or 1"};
             world.boxes_.push_back(b);
             world.boxSizes_.push_back(size);
             world.boxTargets_.push_back(target);
@@ -479,27 +549,37 @@ struct WorldSnapshotAccess {
         return {};
     }
 
-    static Status readSlots(detail::SnapshotReader& in, std::uint32_t version, BasicWorld<T, B>& world) {
-        // Version 1 holds the live ropes alone (no slots were ever freed); version 2 each slot's
-        // generation, a live flag and, when live, its rope.
+    // The rope cells. Version 5: a live flag and, when live, the id entry and the rope. Versions
+    // 2 to 4: each slot's generation, a live flag and, when live, the rope (the slots become id
+    // entries: readLegacyIds). Version 1 holds the live ropes alone (no slot was ever freed).
+    static Status readSlots(detail::SnapshotReader& in, std::uint32_t version, BasicWorld<T, B>& world,
+                            std::vector<detail::PoolEntry>& ropeSlots) {
         const std::uint32_t slots = in.u32();
         if (!in.ok) return Error{"snapshot is truncated before its ropes"};
         const TileMap* map = world.map_ ? &*world.map_ : nullptr;
         for (std::uint32_t i = 0; i < slots; ++i) {
-            std::uint32_t generation = 1;
+            const std::string where = "snapshot slot " + std::to_string(i);
+            std::uint32_t generation = 1, id = 0;
             bool live = true;
             if (version >= 2) {
-                generation = in.u32();
+                if (version < 5) generation = in.u32();
                 const std::uint8_t flag = in.u8();
-                if (!in.ok) return Error{"snapshot slot " + std::to_string(i) + " is truncated"};
-                if (flag > 1)
-                    return Error{"snapshot slot " + std::to_string(i) + " live flag is " + std::to_string(flag) +
-                                 ", expected 0 or 1"};
+                if (!in.ok) return Error{where + " is truncated"};
+                if (flag > 1) return Error{where + " live flag is " + std::to_string(flag) + ", expected 0 or 1"};
                 live = flag == 1;
-                if (live && generation == 0)
-                    return Error{"snapshot slot " + std::to_string(i) + " holds a rope of generation 0"};
+                if (version < 5 && live && generation == 0) return Error{where + " holds a rope of generation 0"};
             }
+            if (version >= 5 && live) {
+                id = in.u32();
+                if (!in.ok) return Error{where + " is truncated"};
+                if (Status c = claimId(world, id, detail::SlotKind::Rope, i, where); !c) return c;
+                generation = world.ids_[id].generation;
+            }
+            if (version < 5)
+                ropeSlots.push_back(
+                    detail::PoolEntry{generation, live ? detail::SlotKind::Rope : detail::SlotKind::Free, i});
             auto& slot = world.slots_.emplace_back();
+            slot.id = version >= 5 ? id : i;
             slot.generation = generation;
             if (!live) continue;
             auto r = RopeSnapshotAccess<T, B>::load(in, version, i, map, world.boxes_);
@@ -507,6 +587,26 @@ struct WorldSnapshotAccess {
             slot.rope.emplace(std::move(r).value());
             ++world.live_;
         }
+        return {};
+    }
+
+    // Versions 1 to 4 kept a table for the ropes and one for the boxes: the id table is the rope
+    // slots', then the box slots' (a box's id index moves up by the rope slots' count).
+    static void readLegacyIds(BasicWorld<T, B>& world, const std::vector<detail::PoolEntry>& ropeSlots,
+                              const std::vector<detail::PoolEntry>& boxSlots) {
+        auto& entries = world.ids_.entries();
+        entries = ropeSlots;
+        const auto shift = static_cast<std::uint32_t>(ropeSlots.size());
+        for (const detail::PoolEntry& e : boxSlots) entries.push_back(e);
+        for (std::uint32_t& id : world.boxSlotIndex_) id += shift;
+    }
+
+    // Every id entry that names a rope or a box is named by one (claimId saw to "at most one").
+    static Status checkIdsClaimed(BasicWorld<T, B>& world) {
+        for (std::size_t i = 0; i < world.ids_.size(); ++i)
+            if (world.ids_[i].kind != detail::SlotKind::Free && world.ids_[i].at == 0xffffffffu)
+                return Error{"snapshot id " + std::to_string(i) + " names a " +
+                             (world.ids_[i].kind == detail::SlotKind::Rope ? "rope" : "box") + " the snapshot lacks"};
         return {};
     }
 
@@ -534,9 +634,14 @@ struct WorldSnapshotAccess {
             !(std::abs(S::toFloat(world.gravity_.y)) <= kMaxGravity))
             return Error{"snapshot gravity is over 4096 px/frame²"};
         if (Status m = readMap(in, world); !m) return m.error();
+        if (version >= 5)
+            if (Status ids = readIds(in, world); !ids) return ids.error();
+        std::vector<detail::PoolEntry> ropeSlots, boxSlots;
         if (version >= 3)
-            if (Status b = readBoxes(in, version, world); !b) return b.error();
-        if (Status r = readSlots(in, version, world); !r) return r.error();
+            if (Status b = readBoxes(in, version, world, boxSlots); !b) return b.error();
+        if (Status r = readSlots(in, version, world, ropeSlots); !r) return r.error();
+        if (version < 5) readLegacyIds(world, ropeSlots, boxSlots);
+        if (Status ids = checkIdsClaimed(world); !ids) return ids.error();
         if (in.at != in.size) return Error{"snapshot has " + std::to_string(in.size - in.at) + " unread payload bytes"};
         return world;
     }

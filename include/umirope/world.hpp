@@ -6,9 +6,10 @@
 /// moving boxes, stepping, iteration) · World.
 ///
 /// The world owns its scenery and its ropes; a game names a rope by the RopeId createRope gave
-/// and never passes the map by hand. An id carries its slot, a generation and its world's tag:
-/// once its rope is destroyed, or in another world, the id is refused with a message (findRope
-/// gives nullptr), and it never names the rope that later takes its slot. A copy of a world, and
+/// and never passes the map by hand. An id carries its entry in the world's id table (one for
+/// ropes and boxes), a generation and its world's tag: once its rope is destroyed, or in another
+/// world, the id is refused with a message (findRope gives nullptr), and it never names the rope
+/// that later takes its entry. A copy of a world, and
 /// a world loaded from its snapshot, keep its tag: the ids the game held name the same ropes and
 /// boxes there.
 
@@ -26,6 +27,7 @@
 #include "umirope/box.hpp"
 #include "umirope/detail/box_grid.hpp"
 #include "umirope/detail/box_state.hpp"
+#include "umirope/detail/slot_pool.hpp"
 #include "umirope/detail/stable_vector.hpp"
 #include "umirope/drive.hpp"
 #include "umirope/events.hpp"
@@ -67,8 +69,8 @@ void claimWorldTag(std::uint32_t tag);
 std::string describe(RopeId id);
 } // namespace detail
 
-/// Owns the scenery and the ropes and steps them with one fixed step per frame, in slot order:
-/// creation order until a rope is destroyed (a new rope takes the lowest free slot). Ropes do not
+/// Owns the scenery and the ropes and steps them with one fixed step per frame, in cell order:
+/// creation order until a rope is destroyed (a new rope takes the lowest free cell). Ropes do not
 /// touch each other, so the order changes no rope's motion; it fixes the order of iteration and
 /// of hashes. The hot path never allocates once the ropes exist, except when a std::deque of
 /// bends grows past what it had, or the events list (events()) past the most a frame made.
@@ -109,7 +111,7 @@ public:
     /// A reference (or findRope's pointer) stays valid while that rope lives: making other
     /// ropes never moves it, nor does destroying them. It dangles once the rope is gone:
     /// destroyRope, destroyAllRopes, a cut (step() and destroyBox list theirs in cutRopes()), or
-    /// the world being assigned over or destroyed. A new rope may then take the same slot, so a
+    /// the world being assigned over or destroyed. A new rope may then take the same cell, so a
     /// reference kept past its rope's end may name the new one: keep the RopeId across frames,
     /// and look the rope up again (contains() says whether it still lives).
     [[nodiscard]] RopeType& rope(RopeId id);
@@ -235,18 +237,19 @@ public:
 
     // --- Iteration and state -----------------------------------------------------------------
 
-    /// Live ropes, in slot order: `for (const Rope& r : world.ropes())`.
+    /// Live ropes, in cell order: `for (const Rope& r : world.ropes())`.
     template <bool Const>
     class RopeRange;
     [[nodiscard]] RopeRange<false> ropes() { return RopeRange<false>{&slots_}; }
     [[nodiscard]] RopeRange<true> ropes() const { return RopeRange<true>{&slots_}; }
-    /// The ids of the live ropes, in slot order (allocates: not for the hot path).
+    /// The ids of the live ropes, in cell order (allocates: not for the hot path).
     [[nodiscard]] std::vector<RopeId> ropeIds() const;
     /// Number of live ropes.
     [[nodiscard]] std::size_t ropeCount() const { return live_; }
-    /// Number of slots, live or free.
+    /// Number of rope cells, live or free (a rope takes the lowest free one; ids come from one
+    /// table shared with the boxes, so a RopeId's index is not its cell).
     [[nodiscard]] std::size_t slotCount() const { return slots_.size(); }
-    /// Makes room for n slots: creating that many ropes allocates no more of them (a rope
+    /// Makes room for n rope cells: creating that many ropes allocates no more of them (a rope
     /// never moves in any case).
     void reserveRopes(std::size_t n) { slots_.reserve(n); }
 
@@ -258,9 +261,12 @@ public:
     [[nodiscard]] StepContext<T> context() const { return StepContext<T>{gravity_, map(), boxes_}; }
 
 private:
+    /// A rope cell: the rope, and its id's entry in ids_ and generation (copied, so that a step
+    /// names the rope without reading ids_).
     struct Slot {
         std::optional<RopeType> rope;
-        std::uint32_t generation = 0; ///< of the live rope, or of the last one (free slot)
+        std::uint32_t id = 0;
+        std::uint32_t generation = 0;
     };
     struct Untagged {}; // create() takes its tag itself
     /// The events' frame: step() and stepBoxes() drop the events of the frame before (those of
@@ -276,7 +282,9 @@ private:
     /// box step split into parts carries an end once a part.
     void keepLastEndEvents(std::size_t from);
     /// The id of the box at index i of boxes_.
-    BoxId boxIdAt(std::size_t i) const { return BoxId{boxSlotIndex_[i], boxSlots_[boxSlotIndex_[i]].generation, tag_}; }
+    BoxId boxIdAt(std::size_t i) const { return BoxId{boxSlotIndex_[i], ids_.generation(boxSlotIndex_[i]), tag_}; }
+    /// The id of the rope in cell s of slots_.
+    RopeId ropeIdAt(std::size_t s) const { return RopeId{slots_[s].id, slots_[s].generation, tag_}; }
     /// All of stepBoxes(): the boxes move (step() does the same rope by rope).
     void boxPhase();
     /// After tile (cx, cy) changed: every rope follows (BoxMotion::afterTileEdit), or is cut.
@@ -284,7 +292,7 @@ private:
     explicit BasicWorld(Untagged) {}
     /// Drives the rope's hooked ends that rest on a belt by one frame of the belt.
     void carryEndsOnBelts(RopeType& rope);
-    /// The live slot id names, or an Error saying why there is none.
+    /// The live rope cell id names, or an Error saying why there is none.
     Result<Slot*> slotOf(RopeId id);
 
     /// Moves every box to its target, after listing in ropesNearBoxes_ the ropes some box's swept
@@ -326,25 +334,20 @@ private:
     /// (BoxMotion::stillHolds), asking only those of ropesBesideBoxes_ whose bounds meet a box
     /// in the grid.
     void cutRopesBrokenByBoxes();
-    /// The live slot of a box id, or an Error saying why there is none.
+    /// The box's index in boxes_ for a live box id, or an Error saying why there is none.
     Result<std::size_t> boxSlotOf(BoxId id) const;
     /// boxSlotOf's answer without the Error: the box's index in boxes_, or SIZE_MAX.
     std::size_t liveBoxIndex(BoxId id) const;
 
-    struct BoxSlot {
-        std::uint32_t generation = 0; ///< of the live box, or of the last one (free slot)
-        std::int64_t dense = -1;      ///< its index in boxes_, or −1 when the slot is free
-    };
     std::optional<TileMap> map_;
     std::vector<Box<T>> boxes_;               // live boxes, dense, in creation order
     std::vector<Vec2<T>> boxTargets_;         // top-left each box goes to at the next step, px
-    std::vector<std::uint32_t> boxSlotIndex_; // boxes_[i]'s slot
-    std::vector<BoxSlot> boxSlots_;
-    std::vector<Vec2<T>> boxSizes_;          // boxes_[i]'s width and height, px, as created
-    std::vector<std::uint64_t> boxUserData_; // boxes_[i]'s user value
-    std::vector<Vec2<T>> boxVelocities_;     // boxes_[i]'s velocity, px/frame
-    std::vector<std::uint8_t> boxTargeted_;  // 1: moveBox set boxes_[i]'s target since the last step
-    std::size_t movingBoxes_ = 0;            // boxes whose velocity is not 0
+    std::vector<std::uint32_t> boxSlotIndex_; // boxes_[i]'s entry in ids_
+    std::vector<Vec2<T>> boxSizes_;           // boxes_[i]'s width and height, px, as created
+    std::vector<std::uint64_t> boxUserData_;  // boxes_[i]'s user value
+    std::vector<Vec2<T>> boxVelocities_;      // boxes_[i]'s velocity, px/frame
+    std::vector<std::uint8_t> boxTargeted_;   // 1: moveBox set boxes_[i]'s target since the last step
+    std::size_t movingBoxes_ = 0;             // boxes whose velocity is not 0
     /// Turns each moving box's velocity into its target for this step (one moveBox did not set).
     void takeBoxVelocities();
     // Every box stands at its target and the grid holds them as they stand: the box step and
@@ -378,7 +381,8 @@ private:
     std::optional<RopeType> partRope_;
     std::size_t partEvents_ = 0; // log_'s size when partRope_ was taken
     Vec2<T> gravity_{};
-    detail::StableVector<Slot> slots_; // making a rope never moves another (references stay)
+    detail::StableVector<Slot> slots_; // the rope cells: making a rope never moves another (references stay)
+    detail::SlotPool ids_;             // the ids of ropes and boxes alike (slot_pool.hpp)
     std::size_t live_ = 0;
     std::uint32_t tag_ = 0;
     std::uint64_t frame_ = 0;

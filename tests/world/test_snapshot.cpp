@@ -100,14 +100,18 @@ TEST(Snapshot, RefusesDamagedOrTruncatedData) {
 }
 
 namespace {
-// Payload offsets in the determinism scene's float snapshot (see snapshot.hpp's format): a
-// 25-byte header; tag u32, frame u64, gravity, map flag, map 40×30 header and tiles, box slot
-// count (0), rope slot count; slot 0's generation and live flag; then
-// rope 0: end A position (x, y), previous, inverse mass, lock; end B likewise; length,
-// stiffness, friction.
+// Payload offsets in a float snapshot of a world without boxes (see snapshot.hpp's format): a
+// 25-byte header; tag u32, frame u64, gravity, map flag, map header and tiles, the id table
+// (its count, then 5 bytes an entry: one a rope here), box count (0), rope cell count; cell 0's
+// live flag and id entry; then rope 0: end A position (x, y), previous, inverse mass, kind; end
+// B likewise; length, stiffness, friction.
 constexpr std::size_t kHeader = 25;
 constexpr std::size_t kGravityY = kHeader + 4 + 8 + 4;
-constexpr std::size_t kRope0 = kHeader + 4 + 8 + 8 + 1 + 12 + 40 * 30 + 4 + 4 + 5;
+constexpr std::size_t ropeZeroAt(std::size_t tiles, std::size_t ropes) {
+    return kHeader + 4 + 8 + 8 + 1 + 12 + tiles + 4 + 5 * ropes + 4 + 4 + 5;
+}
+// The determinism scene: a 40 × 30 map and three ropes.
+constexpr std::size_t kRope0 = ropeZeroAt(40 * 30, 3);
 constexpr std::size_t kRope0EndAX = kRope0;
 constexpr std::size_t kRope0PreviousBX = kRope0 + 21 + 8;
 constexpr std::size_t kRope0Length = kRope0 + 42;
@@ -156,8 +160,7 @@ TEST(Snapshot, RefusesARopeThroughAWall) {
     def.length = 10;
     ASSERT_TRUE(w.createRope(def).ok());
     const std::vector<std::uint8_t> good = saveSnapshot(w).value();
-    // tag, frame, gravity, map; box slot count, rope slot count, slot 0's generation and flag
-    const std::size_t endAX = kHeader + 4 + 8 + 8 + 1 + 12 + 10 * 10 + 4 + 4 + 5;
+    const std::size_t endAX = ropeZeroAt(10 * 10, 1);
     ASSERT_EQ(loadError(withFloat(good, endAX, 25.0f)), "(loaded)");
     // End A moved to x = 60 px: in open space, but the rope to B now runs through the wall.
     const std::string e = loadError(withFloat(good, endAX, 60.0f));
@@ -245,10 +248,13 @@ std::string loadMessage(const std::vector<std::uint8_t>& bytes) {
 // Where the fields of a version 5 snapshot lie (file offsets), found by walking its payload: a
 // reader of the format written from its description in snapshot.hpp, not the product's.
 struct Layout {
-    std::size_t boxSlots = 0;             // the box slot count
-    std::vector<std::size_t> slotRecords; // each box slot's generation (flag and index follow)
+    std::size_t ids = 0;                  // the id table's entry count
+    std::vector<std::size_t> idRecords;   // each entry's generation (its kind byte follows)
+    std::size_t boxCount = 0;             // the live box count
+    std::vector<std::size_t> boxIds;      // each live box's id entry (u32)
     std::vector<std::size_t> boxRecords;  // each live box's lo.x (lo.y, hi, size, target, user follow)
     std::vector<std::size_t> bendRecords; // each bend's point.x (point.y, side byte follow)
+    std::vector<std::size_t> ropeIds;     // each live rope cell's id entry (u32)
     std::vector<std::size_t> ropeRecords; // each live rope's end A position.x
     std::vector<std::size_t> userValues;  // each live rope's user value (u64)
 };
@@ -267,23 +273,26 @@ Layout layoutOf(const std::vector<std::uint8_t>& b) {
         at += 12;
         for (std::uint32_t i = 0; i < w * h; ++i) at += b[at] == kTileShapeCount ? 5 : 1;
     }
-    l.boxSlots = at;
-    const std::uint32_t boxSlots = u32(at);
+    l.ids = at;
+    const std::uint32_t ids = u32(at);
     at += 4;
-    std::size_t live = 0;
-    for (std::uint32_t i = 0; i < boxSlots; ++i) {
-        l.slotRecords.push_back(at);
-        const bool isLive = b[at + 4] == 1;
-        at += isLive ? 9 : 5;
-        live += isLive ? 1 : 0;
+    for (std::uint32_t i = 0; i < ids; ++i, at += 5) l.idRecords.push_back(at);
+    l.boxCount = at;
+    const std::uint32_t live = u32(at);
+    at += 4;
+    for (std::size_t i = 0; i < live; ++i, at += kBoxRecord) {
+        l.boxIds.push_back(at);
+        at += 4;
+        l.boxRecords.push_back(at);
     }
-    for (std::size_t i = 0; i < live; ++i, at += kBoxRecord) l.boxRecords.push_back(at);
-    const std::uint32_t slots = u32(at);
+    const std::uint32_t cells = u32(at);
     at += 4;
-    for (std::uint32_t i = 0; i < slots; ++i) {
-        const bool isLive = b[at + 4] == 1;
-        at += 5;
+    for (std::uint32_t i = 0; i < cells; ++i) {
+        const bool isLive = b[at] == 1;
+        at += 1;
         if (!isLive) continue;
+        l.ropeIds.push_back(at);
+        at += 4;
         l.ropeRecords.push_back(at);
         at += 2 * 21 + 6 * 4 + 3 + 4 * 8; // ends, scalars, enums, stats
         l.userValues.push_back(at);
@@ -371,7 +380,7 @@ TYPED_TEST(SnapshotWithBoxes, IdsFromBeforeTheSaveNameTheSameBoxesAndRopes) {
     const BoxId nextW = s.world.createBox({at<T>(8, 8), at<T>(8, 8)}).value();
     const BoxId nextB = back.createBox({at<T>(8, 8), at<T>(8, 8)}).value();
     EXPECT_EQ(nextB, nextW);
-    EXPECT_EQ(nextW.index, 3u);
+    EXPECT_EQ(nextW.index, 5u); // after the three boxes' and two ropes' ids: one table for both
     // A world made after the load never takes the loaded tag.
     BasicWorld<T> other = BoxScene<T>::makeWorld();
     EXPECT_FALSE(other.box(s.lift).ok());
@@ -384,8 +393,9 @@ TYPED_TEST(SnapshotWithBoxes, EditedBoxFieldsAreRefusedWithAReason) {
     for (int f = 0; f < 20; ++f) s.frame();
     const std::vector<std::uint8_t> good = saveSnapshot(s.world).value();
     const Layout l = layoutOf(good);
-    // Slots: 0 the still box (made last), 1 the lift, 2 the far box; boxes in creation order.
-    ASSERT_EQ(l.slotRecords.size(), 3u);
+    // Ids: 0 the still box (made last), 1 the lift, 2 the far box, 3 and 4 the ropes; boxes in
+    // creation order.
+    ASSERT_EQ(l.idRecords.size(), 5u);
     ASSERT_EQ(l.boxRecords.size(), 3u);
     ASSERT_EQ(loadMessage<T>(resealed<T>(good)), "(loaded)");
     const std::size_t lift = l.boxRecords[0], still = l.boxRecords[2];
@@ -399,7 +409,7 @@ TYPED_TEST(SnapshotWithBoxes, EditedBoxFieldsAreRefusedWithAReason) {
     };
     const std::uint32_t notFinite = std::is_same_v<T, float> ? 0x7fc00000u : 0x7fffffffu;
     expectRefused(edited([&](auto& b) { put32(b, lift, notFinite); }),
-                  "snapshot box 0 (slot 1) extent: the position is not finite");
+                  "snapshot box 0 (id 1) extent: the position is not finite");
     expectRefused(edited([&](auto& b) { put32(b, lift + 20, notFinite); }), "extent: the size is not finite");
     expectRefused(edited([&](auto& b) { putScalar(b, lift + 16, ScalarTraits<T>::fromInt(0)); }), "not over 0 px");
     expectRefused(edited([&](auto& b) { putScalar(b, lift + 20, ScalarTraits<T>::fromInt(-16)); }), "not over 0 px");
@@ -407,7 +417,7 @@ TYPED_TEST(SnapshotWithBoxes, EditedBoxFieldsAreRefusedWithAReason) {
     expectRefused(edited([&](auto& b) { putScalar(b, lift + 8, liftBox.hi.x + ScalarTraits<T>::fromInt(1)); }),
                   "its hi is not lo plus its size");
     expectRefused(edited([&](auto& b) { put32(b, lift + 28, notFinite); }),
-                  "snapshot box 0 (slot 1) target: the position");
+                  "snapshot box 0 (id 1) target: the position");
     if constexpr (std::is_same_v<T, float>) { // Q16.16 cannot hold a coordinate that far out
         expectRefused(edited([&](auto& b) { putScalar(b, lift + 24, 2.0e7f); }),
                       "target: the box reaches past 16777216 px");
@@ -417,13 +427,18 @@ TYPED_TEST(SnapshotWithBoxes, EditedBoxFieldsAreRefusedWithAReason) {
                       }),
                       "extent: the box reaches past 16777216 px");
     }
-    expectRefused(edited([&](auto& b) { put32(b, l.slotRecords[1] + 5, 7); }),
-                  "slot 1 has index 7, out of range for 3");
-    expectRefused(edited([&](auto& b) { put32(b, l.slotRecords[2] + 5, 0); }),
-                  "slot 2 has index 0, which slot 1 has too");
-    expectRefused(edited([&](auto& b) { put32(b, l.slotRecords[1], 0); }), "box slot 1 holds a box of generation 0");
-    expectRefused(edited([&](auto& b) { b[l.slotRecords[1] + 4] = 2; }), "box slot 1 live flag is 2, expected 0 or 1");
-    expectRefused(edited([&](auto& b) { put32(b, l.boxSlots, 0x7fffffffu); }), "more than the data holds");
+    expectRefused(edited([&](auto& b) { put32(b, l.boxIds[1], 7); }),
+                  "snapshot box 1 names id 7, which is no box in the id table");
+    expectRefused(edited([&](auto& b) { put32(b, l.boxIds[1], 3); }),
+                  "snapshot box 1 names id 3, which is no box in the id table"); // a rope's
+    expectRefused(edited([&](auto& b) { put32(b, l.boxIds[2], 1); }),
+                  "snapshot box 2 names id 1, which another box names too");
+    expectRefused(edited([&](auto& b) { put32(b, l.ropeIds[1], 0); }),
+                  "snapshot slot 1 names id 0, which is no rope in the id table");
+    expectRefused(edited([&](auto& b) { put32(b, l.idRecords[1], 0); }), "snapshot id 1 names a box of generation 0");
+    expectRefused(edited([&](auto& b) { b[l.idRecords[1] + 4] = 3; }), "snapshot id 1 kind is 3, expected 0, 1 or 2");
+    expectRefused(edited([&](auto& b) { put32(b, l.ids, 0x7fffffffu); }), "more than the data holds");
+    expectRefused(edited([&](auto& b) { put32(b, l.boxCount, 0x7fffffffu); }), "more than the data holds");
     // The still box moved (size kept) onto the draped rope's end A, at (100, 100).
     expectRefused(edited([&](auto& b) {
                       putScalar(b, still, ScalarTraits<T>::fromInt(96));
@@ -443,8 +458,9 @@ TYPED_TEST(SnapshotWithBoxes, EditedBoxFieldsAreRefusedWithAReason) {
         const std::vector<std::uint8_t> cut(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(keep));
         return loadMessage<T>(detail::sealSnapshot<T, std::deque<Bend<T>>>(cut.data() + 25, cut.size() - 25));
     };
-    expectRefused(cutAt(l.boxSlots + 2), "snapshot is truncated before its boxes");
-    expectRefused(cutAt(l.slotRecords[1] + 7), "snapshot box slot 1 is truncated");
+    expectRefused(cutAt(l.ids + 2), "snapshot is truncated before its ids");
+    expectRefused(cutAt(l.idRecords[1] + 3), "snapshot claims 5 ids, more than the data holds");
+    expectRefused(cutAt(l.boxCount + 2), "snapshot is truncated before its boxes");
     expectRefused(cutAt(still + 9), "snapshot claims 3 boxes, more than the data holds");
 }
 
@@ -496,40 +512,70 @@ std::vector<std::uint8_t> without(const std::vector<std::uint8_t>& b,
     return out;
 }
 
-// Version 5's payload less the boxes' velocities and moveBox flags (all 0 here): a version 4
-// payload.
-std::vector<std::pair<std::size_t, std::size_t>> velocityCuts(const Layout& l) {
-    std::vector<std::pair<std::size_t, std::size_t>> cuts;
-    for (const std::size_t b : l.boxRecords) cuts.emplace_back(b + 40, 9);
-    return cuts;
+// A version 5 snapshot of a world whose rope cells are all live, written as `version` (2 to
+// 4) from the format's description: one table of rope slots and one of box slots instead of
+// the shared ids, a box slot per live box in creation order; version 3 without the user values
+// (0 here) and version 2 without the tag and the boxes; none with the velocities and moveBox
+// flags (0 here). Sealed as that version.
+std::vector<std::uint8_t> legacy(const std::vector<std::uint8_t>& v5, std::uint32_t version) {
+    const Layout l = layoutOf(v5);
+    auto bytes = [&](std::size_t from, std::size_t n) {
+        return std::vector<std::uint8_t>(v5.begin() + static_cast<std::ptrdiff_t>(from),
+                                         v5.begin() + static_cast<std::ptrdiff_t>(from + n));
+    };
+    auto u32at = [&](std::size_t at) {
+        std::uint32_t v = 0;
+        for (std::size_t i = 0; i < 4; ++i) v |= std::uint32_t{v5[at + i]} << (8 * i);
+        return v;
+    };
+    std::vector<std::uint8_t> out(v5.begin(), v5.begin() + 25); // the header, rewritten by the seal
+    auto put = [&](const std::vector<std::uint8_t>& b) { out.insert(out.end(), b.begin(), b.end()); };
+    auto putU32 = [&](std::uint32_t v) {
+        for (int i = 0; i < 4; ++i) out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    };
+    auto generationOf = [&](std::size_t idAt) { return u32at(l.idRecords[u32at(idAt)]); };
+    const std::size_t from = version >= 3 ? 25 : 29;
+    put(bytes(from, l.ids - from)); // tag, frame, gravity, map
+    if (version >= 3) {
+        putU32(static_cast<std::uint32_t>(l.boxRecords.size()));
+        for (std::size_t k = 0; k < l.boxRecords.size(); ++k) {
+            putU32(generationOf(l.boxIds[k]));
+            out.push_back(1);
+            putU32(static_cast<std::uint32_t>(k));
+        }
+        for (const std::size_t b : l.boxRecords) put(bytes(b, version >= 4 ? 40 : 32));
+    }
+    putU32(static_cast<std::uint32_t>(l.ropeRecords.size()));
+    for (std::size_t k = 0; k < l.ropeRecords.size(); ++k) {
+        putU32(generationOf(l.ropeIds[k]));
+        out.push_back(1);
+        const std::size_t end = k + 1 < l.ropeRecords.size() ? l.ropeIds[k + 1] - 1 : v5.size() - 8;
+        if (version >= 4) {
+            put(bytes(l.ropeRecords[k], end - l.ropeRecords[k]));
+        } else {
+            put(bytes(l.ropeRecords[k], l.userValues[k] - l.ropeRecords[k]));
+            put(bytes(l.userValues[k] + 8, end - l.userValues[k] - 8));
+        }
+    }
+    out.insert(out.end(), 8, 0); // where the checksum goes
+    return resealed<float>(out, version);
 }
 
-// Version 5's payload less the velocities, the ropes' user values (all 0 here) and the boxes'
-// (`boxUser`): a version 3 payload.
-std::vector<std::pair<std::size_t, std::size_t>> userValueCuts(const Layout& l, bool boxUser) {
-    std::vector<std::pair<std::size_t, std::size_t>> cuts;
-    for (const std::size_t b : l.boxRecords) {
-        if (boxUser) cuts.emplace_back(b + 32, 8);
-        cuts.emplace_back(b + 40, 9);
-    }
-    for (const std::size_t u : l.userValues) cuts.emplace_back(u, 8);
-    return cuts;
+// Two worlds whose ropes and boxes are the same, ids aside: same frame, ropes, boxes.
+void expectSameButIds(const World& a, const World& b) {
+    EXPECT_EQ(stateHash(a), stateHash(b));
+    ASSERT_EQ(a.boxes().size(), b.boxes().size());
+    for (std::size_t i = 0; i < a.boxes().size(); ++i) EXPECT_EQ(a.boxes()[i], b.boxes()[i]);
 }
 
 TEST(Snapshot, CraftedVersion2PayloadLoadsWithNoBoxes) {
-    // A version 5 payload of a world without boxes, less its tag, its (empty) box table and the
-    // ropes' user values, is a version 2 payload.
     auto w = scene::makeWorld<float>();
     for (int f = 0; f < 300; ++f) scene::stepScript(w);
-    const std::vector<std::uint8_t> v4 = saveSnapshot(w).value();
-    const Layout l = layoutOf(v4);
-    std::vector<std::pair<std::size_t, std::size_t>> cuts{{25, 4}, {l.boxSlots, 4}};
-    for (const auto& c : userValueCuts(l, false)) cuts.push_back(c);
-    const std::vector<std::uint8_t> v2 = without(v4, cuts);
-    ASSERT_EQ(v2.size() + 8 + 8 * l.userValues.size(), v4.size());
-    auto back = loadSnapshot<float>(resealed<float>(v2, 2));
+    const std::vector<std::uint8_t> v2 = legacy(saveSnapshot(w).value(), 2);
+    auto back = loadSnapshot<float>(v2);
     ASSERT_TRUE(back.ok()) << back.error().message;
     EXPECT_EQ(stateHash(back.value()), stateHash(w));
+    EXPECT_EQ(back.value().ropeIds().size(), 3u);
     // The same payload read as version 3 is refused, not misread.
     EXPECT_NE(loadMessage<float>(resealed<float>(v2, 3)), "(loaded)");
 }
@@ -574,39 +620,49 @@ TEST(Snapshot, RefusesAnUnknownEndKind) {
 
 TEST(Snapshot, CraftedVersion3PayloadLoadsAsHookedEndsWithNoUserValues) {
     // Version 3 wrote a lock flag where version 4 writes the kind (1 then meant what hooked means
-    // now), no user values and no velocities: version 5's payload of a world whose user values
-    // and velocities are 0 and whose held ends are hooked, less those values, is version 3's.
+    // now), and no user values: a world whose user values are 0 and whose held ends are hooked.
     World w = kindsAndUserValues(0, 0);
     ASSERT_TRUE(w.setEndKind(w.ropeIds()[0], RopeEnd::B, EndKind::Hooked).ok());
-    const std::vector<std::uint8_t> v4 = saveSnapshot(w).value();
-    const Layout l = layoutOf(v4);
-    auto back = loadSnapshot<float>(resealed<float>(without(v4, userValueCuts(l, true)), 3));
+    const std::vector<std::uint8_t> v5 = saveSnapshot(w).value();
+    auto back = loadSnapshot<float>(legacy(v5, 3));
     ASSERT_TRUE(back.ok()) << back.error().message;
-    EXPECT_EQ(saveSnapshot(back.value()).value(), v4);
+    expectSameButIds(back.value(), w);
+    // The rope slots come first in the loaded id table, the box slots after them.
+    EXPECT_EQ(back.value().ropeIds()[0].index, 0u);
+    EXPECT_EQ(back.value().boxIds()[0].index, 1u);
     // A kind of 2 (driven) is no lock flag: version 3 refuses it.
-    std::vector<std::uint8_t> driven = v4;
-    driven[l.ropeRecords[0] + 21 + 20] = 2;
-    EXPECT_NE(loadMessage<float>(resealed<float>(without(driven, userValueCuts(l, true)), 3)).find("lock flag is 2"),
-              std::string::npos);
+    std::vector<std::uint8_t> driven = v5;
+    driven[layoutOf(v5).ropeRecords[0] + 21 + 20] = 2;
+    EXPECT_NE(loadMessage<float>(legacy(resealed<float>(driven), 3)).find("lock flag is 2"), std::string::npos);
 }
 
 TEST(Snapshot, CraftedVersion4PayloadLoadsWithBoxesThatHaveNoVelocity) {
-    // Version 4 wrote no box velocity and no moveBox flag: version 5's payload of a world whose
-    // boxes have neither, less those bytes, is version 4's.
+    // Version 4 kept two tables of slots and wrote no box velocity and no moveBox flag.
     const World w = kindsAndUserValues(5, 6);
     const std::vector<std::uint8_t> v5 = saveSnapshot(w).value();
+    auto back = loadSnapshot<float>(legacy(v5, 4));
+    ASSERT_TRUE(back.ok()) << back.error().message;
+    expectSameButIds(back.value(), w);
+    const BoxId box = back.value().boxIds()[0];
+    EXPECT_EQ(back.value().boxVelocity(box).value(), (Vec2<float>{0.0f, 0.0f}));
+    EXPECT_EQ(back.value().boxUserData(box).value(), 6u);
+    EXPECT_EQ(back.value().rope(back.value().ropeIds()[0]).userData(), 5u);
+    // A moveBox flag of 2 is refused, naming the box.
     const Layout l = layoutOf(v5);
     ASSERT_EQ(l.boxRecords.size(), 1u);
-    auto back = loadSnapshot<float>(resealed<float>(without(v5, velocityCuts(l)), 4));
-    ASSERT_TRUE(back.ok()) << back.error().message;
-    EXPECT_EQ(back.value().boxVelocity(back.value().boxIds()[0]).value(), (Vec2<float>{0.0f, 0.0f}));
-    EXPECT_EQ(saveSnapshot(back.value()).value(), v5);
-    // A moveBox flag of 2 is refused, naming the box.
     std::vector<std::uint8_t> bad = v5;
     bad[l.boxRecords[0] + 48] = 2;
-    EXPECT_NE(loadMessage<float>(resealed<float>(bad)).find("snapshot box 0 (slot 0) moveBox flag is 2"),
+    EXPECT_NE(loadMessage<float>(resealed<float>(bad)).find("snapshot box 0 (id 0) moveBox flag is 2"),
               std::string::npos)
         << loadMessage<float>(resealed<float>(bad));
+    // An id entry no box or rope names, though it says it holds one.
+    std::vector<std::uint8_t> orphan = v5;
+    const std::vector<std::uint8_t> entry{1, 0, 0, 0, 2}; // generation 1, a box
+    orphan.insert(orphan.begin() + static_cast<std::ptrdiff_t>(l.boxCount), entry.begin(), entry.end());
+    orphan[l.ids] = 3;
+    EXPECT_NE(loadMessage<float>(resealed<float>(orphan)).find("snapshot id 2 names a box the snapshot lacks"),
+              std::string::npos)
+        << loadMessage<float>(resealed<float>(orphan));
 }
 
 TEST(Snapshot, RefusesABendWhoseStoredSideIsNotItsTurn) {

@@ -156,6 +156,39 @@ TEST(WorldIds, SnapshotKeepsHolesAndGenerations) {
     EXPECT_EQ(stateHash(back), stateHash(w));
 }
 
+// Ropes and boxes draw their ids from one table: no index names both, an id of one kind made
+// from the other's index is refused saying what it names, and a freed entry goes to either.
+TEST(WorldIds, RopesAndBoxesShareOneTableOfIds) {
+    TileMap map = TileMap::create(20, 10, 8).value();
+    World w = World::create(WorldDef<float>{}, map).value();
+    const RopeId r0 = w.createRope(hanging(0.0f, 50.0f)).value();
+    const BoxId b1 = w.createBox(BoxDef<float>{{100.0f, 60.0f}, {8.0f, 8.0f}}).value();
+    const RopeId r2 = w.createRope(hanging(40.0f, 50.0f)).value();
+    EXPECT_EQ(r0.index, 0u);
+    EXPECT_EQ(b1.index, 1u);
+    EXPECT_EQ(r2.index, 2u);
+    const RopeId asRope{b1.index, b1.generation, b1.world};
+    EXPECT_TRUE(says(w.reel(asRope, 1.0f, 8.0f), "names a box, not a rope"));
+    EXPECT_EQ(w.findRope(asRope), nullptr);
+    const BoxId asBox{r2.index, r2.generation, r2.world};
+    EXPECT_TRUE(says(w.moveBox(asBox, {0.0f, 0.0f}), "box id names a rope, not a box"));
+    EXPECT_FALSE(w.box(asBox).ok());
+    // The box's entry, freed, goes to the next rope; the old box id is refused as destroyed.
+    ASSERT_TRUE(w.destroyBox(b1).ok());
+    const RopeId r1 = w.createRope(hanging(80.0f, 50.0f)).value();
+    EXPECT_EQ(r1.index, 1u);
+    EXPECT_EQ(r1.generation, 2u);
+    EXPECT_TRUE(says(w.moveBox(b1, {0.0f, 0.0f}), "box id names a box that was destroyed"));
+    // Its cell is the third (cells are the ropes' own), and a snapshot keeps it all.
+    EXPECT_EQ(w.slotCount(), 3u);
+    World back = loadSnapshot<float>(saveSnapshot(w).value()).value();
+    EXPECT_EQ(back.ropeIds(), w.ropeIds());
+    EXPECT_TRUE(says(back.moveBox(b1, {0.0f, 0.0f}), "box id names a box that was destroyed"));
+    const BoxId next = back.createBox(BoxDef<float>{{100.0f, 60.0f}, {8.0f, 8.0f}}).value();
+    EXPECT_EQ(next, w.createBox(BoxDef<float>{{100.0f, 60.0f}, {8.0f, 8.0f}}).value());
+    EXPECT_EQ(next.index, 3u);
+}
+
 TEST(WorldIds, ValueOnAnErrorThrowsItsMessage) {
     World w = emptyWorld();
     RopeDef<float> bad = hanging(0.0f, 0.0f);

@@ -38,19 +38,22 @@ Result<BasicWorld<T, B>> BasicWorld<T, B>::create(const WorldDef<T>& def, TileMa
 
 template <class T, class B>
 Result<RopeId> BasicWorld<T, B>::createRope(const RopeDef<T>& def) {
-    // The lowest free slot whose generation can still grow (a slot used 2^32 - 1 times retires).
+    // The lowest free cell; the id from the table shared with the boxes.
     std::size_t at = 0;
-    while (at < slots_.size() && (slots_[at].rope || slots_[at].generation == 0xffffffffu)) ++at;
-    if (at == slots_.size() && slots_.size() >= 0xffffffffu) return Error{"too many ropes in one world"};
+    while (at < slots_.size() && slots_[at].rope) ++at;
+    if (at >= 0xffffffffu) return Error{"too many ropes in one world"};
     // The solid is the union of the tiles and the boxes: a bend may lie on a box's corner.
     auto made = RopeType::create(def, map(), boxes_);
     if (!made) return made.error();
+    auto id = ids_.acquire(detail::SlotKind::Rope, static_cast<std::uint32_t>(at));
+    if (!id) return id.error();
     if (at == slots_.size()) slots_.emplace_back();
     Slot& slot = slots_[at];
     slot.rope.emplace(std::move(made).value());
-    ++slot.generation;
+    slot.id = id.value();
+    slot.generation = ids_.generation(id.value());
     ++live_;
-    return RopeId{static_cast<std::uint32_t>(at), slot.generation, tag_};
+    return ropeIdAt(at);
 }
 
 template <class T, class B>
@@ -59,12 +62,9 @@ Result<typename BasicWorld<T, B>::Slot*> BasicWorld<T, B>::slotOf(RopeId id) {
         if (id.generation == 0 || id.world == 0) return Error{detail::describe(id) + " is null: it names no rope"};
         return Error{detail::describe(id) + " belongs to another world"};
     }
-    if (id.index >= slots_.size() || id.generation == 0 || id.generation > slots_[id.index].generation)
-        return Error{detail::describe(id) + " was never made by this world"};
-    Slot& slot = slots_[id.index];
-    if (!slot.rope || slot.generation != id.generation)
-        return Error{detail::describe(id) + " names a rope that was destroyed"};
-    return &slot;
+    auto at = ids_.find(id.index, id.generation, detail::SlotKind::Rope, detail::describe(id), "rope");
+    if (!at) return at.error();
+    return &slots_[at.value()];
 }
 
 template <class T, class B>
@@ -72,13 +72,17 @@ Status BasicWorld<T, B>::destroyRope(RopeId id) {
     auto slot = slotOf(id);
     if (!slot) return Error{"destroyRope: " + slot.error().message};
     slot.value()->rope.reset();
+    ids_.release(id.index);
     --live_;
     return {};
 }
 
 template <class T, class B>
 void BasicWorld<T, B>::destroyAllRopes() {
-    for (std::size_t i = 0; i < slots_.size(); ++i) slots_[i].rope.reset();
+    for (std::size_t i = 0; i < slots_.size(); ++i) {
+        if (slots_[i].rope) ids_.release(slots_[i].id);
+        slots_[i].rope.reset();
+    }
     live_ = 0;
 }
 
@@ -189,7 +193,7 @@ std::vector<RopeId> BasicWorld<T, B>::ropeIds() const {
     std::vector<RopeId> ids;
     ids.reserve(live_);
     for (std::size_t i = 0; i < slots_.size(); ++i)
-        if (slots_[i].rope) ids.push_back(RopeId{static_cast<std::uint32_t>(i), slots_[i].generation, tag_});
+        if (slots_[i].rope) ids.push_back(ropeIdAt(i));
     return ids;
 }
 
@@ -197,7 +201,7 @@ template <class T, class B>
 std::vector<BoxId> BasicWorld<T, B>::boxIds() const {
     std::vector<BoxId> ids;
     ids.reserve(boxSlotIndex_.size());
-    for (const std::uint32_t at : boxSlotIndex_) ids.push_back(BoxId{at, boxSlots_[at].generation, tag_});
+    for (std::size_t i = 0; i < boxSlotIndex_.size(); ++i) ids.push_back(boxIdAt(i));
     return ids;
 }
 
@@ -264,11 +268,9 @@ Result<std::size_t> BasicWorld<T, B>::boxSlotOf(BoxId id) const {
         if (id.generation == 0 || id.world == 0) return Error{"box id is null: it names no box"};
         return Error{"box id belongs to another world"};
     }
-    if (id.index >= boxSlots_.size() || id.generation == 0 || id.generation > boxSlots_[id.index].generation)
-        return Error{"box id was never made by this world"};
-    const BoxSlot& slot = boxSlots_[id.index];
-    if (slot.dense < 0 || slot.generation != id.generation) return Error{"box id names a box that was destroyed"};
-    return static_cast<std::size_t>(slot.dense);
+    auto at = ids_.find(id.index, id.generation, detail::SlotKind::Box, "box id", "box");
+    if (!at) return at.error();
+    return static_cast<std::size_t>(at.value());
 }
 
 template <class T, class B>
@@ -287,13 +289,8 @@ Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
             if (detail::segmentMeetsOpenBox(pts[k], pts[k + 1 < pts.size() ? k + 1 : k], box))
                 return Error{"createBox: the box would stand over a rope"};
     }
-    std::size_t at = 0;
-    while (at < boxSlots_.size() && (boxSlots_[at].dense >= 0 || boxSlots_[at].generation == 0xffffffffu)) ++at;
-    if (at == boxSlots_.size() && boxSlots_.size() >= 0xffffffffu) return Error{"createBox: too many boxes"};
-    if (at == boxSlots_.size()) boxSlots_.emplace_back();
-    BoxSlot& slot = boxSlots_[at];
-    ++slot.generation;
-    slot.dense = static_cast<std::int64_t>(boxes_.size());
+    auto id = ids_.acquire(detail::SlotKind::Box, static_cast<std::uint32_t>(boxes_.size()));
+    if (!id) return Error{"createBox: " + id.error().message};
     boxes_.push_back(box);
     boxesSettled_ = false;
     boxTargets_.push_back(def.position);
@@ -302,8 +299,8 @@ Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
     boxVelocities_.push_back(def.velocity);
     boxTargeted_.push_back(0);
     movingBoxes_ += !(def.velocity == Vec2<T>{}) ? 1 : 0;
-    boxSlotIndex_.push_back(static_cast<std::uint32_t>(at));
-    return BoxId{static_cast<std::uint32_t>(at), slot.generation, tag_};
+    boxSlotIndex_.push_back(id.value());
+    return boxIdAt(boxes_.size() - 1);
 }
 
 template <class T, class B>
@@ -312,7 +309,7 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
     if (!at) return Error{"destroyBox: " + at.error().message};
     const std::size_t i = at.value();
     const Box<T> gone = boxes_[i];
-    const BoxId goneId{id.index, boxSlots_[id.index].generation, tag_};
+    const BoxId goneId = boxIdAt(i);
     boxes_.erase(boxes_.begin() + static_cast<std::ptrdiff_t>(i));
     boxesSettled_ = false;
     boxTargets_.erase(boxTargets_.begin() + static_cast<std::ptrdiff_t>(i));
@@ -322,9 +319,8 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
     boxVelocities_.erase(boxVelocities_.begin() + static_cast<std::ptrdiff_t>(i));
     boxTargeted_.erase(boxTargeted_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSlotIndex_.erase(boxSlotIndex_.begin() + static_cast<std::ptrdiff_t>(i));
-    boxSlots_[id.index].dense = -1;
-    for (std::size_t k = i; k < boxSlotIndex_.size(); ++k)
-        boxSlots_[boxSlotIndex_[k]].dense = static_cast<std::int64_t>(k);
+    ids_.release(id.index);
+    for (std::size_t k = i; k < boxSlotIndex_.size(); ++k) ids_.setAt(boxSlotIndex_[k], static_cast<std::uint32_t>(k));
     // The line lets go of the corners that are gone.
     for (std::size_t s = 0; s < slots_.size(); ++s) {
         if (!slots_[s].rope) continue;
@@ -343,10 +339,8 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
 
 template <class T, class B>
 std::size_t BasicWorld<T, B>::liveBoxIndex(BoxId id) const {
-    if (id.world != tag_ || id.index >= boxSlots_.size()) return static_cast<std::size_t>(-1);
-    const BoxSlot& slot = boxSlots_[id.index];
-    if (slot.dense < 0 || id.generation == 0 || slot.generation != id.generation) return static_cast<std::size_t>(-1);
-    return static_cast<std::size_t>(slot.dense);
+    if (id.world != tag_) return static_cast<std::size_t>(-1);
+    return ids_.live(id.index, id.generation, detail::SlotKind::Box);
 }
 
 template <class T, class B>
@@ -417,7 +411,7 @@ std::size_t BasicWorld<T, B>::boxAt(Vec2<T> p) const {
 template <class T, class B>
 void BasicWorld<T, B>::cutRope(std::size_t s, const detail::Trap<T>& trap, std::size_t box, EventCause cause) {
     Slot& slot = slots_[s];
-    const RopeId id{static_cast<std::uint32_t>(s), slot.generation, tag_};
+    const RopeId id = ropeIdAt(s);
     const BoxId boxId = box < boxes_.size() ? boxIdAt(box) : BoxId{};
     cut_.push_back(id);
     cuts_.push_back(RopeCut<T>{id, trap.reason, boxId, trap.point});
@@ -430,12 +424,13 @@ void BasicWorld<T, B>::cutRope(std::size_t s, const detail::Trap<T>& trap, std::
     log_.cause = cause;
     log_.add(ev);
     slot.rope.reset();
+    ids_.release(slot.id);
     --live_;
 }
 
 template <class T, class B>
 void BasicWorld<T, B>::listen(RopeType& r, std::size_t s, EventCause cause) {
-    log_.rope = RopeId{static_cast<std::uint32_t>(s), slots_[s].generation, tag_};
+    log_.rope = ropeIdAt(s);
     log_.cause = cause;
     r.log_ = &log_;
 }
@@ -762,7 +757,7 @@ void BasicWorld<T, B>::step() {
             if (!s.rope) return; // cut
         }
         RopeType& rope = *s.rope;
-        log_.rope = RopeId{static_cast<std::uint32_t>(i), s.generation, tag_}; // listen(), with the slot at hand
+        log_.rope = RopeId{s.id, s.generation, tag_}; // listen(), with the slot at hand
         log_.cause = EventCause::EndMove;
         rope.log_ = &log_;
         if (belts) carryEndsOnBelts(rope);
