@@ -379,17 +379,23 @@ Result<Vec2<T>> BasicWorld<T, B>::boxVelocity(BoxId id) const {
 
 template <class T, class B>
 void BasicWorld<T, B>::takeBoxVelocities() {
-    // A box not moved by moveBox stands at its target: the velocity goes on from there.
-    for (std::size_t i = 0; i < boxes_.size(); ++i) {
-        const Vec2<T> v = boxVelocities_[i];
-        if (boxTargeted_[i] || v == Vec2<T>{}) continue;
-        const Vec2<T> to = boxTargets_[i] + v, size = boxSizes_[i];
+    // A box not moved by moveBox stands at its target: the velocity goes on from there. The
+    // arrays by pointer: stores to targets cannot then make the compiler read the vectors again.
+    const std::size_t n = boxes_.size();
+    Vec2<T>* targets = boxTargets_.data();
+    Vec2<T>* velocities = boxVelocities_.data();
+    const Vec2<T>* sizes = boxSizes_.data();
+    const std::uint8_t* targeted = boxTargeted_.data();
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2<T> v = velocities[i];
+        if (targeted[i] || v == Vec2<T>{}) continue;
+        const Vec2<T> to = targets[i] + v, size = sizes[i];
         const Vec2<T> far = to + size;
         if (detail::boxStepFits(to, far, size) && to.x < far.x && to.y < far.y) {
-            boxTargets_[i] = to;
+            targets[i] = to;
             continue;
         }
-        boxVelocities_[i] = Vec2<T>{}; // the edge of the accepted range: the box stops there
+        velocities[i] = Vec2<T>{}; // the edge of the accepted range: the box stops there
         --movingBoxes_;
     }
 }
@@ -492,13 +498,17 @@ bool BasicWorld<T, B>::takeBoxTargets(Box<T>& swept) {
     // go (the grid's extent), and that of the moved boxes' places before.
     const std::size_t n = boxes_.size();
     boxesFrom_.assign(boxes_.begin(), boxes_.end());
-    for (std::size_t i = 0; i < n; ++i) boxes_[i] = Box<T>{boxTargets_[i], boxTargets_[i] + boxSizes_[i]};
-    Box<T> placed = boxes_[0], left{};
-    for (std::size_t i = 1; i < n; ++i) placed = detail::unite(placed, boxes_[i]);
+    Box<T>* now = boxes_.data();
+    const Box<T>* from = boxesFrom_.data();
+    const Vec2<T>* targets = boxTargets_.data();
+    const Vec2<T>* sizes = boxSizes_.data();
+    for (std::size_t i = 0; i < n; ++i) now[i] = Box<T>{targets[i], targets[i] + sizes[i]};
+    Box<T> placed = now[0], left{};
+    for (std::size_t i = 1; i < n; ++i) placed = detail::unite(placed, now[i]);
     std::size_t moved = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        if (boxes_[i] == boxesFrom_[i]) continue;
-        left = moved++ != 0 ? detail::unite(left, boxesFrom_[i]) : boxesFrom_[i];
+        if (now[i] == from[i]) continue;
+        left = moved++ != 0 ? detail::unite(left, from[i]) : from[i];
     }
     if (moved == 0) {
         boxes_ = boxesFrom_; // as they stood, to the bit (a target of −0 where +0 stands)
