@@ -544,7 +544,7 @@ struct WorldSnapshotAccess {
             world.boxUserData_.push_back(user);
             world.boxVelocities_.push_back(velocity);
             world.boxTargeted_.push_back(targeted);
-            world.movingBoxes_ += !(velocity == Vec2<T>{}) ? 1 : 0;
+            world.movingBoxes_ += BasicWorld<T, B>::moves(velocity);
         }
         return {};
     }

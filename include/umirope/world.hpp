@@ -350,6 +350,11 @@ private:
     std::size_t movingBoxes_ = 0;             // boxes whose velocity is not 0
     /// Turns each moving box's velocity into its target for this step (one moveBox did not set).
     void takeBoxVelocities();
+    /// 1 for a velocity that moves a box, else 0: what movingBoxes_ counts.
+    static std::size_t moves(Vec2<T> velocity) { return velocity == Vec2<T>{} ? 0 : 1; }
+    /// values[i] for the box id names, or an Error starting with the call's name.
+    template <class V>
+    Result<V> boxValue(BoxId id, const std::vector<V>& values, const char* call) const;
     // Every box stands at its target and the grid holds them as they stand: the box step and
     // the grid's update have nothing to do. Set by step(); moveBox, createBox, destroyBox clear it.
     bool boxesSettled_ = false;

@@ -19,6 +19,12 @@
 
 namespace umirope::testing {
 
+/// The point (x, y), px, in the scalar T (float or Q16.16, as it rounds).
+template <class T>
+Vec2<T> at(float x, float y) {
+    return {ScalarTraits<T>::fromFloat(x), ScalarTraits<T>::fromFloat(y)};
+}
+
 /// The map an ASCII picture draws (8 px tiles unless told); a picture the loader refuses fails
 /// the test with the loader's message, and gives an empty map.
 inline TileMap mapOf(const char* ascii, int tileSize = 8) {

@@ -14,12 +14,8 @@
 namespace {
 
 using namespace umirope;
+using umirope::testing::at;
 using umirope::testing::mapOf;
-
-template <class T>
-Vec2<T> at(float x, float y) {
-    return {ScalarTraits<T>::fromFloat(x), ScalarTraits<T>::fromFloat(y)};
-}
 
 // A room with a ledge; a lift of 24 x 8 px under a hook, a rope hooked on its top face and
 // hanging off its left corner with a free end, and a second rope driven across its path.

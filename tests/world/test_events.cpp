@@ -194,22 +194,29 @@ struct Tally {
     std::uint64_t wraps = 0, unwraps = 0, blocks = 0;
 };
 
+// The sweeps' scene in a cave: 8 ropes of random kinds hung in it, then up to 3 boxes of 8 to
+// 32 px where they fit, drawn from rng in that order. The boxes' ids.
+std::vector<BoxId> ropesAndBoxes(World& w, Random& rng) {
+    auto point = [&] { return Vec2<float>{float(rng.uniform(8, 312)), float(rng.uniform(8, 232))}; };
+    umirope::testing::HangingRopes ropes{.count = 8, .tries = 300, .throwSpeed = 6.0f};
+    ropes.kinds = [](RopeDef<float>& d, Random& r) {
+        d.kindA = r.below(4) == 0 ? EndKind::Free : EndKind::Hooked;
+        d.kindB = static_cast<EndKind>(r.below(3));
+    };
+    umirope::testing::hangingRopes(w, rng, ropes);
+    std::vector<BoxId> boxes;
+    for (int tries = 0; tries < 200 && boxes.size() < 3; ++tries)
+        if (auto b = w.createBox(BoxDef<float>{point(), {float(8 + rng.below(25)), float(8 + rng.below(25))}}))
+            boxes.push_back(b.value());
+    return boxes;
+}
+
 TEST(Events, AgreeWithEveryRopesStatsAmongMovingBoxes) {
     std::uint64_t checked = 0, carried = 0, pushed = 0, cut = 0;
     for (std::uint64_t seed = 1; seed <= 24; ++seed) {
         World w = umirope::testing::caveWorld(seed, 40, 30, 0.25, 0.3);
         Random rng(seed * 104729);
-        auto point = [&] { return Vec2<float>{float(rng.uniform(8, 312)), float(rng.uniform(8, 232))}; };
-        umirope::testing::HangingRopes ropes{.count = 8, .tries = 300, .throwSpeed = 6.0f};
-        ropes.kinds = [](RopeDef<float>& d, Random& r) {
-            d.kindA = r.below(4) == 0 ? EndKind::Free : EndKind::Hooked;
-            d.kindB = static_cast<EndKind>(r.below(3));
-        };
-        umirope::testing::hangingRopes(w, rng, ropes);
-        std::vector<BoxId> boxes;
-        for (int tries = 0; tries < 200 && boxes.size() < 3; ++tries)
-            if (auto b = w.createBox(BoxDef<float>{point(), {float(8 + rng.below(25)), float(8 + rng.below(25))}}))
-                boxes.push_back(b.value());
+        const std::vector<BoxId> boxes = ropesAndBoxes(w, rng);
         std::map<std::uint32_t, Tally> seen; // by slot: a slot holds one rope here (none is made later)
         for (int f = 0; f < 200; ++f) {
             for (const BoxId b : boxes) {
@@ -262,17 +269,7 @@ TEST(Events, StepIsTheBoxPhaseThenTheRopesOwnPhase) {
     for (std::uint64_t seed = 1; seed <= 12; ++seed) {
         World one = umirope::testing::caveWorld(seed, 40, 30, 0.25, 0.3);
         Random rng(seed * 7919);
-        auto point = [&] { return Vec2<float>{float(rng.uniform(8, 312)), float(rng.uniform(8, 232))}; };
-        umirope::testing::HangingRopes ropes{.count = 8, .tries = 300, .throwSpeed = 6.0f};
-        ropes.kinds = [](RopeDef<float>& d, Random& r) {
-            d.kindA = r.below(4) == 0 ? EndKind::Free : EndKind::Hooked;
-            d.kindB = static_cast<EndKind>(r.below(3));
-        };
-        umirope::testing::hangingRopes(one, rng, ropes);
-        std::vector<BoxId> boxes;
-        for (int tries = 0; tries < 200 && boxes.size() < 3; ++tries)
-            if (auto b = one.createBox(BoxDef<float>{point(), {float(8 + rng.below(25)), float(8 + rng.below(25))}}))
-                boxes.push_back(b.value());
+        const std::vector<BoxId> boxes = ropesAndBoxes(one, rng);
         World two = one;
         for (int f = 0; f < 150; ++f) {
             for (const BoxId b : boxes) {

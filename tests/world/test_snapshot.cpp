@@ -14,6 +14,7 @@
 #include "umirope/snapshot.hpp"
 
 using namespace umirope;
+using umirope::testing::at;
 
 namespace {
 template <class T, class B = std::deque<Bend<T>>>
@@ -172,11 +173,6 @@ TEST(Snapshot, RefusesARopeThroughAWall) {
 // Worlds with moving boxes (version 3), and the old versions.
 
 namespace {
-
-template <class T>
-Vec2<T> at(float x, float y) {
-    return {ScalarTraits<T>::fromFloat(x), ScalarTraits<T>::fromFloat(y)};
-}
 
 // A 40×30 map of 8 px tiles with a floor and a pillar; a lift (32×16 px) with a rope draped over
 // it, its end B free and swinging under the lift's bottom-right corner as the lift goes back and

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <string>
 
+#include "support/scenes.hpp"
 #include "umirope/fixed.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/reciprocal.hpp"
@@ -21,13 +22,9 @@
 #include "umirope_tools/cave.hpp"
 
 using namespace umirope;
+using umirope::testing::at;
 
 namespace {
-
-template <class T>
-Vec2<T> at(float x, float y) {
-    return {ScalarTraits<T>::fromFloat(x), ScalarTraits<T>::fromFloat(y)};
-}
 
 // The length of (x, y) under metric m, in double (metric.hpp's formulas, not its code).
 double metricLength(double x, double y, Metric m) {

@@ -16,6 +16,7 @@
 #include "umirope/detail/box_grid.hpp"
 #include "umirope/detail/box_state.hpp"
 #include "umirope/detail/collide.hpp"
+#include "umirope/detail/doubles.hpp"
 #include "umirope/detail/predicates.hpp"
 #include "umirope/limits.hpp"
 #include "umirope/result.hpp"
@@ -49,7 +50,8 @@ Status checkBoxVelocity(Vec2<T> v, const char* what) {
     using S = ScalarTraits<T>;
     if (!S::isFinite(v.x) || !S::isFinite(v.y)) return Error{std::string(what) + ": the velocity is not finite"};
     const double limit = kCoordinateLimit;
-    if (!(std::abs(S::toDouble(v.x)) <= limit) || !(std::abs(S::toDouble(v.y)) <= limit))
+    const Vec2<double> d = doublesOf(v);
+    if (!(std::abs(d.x) <= limit) || !(std::abs(d.y) <= limit))
         return Error{std::string(what) + ": the velocity is over 2^24 px/frame (kCoordinateLimit)"};
     return {};
 }
@@ -86,18 +88,6 @@ bool boxMoveFits(Vec2<T> position, Vec2<T> size) {
     const double x = S::toFloat(position.x), y = S::toFloat(position.y);
     const double x1 = x + S::toFloat(size.x), y1 = y + S::toFloat(size.y);
     return -limit < x && -limit < y && x1 < limit && y1 < limit;
-}
-
-/// boxMoveFits(to, size) for far = to + size as the scalar rounds it; in float, two comparisons
-/// with half the limit answer most boxes: the sum in doubles is then within the limit, for it
-/// is at most far rounded up by one ulp.
-template <class T>
-bool boxStepFits(Vec2<T> to, Vec2<T> far, Vec2<T> size) {
-    if constexpr (std::is_floating_point_v<T>) {
-        constexpr T half = static_cast<T>(kCoordinateLimit / 2);
-        if (-half < to.x && -half < to.y && far.x < half && far.y < half) return true;
-    }
-    return boxMoveFits(to, size);
 }
 
 /// A box's values: finite, a size over 0 px, and all of it inside kCoordinateLimit. `what`

@@ -31,6 +31,7 @@
 #include "umirope/detail/box_grid.hpp"
 #include "umirope/detail/certificate_state.hpp"
 #include "umirope/detail/collide.hpp"
+#include "umirope/detail/doubles.hpp"
 #include "umirope/detail/inline.hpp"
 #include "umirope/detail/predicates.hpp"
 #include "umirope/tilemap.hpp"
@@ -59,12 +60,6 @@ inline constexpr double kDiskSlack = 1.0e-12;
 // The largest whole px a certificate uses: narrow values (counted.hpp) and Q16.16 both hold it,
 // and Q16.16 holds the difference of two points within it exactly.
 inline constexpr std::int64_t kCertificatePx = (std::int64_t{1} << 14) - 1;
-
-// A point as doubles: exact for float and Q16.16.
-template <class T>
-Vec2<double> doublesOf(Vec2<T> v) {
-    return {ScalarTraits<T>::toDouble(v.x), ScalarTraits<T>::toDouble(v.y)};
-}
 
 // Squared distance, px², from the point (px, py) to v, in double.
 template <class T>

@@ -9,6 +9,7 @@
 
 #include "umirope/box.hpp"
 #include "umirope/detail/collide.hpp"
+#include "umirope/detail/doubles.hpp"
 #include "umirope/events.hpp"
 #include "umirope/scalar.hpp"
 #include "umirope/tilemap.hpp"
@@ -58,7 +59,8 @@ bool tileUnderStop(const TileMap& map, Vec2<T> stopped, Vec2<T> normal, bool dia
               sy = normal.y < zero ? -1 : (zero < normal.y ? 1 : 0);
     const int ts = map.tileSize();
     const double tol = ts / 16.0;
-    const double px = S::toDouble(stopped.x), py = S::toDouble(stopped.y); // the scalar as a double
+    const Vec2<double> at = doublesOf(stopped);
+    const double px = at.x, py = at.y;
     const auto near = [&](double v, double line) { return std::abs(v - line) <= tol; };
     const auto within = [&](double v, std::int64_t cell) { return v >= cell * ts - tol && v <= (cell + 1) * ts + tol; };
     const std::int64_t x0 = static_cast<std::int64_t>(std::floor(px / ts));
@@ -70,7 +72,8 @@ bool tileUnderStop(const TileMap& map, Vec2<T> stopped, Vec2<T> normal, bool dia
                 // A slope whose face looks along the normal (against the direction into its
                 // solid), with the point on the face's line.
                 const Diagonal<T> d = diagonalOf<T>(shapeAt(map, x, y), x, y, ts);
-                const double ax = S::toDouble(d.a.x), ay = S::toDouble(d.a.y);
+                const Vec2<double> a = doublesOf(d.a);
+                const double ax = a.x, ay = a.y;
                 const bool rising = (d.b.x < d.a.x) != (d.b.y < d.a.y); // x + y constant along it
                 const bool onLine = rising ? near(px + py, ax + ay) : near(px - py, ax - ay);
                 face = d.nx == -sx && d.ny == -sy && onLine && within(px, x) && within(py, y);

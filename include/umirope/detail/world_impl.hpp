@@ -249,9 +249,7 @@ void BasicWorld<T, B>::followTileEdit(int cx, int cy) {
 
 template <class T, class B>
 Result<std::uint64_t> BasicWorld<T, B>::boxUserData(BoxId id) const {
-    auto at = boxSlotOf(id);
-    if (!at) return Error{"boxUserData: " + at.error().message};
-    return boxUserData_[at.value()];
+    return boxValue(id, boxUserData_, "boxUserData");
 }
 
 template <class T, class B>
@@ -298,7 +296,7 @@ Result<BoxId> BasicWorld<T, B>::createBox(const BoxDef<T>& def) {
     boxUserData_.push_back(def.userData);
     boxVelocities_.push_back(def.velocity);
     boxTargeted_.push_back(0);
-    movingBoxes_ += !(def.velocity == Vec2<T>{}) ? 1 : 0;
+    movingBoxes_ += moves(def.velocity);
     boxSlotIndex_.push_back(id.value());
     return boxIdAt(boxes_.size() - 1);
 }
@@ -315,7 +313,7 @@ Status BasicWorld<T, B>::destroyBox(BoxId id) {
     boxTargets_.erase(boxTargets_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSizes_.erase(boxSizes_.begin() + static_cast<std::ptrdiff_t>(i));
     boxUserData_.erase(boxUserData_.begin() + static_cast<std::ptrdiff_t>(i));
-    movingBoxes_ -= !(boxVelocities_[i] == Vec2<T>{}) ? 1 : 0;
+    movingBoxes_ -= moves(boxVelocities_[i]);
     boxVelocities_.erase(boxVelocities_.begin() + static_cast<std::ptrdiff_t>(i));
     boxTargeted_.erase(boxTargeted_.begin() + static_cast<std::ptrdiff_t>(i));
     boxSlotIndex_.erase(boxSlotIndex_.begin() + static_cast<std::ptrdiff_t>(i));
@@ -364,7 +362,7 @@ Status BasicWorld<T, B>::setBoxVelocity(BoxId id, Vec2<T> velocity) {
     if (!at) return Error{"setBoxVelocity: " + at.error().message};
     if (auto ok = detail::checkBoxVelocity(velocity, "setBoxVelocity"); !ok) return ok;
     Vec2<T>& v = boxVelocities_[at.value()];
-    movingBoxes_ = movingBoxes_ - (!(v == Vec2<T>{}) ? 1 : 0) + (!(velocity == Vec2<T>{}) ? 1 : 0);
+    movingBoxes_ = movingBoxes_ - moves(v) + moves(velocity);
     v = velocity;
     boxesSettled_ = false;
     return {};
@@ -372,9 +370,7 @@ Status BasicWorld<T, B>::setBoxVelocity(BoxId id, Vec2<T> velocity) {
 
 template <class T, class B>
 Result<Vec2<T>> BasicWorld<T, B>::boxVelocity(BoxId id) const {
-    auto at = boxSlotOf(id);
-    if (!at) return Error{"boxVelocity: " + at.error().message};
-    return boxVelocities_[at.value()];
+    return boxValue(id, boxVelocities_, "boxVelocity");
 }
 
 template <class T, class B>
@@ -391,7 +387,7 @@ void BasicWorld<T, B>::takeBoxVelocities() {
         if (targeted[i] || v == Vec2<T>{}) continue;
         const Vec2<T> to = targets[i] + v, size = sizes[i];
         const Vec2<T> far = to + size;
-        if (detail::boxStepFits(to, far, size) && to.x < far.x && to.y < far.y) {
+        if (detail::boxMoveFits(to, size) && to.x < far.x && to.y < far.y) {
             targets[i] = to;
             continue;
         }
@@ -402,9 +398,15 @@ void BasicWorld<T, B>::takeBoxVelocities() {
 
 template <class T, class B>
 Result<Box<T>> BasicWorld<T, B>::box(BoxId id) const {
+    return boxValue(id, boxes_, "box");
+}
+
+template <class T, class B>
+template <class V>
+Result<V> BasicWorld<T, B>::boxValue(BoxId id, const std::vector<V>& values, const char* call) const {
     auto at = boxSlotOf(id);
-    if (!at) return Error{"box: " + at.error().message};
-    return boxes_[at.value()];
+    if (!at) return Error{std::string(call) + ": " + at.error().message};
+    return values[at.value()];
 }
 
 template <class T, class B>
